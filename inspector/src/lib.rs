@@ -1,0 +1,1 @@
+//! The swarmslam inspector: the egui/eframe app behind `swarmslam view` (issue 5; placeholder).

@@ -1,0 +1,1 @@
+//! Python bindings of swarmslam (issue 4; placeholder).

@@ -1,0 +1,2 @@
+//! The swarmslam CLI.
+fn main() {}
