@@ -16,7 +16,10 @@ pub struct PoseEstimate {
 impl PoseEstimate {
     /// A pose with zero covariance.
     pub fn certain(pose: Pose2) -> Self {
-        Self { pose, cov: Matrix3::zeros() }
+        Self {
+            pose,
+            cov: Matrix3::zeros(),
+        }
     }
 }
 

@@ -24,9 +24,9 @@ pub fn wrap_angle(a: Real) -> Real {
 
 /// Weighted circular mean `atan2(Σ w sin θ, Σ w cos θ)` of angles (ALGORITHMS.md §1.1).
 pub fn circular_mean(angles: impl IntoIterator<Item = (Real, Real)>) -> Real {
-    let (s, c) = angles
-        .into_iter()
-        .fold((0.0, 0.0), |(s, c), (w, a)| (s + w * a.sin(), c + w * a.cos()));
+    let (s, c) = angles.into_iter().fold((0.0, 0.0), |(s, c), (w, a)| {
+        (s + w * a.sin(), c + w * a.cos())
+    });
     s.atan2(c)
 }
 
@@ -45,7 +45,11 @@ impl Pose2 {
     /// A pose with its heading wrapped.
     #[inline]
     pub fn new(x: Real, y: Real, theta: Real) -> Self {
-        Self { x, y, theta: wrap_angle(theta) }
+        Self {
+            x,
+            y,
+            theta: wrap_angle(theta),
+        }
     }
 
     /// The position as a point.
@@ -69,7 +73,11 @@ impl Pose2 {
     #[inline]
     pub fn inverse(&self) -> Pose2 {
         let (s, c) = self.theta.sin_cos();
-        Pose2::new(-c * self.x - s * self.y, s * self.x - c * self.y, -self.theta)
+        Pose2::new(
+            -c * self.x - s * self.y,
+            s * self.x - c * self.y,
+            -self.theta,
+        )
     }
 
     /// Maps a point from this pose's body frame to the world frame.
@@ -90,7 +98,11 @@ impl Pose2 {
     /// The world-frame offset difference `self ⊟ other` = (Δx, Δy, wrap(Δθ)) (ALGORITHMS.md §1.1).
     #[inline]
     pub fn diff(&self, other: &Pose2) -> [Real; 3] {
-        [self.x - other.x, self.y - other.y, wrap_angle(self.theta - other.theta)]
+        [
+            self.x - other.x,
+            self.y - other.y,
+            wrap_angle(self.theta - other.theta),
+        ]
     }
 
     /// Euclidean distance between the positions of two poses.

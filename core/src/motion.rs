@@ -51,7 +51,17 @@ impl MotionModel {
             MotionModel::Unicycle => pose.theta + u.w * dt / 2.0,
         };
         let (s, c) = a.sin_cos();
-        Matrix3::new(1.0, 0.0, -u.v * dt * s, 0.0, 1.0, u.v * dt * c, 0.0, 0.0, 1.0)
+        Matrix3::new(
+            1.0,
+            0.0,
+            -u.v * dt * s,
+            0.0,
+            1.0,
+            u.v * dt * c,
+            0.0,
+            0.0,
+            1.0,
+        )
     }
 
     /// Jacobian `G_u = ∂f/∂u` of [`Self::predict`] with respect to the control `(v, w)`.
@@ -95,8 +105,24 @@ mod tests {
             let mut b = a;
             a[k] += h;
             b[k] -= h;
-            let fa = m.predict(&Pose2 { x: a[0], y: a[1], theta: a[2] }, u, dt);
-            let fb = m.predict(&Pose2 { x: b[0], y: b[1], theta: b[2] }, u, dt);
+            let fa = m.predict(
+                &Pose2 {
+                    x: a[0],
+                    y: a[1],
+                    theta: a[2],
+                },
+                u,
+                dt,
+            );
+            let fb = m.predict(
+                &Pose2 {
+                    x: b[0],
+                    y: b[1],
+                    theta: b[2],
+                },
+                u,
+                dt,
+            );
             let d = fa.diff(&fb);
             for r in 0..3 {
                 j[(r, k)] = d[r] / (2.0 * h);
@@ -127,14 +153,23 @@ mod tests {
 
     #[test]
     fn jacobians_match_finite_differences_including_near_pi() {
-        let models = [MotionModel::Bicycle { wheelbase: 4.0 }, MotionModel::Unicycle];
+        let models = [
+            MotionModel::Bicycle { wheelbase: 4.0 },
+            MotionModel::Unicycle,
+        ];
         for m in models {
             for theta in [0.3, 3.14159, -3.14159, std::f64::consts::PI - 1e-4] {
-                let p = Pose2 { x: 1.0, y: -2.0, theta };
+                let p = Pose2 {
+                    x: 1.0,
+                    y: -2.0,
+                    theta,
+                };
                 let u = Control::new(3.0, 0.2);
                 let dt = 0.1;
                 assert!((m.jacobian_state(&p, &u, dt) - fd_state(&m, &p, &u, dt)).norm() < 1e-6);
-                assert!((m.jacobian_control(&p, &u, dt) - fd_control(&m, &p, &u, dt)).norm() < 1e-6);
+                assert!(
+                    (m.jacobian_control(&p, &u, dt) - fd_control(&m, &p, &u, dt)).norm() < 1e-6
+                );
             }
         }
     }

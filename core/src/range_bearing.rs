@@ -8,7 +8,10 @@ use nalgebra::{Matrix2, Matrix2x3};
 pub fn observe(pose: &Pose2, landmark: &Point2) -> RangeBearing {
     let dx = landmark.x - pose.x;
     let dy = landmark.y - pose.y;
-    RangeBearing { range: dx.hypot(dy), bearing: wrap_angle(dy.atan2(dx) - pose.theta) }
+    RangeBearing {
+        range: dx.hypot(dy),
+        bearing: wrap_angle(dy.atan2(dx) - pose.theta),
+    }
 }
 
 /// Jacobians `(H_x, H_m)` of [`observe`] with respect to the pose and the landmark (Bailey's
@@ -37,7 +40,10 @@ pub fn inverse(pose: &Pose2, z: &RangeBearing) -> (Point2, Matrix2<Real>) {
 /// The innovation `z − ẑ` with the bearing wrapped.
 #[inline]
 pub fn innovation(z: &RangeBearing, predicted: &RangeBearing) -> nalgebra::Vector2<Real> {
-    nalgebra::Vector2::new(z.range - predicted.range, wrap_angle(z.bearing - predicted.bearing))
+    nalgebra::Vector2::new(
+        z.range - predicted.range,
+        wrap_angle(z.bearing - predicted.bearing),
+    )
 }
 
 #[cfg(test)]
@@ -51,7 +57,10 @@ mod tests {
         for (pose, lm) in [
             (Pose2::new(0.0, 0.0, 0.0), Point2::new(-5.0, 1e-7)),
             (Pose2::new(1.0, 2.0, 0.7), Point2::new(4.0, -3.0)),
-            (Pose2::new(1.0, 2.0, std::f64::consts::PI - 1e-7), Point2::new(6.0, 2.0)),
+            (
+                Pose2::new(1.0, 2.0, std::f64::consts::PI - 1e-7),
+                Point2::new(6.0, 2.0),
+            ),
         ] {
             let (hx, hm) = jacobians(&pose, &lm);
             for k in 0..3 {
@@ -59,8 +68,22 @@ mod tests {
                 let mut b = a;
                 a[k] += h;
                 b[k] -= h;
-                let za = observe(&Pose2 { x: a[0], y: a[1], theta: a[2] }, &lm);
-                let zb = observe(&Pose2 { x: b[0], y: b[1], theta: b[2] }, &lm);
+                let za = observe(
+                    &Pose2 {
+                        x: a[0],
+                        y: a[1],
+                        theta: a[2],
+                    },
+                    &lm,
+                );
+                let zb = observe(
+                    &Pose2 {
+                        x: b[0],
+                        y: b[1],
+                        theta: b[2],
+                    },
+                    &lm,
+                );
                 let d = innovation(&za, &zb) / (2.0 * h);
                 assert!((d[0] - hx[(0, k)]).abs() < 1e-5 && (d[1] - hx[(1, k)]).abs() < 1e-5);
             }

@@ -1,1 +1,15 @@
-//! sim crate (being built).
+//! # swarmslam_sim — the physical side of swarmslam
+//!
+//! A Rapier 2D world (walls, obstacles, point features), robots that move by the forces their
+//! actuators apply, and the sensors they carry (lidar, landmark detector, odometry, methane).
+//! The simulator knows nothing about estimators: it produces [`swarmslam_core::SensorFrame`]s and
+//! the ground truth, and `swarmslam_envs` composes the two.
+
+pub mod config;
+pub mod convert;
+pub mod geometry;
+pub mod sensor;
+pub mod world;
+
+pub use geometry::{Obstacle, ObstacleKind, Primitive};
+pub use world::{Landmark, World, WorldLayout};

@@ -1,0 +1,75 @@
+//! What an estimator is told about the robot and its sensors when it is built.
+
+use std::sync::Arc;
+use swarmslam_core::{MotionModel, Pose2, Real, ScanLayout};
+
+/// The scenario's odometry / control noise, `σ_v = sigma_v + k_v|v|`, `σ_w = sigma_w + k_w|w| + k_wv|v|`.
+/// Estimators use it as their filter Q unless their entry overrides it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControlNoise {
+    /// Constant part of σ_v, m/s.
+    pub sigma_v: Real,
+    /// Speed-proportional part of σ_v.
+    pub k_v: Real,
+    /// Constant part of σ_w, rad or rad/s.
+    pub sigma_w: Real,
+    /// |w|-proportional part of σ_w.
+    pub k_w: Real,
+    /// |v|-proportional part of σ_w.
+    pub k_wv: Real,
+}
+
+/// The landmark detector's geometry and noise (true values; the filter's R defaults to them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LandmarkSensorSpec {
+    /// Maximum range, metres.
+    pub max_range: Real,
+    /// Field of view, radians.
+    pub fov: Real,
+    /// Range noise σ_r, metres.
+    pub sigma_r: Real,
+    /// Bearing noise σ_b, radians.
+    pub sigma_b: Real,
+}
+
+/// Everything an estimator may know when it is built: never the truth beyond the initial pose.
+#[derive(Clone, Debug)]
+pub struct EstimatorContext {
+    /// The shared initial pose (the only piece of truth an estimator gets).
+    pub initial_pose: Pose2,
+    /// The filter-form motion model of the scenario's robot.
+    pub motion: MotionModel,
+    /// Control step, seconds.
+    pub dt_controls: Real,
+    /// The scenario's control / odometry noise.
+    pub control_noise: ControlNoise,
+    /// The landmark detector, if the scenario has one.
+    pub landmark_sensor: Option<LandmarkSensorSpec>,
+    /// The lidar's beam layout, if the scenario has one.
+    pub lidar_layout: Option<Arc<ScanLayout>>,
+    /// The trial seed `s_m`; an estimator seeds its own stream from `(s_m, id)` (§1.2).
+    pub trial_seed: u64,
+    /// The estimator's id in the scenario (its RNG stream name and output file name).
+    pub id: String,
+}
+
+impl EstimatorContext {
+    /// A context with no sensors and zero noise; fill in the rest with struct update syntax.
+    pub fn new(
+        initial_pose: Pose2,
+        motion: MotionModel,
+        dt_controls: Real,
+        trial_seed: u64,
+    ) -> Self {
+        Self {
+            initial_pose,
+            motion,
+            dt_controls,
+            control_noise: ControlNoise::default(),
+            landmark_sensor: None,
+            lidar_layout: None,
+            trial_seed,
+            id: String::new(),
+        }
+    }
+}

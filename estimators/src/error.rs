@@ -1,0 +1,26 @@
+//! Errors of building an estimator.
+
+use thiserror::Error;
+
+/// Why an estimator could not be built from its configuration.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum EstimatorError {
+    /// A parameter is out of its valid range; `field` names it relative to the estimator entry.
+    #[error("{field}: {message}")]
+    InvalidParameter {
+        /// The offending key, e.g. `particles`.
+        field: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The estimator needs a sensor the scenario does not have.
+    #[error(
+        "estimator `{estimator}` needs the `{sensor}` sensor, which the scenario does not configure"
+    )]
+    MissingSensor {
+        /// Estimator id.
+        estimator: String,
+        /// Sensor section name, e.g. `sensors.landmarks`.
+        sensor: String,
+    },
+}

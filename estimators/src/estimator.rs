@@ -1,0 +1,38 @@
+//! The [`Estimator`] trait every estimator implements.
+
+use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
+
+/// Per-step diagnostics an estimator may report (all optional).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// Effective sample size of the weights after the last update (particle filters).
+    pub neff: Option<f64>,
+    /// Fitness / similarity evaluations performed in the last step (swarm methods, P3).
+    pub evaluations: u64,
+    /// How often the weights have collapsed and been reset to uniform (§1.6), cumulative.
+    pub weight_collapse_events: u64,
+}
+
+/// An estimator run in the loop: one call to [`Estimator::step`] per control step.
+pub trait Estimator: Send {
+    /// Consumes one control step's controls and measurements.
+    fn step(&mut self, frame: &SensorFrame);
+
+    /// The current pose estimate (§1.7: after the update, before resampling, on observation steps).
+    fn pose(&self) -> PoseEstimate;
+
+    /// The current map, if the estimator builds one (§1.7: the highest-weight particle's).
+    fn landmarks(&self) -> Vec<LandmarkEstimate> {
+        Vec::new()
+    }
+
+    /// Diagnostics of the last step.
+    fn diagnostics(&self) -> Diagnostics {
+        Diagnostics::default()
+    }
+
+    /// Appends the particle (or swarm) poses and normalised weights, for display. Default: none.
+    fn particles(&self, out: &mut Vec<(Pose2, f64)>) {
+        let _ = out;
+    }
+}

@@ -1,0 +1,175 @@
+use serde::{Deserialize, Serialize};
+
+/// Where the ground truth comes from (ALGORITHMS.md §0.3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TruthMode {
+    /// The robot is a Rapier dynamic body moved by its actuators' forces (default).
+    #[default]
+    Physics,
+    /// The truth form of the §1.3 kinematic model replaces the physics (exact Bailey reproductions).
+    Kinematic,
+}
+
+/// `[start]`: the robot's start pose.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StartConfig {
+    /// Start position `[x, y]`, metres (default `[0, 0]`).
+    pub position: [f64; 2],
+    /// Start heading, degrees counter-clockwise from +x (default 0).
+    pub heading_deg: f64,
+}
+
+/// `[robot]`: the robot model, `kind = "..."` plus its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RobotConfig {
+    /// Bailey's car-like vehicle.
+    Bicycle(BicycleConfig),
+    /// Two driven wheels with lateral grip limits.
+    DiffDrive(DiffDriveConfig),
+    /// A pendulum-driven sphere rolling in transformer oil.
+    Sphere(SphereConfig),
+    /// A trotting quadruped whose base is driven by its feet.
+    Quadruped(QuadrupedConfig),
+}
+
+/// `robot.kind = "bicycle"` (ALGORITHMS.md §1.3.1, Table I of §3.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BicycleConfig {
+    /// Wheelbase WB, metres (default 4).
+    pub wheelbase: f64,
+    /// Nominal speed V, m/s (default 3).
+    pub speed: f64,
+    /// Maximum steering angle, degrees (default 30).
+    pub max_steer_deg: f64,
+    /// Maximum steering rate, degrees/s (default 20).
+    pub max_steer_rate_deg: f64,
+    /// Vehicle mass, kg (default 1500), physics mode only.
+    pub mass: f64,
+    /// Body width, metres (default 1.8), physics mode only.
+    pub width: f64,
+    /// Tyre–ground friction coefficient μ limiting traction and lateral force (default 0.9).
+    pub friction: f64,
+}
+
+impl Default for BicycleConfig {
+    fn default() -> Self {
+        Self {
+            wheelbase: 4.0,
+            speed: 3.0,
+            max_steer_deg: 30.0,
+            max_steer_rate_deg: 20.0,
+            mass: 1500.0,
+            width: 1.8,
+            friction: 0.9,
+        }
+    }
+}
+
+/// Named parameter sets for `diff_drive`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DiffDrivePreset {
+    /// Pioneer 3-DX: track 0.33 m, radius 0.25 m body, 9 kg, 1.2 m/s (default).
+    #[default]
+    Pioneer3dx,
+    /// Roomba-like: track 0.235 m, radius 0.17 m body, 3.6 kg, 0.5 m/s.
+    Roomba,
+}
+
+/// `robot.kind = "diff_drive"`. Unset fields come from `preset`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DiffDriveConfig {
+    /// Parameter set the other fields default to (default `pioneer3dx`).
+    pub preset: DiffDrivePreset,
+    /// Nominal speed, m/s (default: the route's speed, else 0.3).
+    pub speed: Option<f64>,
+    /// Track width b between the wheels, metres.
+    pub track_width: Option<f64>,
+    /// Body radius, metres.
+    pub radius: Option<f64>,
+    /// Mass, kg.
+    pub mass: Option<f64>,
+    /// Maximum wheel speed, m/s.
+    pub max_wheel_speed: Option<f64>,
+    /// Friction coefficient μ of the wheels: traction and lateral grip are limited to μ·N.
+    pub friction: Option<f64>,
+}
+
+/// `robot.kind = "sphere"` (ALGORITHMS.md §1.3.4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SphereConfig {
+    /// Diameter D, metres (default 0.2, at most 0.2).
+    pub diameter: f64,
+    /// Mass m, kg (default 2.0).
+    pub mass: f64,
+    /// Nominal speed set-point u_v, m/s (default 0.2).
+    pub speed: f64,
+    /// Speed-loop time constant τ_v, seconds (default 0.6).
+    pub tau_v: f64,
+    /// Yaw-loop time constant τ_ω, seconds (default 0.4).
+    pub tau_w: f64,
+    /// Largest drive force the pendulum can produce, newtons (default 2.0).
+    pub max_drive_force: f64,
+}
+
+impl Default for SphereConfig {
+    fn default() -> Self {
+        Self {
+            diameter: 0.2,
+            mass: 2.0,
+            speed: 0.2,
+            tau_v: 0.6,
+            tau_w: 0.4,
+            max_drive_force: 2.0,
+        }
+    }
+}
+
+/// `robot.kind = "quadruped"` (ALGORITHMS.md §1.3.3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct QuadrupedConfig {
+    /// Nominal trot speed, m/s (default 0.5).
+    pub speed: f64,
+    /// Base mass, kg (default 12).
+    pub mass: f64,
+    /// Body length × width, metres (default 0.6 × 0.3).
+    pub body: [f64; 2],
+    /// Foot–ground friction coefficient μ (default 0.5); a stance foot slips when it needs more than μ·N.
+    pub friction: f64,
+    /// Gait frequency f_g, Hz (default 2).
+    pub gait_hz: f64,
+    /// Lateral body-sway amplitude A_y, metres (default 0.01).
+    pub sway: f64,
+    /// Yaw-wobble amplitude A_ψ, degrees (default 1.5).
+    pub yaw_wobble_deg: f64,
+    /// Standard deviation of the per-stride foot-placement error, as a fraction of the stride (default 0.05).
+    pub stride_noise: f64,
+}
+
+impl Default for QuadrupedConfig {
+    fn default() -> Self {
+        Self {
+            speed: 0.5,
+            mass: 12.0,
+            body: [0.6, 0.3],
+            friction: 0.5,
+            gait_hz: 2.0,
+            sway: 0.01,
+            yaw_wobble_deg: 1.5,
+            stride_noise: 0.05,
+        }
+    }
+}
+
+impl Default for RobotConfig {
+    fn default() -> Self {
+        RobotConfig::Quadruped(QuadrupedConfig::default())
+    }
+}

@@ -1,0 +1,129 @@
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// `[route]`: what the robot's controller follows, `kind = "..."` plus parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RouteConfig {
+    /// A waypoint list, followed with Bailey's `compute_steering` (bicycle) or the §1.3.2 controller.
+    Waypoints {
+        /// Waypoints `[[x, y], …]`, metres.
+        #[serde(default)]
+        points: Vec<[f64; 2]>,
+        /// A TOML data file whose `waypoints = [[x, y], …]` are appended, relative to the scenario file.
+        #[serde(default)]
+        file: Option<PathBuf>,
+        /// Switch to the next waypoint within this distance, metres (default 1.0).
+        #[serde(default = "default_at_waypoint")]
+        at_waypoint: f64,
+        /// Number of loops through the list (default 1).
+        #[serde(default = "one")]
+        loops: u32,
+        /// Controller gains (unicycle-type robots).
+        #[serde(default)]
+        controller: ControllerConfig,
+    },
+    /// A circle driven by constant commands `v`, `ω = ±v/r` (no waypoint controller; P1 circular route).
+    Circle {
+        /// Centre `[x, y]`, metres.
+        center: [f64; 2],
+        /// Radius, metres.
+        radius: f64,
+        /// Number of loops (default 1).
+        #[serde(default = "one")]
+        loops: u32,
+        /// Counter-clockwise (default true).
+        #[serde(default = "yes")]
+        ccw: bool,
+    },
+    /// A generated closed loop with narrow passages and sharp turns inside `[min, max]`, followed
+    /// with the waypoint controller.
+    Loop {
+        /// Lower-left corner of the area, metres.
+        min: [f64; 2],
+        /// Upper-right corner, metres.
+        max: [f64; 2],
+        /// Number of loops (default 1).
+        #[serde(default = "one")]
+        loops: u32,
+        /// Switch distance, metres (default 0.3).
+        #[serde(default = "default_at_waypoint_small")]
+        at_waypoint: f64,
+        /// Controller gains.
+        #[serde(default)]
+        controller: ControllerConfig,
+    },
+    /// A generated lawnmower sweep of `[min, max]` with rows `spacing` apart.
+    Lawnmower {
+        /// Lower-left corner, metres.
+        min: [f64; 2],
+        /// Upper-right corner, metres.
+        max: [f64; 2],
+        /// Row spacing, metres.
+        spacing: f64,
+        /// Switch distance, metres (default 0.3).
+        #[serde(default = "default_at_waypoint_small")]
+        at_waypoint: f64,
+        /// Controller gains.
+        #[serde(default)]
+        controller: ControllerConfig,
+    },
+    /// Open-loop commands: each segment holds `(v, w)` for `duration` seconds (P2 line, P4 cases).
+    Script {
+        /// The segments, in order.
+        segments: Vec<ScriptSegment>,
+    },
+    /// No route: commands come from outside (the Gym env's agent). The trial runs to `max_time`.
+    External,
+}
+
+impl Default for RouteConfig {
+    fn default() -> Self {
+        RouteConfig::External
+    }
+}
+
+/// One open-loop command segment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScriptSegment {
+    /// How long to hold the command, seconds.
+    pub duration: f64,
+    /// Forward speed, m/s.
+    pub v: f64,
+    /// Yaw rate ω, rad/s (unicycle-type robots) or steering angle, rad (bicycle).
+    #[serde(default)]
+    pub w: f64,
+}
+
+/// Gains of the §1.3.2 waypoint controller (D4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// Heading gain k_ω, 1/s (default 2.0).
+    pub k_w: f64,
+    /// Yaw-rate limit ω_max, rad/s (default 1.0).
+    pub w_max: f64,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self {
+            k_w: 2.0,
+            w_max: 1.0,
+        }
+    }
+}
+
+fn default_at_waypoint() -> f64 {
+    1.0
+}
+fn default_at_waypoint_small() -> f64 {
+    0.3
+}
+fn one() -> u32 {
+    1
+}
+fn yes() -> bool {
+    true
+}

@@ -1,0 +1,5 @@
+//! Sensors: lidar, landmark detector, odometry, methane.
+
+mod plume;
+
+pub use plume::Plume;
