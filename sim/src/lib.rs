@@ -7,9 +7,11 @@
 
 pub mod config;
 pub mod convert;
+pub mod error;
 pub mod geometry;
 pub mod sensor;
 pub mod world;
 
+pub use error::SimError;
 pub use geometry::{Obstacle, ObstacleKind, Primitive};
 pub use world::{Landmark, World, WorldLayout};
