@@ -1,1 +1,6 @@
-//! envs crate (being built).
+//! # swarmslam_envs — scenarios composed into episodes with the estimators in the loop
+//!
+//! Loads and validates scenario files, runs trials (simulator + estimators on the same data),
+//! computes the metrics and writes the outputs; the Gym-style core lives here too.
+
+pub mod scenario;
