@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The README's test command: installs what the tests need and runs every test, Rust and Python.
+# CI (.ci/run) calls exactly this script on a clean clone.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+export CARGO_TERM_COLOR=${CARGO_TERM_COLOR:-never}
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "checks: fmt, clippy, doc"
+scripts/check.sh
+
+step "Rust tests (workspace, release-optimised dependencies)"
+if command -v cargo-nextest >/dev/null 2>&1; then
+  cargo nextest run --workspace --locked --no-fail-fast
+  cargo test --workspace --doc --locked
+else
+  cargo test --workspace --locked --no-fail-fast
+fi
+
+step "benchmarks compile (criterion; run them with cargo bench)"
+cargo bench --workspace --locked --no-run --quiet
+
+if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/null; then
+  step "Python: venv, package, pytest"
+  python3 -m venv "$root/.venv"
+  # shellcheck disable=SC1091
+  . "$root/.venv/bin/activate"
+  python -m pip install --quiet --upgrade pip
+  python -m pip install --quiet -r python/requirements-test.txt
+  (cd python && maturin develop --release --quiet)
+  python -m pytest -q python/tests
+fi
+
+step "all tests passed"
