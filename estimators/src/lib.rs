@@ -21,6 +21,7 @@ mod context;
 mod dead_reckoning;
 mod error;
 mod estimator;
+pub mod metrics;
 
 pub use config::{DeadReckoningConfig, EstimatorConfig, EstimatorKind};
 pub use context::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
