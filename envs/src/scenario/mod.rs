@@ -1,5 +1,17 @@
 //! Scenario files: schema, loading (with path resolution) and validation.
+//!
+//! [`Scenario::load`] reads a `scenarios/*.toml` file, checks it and resolves its data-file paths;
+//! every problem comes back as one [`ScenarioError`] naming the file, line:column and key path.
 
+mod data_file;
+mod error;
+mod load;
 mod schema;
+mod source_map;
+mod validate;
 
+pub use error::{Origin, ScenarioError};
+pub use load::Scenario;
 pub use schema::{EvaluationConfig, SCHEMA_VERSION, ScenarioFile};
+pub use source_map::SourceMap;
+pub use validate::{MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS};

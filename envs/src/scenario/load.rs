@@ -1,0 +1,296 @@
+//! Reading a scenario file: TOML parse, schema version, data-file paths, default name, validation.
+
+use super::error::{Origin, ScenarioError, one_line};
+use super::source_map::{SourceMap, join_key};
+use super::validate::{Issue, validate};
+use super::{SCHEMA_VERSION, ScenarioFile};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+use swarmslam_estimators::EstimatorConfig;
+use swarmslam_sim::config::{RouteConfig, SimConfig, WorldConfig};
+
+/// A loaded, validated scenario: the file's contents with data-file paths resolved against the
+/// scenario's folder, its path and its name.
+///
+/// ```
+/// use swarmslam_envs::scenario::Scenario;
+/// let text = r#"
+///     schema_version = 1
+///     [world]
+///     kind = "landmark_field"
+///     landmarks = [[5.0, 0.0]]
+///     [robot]
+///     kind = "bicycle"
+///     [route]
+///     kind = "waypoints"
+///     points = [[20.0, 0.0]]
+/// "#;
+/// let s = Scenario::from_str(text, "scenarios/tiny.toml").unwrap();
+/// assert_eq!(s.name(), "tiny");
+/// assert_eq!(s.sim_config().timing.dt_controls, 0.1);
+/// let e = Scenario::from_str(&text.replace("[[5.0, 0.0]]", "[[5.0, nan]]"), "tiny.toml");
+/// assert_eq!(e.unwrap_err().to_string(),
+///            "tiny.toml:5:24: world.landmarks[0][1]: must be a finite number, got nan");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    file: ScenarioFile,
+    path: PathBuf,
+    name: String,
+}
+
+/// Only the version key, read before the full schema so that a file written for another version
+/// gets a version error rather than a confusing schema error.
+#[derive(Deserialize)]
+struct VersionProbe {
+    schema_version: Option<toml::Value>,
+}
+
+impl Scenario {
+    /// Reads, parses and validates the scenario file at `path`.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Read`] if the file cannot be read, else as [`Self::from_str`].
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::from_str(&text, path)
+    }
+
+    /// Parses and validates scenario `text` that was read from `origin` (used in messages, for
+    /// resolving relative data-file paths against its folder, and for the default name).
+    ///
+    /// Checks, in order: TOML syntax, `schema_version`, the schema (unknown keys, types, missing
+    /// keys), non-finite numbers anywhere, then the values (see [`Self::from_file`]). The first
+    /// problem is returned.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Parse`] or [`ScenarioError::Invalid`], located at a line and column.
+    pub fn from_str(text: &str, origin: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        let origin = origin.as_ref();
+        let map = SourceMap::parse(text).map_err(|e| syntax_error(&e, text, origin))?;
+        check_version(text, &map, origin)?;
+        let file: ScenarioFile =
+            toml::from_str(text).map_err(|e| schema_error(&e, &map, origin))?;
+        if let Some(path) = map.first_non_finite() {
+            let value = path_value(text, &map, path);
+            return Err(invalid(
+                &map,
+                origin,
+                Issue::new(path, format!("must be a finite number, got {value}")),
+            ));
+        }
+        Self::build(file, origin).map_err(|issue| invalid(&map, origin, issue))
+    }
+
+    /// Validates an in-memory scenario (for instance one read and then modified by a caller),
+    /// resolving relative data-file paths against `origin`'s folder. Errors carry no line numbers.
+    ///
+    /// Validation covers every physical value ([`swarmslam_sim::validate::validate`]), the
+    /// scenario's own keys (`trials`, `name`, estimator ids), each estimator entry's
+    /// [`EstimatorConfig::validate`], and the checks that need the world (waypoints and events
+    /// inside the bounds, the start in free space).
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming the key path.
+    pub fn from_file(file: ScenarioFile, origin: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        let origin = origin.as_ref();
+        Self::build(file, origin).map_err(|issue| ScenarioError::Invalid {
+            origin: Origin::file(origin),
+            field: issue.field,
+            message: issue.message,
+        })
+    }
+
+    fn build(mut file: ScenarioFile, origin: &Path) -> Result<Self, Issue> {
+        if file.schema_version != SCHEMA_VERSION {
+            return Err(Issue::new(
+                "schema_version",
+                format!(
+                    "this build reads version {SCHEMA_VERSION}, got {}",
+                    file.schema_version
+                ),
+            ));
+        }
+        resolve_paths(&mut file, origin);
+        let name = match &file.name {
+            Some(n) => n.clone(),
+            None => origin
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "scenario".to_owned()),
+        };
+        validate(&file, &name)?;
+        Ok(Self {
+            file,
+            path: origin.to_owned(),
+            name,
+        })
+    }
+
+    /// The scenario's name: `name` from the file, else the file stem.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The file the scenario was read from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The parsed file, with data-file paths resolved (absolute).
+    pub fn file(&self) -> &ScenarioFile {
+        &self.file
+    }
+
+    /// The parsed file, consumed (to modify and re-validate with [`Self::from_file`]).
+    pub fn into_file(self) -> ScenarioFile {
+        self.file
+    }
+
+    /// The `[[estimators]]` entries, in file order.
+    pub fn estimators(&self) -> &[EstimatorConfig] {
+        &self.file.estimators
+    }
+
+    /// Number of Monte Carlo trials.
+    pub fn trials(&self) -> u32 {
+        self.file.trials
+    }
+
+    /// Base seed: trial `m` uses `seed + m` (ALGORITHMS.md §1.2).
+    pub fn seed(&self) -> u64 {
+        self.file.seed
+    }
+
+    /// A copy of the physical sections, for `swarmslam_sim::Simulation::new`.
+    pub fn sim_config(&self) -> SimConfig {
+        sim_config(&self.file)
+    }
+}
+
+/// The physical sections of `file`.
+pub(crate) fn sim_config(file: &ScenarioFile) -> SimConfig {
+    SimConfig {
+        timing: file.timing.clone(),
+        truth: file.truth,
+        start: file.start.clone(),
+        world: file.world.clone(),
+        robot: file.robot.clone(),
+        route: file.route.clone(),
+        sensors: file.sensors.clone(),
+        events: file.events.clone(),
+    }
+}
+
+/// Makes `world.landmarks_file` and `route.file` absolute, relative to the scenario's folder.
+fn resolve_paths(file: &mut ScenarioFile, origin: &Path) {
+    let folder = origin.parent().unwrap_or(Path::new(""));
+    let resolve = |p: &mut PathBuf| {
+        if p.is_relative() {
+            let joined = folder.join(&*p);
+            *p = std::path::absolute(&joined).unwrap_or(joined);
+        }
+    };
+    if let WorldConfig::LandmarkField(f) = &mut file.world
+        && let Some(p) = &mut f.landmarks_file
+    {
+        resolve(p);
+    }
+    if let RouteConfig::Waypoints { file: Some(p), .. } = &mut file.route {
+        resolve(p);
+    }
+}
+
+fn check_version(text: &str, map: &SourceMap, origin: &Path) -> Result<(), ScenarioError> {
+    let probe: VersionProbe = toml::from_str(text).map_err(|e| schema_error(&e, map, origin))?;
+    let message = match probe.schema_version {
+        None => format!("missing; add `schema_version = {SCHEMA_VERSION}` at the top of the file"),
+        Some(toml::Value::Integer(v)) if v == i64::from(SCHEMA_VERSION) => return Ok(()),
+        Some(toml::Value::Integer(v)) => {
+            format!("this build reads version {SCHEMA_VERSION}, got {v}")
+        }
+        Some(other) => format!(
+            "must be the integer {SCHEMA_VERSION}, got {}",
+            other.type_str()
+        ),
+    };
+    Err(invalid(map, origin, Issue::new("schema_version", message)))
+}
+
+fn syntax_error(e: &toml_edit::TomlError, text: &str, origin: &Path) -> ScenarioError {
+    let map = SourceMap::unindexed(text);
+    ScenarioError::Parse {
+        origin: Origin {
+            file: origin.to_owned(),
+            position: e.span().map(|s| map.line_column(s.start)),
+        },
+        field: None,
+        message: format!("TOML syntax error: {}", one_line(e.message())),
+    }
+}
+
+/// Maps a serde error (unknown key, wrong type, missing key) to its key path and position.
+///
+/// Internally tagged enums (`robot`, `world`, `route`, `events`, `estimators`) buffer their
+/// content, so serde reports errors inside them at the table header; the unknown key or variant
+/// named in the message is then looked up in that table.
+fn schema_error(e: &toml::de::Error, map: &SourceMap, origin: &Path) -> ScenarioError {
+    let message = one_line(e.message());
+    let mut field = None;
+    let mut position = None;
+    if let Some(span) = e.span() {
+        position = Some(map.line_column(span.start));
+        if let Some(path) = map.path_at(span.start) {
+            let mut path = path.to_owned();
+            if let Some(key) = quoted_after(&message, "unknown field `") {
+                let child = join_key(&path, key);
+                if map.contains(&child) {
+                    position = map.locate_key(&child);
+                    path = child;
+                }
+            } else if let Some(variant) = quoted_after(&message, "unknown variant `")
+                && let Some(child) = map.child_with_string(&path, variant)
+            {
+                path = child.to_owned();
+                position = map.locate(&path);
+            }
+            field = Some(path);
+        }
+    }
+    ScenarioError::Parse {
+        origin: Origin {
+            file: origin.to_owned(),
+            position,
+        },
+        field,
+        message,
+    }
+}
+
+/// The text between `prefix` and the next backtick in `message`.
+fn quoted_after<'a>(message: &'a str, prefix: &str) -> Option<&'a str> {
+    let start = message.find(prefix)? + prefix.len();
+    let len = message[start..].find('`')?;
+    Some(&message[start..start + len])
+}
+
+/// The source text of the value at `path` (for quoting a NaN as the user wrote it).
+fn path_value<'a>(text: &'a str, map: &SourceMap, path: &str) -> &'a str {
+    map.value_span(path)
+        .map_or("a non-finite value", |s| &text[s])
+}
+
+fn invalid(map: &SourceMap, origin: &Path, issue: Issue) -> ScenarioError {
+    ScenarioError::Invalid {
+        origin: Origin {
+            file: origin.to_owned(),
+            position: map.locate(&issue.field),
+        },
+        field: issue.field,
+        message: issue.message,
+    }
+}

@@ -1,0 +1,179 @@
+//! Value checks of a whole scenario, after parsing: the physical sections (delegated to
+//! [`swarmslam_sim::validate::validate`]), the data files, the scenario's own keys, the estimator
+//! entries, and the checks that need the world's geometry.
+//!
+//! Validation stops at the first problem, in file order, so that the one message a user sees is
+//! the first thing to fix.
+
+use super::ScenarioFile;
+use super::data_file::{PointList, read_points};
+use super::load::sim_config;
+use std::collections::BTreeSet;
+use swarmslam_estimators::EstimatorError;
+use swarmslam_sim::SimError;
+use swarmslam_sim::config::{RouteConfig, WorldConfig};
+
+/// Largest number of Monte Carlo trials.
+pub const MAX_TRIALS: u32 = 100_000;
+/// Largest number of `[[estimators]]` entries.
+pub const MAX_ESTIMATORS: usize = 1_000;
+/// Largest number of particles of any estimator entry.
+pub const MAX_PARTICLES: i64 = 1_000_000;
+
+/// One validation problem: the key path and what is wrong with its value.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Issue {
+    /// Key path, e.g. `estimators[1].particles`.
+    pub field: String,
+    /// What is wrong (one line).
+    pub message: String,
+}
+
+impl Issue {
+    pub(crate) fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+impl From<SimError> for Issue {
+    fn from(e: SimError) -> Self {
+        match e {
+            SimError::Invalid { field, message } => Issue::new(field, message),
+            SimError::DataFile {
+                field,
+                path,
+                message,
+            } => Issue::new(field, format!("cannot read data file {path}: {message}")),
+        }
+    }
+}
+
+/// Checks `file` (with resolved paths) whose name is `name`; the first problem found.
+pub(crate) fn validate(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
+    scenario_keys(file, name)?;
+    swarmslam_sim::validate::validate(&sim_config(file))?;
+    data_files(file)?;
+    estimators(file)?;
+    evaluation(file)
+}
+
+fn scenario_keys(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
+    let field = if file.name.is_some() {
+        "name"
+    } else {
+        "name (the file stem)"
+    };
+    if name.is_empty()
+        || name.starts_with('.')
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    {
+        return Err(Issue::new(
+            field,
+            format!(
+                "{name:?} is not usable as a folder name: use letters, digits, `_`, `-` and `.` \
+                 (not first)"
+            ),
+        ));
+    }
+    if !(1..=MAX_TRIALS).contains(&file.trials) {
+        return Err(Issue::new(
+            "trials",
+            format!("must be between 1 and {MAX_TRIALS}, got {}", file.trials),
+        ));
+    }
+    Ok(())
+}
+
+/// The data files exist, parse, and hold finite points.
+fn data_files(file: &ScenarioFile) -> Result<(), Issue> {
+    if let WorldConfig::LandmarkField(f) = &file.world
+        && let Some(p) = &f.landmarks_file
+    {
+        read_points(p, PointList::Landmarks, "world.landmarks_file")?;
+    }
+    if let RouteConfig::Waypoints { file: Some(p), .. } = &file.route {
+        read_points(p, PointList::Waypoints, "route.file")?;
+    }
+    Ok(())
+}
+
+fn estimators(file: &ScenarioFile) -> Result<(), Issue> {
+    let list = &file.estimators;
+    if list.len() > MAX_ESTIMATORS {
+        return Err(Issue::new(
+            "estimators",
+            format!(
+                "{} entries exceed the limit of {MAX_ESTIMATORS}",
+                list.len()
+            ),
+        ));
+    }
+    let mut seen = BTreeSet::new();
+    for (i, e) in list.iter().enumerate() {
+        let id = e.id();
+        let id_field = if e.id.is_some() {
+            format!("estimators[{i}].id")
+        } else {
+            format!("estimators[{i}].kind")
+        };
+        if id.is_empty()
+            || !id
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+        {
+            return Err(Issue::new(
+                format!("estimators[{i}].id"),
+                format!("{id:?} is not usable in file names: use letters, digits, `_`, `-`, `.`"),
+            ));
+        }
+        if !seen.insert(id) {
+            return Err(Issue::new(
+                id_field,
+                format!("estimator id {id:?} is used twice; give one of them another `id`"),
+            ));
+        }
+        particles(i, e)?;
+        e.validate().map_err(|err| match err {
+            EstimatorError::InvalidParameter { field, message } => {
+                Issue::new(format!("estimators[{i}].{field}"), message)
+            }
+            other => Issue::new(format!("estimators[{i}]"), other.to_string()),
+        })?;
+    }
+    Ok(())
+}
+
+/// A size guard that holds whatever the estimator kind: no entry may ask for more than
+/// [`MAX_PARTICLES`] particles (each kind's own `validate` checks the lower bound).
+fn particles(i: usize, e: &swarmslam_estimators::EstimatorConfig) -> Result<(), Issue> {
+    let Ok(toml::Value::Table(t)) = toml::Value::try_from(e) else {
+        return Ok(());
+    };
+    for key in ["particles", "n_particles"] {
+        if let Some(n) = t.get(key).and_then(toml::Value::as_integer)
+            && n > MAX_PARTICLES
+        {
+            return Err(Issue::new(
+                format!("estimators[{i}].{key}"),
+                format!("{n} particles exceed the limit of {MAX_PARTICLES}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn evaluation(file: &ScenarioFile) -> Result<(), Issue> {
+    let d = file.evaluation.d_gate;
+    if !(d.is_finite() && d > 0.0) {
+        return Err(Issue::new(
+            "evaluation.d_gate",
+            format!("must be > 0, got {d}"),
+        ));
+    }
+    Ok(())
+}
