@@ -7,12 +7,16 @@
 
 pub mod config;
 pub mod convert;
+pub mod debug_draw;
 pub mod error;
 pub mod geometry;
 pub mod sensor;
 pub mod validate;
 pub mod world;
+pub mod worlds;
 
 pub use error::SimError;
 pub use geometry::{Obstacle, ObstacleKind, Primitive};
-pub use world::{Landmark, World, WorldLayout};
+pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor, Plume};
+pub use world::{Landmark, Mover, Oil, World, WorldLayout};
+pub use worlds::build_layout;

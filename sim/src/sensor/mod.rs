@@ -1,5 +1,14 @@
 //! Sensors: lidar, landmark detector, odometry, methane.
 
+mod landmark_detector;
+mod lidar;
+mod lidar_spec;
+mod lidar_sweep;
+mod methane;
 mod plume;
 
-pub use plume::Plume;
+pub use landmark_detector::{LandmarkDetector, OWN_OBJECT_TOLERANCE};
+pub use lidar::Lidar;
+pub use lidar_spec::{LidarSpec, MAX_BEAMS, check_period};
+pub use methane::MethaneSensor;
+pub use plume::{PLUME_NEAR_FIELD, Plume};

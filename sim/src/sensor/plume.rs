@@ -1,6 +1,12 @@
 //! A steady Gaussian gas plume from a ground-level point source.
 
+use crate::SimError;
+use crate::config::LeakConfig;
 use swarmslam_core::Point2;
+
+/// Downwind distance below which σ_y and σ_z stop shrinking, metres: the size of the leaking
+/// fitting. It keeps the concentration finite next to the source.
+pub const PLUME_NEAR_FIELD: f64 = 0.1;
 
 /// A steady Gaussian plume: concentration in mg/m³ at a ground point (see [`Plume::concentration`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -19,4 +25,139 @@ pub struct Plume {
     pub diffusion_b: f64,
     /// Background concentration, mg/m³.
     pub background: f64,
+}
+
+impl Plume {
+    /// The plume of `[world.leak]`, or `None` if the leak is disabled. `default_source` is used
+    /// when `leak.source` is absent (the district puts it at regulator box #2).
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] (fields `world.leak.*`) for a non-finite source, a negative emission
+    /// rate or background, a wind speed that is not positive, or diffusion parameters that are
+    /// not positive.
+    pub fn from_config(
+        cfg: &LeakConfig,
+        default_source: Point2,
+    ) -> Result<Option<Plume>, SimError> {
+        if !cfg.enabled {
+            return Ok(None);
+        }
+        let source = match cfg.source {
+            Some([x, y]) if x.is_finite() && y.is_finite() => Point2::new(x, y),
+            Some(_) => return Err(SimError::invalid("world.leak.source", "must be finite")),
+            None => default_source,
+        };
+        let check = |v: f64, name: &str, positive: bool| {
+            let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+            if ok {
+                Ok(v)
+            } else {
+                let what = if positive { "positive" } else { "non-negative" };
+                Err(SimError::invalid(
+                    format!("world.leak.{name}"),
+                    format!("must be finite and {what}, got {v}"),
+                ))
+            }
+        };
+        if !cfg.wind_direction_deg.is_finite() {
+            return Err(SimError::invalid(
+                "world.leak.wind_direction_deg",
+                "must be finite",
+            ));
+        }
+        Ok(Some(Plume {
+            source,
+            emission_rate: check(cfg.emission_rate, "emission_rate", false)?,
+            wind_speed: check(cfg.wind_speed, "wind_speed", true)?,
+            wind_direction: cfg.wind_direction_deg.to_radians(),
+            diffusion_a: check(cfg.diffusion_a, "diffusion_a", true)?,
+            diffusion_b: check(cfg.diffusion_b, "diffusion_b", true)?,
+            background: check(cfg.background, "background", false)?,
+        }))
+    }
+
+    /// Ground-level concentration at `p`, mg/m³.
+    ///
+    /// With `d` the downwind and `c` the crosswind coordinate of `p − source` (metres) in the wind
+    /// frame, the ground-level Gaussian plume of a ground-level source, with its reflection off the
+    /// ground, is
+    ///
+    /// ```text
+    /// C(p) = background + Q / (π · u · σ_y · σ_z) · exp(−c² / (2 σ_y²))     for d > 0
+    /// C(p) = background                                                       for d ≤ 0 (upwind)
+    /// σ_y = σ_z = a · max(d, d₀)^b,   d₀ = PLUME_NEAR_FIELD = 0.1 m
+    /// ```
+    ///
+    /// with Q in mg/s and u in m/s, so C is in mg/m³. Choice: σ_z follows the same power law as
+    /// σ_y (the configuration gives one law; near the ground over tens of metres the two are of
+    /// the same order), and both stop shrinking at d₀ so that C stays finite next to the source.
+    /// Obstacles do not deflect the plume.
+    pub fn concentration(&self, p: Point2) -> f64 {
+        let r = p - self.source;
+        let (s, c) = self.wind_direction.sin_cos();
+        let d = c * r.x + s * r.y;
+        if d <= 0.0 {
+            return self.background;
+        }
+        let cross = -s * r.x + c * r.y;
+        let sigma = self.diffusion_a * d.max(PLUME_NEAR_FIELD).powf(self.diffusion_b);
+        let peak = self.emission_rate / (std::f64::consts::PI * self.wind_speed * sigma * sigma);
+        self.background + peak * (-0.5 * (cross / sigma).powi(2)).exp()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plume() -> Plume {
+        Plume::from_config(&LeakConfig::default(), Point2::new(2.0, 3.0))
+            .unwrap()
+            .unwrap()
+    }
+
+    #[test]
+    fn closed_form_values() {
+        let p = plume();
+        // Default: Q = 500 mg/s, u = 1 m/s, a = 0.22, b = 0.9, wind towards +x.
+        let sigma = 0.22 * 5f64.powf(0.9);
+        let on_axis = 500.0 / (std::f64::consts::PI * sigma * sigma);
+        assert!((p.concentration(Point2::new(7.0, 3.0)) - on_axis).abs() < 1e-9 * on_axis);
+        let off = on_axis * (-0.5 * (0.7 / sigma).powi(2)).exp();
+        assert!((p.concentration(Point2::new(7.0, 3.7)) - off).abs() < 1e-9 * on_axis);
+        assert_eq!(p.concentration(Point2::new(1.0, 3.0)), 0.0);
+        assert!(p.concentration(Point2::new(2.0 + 1e-9, 3.0)).is_finite());
+        // The plume decays downwind and is symmetric across the wind.
+        assert!(p.concentration(Point2::new(12.0, 3.0)) < p.concentration(Point2::new(7.0, 3.0)));
+        assert_eq!(
+            p.concentration(Point2::new(7.0, 2.0)),
+            p.concentration(Point2::new(7.0, 4.0))
+        );
+    }
+
+    #[test]
+    fn wind_direction_rotates_the_plume() {
+        let mut cfg = LeakConfig::default();
+        cfg.wind_direction_deg = 90.0;
+        cfg.background = 0.5;
+        let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0))
+            .unwrap()
+            .unwrap();
+        // Crosswind at zero downwind distance: background only.
+        assert_eq!(p.concentration(Point2::new(3.0, 0.0)), 0.5);
+        assert!(p.concentration(Point2::new(0.0, 3.0)) > 10.0);
+        assert_eq!(p.concentration(Point2::new(0.0, -3.0)), 0.5);
+    }
+
+    #[test]
+    fn invalid_leaks_are_rejected() {
+        let mut cfg = LeakConfig::default();
+        cfg.wind_speed = 0.0;
+        let e = Plume::from_config(&cfg, Point2::zeros()).unwrap_err();
+        assert!(e.to_string().starts_with("world.leak.wind_speed"), "{e}");
+        cfg = LeakConfig::default();
+        cfg.enabled = false;
+        cfg.wind_speed = -1.0;
+        assert_eq!(Plume::from_config(&cfg, Point2::zeros()), Ok(None));
+    }
 }

@@ -30,10 +30,16 @@ pub struct Oil {
 }
 
 /// A moving obstacle (pedestrian, car) on a straight track, wrapping around.
+///
+/// In a [`crate::World`] each mover is a kinematic rigid body whose pose [`crate::World::step`]
+/// sets from [`Mover::pose_at`]; it pushes dynamic bodies aside and passes through static ones.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mover {
     /// Circle radius, or half-length for a car (drawn as a box).
     pub radius: f64,
+    /// `None` for a circle; `Some(w)` for a box of half-length `radius` and half-width `w`,
+    /// metres, its long axis along the track.
+    pub half_width: Option<f64>,
     /// Track start.
     pub from: Point2,
     /// Track end; the mover restarts at `from` after reaching it.
@@ -42,6 +48,37 @@ pub struct Mover {
     pub speed: f64,
     /// Position along the track at t = 0, metres.
     pub offset: f64,
+}
+
+impl Mover {
+    /// Position and heading (along the track, radians) at time `t` seconds: the mover is
+    /// `offset + speed·t` metres along the track, taken modulo the track length.
+    pub fn pose_at(&self, t: f64) -> (Point2, f64) {
+        let d = self.to - self.from;
+        let len = d.norm();
+        if len <= 0.0 || !len.is_finite() {
+            return (self.from, 0.0);
+        }
+        let s = (self.offset + self.speed * t).rem_euclid(len);
+        (self.from + d * (s / len), d.y.atan2(d.x))
+    }
+
+    /// The obstacle the mover is at time `t`.
+    pub fn primitive_at(&self, t: f64) -> crate::geometry::Primitive {
+        use crate::geometry::Primitive;
+        let (center, yaw) = self.pose_at(t);
+        match self.half_width {
+            None => Primitive::Circle {
+                center,
+                radius: self.radius,
+            },
+            Some(w) => Primitive::Box {
+                center,
+                half_extents: [self.radius, w],
+                yaw,
+            },
+        }
+    }
 }
 
 /// Everything a world is made of, in world coordinates.

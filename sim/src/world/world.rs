@@ -2,12 +2,20 @@
 
 use crate::convert::{f32_of, vec_to_rapier};
 use crate::geometry::Primitive;
-use crate::world::WorldLayout;
+use crate::world::{Mover, WorldLayout};
 use rapier2d::prelude::*;
+use swarmslam_core::Point2;
 
 /// A physical world: the analytic [`WorldLayout`] plus the Rapier [`PhysicsWorld`] built from it.
 ///
 /// Seen from above, so gravity is zero; ground friction is applied by each robot's actuator model.
+/// Static obstacles are parentless colliders; each of `layout.movers` is a kinematic
+/// (position-based) rigid body that [`World::step`] moves along its track.
+///
+/// Rapier fills its broad-phase tree only when collision detection runs, so [`World::new`] runs
+/// one collision-detection pass: ray casts and other scene queries work straight after
+/// construction. Bodies added later (robots) enter the tree at the next [`World::step`], or
+/// at once with [`World::sync_queries`].
 pub struct World {
     /// What the world is made of (obstacles, landmarks, plume), in f64 world coordinates.
     pub layout: WorldLayout,
@@ -15,6 +23,8 @@ pub struct World {
     pub physics: PhysicsWorld,
     /// The collider of each obstacle of `layout.obstacles`, same order.
     pub obstacle_colliders: Vec<ColliderHandle>,
+    /// The kinematic body of each mover of `layout.movers`, same order.
+    pub mover_bodies: Vec<RigidBodyHandle>,
     /// Physics time step, seconds.
     pub dt: f64,
     /// Physics steps taken so far.
@@ -22,7 +32,10 @@ pub struct World {
 }
 
 impl World {
-    /// Builds the Rapier colliders of every static obstacle and sets the physics step to `1/physics_hz`.
+    /// Builds the Rapier colliders of every static obstacle and the kinematic bodies of the movers
+    /// (placed at their t = 0 poses), sets the physics step to `1/physics_hz` (`physics_hz` > 0,
+    /// checked by the scenario validation) and runs one collision-detection pass so that scene
+    /// queries see everything at once.
     pub fn new(layout: WorldLayout, physics_hz: f64) -> Self {
         let mut physics = PhysicsWorld::new();
         physics.gravity = Vector::ZERO;
@@ -33,24 +46,68 @@ impl World {
             .iter()
             .map(|o| physics.insert_collider(collider_of(&o.shape), None))
             .collect();
-        Self {
+        let mover_bodies = layout
+            .movers
+            .iter()
+            .map(|m| {
+                let (p, yaw) = m.pose_at(0.0);
+                let body = RigidBodyBuilder::kinematic_position_based()
+                    .pose(Pose::new(vec_to_rapier(&p), f32_of(yaw)));
+                physics.insert(body, mover_collider(m)).0
+            })
+            .collect();
+        let mut world = Self {
             layout,
             physics,
             obstacle_colliders,
+            mover_bodies,
             dt,
             steps: 0,
-        }
+        };
+        world.sync_queries();
+        world
     }
 
-    /// Advances the physics by one step of `self.dt`.
+    /// Advances the physics by one step of `self.dt`, moving every mover to its pose at the end
+    /// of the step.
     pub fn step(&mut self) {
+        let t_next = (self.steps + 1) as f64 * self.dt;
+        for (m, &h) in self.layout.movers.iter().zip(&self.mover_bodies) {
+            let (p, yaw) = m.pose_at(t_next);
+            if let Some(body) = self.physics.bodies.get_mut(h) {
+                body.set_next_kinematic_position(Pose::new(vec_to_rapier(&p), f32_of(yaw)));
+            }
+        }
         self.physics.step();
         self.steps += 1;
+    }
+
+    /// Runs Rapier's collision detection without advancing time, so that scene queries (ray
+    /// casts) see bodies added or moved since the last step.
+    pub fn sync_queries(&mut self) {
+        self.physics.detect_collisions(&(), &());
     }
 
     /// Simulated time, seconds.
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.dt
+    }
+
+    /// Whether `p` lies inside the world's bounds (inclusive).
+    pub fn contains(&self, p: Point2) -> bool {
+        let (lo, hi) = self.layout.bounds;
+        p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y
+    }
+
+    /// Whether a disc of radius `clearance` (metres) centred at `p` is clear of every static
+    /// obstacle: `p` is strictly outside each one (not on a wall either) and at least `clearance`
+    /// from it.
+    /// Movers are not considered (they move); use it to validate starts and waypoints.
+    pub fn is_free(&self, p: Point2, clearance: f64) -> bool {
+        self.layout.obstacles.iter().all(|o| {
+            let d = o.shape.distance(&p);
+            d > 0.0 && d >= clearance
+        })
     }
 }
 
@@ -70,5 +127,13 @@ pub(crate) fn collider_of(shape: &Primitive) -> ColliderBuilder {
         } => ColliderBuilder::cuboid(f32_of(half_extents[0]), f32_of(half_extents[1]))
             .translation(vec_to_rapier(&center))
             .rotation(f32_of(yaw)),
+    }
+}
+
+/// The collider of a mover, in its body frame.
+fn mover_collider(m: &Mover) -> ColliderBuilder {
+    match m.half_width {
+        None => ColliderBuilder::ball(f32_of(m.radius)),
+        Some(w) => ColliderBuilder::cuboid(f32_of(m.radius), f32_of(w)),
     }
 }

@@ -1,0 +1,153 @@
+//! [`LandmarkDetector`]: the range–bearing point-feature sensor (ALGORITHMS.md §1.4).
+
+use super::lidar_spec::check_period;
+use crate::config::LandmarkSensorConfig;
+use crate::{SimError, World};
+use rand::Rng;
+use rand_distr::{Distribution, Poisson, StandardNormal};
+use std::f64::consts::{PI, TAU};
+use swarmslam_core::{
+    LandmarkObservations, Point2, Pose2, RangeBearing, SimRng, TrueIds, wrap_angle,
+};
+
+/// A primitive within this distance of a landmark (metres) is the landmark's own object and does
+/// not occlude it.
+pub const OWN_OBJECT_TOLERANCE: f64 = 1e-3;
+
+/// Detects the world's point landmarks from a pose.
+///
+/// For each landmark `m` (in increasing id order), with `d` and `b` its true range and bearing:
+///
+/// 1. **Visibility:** `d < max_range` and `|b| ≤ FOV/2` (FOV = 360° disables the angular test).
+/// 2. **Occlusion** (if on): `m` is hidden if the segment from the sensor to `m` touches a static
+///    primitive (wall, circle, box) that does not contain `m`. A primitive within
+///    [`OWN_OBJECT_TOLERANCE`] of `m` is `m`'s own object and ignored: the tree whose centre the
+///    landmark is, the regulator box round it, the wall a bolt is mounted on. Movers do not
+///    occlude.
+/// 3. **Noise:** `z = (d + N(0, σ_r²), wrap(b + N(0, σ_b²)))`, range then bearing draw. As in
+///    Bailey's simulator the range is not clipped at zero.
+///
+/// Then `n ~ Poisson(false_rate)` false detections, each uniform in range `[0, max_range)` and in
+/// bearing over the FOV, with id [`TrueIds::CLUTTER`], appended after the real ones.
+#[derive(Clone, Debug)]
+pub struct LandmarkDetector {
+    max_range: f64,
+    fov: f64,
+    sigma_r: f64,
+    sigma_b: f64,
+    false_rate: f64,
+    occlusion: bool,
+}
+
+impl LandmarkDetector {
+    /// A detector with the parameters of `cfg` (angles converted to radians). `occlusion` is the
+    /// resolved switch (`cfg.occlusion`, or the truth-mode default). Never panics; check the
+    /// config with [`LandmarkDetector::validate`] first.
+    pub fn new(cfg: &LandmarkSensorConfig, occlusion: bool) -> Self {
+        Self {
+            max_range: cfg.max_range,
+            fov: cfg.fov_deg.to_radians(),
+            sigma_r: cfg.sigma_r,
+            sigma_b: cfg.sigma_b_deg.to_radians(),
+            false_rate: cfg.false_rate,
+            occlusion,
+        }
+    }
+
+    /// Checks `[sensors.landmarks]`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] (fields `sensors.landmarks.<key>`) for a range that is not finite
+    /// and positive, a FOV outside (0, 360], a negative or non-finite σ or false rate, or a
+    /// period that is not a positive multiple of `dt_controls`.
+    pub fn validate(cfg: &LandmarkSensorConfig, dt_controls: f64) -> Result<(), SimError> {
+        let f = |k: &str| format!("sensors.landmarks.{k}");
+        let bad = |k: &str, what: &str, v: f64| {
+            Err(SimError::invalid(f(k), format!("must be {what}, got {v}")))
+        };
+        if !(cfg.max_range.is_finite() && cfg.max_range > 0.0) {
+            return bad("max_range", "finite and positive", cfg.max_range);
+        }
+        if !(cfg.fov_deg > 0.0 && cfg.fov_deg <= 360.0) {
+            return bad("fov_deg", "in (0, 360]", cfg.fov_deg);
+        }
+        for (k, v) in [
+            ("sigma_r", cfg.sigma_r),
+            ("sigma_b_deg", cfg.sigma_b_deg),
+            ("false_rate", cfg.false_rate),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(k, "finite and non-negative", v);
+            }
+        }
+        check_period(cfg.dt, dt_controls, &f("dt")).map(|_| ())
+    }
+
+    /// `(max_range m, fov rad, σ_r m, σ_b rad)`.
+    pub fn spec(&self) -> (f64, f64, f64, f64) {
+        (self.max_range, self.fov, self.sigma_r, self.sigma_b)
+    }
+
+    /// Whether occlusion is checked.
+    pub fn occlusion(&self) -> bool {
+        self.occlusion
+    }
+
+    /// Whether `m` is in range and inside the FOV of `pose` (no occlusion test).
+    pub fn in_view(&self, pose: &Pose2, m: &Point2) -> bool {
+        let d = m - pose.position();
+        let r = d.norm();
+        r < self.max_range
+            && (self.fov >= TAU || wrap_angle(d.y.atan2(d.x) - pose.theta).abs() <= self.fov / 2.0)
+    }
+
+    /// Whether the line of sight from `from` to landmark `m` is blocked by a static obstacle
+    /// that is not `m`'s own (see the type doc).
+    pub fn occluded(world: &World, from: &Point2, m: &Point2) -> bool {
+        world.layout.obstacles.iter().any(|o| {
+            o.shape.intersects_segment(from, m) && o.shape.distance(m) > OWN_OBJECT_TOLERANCE
+        })
+    }
+
+    /// Fills `out` (cleared first) with this step's noisy observations from `pose`, ordered by
+    /// increasing true id, clutter last.
+    pub fn observe(
+        &self,
+        world: &World,
+        pose: &Pose2,
+        rng: &mut SimRng,
+        out: &mut LandmarkObservations,
+    ) {
+        out.clear();
+        let p = pose.position();
+        for lm in &world.layout.landmarks {
+            if !self.in_view(pose, &lm.position)
+                || (self.occlusion && Self::occluded(world, &p, &lm.position))
+            {
+                continue;
+            }
+            let d = lm.position - p;
+            let nr: f64 = rng.sample(StandardNormal);
+            let nb: f64 = rng.sample(StandardNormal);
+            out.z.push(RangeBearing {
+                range: d.norm() + self.sigma_r * nr,
+                bearing: wrap_angle(d.y.atan2(d.x) - pose.theta + self.sigma_b * nb),
+            });
+            out.ids.buffer_mut().push(lm.id);
+        }
+        if self.false_rate > 0.0 && self.false_rate.is_finite() {
+            let n = Poisson::new(self.false_rate).map_or(0.0, |d| d.sample(rng)) as usize;
+            let half = self.fov.min(TAU) / 2.0;
+            for _ in 0..n {
+                let range = rng.random_range(0.0..self.max_range.max(f64::MIN_POSITIVE));
+                let bearing = if half >= PI {
+                    rng.random_range(-PI..PI)
+                } else {
+                    rng.random_range(-half..=half)
+                };
+                out.z.push(RangeBearing { range, bearing });
+                out.ids.buffer_mut().push(TrueIds::CLUTTER);
+            }
+        }
+    }
+}

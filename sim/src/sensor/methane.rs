@@ -1,0 +1,61 @@
+//! [`MethaneSensor`]: methane concentration at the robot from the leak's plume.
+
+use super::Plume;
+use super::lidar_spec::check_period;
+use crate::SimError;
+use crate::config::MethaneConfig;
+use rand::Rng;
+use rand_distr::StandardNormal;
+use swarmslam_core::{Point2, SimRng};
+
+/// A methane sensor: reading `c = C(p) + N(0, σ²)`, reported as 0 when below the detection floor,
+/// so never negative. Without a plume `C = 0`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MethaneSensor {
+    sigma: f64,
+    floor: f64,
+}
+
+impl MethaneSensor {
+    /// A sensor with `cfg`'s noise σ (mg/m³) and floor (mg/m³). Never panics; check the config
+    /// with [`MethaneSensor::validate`] first.
+    pub fn new(cfg: &MethaneConfig) -> Self {
+        Self {
+            sigma: cfg.sigma,
+            floor: cfg.floor.max(0.0),
+        }
+    }
+
+    /// Checks `[sensors.methane]`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] (fields `sensors.methane.<key>`) for a negative or non-finite σ or
+    /// floor, or a period that is not a positive multiple of `dt_controls`.
+    pub fn validate(cfg: &MethaneConfig, dt_controls: f64) -> Result<(), SimError> {
+        for (k, v) in [("sigma", cfg.sigma), ("floor", cfg.floor)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(SimError::invalid(
+                    format!("sensors.methane.{k}"),
+                    format!("must be finite and non-negative, got {v}"),
+                ));
+            }
+        }
+        check_period(cfg.dt, dt_controls, "sensors.methane.dt").map(|_| ())
+    }
+
+    /// One reading at `p`, mg/m³ (one normal draw when σ > 0).
+    pub fn sample(&self, plume: Option<&Plume>, p: Point2, rng: &mut SimRng) -> f64 {
+        let truth = plume.map_or(0.0, |pl| pl.concentration(p));
+        let noise = if self.sigma > 0.0 {
+            self.sigma * rng.sample::<f64, _>(StandardNormal)
+        } else {
+            0.0
+        };
+        let c = truth + noise;
+        if c < self.floor || c.is_nan() {
+            0.0
+        } else {
+            c.max(0.0)
+        }
+    }
+}
