@@ -22,6 +22,7 @@ mod dead_reckoning;
 mod error;
 mod estimator;
 pub mod metrics;
+pub mod optim;
 
 pub use config::{DeadReckoningConfig, EstimatorConfig, EstimatorKind};
 pub use context::{ControlNoise, EstimatorContext, LandmarkSensorSpec};

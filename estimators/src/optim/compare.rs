@@ -1,0 +1,207 @@
+//! [`compare`]: the P4 Table I experiment — several optimisers on one benchmark, many seeded
+//! runs, best / mean / std of the final value, evaluations and wall-clock time per run.
+
+use super::{ALGORITHMS, Benchmark, OptimError, Optimiser, OptimiserConfig};
+use std::fmt::Write as _;
+use std::time::Instant;
+use swarmslam_core::{stream_rng, trial_seed};
+
+/// One optimiser's results over all runs of a [`compare`] call.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComparisonRow {
+    /// Benchmark name.
+    pub function: String,
+    /// Optimiser name.
+    pub algorithm: String,
+    /// Agents per run.
+    pub population: usize,
+    /// Iterations per run.
+    pub iterations: usize,
+    /// Number of runs.
+    pub runs: usize,
+    /// Lowest final best value over the runs.
+    pub best: f64,
+    /// Median final best value.
+    pub median: f64,
+    /// Mean final best value.
+    pub mean: f64,
+    /// Sample standard deviation (n − 1) of the final best values (0 for one run).
+    pub std: f64,
+    /// Highest final best value.
+    pub worst: f64,
+    /// The benchmark's known minimum, if documented.
+    pub optimum: Option<f64>,
+    /// Mean objective evaluations per run.
+    pub evaluations_per_run: f64,
+    /// Mean wall-clock time per run [s]: `start` plus all iterations, evaluations included.
+    pub mean_time_s: f64,
+    /// Sample standard deviation of the time per run [s].
+    pub std_time_s: f64,
+}
+
+/// Runs each of `algorithms` (default parameters, [`OptimiserConfig::by_name`]) `runs` times on
+/// the 2-D benchmark `function` (the P4 protocol, §2.14: d = 2), with `population` agents and
+/// `iterations` iterations per run.
+///
+/// Run `r` of algorithm `a` draws from `stream_rng(seed + r, a)` ([`trial_seed`]), so results are
+/// reproducible and independent of the other algorithms. The runs execute sequentially on the
+/// calling thread and each run is timed on its own with [`Instant`] (§4: timings are compared
+/// as ratios within one process, single-threaded); only the time varies between calls.
+///
+/// # Errors
+/// [`OptimError::UnknownFunction`] / [`OptimError::UnknownAlgorithm`] listing the valid names,
+/// [`OptimError::InvalidParameter`] for zero runs, an empty algorithm list or a bad population.
+pub fn compare(
+    function: &str,
+    algorithms: &[&str],
+    population: usize,
+    iterations: usize,
+    runs: usize,
+    seed: u64,
+) -> Result<Vec<ComparisonRow>, OptimError> {
+    let benchmark = Benchmark::by_name(function, 2)?;
+    compare_on(&benchmark, algorithms, population, iterations, runs, seed)
+}
+
+/// As [`compare`], on any [`Benchmark`] (any dimension, shifted or custom).
+///
+/// # Errors
+/// As [`compare`].
+pub fn compare_on(
+    benchmark: &Benchmark,
+    algorithms: &[&str],
+    population: usize,
+    iterations: usize,
+    runs: usize,
+    seed: u64,
+) -> Result<Vec<ComparisonRow>, OptimError> {
+    if runs == 0 {
+        return Err(OptimError::param("runs", "needs at least one run"));
+    }
+    if algorithms.is_empty() {
+        return Err(OptimError::param(
+            "algorithms",
+            format!("name at least one of: {}", ALGORITHMS.join(", ")),
+        ));
+    }
+    // Validate every name and build every optimiser before running anything.
+    let mut optimisers = algorithms
+        .iter()
+        .map(|name| OptimiserConfig::by_name(name)?.build(population, benchmark.bounds().clone()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut rows = Vec::with_capacity(optimisers.len());
+    let mut finals = vec![0.0; runs];
+    let mut times = vec![0.0; runs];
+    for optimiser in &mut optimisers {
+        let mut evaluations = 0u64;
+        for run in 0..runs {
+            let mut rng = stream_rng(trial_seed(seed, run as u64), optimiser.name());
+            let mut fitness = benchmark.clone();
+            let t0 = Instant::now();
+            let best = optimiser.run(iterations, &mut fitness, &mut rng)?;
+            times[run] = t0.elapsed().as_secs_f64();
+            finals[run] = best;
+            evaluations += optimiser.population().evaluations();
+        }
+        let (mean, std) = mean_std(&finals);
+        let (mean_time_s, std_time_s) = mean_std(&times);
+        let mut sorted = finals.clone();
+        sorted.sort_by(f64::total_cmp);
+        rows.push(ComparisonRow {
+            function: benchmark.name().to_owned(),
+            algorithm: optimiser.name().to_owned(),
+            population,
+            iterations,
+            runs,
+            best: sorted[0],
+            median: median(&sorted),
+            mean,
+            std,
+            worst: sorted[runs - 1],
+            optimum: benchmark.optimum().map(|o| o.value),
+            evaluations_per_run: evaluations as f64 / runs as f64,
+            mean_time_s,
+            std_time_s,
+        });
+    }
+    Ok(rows)
+}
+
+/// A plain-text table of `rows`, one line per algorithm, P4 Table I's execution time as the
+/// `time/run` column and the final-value statistics beside it.
+///
+/// ```
+/// use swarmslam_estimators::optim::{compare, render_table};
+/// let rows = compare("sphere", &["pso", "fa"], 10, 20, 2, 7).unwrap();
+/// let table = render_table(&rows);
+/// assert!(table.contains("pso") && table.contains("time/run"));
+/// ```
+pub fn render_table(rows: &[ComparisonRow]) -> String {
+    let mut out = String::new();
+    if let Some(first) = rows.first() {
+        let optimum = first
+            .optimum
+            .map_or_else(|| "unknown".to_owned(), |v| format!("{v}"));
+        let _ = writeln!(
+            out,
+            "{}: {} agents, {} iterations, {} runs (known minimum {optimum})",
+            first.function, first.population, first.iterations, first.runs
+        );
+    }
+    let _ = writeln!(
+        out,
+        "{:<10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>12}",
+        "algorithm", "best", "median", "mean", "std", "worst", "evals/run", "time/run [s]"
+    );
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "{:<10} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e} {:>10.0} {:>12.4}",
+            r.algorithm,
+            r.best,
+            r.median,
+            r.mean,
+            r.std,
+            r.worst,
+            r.evaluations_per_run,
+            r.mean_time_s
+        );
+    }
+    out
+}
+
+/// Mean and sample standard deviation (n − 1; 0 for one value). Infinite values propagate.
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    if v.len() < 2 {
+        return (mean, 0.0);
+    }
+    let var = v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1.0);
+    (mean, var.sqrt())
+}
+
+/// Median of an ascending, non-empty slice.
+fn median(sorted: &[f64]) -> f64 {
+    let n = sorted.len();
+    if n % 2 == 1 {
+        sorted[n / 2]
+    } else {
+        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn statistics_are_the_textbook_ones() {
+        let (m, s) = mean_std(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(m, 2.5);
+        assert!((s - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
+        assert_eq!(mean_std(&[3.0]), (3.0, 0.0));
+        assert_eq!(median(&[1.0, 2.0, 10.0]), 2.0);
+        assert_eq!(median(&[1.0, 2.0, 10.0, 20.0]), 6.0);
+    }
+}
