@@ -1,5 +1,6 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
+use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
 use serde::{Deserialize, Serialize};
 
@@ -24,6 +25,12 @@ pub struct EstimatorConfig {
 pub enum EstimatorKind {
     /// Odometry integration, no observations (§2.0).
     DeadReckoning(DeadReckoningConfig),
+    /// FastSLAM 1.0 (§2.1): Rao-Blackwellised particle filter, motion-model proposal.
+    Fastslam1(FastSlamConfig),
+    /// FastSLAM 2.0 (§2.2): improved proposal from the current observations.
+    Fastslam2(FastSlamConfig),
+    /// EKF-SLAM baseline (§2.0), known or gated association.
+    EkfSlam(EkfSlamConfig),
 }
 
 /// `kind = "dead_reckoning"`: no parameters.
@@ -36,15 +43,32 @@ impl EstimatorKind {
     pub fn name(&self) -> &'static str {
         match self {
             EstimatorKind::DeadReckoning(_) => "dead_reckoning",
+            EstimatorKind::Fastslam1(_) => "fastslam1",
+            EstimatorKind::Fastslam2(_) => "fastslam2",
+            EstimatorKind::EkfSlam(_) => "ekf_slam",
         }
     }
 
     /// Every kind with a one-line description (for `swarmslam list`).
     pub fn catalogue() -> &'static [(&'static str, &'static str)] {
-        &[(
-            "dead_reckoning",
-            "odometry integration with first-order covariance; ignores observations",
-        )]
+        &[
+            (
+                "dead_reckoning",
+                "odometry integration with first-order covariance; ignores observations",
+            ),
+            (
+                "fastslam1",
+                "FastSLAM 1.0: particle filter with per-particle landmark EKFs (known/ml/two_gate DA)",
+            ),
+            (
+                "fastslam2",
+                "FastSLAM 2.0: improved proposal, joint marginal weight (known/ml/two_gate DA)",
+            ),
+            (
+                "ekf_slam",
+                "EKF-SLAM: joint pose-landmark EKF, known or two-gate association",
+            ),
+        ]
     }
 }
 
@@ -69,6 +93,9 @@ impl EstimatorConfig {
     pub fn validate(&self) -> Result<(), EstimatorError> {
         match &self.kind {
             EstimatorKind::DeadReckoning(_) => Ok(()),
+            EstimatorKind::Fastslam1(c) => c.validate(false),
+            EstimatorKind::Fastslam2(c) => c.validate(true),
+            EstimatorKind::EkfSlam(c) => c.validate(),
         }
     }
 
@@ -80,6 +107,9 @@ impl EstimatorConfig {
         self.validate()?;
         Ok(match &self.kind {
             EstimatorKind::DeadReckoning(_) => Box::new(DeadReckoning::new(ctx)),
+            EstimatorKind::Fastslam1(c) => Box::new(FastSlam1::new(c, ctx)?),
+            EstimatorKind::Fastslam2(c) => Box::new(FastSlam2::new(c, ctx)?),
+            EstimatorKind::EkfSlam(c) => Box::new(EkfSlam::new(c, ctx)?),
         })
     }
 }

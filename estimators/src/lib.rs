@@ -23,9 +23,12 @@ mod error;
 mod estimator;
 pub mod metrics;
 pub mod optim;
+pub mod particle;
+pub mod slam;
 
 pub use config::{DeadReckoningConfig, EstimatorConfig, EstimatorKind};
 pub use context::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
 pub use dead_reckoning::DeadReckoning;
 pub use error::EstimatorError;
 pub use estimator::{Diagnostics, Estimator};
+pub use slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};

@@ -1,0 +1,457 @@
+//! The particle machinery shared by `fastslam1` and `fastslam2`: particles with shared maps,
+//! prediction, data association, weights, reporting (§1.7) and resampling (§1.6).
+
+use super::association::{
+    Association, AssociationScratch, KnownIds, UnknownAssociation, associate_unknown,
+};
+use super::config::{DataAssociation, FastSlamConfig, InitMode, JointWeight, MapEstimate};
+use super::landmark_ekf::{Landmark, update_landmark};
+use super::landmark_map::LandmarkMap;
+use super::noise::FilterNoise;
+use super::{fastslam1, fastslam2};
+use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
+use crate::{Diagnostics, EstimatorContext, EstimatorError, LandmarkSensorSpec};
+use nalgebra::{Matrix2, Matrix3, Vector2};
+use rand::Rng;
+use rand_distr::StandardNormal;
+use swarmslam_core::{
+    Control, LandmarkEstimate, MotionModel, Pose2, PoseEstimate, RangeBearing, Real, SensorFrame,
+    SimRng, stream_rng, wrap_angle,
+};
+
+/// Which FastSLAM.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Variant {
+    /// FastSLAM 1.0: motion-model proposal.
+    V1,
+    /// FastSLAM 2.0: improved proposal.
+    V2(JointWeight),
+}
+
+/// One particle: the latest pose of its sampled path, FastSLAM 2.0's predicted pose covariance
+/// `P_v` (zero right after sampling, always zero in FastSLAM 1.0) and its shared map.
+#[derive(Clone, Debug)]
+pub(crate) struct Particle {
+    pub pose: Pose2,
+    pub pv: Matrix3<Real>,
+    pub map: LandmarkMap<Landmark>,
+}
+
+/// What the per-particle update of one scan needs besides the particle.
+pub(crate) struct Scan<'a> {
+    /// The observations.
+    pub zs: &'a [RangeBearing],
+    /// Their true ids, in known association only.
+    pub ids: Option<&'a [u32]>,
+    /// `R_e`.
+    pub r: &'a Matrix2<Real>,
+    /// Log-weight term per created landmark: `ln p0` for `ml`, 0 otherwise.
+    pub create_term: Real,
+}
+
+/// Buffers reused for every particle and scan.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Scratch {
+    pub slots: Vec<Option<usize>>,
+    pub assoc: Vec<Association>,
+    pub assoc_buf: AssociationScratch,
+    /// Slots updated or created in this scan for the current particle.
+    pub touched: Vec<usize>,
+    pub prune: Vec<usize>,
+    pub fs2: fastslam2::Fs2Scratch,
+}
+
+/// The shared state of a FastSLAM filter.
+pub(crate) struct FastSlamCore {
+    variant: Variant,
+    motion: MotionModel,
+    noise: FilterNoise,
+    sensor: LandmarkSensorSpec,
+    da: DataAssociation,
+    unknown: UnknownAssociation,
+    prune_counters: bool,
+    map_estimate: MapEstimate,
+    predict_noise: bool,
+    threshold: Option<Real>,
+    resampler: Resampler,
+    particles: Vec<Particle>,
+    spare: Vec<Particle>,
+    weights: LogWeights,
+    ancestors: Vec<usize>,
+    rng: SimRng,
+    known: KnownIds,
+    scratch: Scratch,
+    estimate: PoseEstimate,
+    best_map: LandmarkMap<Landmark>,
+    snapshot: Vec<(Real, LandmarkMap<Landmark>)>,
+    neff: Real,
+}
+
+impl FastSlamCore {
+    /// Builds the filter (`cfg` is validated here).
+    pub fn new(
+        cfg: &FastSlamConfig,
+        ctx: &EstimatorContext,
+        variant: Variant,
+    ) -> Result<Self, EstimatorError> {
+        cfg.validate(matches!(variant, Variant::V2(_)))?;
+        let noise = FilterNoise::resolve(ctx, &cfg.noise_overrides(), &ctx.id)?;
+        let sensor = ctx
+            .landmark_sensor
+            .ok_or_else(|| EstimatorError::MissingSensor {
+                estimator: ctx.id.clone(),
+                sensor: "sensors.landmarks".to_string(),
+            })?;
+        let mut rng = stream_rng(ctx.trial_seed, &ctx.id);
+        let n = cfg.particles;
+        let x0 = ctx.initial_pose;
+        let particles: Vec<Particle> = (0..n)
+            .map(|_| {
+                let pose = match cfg.init {
+                    InitMode::Exact => x0,
+                    InitMode::UniformBox => {
+                        let h = cfg.init_half_xy;
+                        let ht = cfg.init_half_theta_deg.to_radians();
+                        Pose2::new(
+                            x0.x + h * (2.0 * rng.random::<Real>() - 1.0),
+                            x0.y + h * (2.0 * rng.random::<Real>() - 1.0),
+                            x0.theta + ht * (2.0 * rng.random::<Real>() - 1.0),
+                        )
+                    }
+                };
+                Particle {
+                    pose,
+                    pv: Matrix3::zeros(),
+                    map: LandmarkMap::new(),
+                }
+            })
+            .collect();
+        let weights = LogWeights::uniform(n);
+        let mut core = Self {
+            variant,
+            motion: ctx.motion,
+            noise,
+            sensor,
+            da: cfg.da,
+            unknown: UnknownAssociation {
+                mode: cfg.da,
+                ln_p0: cfg.p0.ln(),
+                gate_reject: cfg.gate_reject,
+                gate_augment: cfg.gate_augment,
+                search_radius: sensor.max_range + cfg.ml_range_margin,
+                exclusive: cfg.exclusive_da,
+            },
+            prune_counters: cfg.prune_counters,
+            map_estimate: cfg.map_estimate,
+            predict_noise: cfg.predict_noise.unwrap_or(matches!(variant, Variant::V1)),
+            threshold: cfg.neff_threshold_particles(),
+            resampler: cfg.resampler,
+            spare: particles.clone(),
+            particles,
+            neff: weights.neff(),
+            weights,
+            ancestors: Vec::with_capacity(n),
+            rng,
+            known: KnownIds::default(),
+            scratch: Scratch::default(),
+            estimate: PoseEstimate::certain(x0),
+            best_map: LandmarkMap::new(),
+            snapshot: Vec::with_capacity(n),
+        };
+        core.report();
+        Ok(core)
+    }
+
+    /// One control step: predict, then (on observation steps) update, report and resample.
+    pub fn step(&mut self, frame: &SensorFrame) {
+        self.predict(&frame.control, frame.dt);
+        match &frame.landmarks {
+            Some(obs) if !obs.z.is_empty() => {
+                let ids =
+                    (self.da == DataAssociation::Known).then(|| obs.ids.for_known_association());
+                self.update(&obs.z, ids);
+                self.neff = self.weights.normalise();
+                self.report();
+                self.best_map = self.particles[self.weights.argmax()].map.clone();
+                if self.map_estimate == MapEstimate::WeightedMean {
+                    self.snapshot.clear();
+                    let w = self.weights.normalised();
+                    self.snapshot.extend(
+                        self.particles
+                            .iter()
+                            .zip(w)
+                            .map(|(p, &w)| (w, p.map.clone())),
+                    );
+                }
+                if self.threshold.is_none_or(|t| self.neff < t) {
+                    self.resample();
+                }
+            }
+            _ => self.report(),
+        }
+    }
+
+    /// Prediction (§2.1, §2.2): optional per-particle control perturbation `u_i ~ N(u, Q_e)`;
+    /// FastSLAM 2.0 also propagates `P_v ← G_x P_v G_xᵀ + G_u Q_e G_uᵀ` at the pre-step mean.
+    fn predict(&mut self, u: &Control, dt: Real) {
+        let (sv, sw) = self.noise.control_sigmas(u);
+        let q = self.noise.q(u);
+        let v2 = matches!(self.variant, Variant::V2(_));
+        for p in &mut self.particles {
+            let ui = if self.predict_noise {
+                let e1: Real = self.rng.sample(StandardNormal);
+                let e2: Real = self.rng.sample(StandardNormal);
+                Control::new(u.v + sv * e1, u.w + sw * e2)
+            } else {
+                *u
+            };
+            if v2 {
+                let gx = self.motion.jacobian_state(&p.pose, &ui, dt);
+                let gu = self.motion.jacobian_control(&p.pose, &ui, dt);
+                let pv = gx * p.pv * gx.transpose() + gu * q * gu.transpose();
+                p.pv = 0.5 * (pv + pv.transpose());
+            }
+            p.pose = self.motion.predict(&p.pose, &ui, dt);
+        }
+    }
+
+    /// Associates and updates every particle for one scan.
+    fn update(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
+        let Self {
+            variant,
+            noise,
+            sensor,
+            unknown,
+            prune_counters,
+            particles,
+            weights,
+            rng,
+            known,
+            scratch,
+            ..
+        } = self;
+        if let Some(ids) = ids {
+            known.assign(ids, &mut scratch.slots);
+        }
+        let r = noise.r();
+        let scan = Scan {
+            zs,
+            ids,
+            r,
+            create_term: if unknown.mode == DataAssociation::Ml {
+                unknown.ln_p0
+            } else {
+                0.0
+            },
+        };
+        let logw = weights.log_mut();
+        for (p, lw) in particles.iter_mut().zip(logw.iter_mut()) {
+            if ids.is_some() {
+                scratch.assoc.clear();
+                scratch.assoc.extend(scratch.slots.iter().map(|s| match *s {
+                    None => Association::Ignore,
+                    Some(slot) if p.map.contains(slot) => Association::Update(slot),
+                    Some(slot) => Association::Create(Some(slot)),
+                }));
+            } else {
+                let pv = matches!(variant, Variant::V2(_)).then_some(&p.pv);
+                associate_unknown(
+                    &p.map,
+                    &p.pose,
+                    pv,
+                    zs,
+                    r,
+                    unknown,
+                    &mut scratch.assoc_buf,
+                    &mut scratch.assoc,
+                );
+            }
+            scratch.touched.clear();
+            match *variant {
+                Variant::V1 => fastslam1::update_particle(p, lw, &scan, scratch),
+                Variant::V2(joint) => fastslam2::update_particle(p, lw, &scan, joint, rng, scratch),
+            }
+            if *prune_counters {
+                prune(
+                    p,
+                    sensor,
+                    &scratch.assoc,
+                    &scratch.touched,
+                    &mut scratch.prune,
+                );
+            }
+        }
+    }
+
+    /// Caches the weighted mean and covariance (§1.7).
+    fn report(&mut self) {
+        let v2 = matches!(self.variant, Variant::V2(_));
+        let m = weighted_pose_moments(
+            self.particles
+                .iter()
+                .map(|p| (&p.pose, v2.then_some(&p.pv))),
+            self.weights.normalised(),
+        );
+        self.estimate = PoseEstimate {
+            pose: m.mean,
+            cov: m.cov,
+        };
+    }
+
+    /// Resamples (§1.6): copies particle roots only, then resets the weights to uniform.
+    fn resample(&mut self) {
+        self.resampler.resample(
+            self.weights.normalised(),
+            &mut self.rng,
+            &mut self.ancestors,
+        );
+        for (dst, &a) in self.spare.iter_mut().zip(&self.ancestors) {
+            dst.clone_from(&self.particles[a]);
+        }
+        std::mem::swap(&mut self.particles, &mut self.spare);
+        self.weights.reset_uniform();
+    }
+
+    /// The reported pose estimate.
+    pub fn pose(&self) -> PoseEstimate {
+        self.estimate
+    }
+
+    /// The reported map (§1.7).
+    pub fn landmarks(&self) -> Vec<LandmarkEstimate> {
+        match self.map_estimate {
+            MapEstimate::MaxWeight => self.best_map.iter().map(|(_, l)| l.estimate()).collect(),
+            MapEstimate::WeightedMean => weighted_mean_map(&self.snapshot),
+        }
+    }
+
+    /// `N_eff` of the last update (before resampling) and the collapse count.
+    pub fn diagnostics(&self) -> Diagnostics {
+        Diagnostics {
+            neff: Some(self.neff),
+            evaluations: 0,
+            weight_collapse_events: self.weights.collapse_events(),
+        }
+    }
+
+    /// Particle poses and their current normalised weights.
+    pub fn particles(&self, out: &mut Vec<(Pose2, Real)>) {
+        out.extend(
+            self.particles
+                .iter()
+                .zip(self.weights.normalised())
+                .map(|(p, &w)| (p.pose, w)),
+        );
+    }
+}
+
+/// Applies the updates and creations of one scan to a particle's map, in observation order.
+/// Returns the sum of the update log-likelihoods (§1.8) plus `create_term` per created landmark;
+/// records every touched slot.
+pub(crate) fn apply_observations(
+    p: &mut Particle,
+    scan: &Scan<'_>,
+    assoc: &[Association],
+    touched: &mut Vec<usize>,
+) -> Real {
+    let mut logl = 0.0;
+    let pose = p.pose;
+    for (k, a) in assoc.iter().enumerate() {
+        let z = &scan.zs[k];
+        match *a {
+            Association::Update(slot) => {
+                logl += p
+                    .map
+                    .update(slot, |lm| update_landmark(lm, &pose, z, scan.r))
+                    .unwrap_or(Real::NEG_INFINITY);
+                touched.push(slot);
+            }
+            Association::Create(slot) => {
+                let id = scan.ids.map(|ids| ids[k]);
+                let lm = Landmark::from_observation(&pose, z, scan.r, id);
+                let slot = match slot {
+                    Some(s) => {
+                        p.map.insert(s, lm);
+                        s
+                    }
+                    None => p.map.push(lm),
+                };
+                logl += scan.create_term;
+                touched.push(slot);
+            }
+            Association::Ignore => {}
+        }
+    }
+    logl
+}
+
+/// Landmark pruning (§1.9, *Probabilistic Robotics* Table 13.2): counters of associated landmarks
+/// go up by one; those inside the sensor range and field of view of the particle's pose that were
+/// not touched go down by one and are deleted below zero. Created landmarks start at 1.
+fn prune(
+    p: &mut Particle,
+    sensor: &LandmarkSensorSpec,
+    assoc: &[Association],
+    touched: &[usize],
+    buf: &mut Vec<usize>,
+) {
+    buf.clear();
+    let pose = p.pose;
+    let full_circle = sensor.fov >= std::f64::consts::TAU;
+    p.map
+        .for_each_within([pose.x, pose.y], sensor.max_range, |slot, lm| {
+            let b = wrap_angle((lm.mean.y - pose.y).atan2(lm.mean.x - pose.x) - pose.theta);
+            if (full_circle || b.abs() <= 0.5 * sensor.fov) && !touched.contains(&slot) {
+                buf.push(slot);
+            }
+        });
+    for &slot in buf.iter() {
+        let gone = p.map.update(slot, |lm| {
+            lm.counter -= 1;
+            lm.counter < 0
+        });
+        if gone == Some(true) {
+            p.map.remove(slot);
+        }
+    }
+    for a in assoc {
+        if let Association::Update(slot) = *a {
+            p.map.update(slot, |lm| lm.counter += 1);
+        }
+    }
+}
+
+/// The per-slot weighted mean of the maps (known association: slots are ids), with the mixture
+/// covariance `Σ w (Σ_i + μ_i μ_iᵀ) / Σ w − μ̄ μ̄ᵀ`.
+/// Per-slot accumulator of [`weighted_mean_map`]: `(Σ w, Σ w μ, Σ w (Σ + μ μᵀ), id)`.
+type SlotMoments = (Real, Vector2<Real>, Matrix2<Real>, Option<u32>);
+
+fn weighted_mean_map(snapshot: &[(Real, LandmarkMap<Landmark>)]) -> Vec<LandmarkEstimate> {
+    let slots = snapshot
+        .iter()
+        .map(|(_, m)| m.next_slot())
+        .max()
+        .unwrap_or(0);
+    let mut acc: Vec<SlotMoments> = vec![(0.0, Vector2::zeros(), Matrix2::zeros(), None); slots];
+    for (w, map) in snapshot {
+        map.for_each(|slot, lm| {
+            let a = &mut acc[slot];
+            a.0 += w;
+            a.1 += *w * lm.mean;
+            a.2 += *w * (lm.cov + lm.mean * lm.mean.transpose());
+            a.3 = lm.id;
+        });
+    }
+    acc.into_iter()
+        .filter(|a| a.0 > 0.0)
+        .map(|(w, m, s, id)| {
+            let mean = m / w;
+            let cov = s / w - mean * mean.transpose();
+            LandmarkEstimate {
+                id,
+                mean,
+                cov: 0.5 * (cov + cov.transpose()),
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,28 @@
+//! Landmark SLAM: FastSLAM 1.0 and 2.0 over a persistent shared landmark tree, and the EKF-SLAM
+//! baseline (ALGORITHMS.md §1.8, §1.9, §2.0–§2.2).
+
+mod association;
+mod config;
+mod ekf_slam;
+mod fastslam1;
+mod fastslam2;
+mod fastslam_core;
+mod gaussian;
+mod landmark_ekf;
+mod landmark_map;
+mod noise;
+
+pub use association::{
+    Association, AssociationScratch, KnownIds, UnknownAssociation, associate_unknown,
+};
+pub use config::{
+    DataAssociation, EkfSlamConfig, FastSlamConfig, InitMode, JointWeight, MapEstimate,
+    NeffKeyword, NeffThreshold,
+};
+pub use ekf_slam::EkfSlam;
+pub use fastslam1::FastSlam1;
+pub use fastslam2::{FastSlam2, JOINT_WEIGHT_MAX_OBSERVATIONS};
+pub use gaussian::{Chol2, JITTER, LN_2PI, cholesky_in_place, log_density_stacked};
+pub use landmark_ekf::{Landmark, Linearised, apply_update, update_landmark};
+pub use landmark_map::{BRANCHING, LandmarkMap, Positioned};
+pub use noise::{FilterNoise, NoiseOverrides};
