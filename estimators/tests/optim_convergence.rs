@@ -179,14 +179,11 @@ fn population_invariants_hold_after_every_iteration() {
         while !opt.is_finished() {
             opt.iterate(&mut ackley, &mut rng).unwrap();
             let p = opt.population();
-            for i in 0..p.len() {
+            for (i, &before) in previous_pbest.iter().enumerate() {
                 assert_eq!(ackley.value(p.position(i)), p.costs()[i], "{name} cost {i}");
                 let pb = p.personal_best_costs()[i];
                 assert_eq!(ackley.value(p.personal_best(i)), pb, "{name} pbest {i}");
-                assert!(
-                    pb <= p.costs()[i] && pb <= previous_pbest[i],
-                    "{name} pbest {i}"
-                );
+                assert!(pb <= p.costs()[i] && pb <= before, "{name} pbest {i}");
             }
             let min_pbest = p
                 .personal_best_costs()
