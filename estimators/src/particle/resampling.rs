@@ -22,13 +22,15 @@ impl Resampler {
     ///
     /// `weights` must be normalised (non-negative, summing to 1 up to rounding). Each index `i` is
     /// selected `N w̃_i` times in expectation; with systematic resampling the count is
-    /// `⌊N w̃_i⌋` or `⌈N w̃_i⌉`. Rounding in the cumulative sum never selects past the last index.
+    /// `⌊N w̃_i⌋` or `⌈N w̃_i⌉`. A zero weight is never selected (unless every weight is zero).
     pub fn resample<R: Rng + ?Sized>(&self, weights: &[Real], rng: &mut R, out: &mut Vec<usize>) {
         out.clear();
         let n = weights.len();
         if n == 0 {
             return;
         }
+        // Never select a zero weight, even when rounding leaves the total short of 1.
+        let last = weights.iter().rposition(|&w| w > 0.0).unwrap_or(n - 1);
         let inv_n = 1.0 / n as Real;
         let u0 = rng.random::<Real>() * inv_n;
         let mut i = 0;
@@ -38,7 +40,7 @@ impl Resampler {
                 Resampler::Systematic => u0 + k as Real * inv_n,
                 Resampler::Stratified => (k as Real + rng.random::<Real>()) * inv_n,
             };
-            while u > c && i + 1 < n {
+            while i < last && (u > c || weights[i] <= 0.0) {
                 i += 1;
                 c += weights[i];
             }

@@ -15,6 +15,7 @@
 use super::association::KnownIds;
 use super::config::{DataAssociation, EkfSlamConfig};
 use super::gaussian::Chol2;
+use super::landmark_ekf::inverse_jacobian_pose;
 use super::noise::FilterNoise;
 use crate::{Estimator, EstimatorContext, EstimatorError};
 use nalgebra::{Matrix2, Matrix2x3, Matrix3, Vector2};
@@ -257,8 +258,7 @@ impl EkfSlam {
     fn augment(&mut self, z: &RangeBearing, id: Option<u32>) {
         let pose = self.pose2();
         let (m, gz) = range_bearing::inverse(&pose, z);
-        let (s, c) = (pose.theta + z.bearing).sin_cos();
-        let gxg = Matrix2x3::new(1.0, 0.0, -z.range * s, 0.0, 1.0, z.range * c);
+        let gxg = inverse_jacobian_pose(&pose, z);
         let n = self.n();
         if n + 2 > self.cap {
             self.grow((2 * self.cap).max(n + 2));

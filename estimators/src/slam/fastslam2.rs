@@ -174,18 +174,19 @@ fn refine_pose(p: &Particle, scan: &Scan<'_>, pairs: &[(usize, usize)]) -> (Pose
     (x, cov)
 }
 
-/// (c) Draws `x ~ N(mean, cov)` through a Cholesky factor, with `1e-12·I` jitter if needed and a
-/// clamped eigen-decomposition as the last resort (for a numerically indefinite `cov`).
+/// (c) Draws `x ~ N(mean, cov)` through a Cholesky factor.
+///
+/// Decision: when `cov` is singular or numerically indefinite (e.g. zero control noise), the draw
+/// uses its eigen-decomposition with negative eigenvalues clamped to zero instead of §2.2's
+/// `1e-12·I` jitter: that samples a positive semi-definite covariance exactly (no spread along
+/// its null space), so a noiseless filter stays exact.
 fn sample_pose(mean: &Pose2, cov: &Matrix3<Real>, rng: &mut SimRng) -> Pose2 {
     let e = Vector3::new(
         rng.sample::<Real, _>(StandardNormal),
         rng.sample::<Real, _>(StandardNormal),
         rng.sample::<Real, _>(StandardNormal),
     );
-    let jitter = Matrix3::identity() * 1e-12;
     let d = if let Some(c) = cov.cholesky() {
-        c.l() * e
-    } else if let Some(c) = (cov + jitter).cholesky() {
         c.l() * e
     } else if cov.iter().all(|v| v.is_finite()) {
         let eig = cov.symmetric_eigen();

@@ -115,3 +115,11 @@ pub fn apply_update(lm: &mut Landmark, lin: &Linearised, chol: &Chol2, r: &Matri
         lm.cov = 0.5 * (cov + cov.transpose());
     }
 }
+
+/// `G_x^g = ∂g/∂x` of the inverse model `g(x, z) = (x + r cos(θ + b), y + r sin(θ + b))` (§2.0,
+/// EKF-SLAM augmentation): `[[1, 0, −r s], [0, 1, r c]]` with `c, s = cos, sin(θ + b)`. The
+/// companion `G_z` comes from [`range_bearing::inverse`].
+pub fn inverse_jacobian_pose(pose: &Pose2, z: &RangeBearing) -> Matrix2x3<Real> {
+    let (s, c) = (pose.theta + z.bearing).sin_cos();
+    Matrix2x3::new(1.0, 0.0, -z.range * s, 0.0, 1.0, z.range * c)
+}
