@@ -5,10 +5,12 @@ mod lidar;
 mod lidar_spec;
 mod lidar_sweep;
 mod methane;
+mod odometry;
 mod plume;
 
 pub use landmark_detector::{LandmarkDetector, OWN_OBJECT_TOLERANCE};
 pub use lidar::Lidar;
 pub use lidar_spec::{LidarSpec, MAX_BEAMS, check_period};
 pub use methane::MethaneSensor;
+pub use odometry::Odometry;
 pub use plume::{PLUME_NEAR_FIELD, Plume};

@@ -1,0 +1,23 @@
+//! Robots: a Rapier dynamic body moved only by the forces its actuators apply (physics truth), or
+//! the truth form of its ALGORITHMS.md §1.3 model (`truth = "kinematic"`).
+//!
+//! [`Robot`] owns the body and steps it through one control step; [`Drive`] holds the four robot
+//! models, one file each: [`Bicycle`] (§1.3.1), [`DiffDrive`] (§1.3.2), [`Sphere`] (§1.3.4) and
+//! [`Quadruped`] (§1.3.3). Ground contact is modelled by each robot (the world is a plan view
+//! without gravity): see `ground.rs`.
+
+mod bicycle;
+pub(crate) mod checks;
+mod diff_drive;
+mod ground;
+mod quadruped;
+mod rigid;
+#[allow(clippy::module_inception)]
+mod robot;
+mod sphere;
+
+pub use bicycle::Bicycle;
+pub use diff_drive::DiffDrive;
+pub use quadruped::{Quadruped, TrotSlip};
+pub use robot::{Drive, Robot};
+pub use sphere::{MAX_DIAMETER as SPHERE_MAX_DIAMETER, Sphere};

@@ -1,0 +1,313 @@
+//! [`Robot`]: one robot's body (rigid or kinematic), its drive, and one control step of either.
+
+use super::rigid::RigidRobot;
+use super::{Bicycle, DiffDrive, Quadruped, Sphere};
+use crate::config::{RobotConfig, TruthMode};
+use crate::world::Oil;
+use crate::{SimError, World};
+use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
+use swarmslam_core::{Control, MotionModel, Pose2, SimRng};
+
+/// The robot model: parameters and actuator state.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Drive {
+    /// Bailey's car-like vehicle; control `(V, G)` = (speed m/s, steering angle rad).
+    Bicycle(Bicycle),
+    /// Differential drive; control `(v, ω)`.
+    DiffDrive(DiffDrive),
+    /// Pendulum-driven sphere in oil; control = set-points `(u_v, u_ω)`.
+    Sphere(Sphere),
+    /// Trotting quadruped; control `(v_c, ω_c)`.
+    Quadruped(Quadruped),
+}
+
+impl Drive {
+    /// Validates `robot.*`; the sphere also takes the world's oil (`layout.oil`).
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending `robot.*` (or `world.oil.*`) key.
+    pub fn from_config(cfg: &RobotConfig, oil: Option<&Oil>) -> Result<Self, SimError> {
+        Ok(match cfg {
+            RobotConfig::Bicycle(c) => Drive::Bicycle(Bicycle::from_config(c)?),
+            RobotConfig::DiffDrive(c) => Drive::DiffDrive(DiffDrive::from_config(c)?),
+            RobotConfig::Sphere(c) => Drive::Sphere(Sphere::from_config(c, oil)?),
+            RobotConfig::Quadruped(c) => Drive::Quadruped(Quadruped::from_config(c)?),
+        })
+    }
+
+    /// Nominal speed, m/s: what a route drives at.
+    pub fn nominal_speed(&self) -> f64 {
+        match self {
+            Drive::Bicycle(b) => b.speed,
+            Drive::DiffDrive(d) => d.speed,
+            Drive::Sphere(s) => s.speed,
+            Drive::Quadruped(q) => q.speed,
+        }
+    }
+
+    /// `(v_max, w_max)` in native units (w: steering angle rad for the bicycle, yaw rate rad/s else).
+    pub fn command_limits(&self) -> (f64, f64) {
+        match self {
+            Drive::Bicycle(b) => b.command_limits(),
+            Drive::DiffDrive(d) => d.command_limits(),
+            Drive::Sphere(s) => s.command_limits(),
+            Drive::Quadruped(q) => q.command_limits(),
+        }
+    }
+
+    /// The filter-form motion model.
+    pub fn motion_model(&self) -> MotionModel {
+        match self {
+            Drive::Bicycle(b) => b.motion_model(),
+            Drive::DiffDrive(d) => d.motion_model(),
+            Drive::Sphere(s) => s.motion_model(),
+            Drive::Quadruped(q) => q.motion_model(),
+        }
+    }
+
+    /// Radius of a circle about the reference point's body centre that contains the body, metres.
+    pub fn bounding_radius(&self) -> f64 {
+        match self {
+            Drive::Bicycle(b) => b.bounding_radius(),
+            Drive::DiffDrive(d) => d.radius,
+            Drive::Sphere(s) => 0.5 * s.diameter,
+            Drive::Quadruped(q) => q.half_diagonal(),
+        }
+    }
+}
+
+/// Where the truth lives.
+#[derive(Clone, Copy, Debug)]
+enum Body {
+    /// A Rapier dynamic body (physics truth).
+    Rigid(RigidRobot),
+    /// The kinematic-truth reference pose.
+    Kinematic(Pose2),
+}
+
+/// One robot: its drive and its body, stepped one control step at a time.
+///
+/// The *reference pose* ([`Robot::pose`]) is the front axle for the bicycle (Bailey) and the body
+/// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the quadruped's gait sway and
+/// is the ground truth.
+#[derive(Clone, Debug)]
+pub struct Robot {
+    drive: Drive,
+    body: Body,
+    /// Control step, seconds.
+    dt: f64,
+    /// Physics steps per control step (physics truth).
+    substeps: u32,
+    /// Control steps taken.
+    steps: u64,
+    /// Physics steps taken.
+    physics_steps: u64,
+    /// The (limited) command of the last step.
+    command: Control,
+    /// What the actuators reported for the last step (before odometry noise).
+    reported: Control,
+    /// Other colliders touched during the last step (reused buffer).
+    touched: Vec<ColliderHandle>,
+}
+
+impl Robot {
+    /// Builds the robot at reference pose `start` with control step `dt`. With physics truth it
+    /// inserts a dynamic body into `world`, which is stepped `substeps` times per control step
+    /// (`world.dt` should be `dt / substeps`); with kinematic truth the world is left untouched.
+    pub fn new(
+        drive: Drive,
+        truth: TruthMode,
+        world: &mut World,
+        start: &Pose2,
+        dt: f64,
+        substeps: u32,
+    ) -> Self {
+        let body = match truth {
+            TruthMode::Kinematic => Body::Kinematic(*start),
+            TruthMode::Physics => {
+                let (shape, mass, inertia) = match &drive {
+                    Drive::Bicycle(b) => b.collider(),
+                    Drive::DiffDrive(d) => d.collider(),
+                    Drive::Sphere(s) => s.collider(),
+                    Drive::Quadruped(q) => q.collider(),
+                };
+                let com = com_of(&drive, start);
+                Body::Rigid(RigidRobot::insert(world, shape, mass, inertia, &com))
+            }
+        };
+        Self {
+            drive,
+            body,
+            dt,
+            substeps: substeps.max(1),
+            steps: 0,
+            physics_steps: 0,
+            command: Control::default(),
+            reported: Control::default(),
+            touched: Vec::with_capacity(16),
+        }
+    }
+
+    /// The drive (parameters and actuator state).
+    pub fn drive(&self) -> &Drive {
+        &self.drive
+    }
+
+    /// True if the robot is a Rapier body (physics truth).
+    pub fn is_physical(&self) -> bool {
+        matches!(self.body, Body::Rigid(_))
+    }
+
+    /// The Rapier body, with physics truth.
+    pub fn body_handle(&self) -> Option<RigidBodyHandle> {
+        match self.body {
+            Body::Rigid(r) => Some(r.handle),
+            Body::Kinematic(_) => None,
+        }
+    }
+
+    /// The robot's collider, with physics truth.
+    pub fn collider(&self) -> Option<ColliderHandle> {
+        match self.body {
+            Body::Rigid(r) => Some(r.collider),
+            Body::Kinematic(_) => None,
+        }
+    }
+
+    /// Limits a command to the robot's range in native units; non-finite components become 0.
+    /// For the bicycle the steering change is also rate-limited from the last command.
+    pub fn limit_command(&self, u: Control) -> Control {
+        let clean = |x: f64| if x.is_finite() { x } else { 0.0 };
+        let u = Control::new(clean(u.v), clean(u.w));
+        match &self.drive {
+            Drive::Bicycle(b) => b.limit_command(self.command, u, self.dt),
+            Drive::DiffDrive(d) => d.limit_command(u),
+            Drive::Sphere(s) => s.limit_command(u),
+            Drive::Quadruped(q) => q.limit_command(u),
+        }
+    }
+
+    /// The command applied during the last step.
+    pub fn last_command(&self) -> Control {
+        self.command
+    }
+
+    /// What the actuators reported for the last step, before odometry noise: wheel encoders for the
+    /// differential drive, the commanded controls otherwise.
+    pub fn reported(&self) -> Control {
+        self.reported
+    }
+
+    /// Time simulated by this robot, seconds.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+
+    /// Distinct other colliders (obstacles, movers) in contact with the robot during the last step.
+    pub fn collisions(&self) -> u32 {
+        self.touched.len() as u32
+    }
+
+    /// Runs one control step under `command` (already limited, see [`Robot::limit_command`]):
+    /// `substeps` physics steps of `world` with the actuator forces recomputed before each, or one
+    /// step of the kinematic truth. Draws actuator noise from `rng`.
+    pub fn step(&mut self, world: &mut World, command: Control, rng: &mut SimRng) {
+        self.command = command;
+        self.touched.clear();
+        match &mut self.body {
+            Body::Rigid(r) => {
+                let r = *r;
+                if let Drive::DiffDrive(d) = &mut self.drive {
+                    d.begin_step();
+                }
+                let dt = world.dt;
+                for _ in 0..self.substeps {
+                    let s = r.state(world);
+                    let (force, torque) = match &mut self.drive {
+                        Drive::Bicycle(b) => b.forces(&s, command, dt),
+                        Drive::DiffDrive(d) => d.forces(&s, command, dt),
+                        Drive::Sphere(sp) => sp.forces(&s, command, r.inertia, dt, rng),
+                        Drive::Quadruped(q) => {
+                            q.forces(&s, command, r.inertia, self.physics_steps, dt, rng)
+                        }
+                    };
+                    r.apply(world, force, torque);
+                    world.step();
+                    self.physics_steps += 1;
+                    for pair in world.physics.contact_pairs_with(r.collider) {
+                        if !pair.has_any_active_contact() {
+                            continue;
+                        }
+                        let other = if pair.collider1 == r.collider {
+                            pair.collider2
+                        } else {
+                            pair.collider1
+                        };
+                        if !self.touched.contains(&other) {
+                            self.touched.push(other);
+                        }
+                    }
+                }
+            }
+            Body::Kinematic(pose) => {
+                let dt = self.dt;
+                *pose = match &mut self.drive {
+                    Drive::Bicycle(b) => b.kinematic_step(pose, command, dt),
+                    Drive::DiffDrive(d) => d.kinematic_step(pose, command, dt),
+                    Drive::Sphere(s) => s.kinematic_step(pose, command, dt, rng),
+                    Drive::Quadruped(q) => q.kinematic_step(pose, command, dt, rng),
+                };
+            }
+        }
+        self.steps += 1;
+        self.reported = match &self.drive {
+            Drive::DiffDrive(d) => d.encoders(command),
+            _ => command,
+        };
+    }
+
+    /// The reference pose now: front axle (bicycle) or body centre.
+    pub fn pose(&self, world: &World) -> Pose2 {
+        match self.body {
+            Body::Kinematic(p) => p,
+            Body::Rigid(r) => {
+                let s = r.state(world);
+                let com = Pose2::new(s.pos.x, s.pos.y, s.theta);
+                match &self.drive {
+                    Drive::Bicycle(b) => b.front_of(&com),
+                    _ => com,
+                }
+            }
+        }
+    }
+
+    /// The sensor pose now (the ground truth): the reference pose, plus the gait's sway and yaw
+    /// wobble for the quadruped.
+    pub fn sensor_pose(&self, world: &World) -> Pose2 {
+        let p = self.pose(world);
+        match &self.drive {
+            Drive::Quadruped(q) => q.sensor_pose(&p, self.time()),
+            _ => p,
+        }
+    }
+
+    /// Teleports the robot's reference pose to `pose` with zero body velocity (a kidnap). Actuator
+    /// state (steering, wheel speeds, gait) is kept; the kinematic sphere's velocities are zeroed.
+    pub fn teleport(&mut self, world: &mut World, pose: &Pose2) {
+        match &mut self.body {
+            Body::Kinematic(p) => *p = *pose,
+            Body::Rigid(r) => r.teleport(world, &com_of(&self.drive, pose)),
+        }
+        if let Drive::Sphere(s) = &mut self.drive {
+            s.stop();
+        }
+    }
+}
+
+/// The centre-of-mass pose of a robot whose reference pose is `reference`.
+fn com_of(drive: &Drive, reference: &Pose2) -> Pose2 {
+    match drive {
+        Drive::Bicycle(b) => b.com_of(reference),
+        _ => *reference,
+    }
+}
