@@ -27,6 +27,9 @@ use rapier2d::prelude::*;
 use std::sync::Arc;
 use swarmslam_core::{Point2, Pose2, ScanLayout, SimRng};
 
+/// How far before a first hit [`Lidar::cast_reference`] casts again to refine it, metres.
+pub const REFERENCE_BACKOFF: f64 = 0.05;
+
 /// A lidar bound to a world: beam tables, the world's static primitives and scratch buffers.
 pub struct Lidar {
     spec: LidarSpec,
@@ -110,6 +113,11 @@ impl Lidar {
     }
 
     /// Lowers `out` to the hits on the colliders of non-fixed bodies other than `exclude`.
+    ///
+    /// Each collider is tested only on the beams its bounding circle covers, by Rapier's own ray
+    /// cast in the collider's frame. The ray starts where it enters the bounding circle (less
+    /// [`REFERENCE_BACKOFF`]), computed in f64, so that the f32 cast does not lose precision
+    /// to the distance.
     fn cast_bodies(
         &self,
         world: &World,
@@ -118,7 +126,6 @@ impl Lidar {
         limit: f64,
         out: &mut [f64],
     ) {
-        let origin = Vector::new(f32_of(rays.origin.x), f32_of(rays.origin.y));
         for (handle, body) in world.physics.bodies.iter() {
             if body.is_fixed() || Some(handle) == exclude {
                 continue;
@@ -130,8 +137,16 @@ impl Lidar {
                 if co.is_sensor() || !co.is_enabled() {
                     continue;
                 }
-                let sphere = co.shape().compute_bounding_sphere(co.position());
-                let c = Point2::new(f64::from(sphere.center.x), f64::from(sphere.center.y));
+                let pos = co.position();
+                let center =
+                    Point2::new(f64::from(pos.translation.x), f64::from(pos.translation.y));
+                let (cos, sin) = (f64::from(pos.rotation.cos()), f64::from(pos.rotation.sin()));
+                let sphere = co.shape().compute_local_bounding_sphere();
+                let c = center
+                    + Point2::new(
+                        cos * f64::from(sphere.center.x) - sin * f64::from(sphere.center.y),
+                        sin * f64::from(sphere.center.x) + cos * f64::from(sphere.center.y),
+                    );
                 let radius = f64::from(sphere.radius) + 1e-6;
                 let w = c - rays.origin;
                 let d = w.norm();
@@ -146,14 +161,26 @@ impl Lidar {
                 };
                 let (ranges, n) = self.fan.ranges(lo, width, rays.theta);
                 for &(s, e) in &ranges[..n] {
-                    for j in s..=e {
-                        let ray =
-                            Ray::new(origin, Vector::new(f32_of(rays.dx[j]), f32_of(rays.dy[j])));
+                    let beams = out[s..=e]
+                        .iter_mut()
+                        .zip(&rays.dx[s..=e])
+                        .zip(&rays.dy[s..=e]);
+                    for ((o, &dx), &dy) in beams {
+                        let start = (w.x * dx + w.y * dy - radius - REFERENCE_BACKOFF).max(0.0);
+                        // Ray start relative to the collider, rotated into its frame.
+                        let ox = rays.origin.x + start * dx - center.x;
+                        let oy = rays.origin.y + start * dy - center.y;
+                        let ray = Ray::new(
+                            Vector::new(f32_of(cos * ox + sin * oy), f32_of(-sin * ox + cos * oy)),
+                            Vector::new(f32_of(cos * dx + sin * dy), f32_of(-sin * dx + cos * dy)),
+                        );
                         if let Some(t) =
-                            co.shape()
-                                .cast_ray(co.position(), &ray, f32_of(limit), true)
+                            co.shape().cast_local_ray(&ray, f32_of(limit - start), true)
                         {
-                            out[j] = out[j].min(f64::from(t));
+                            let t = start + f64::from(t);
+                            if t < *o {
+                                *o = t;
+                            }
                         }
                     }
                 }
@@ -161,8 +188,15 @@ impl Lidar {
         }
     }
 
-    /// True ranges by one Rapier ray cast per beam (solid shapes, sensors and `exclude` left
-    /// out), metres, `+∞` for no hit. The correctness reference of [`Lidar::cast_sweep`].
+    /// True ranges by Rapier ray casts only (solid shapes, sensors and `exclude` left out),
+    /// metres, `+∞` for no hit: the correctness reference of [`Lidar::cast_sweep`].
+    ///
+    /// Each beam is cast once; a hit at `t₀` is then refined by a second cast from
+    /// `t₀ − REFERENCE_BACKOFF` along the same ray. Rapier computes in f32, and its ray–ball
+    /// test loses about `ε·d²/r` to cancellation (3·10⁻⁴ m for a 0.1 m post 10 m away); cast
+    /// from close by, the loss is negligible. The refinement cannot fix grazing incidence on a
+    /// long wall, where Rapier's line–line solve loses about `ε·L/sin²α` (α the angle between ray
+    /// and wall, L the wall's scale).
     ///
     /// # Panics
     /// If `out` has the wrong length (a caller bug).
@@ -179,14 +213,31 @@ impl Lidar {
             filter = filter.exclude_rigid_body(h);
         }
         let query = world.physics.query_pipeline_with_filter(filter);
-        let origin = Vector::new(f32_of(pose.x), f32_of(pose.y));
-        let limit = f32_of(self.spec.cast_limit());
+        let limit = self.spec.cast_limit();
+        let cast = |o: Point2, d: &Vector, max: f64| {
+            let ray = Ray::new(Vector::new(f32_of(o.x), f32_of(o.y)), *d);
+            query
+                .cast_ray(&ray, f32_of(max), true)
+                .map(|(_, t)| f64::from(t))
+        };
+        let p = pose.position();
         for (j, r) in out.iter_mut().enumerate() {
             let (s, c) = (pose.theta + self.layout.angle(j)).sin_cos();
-            let ray = Ray::new(origin, Vector::new(f32_of(c), f32_of(s)));
-            *r = match query.cast_ray(&ray, limit, true) {
-                Some((_, t)) => f64::from(t),
-                None => f64::INFINITY,
+            let d = Vector::new(f32_of(c), f32_of(s));
+            let t = cast(p, &d, limit).map(|t0| {
+                let back = t0 - REFERENCE_BACKOFF;
+                if back <= 0.0 {
+                    return t0;
+                }
+                let o = p + Point2::new(f64::from(d.x), f64::from(d.y)) * back;
+                match cast(o, &d, 2.0 * REFERENCE_BACKOFF) {
+                    Some(t1) if t1 > 0.0 => back + t1,
+                    _ => t0,
+                }
+            });
+            *r = match t {
+                Some(t) if t < limit => t,
+                _ => f64::INFINITY,
             };
         }
     }

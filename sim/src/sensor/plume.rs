@@ -137,9 +137,11 @@ mod tests {
 
     #[test]
     fn wind_direction_rotates_the_plume() {
-        let mut cfg = LeakConfig::default();
-        cfg.wind_direction_deg = 90.0;
-        cfg.background = 0.5;
+        let cfg = LeakConfig {
+            wind_direction_deg: 90.0,
+            background: 0.5,
+            ..LeakConfig::default()
+        };
         let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0))
             .unwrap()
             .unwrap();
@@ -151,13 +153,17 @@ mod tests {
 
     #[test]
     fn invalid_leaks_are_rejected() {
-        let mut cfg = LeakConfig::default();
-        cfg.wind_speed = 0.0;
+        let cfg = LeakConfig {
+            wind_speed: 0.0,
+            ..LeakConfig::default()
+        };
         let e = Plume::from_config(&cfg, Point2::zeros()).unwrap_err();
         assert!(e.to_string().starts_with("world.leak.wind_speed"), "{e}");
-        cfg = LeakConfig::default();
-        cfg.enabled = false;
-        cfg.wind_speed = -1.0;
+        let cfg = LeakConfig {
+            enabled: false,
+            wind_speed: -1.0,
+            ..LeakConfig::default()
+        };
         assert_eq!(Plume::from_config(&cfg, Point2::zeros()), Ok(None));
     }
 }

@@ -1,0 +1,255 @@
+//! The landmark detector: visibility, occlusion, noise statistics, clutter and ordering.
+
+use swarmslam_core::{LandmarkObservations, Point2, Pose2, TrueIds, stream_rng, wrap_angle};
+use swarmslam_sim::config::*;
+use swarmslam_sim::{LandmarkDetector, SimError, World, build_layout};
+
+fn field(landmarks: Vec<[f64; 2]>, objects: Vec<ObstacleConfig>) -> World {
+    let cfg = FieldConfig {
+        landmarks,
+        objects,
+        ..FieldConfig::default()
+    };
+    World::new(
+        build_layout(&WorldConfig::LandmarkField(cfg)).unwrap(),
+        100.0,
+    )
+}
+
+fn noiseless() -> LandmarkSensorConfig {
+    LandmarkSensorConfig {
+        sigma_r: 0.0,
+        sigma_b_deg: 0.0,
+        ..LandmarkSensorConfig::default()
+    }
+}
+
+fn ids(out: &LandmarkObservations) -> Vec<u32> {
+    out.ids.for_known_association().to_vec()
+}
+
+#[test]
+fn occluded_landmarks_are_hidden_only_with_occlusion_on() {
+    // 0: behind a box; 1: the centre of a tree (its own object); 2: a bolt on a wall, seen from
+    // the wall's front; 3: behind that wall; 4: behind the tree; 5: in the open.
+    let world = field(
+        vec![
+            [5.0, 0.0],
+            [0.0, 5.0],
+            [-4.0, 0.0],
+            [-6.0, 0.0],
+            [0.0, 8.0],
+            [3.0, -3.0],
+        ],
+        vec![
+            ObstacleConfig::Box {
+                center: [2.5, 0.0],
+                size: [0.4, 1.0],
+                yaw_deg: 10.0,
+                landmark: false,
+                label: String::new(),
+            },
+            ObstacleConfig::Circle {
+                center: [0.0, 5.0],
+                radius: 0.3,
+                landmark: false,
+                label: "tree".into(),
+            },
+            ObstacleConfig::Segment {
+                a: [-4.0, -2.0],
+                b: [-4.0, 2.0],
+            },
+        ],
+    );
+    let pose = Pose2::new(0.0, 0.0, 0.7);
+    let mut rng = stream_rng(1, "lm");
+    let mut out = LandmarkObservations::default();
+    LandmarkDetector::new(&noiseless(), true).observe(&world, &pose, &mut rng, &mut out);
+    assert_eq!(ids(&out), [1, 2, 5]);
+    assert!((out.z[0].range - 5.0).abs() < 1e-12);
+    assert!((out.z[0].bearing - wrap_angle(std::f64::consts::FRAC_PI_2 - 0.7)).abs() < 1e-12);
+    LandmarkDetector::new(&noiseless(), false).observe(&world, &pose, &mut rng, &mut out);
+    assert_eq!(ids(&out), [0, 1, 2, 3, 4, 5]);
+    let p = pose.position();
+    assert!(LandmarkDetector::occluded(
+        &world,
+        &p,
+        &Point2::new(5.0, 0.0)
+    ));
+    assert!(!LandmarkDetector::occluded(
+        &world,
+        &p,
+        &Point2::new(0.0, 5.0)
+    ));
+}
+
+#[test]
+fn range_and_field_of_view() {
+    let world = field(
+        vec![
+            [9.9, 0.0],
+            [10.1, 0.0],
+            [0.001, 3.0],
+            [-3.0, 0.1],
+            [1.0, -1.0],
+        ],
+        Vec::new(),
+    );
+    let cfg = LandmarkSensorConfig {
+        max_range: 10.0,
+        fov_deg: 180.0,
+        ..noiseless()
+    };
+    let mut out = LandmarkObservations::default();
+    LandmarkDetector::new(&cfg, true).observe(
+        &world,
+        &Pose2::new(0.0, 0.0, 0.0),
+        &mut stream_rng(2, "lm"),
+        &mut out,
+    );
+    // 1 is out of range, 3 is behind; 2 is just inside the FOV edge.
+    assert_eq!(ids(&out), [0, 2, 4]);
+    let det = LandmarkDetector::new(&cfg, true);
+    let (r, fov, sr, sb) = det.spec();
+    assert_eq!((r, sr, sb), (10.0, 0.0, 0.0));
+    assert!((fov - std::f64::consts::PI).abs() < 1e-15);
+}
+
+#[test]
+fn noise_statistics_and_bearing_wrap() {
+    // One landmark ahead, one straight behind (bearing ±π, where wrapping matters).
+    let world = field(vec![[5.0, 0.0], [-4.0, 0.0]], Vec::new());
+    let cfg = LandmarkSensorConfig {
+        sigma_r: 0.2,
+        sigma_b_deg: 2.0,
+        ..LandmarkSensorConfig::default()
+    };
+    let det = LandmarkDetector::new(&cfg, false);
+    let pose = Pose2::new(0.0, 0.0, 0.0);
+    let mut rng = stream_rng(3, "lm");
+    let mut out = LandmarkObservations::default();
+    let n = 40_000;
+    let (mut r, mut b, mut back) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..n {
+        det.observe(&world, &pose, &mut rng, &mut out);
+        assert_eq!(ids(&out), [0, 1]);
+        r.push(out.z[0].range);
+        b.push(out.z[0].bearing);
+        let bb = out.z[1].bearing;
+        assert!((-std::f64::consts::PI..std::f64::consts::PI).contains(&bb));
+        back.push(wrap_angle(bb - std::f64::consts::PI));
+    }
+    let stats = |v: &[f64]| {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        (
+            m,
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt(),
+        )
+    };
+    let (mr, sr) = stats(&r);
+    let (mb, sb) = stats(&b);
+    let (mback, sback) = stats(&back);
+    let sb_true = 2f64.to_radians();
+    assert!((mr - 5.0).abs() < 4.0 * 0.2 / (n as f64).sqrt(), "{mr}");
+    assert!((sr / 0.2 - 1.0).abs() < 0.02, "{sr}");
+    assert!(mb.abs() < 4.0 * sb_true / (n as f64).sqrt(), "{mb}");
+    assert!((sb / sb_true - 1.0).abs() < 0.02, "{sb}");
+    assert!(
+        mback.abs() < 4.0 * sb_true / (n as f64).sqrt() && (sback / sb_true - 1.0).abs() < 0.02
+    );
+}
+
+#[test]
+fn clutter_is_poisson_uniform_and_last() {
+    let pts: Vec<[f64; 2]> = (0..30)
+        .map(|k| [f64::from(k) - 15.0, (f64::from(k) * 1.7).sin() * 8.0])
+        .collect();
+    let world = field(pts, Vec::new());
+    let cfg = LandmarkSensorConfig {
+        false_rate: 2.5,
+        fov_deg: 120.0,
+        max_range: 12.0,
+        ..LandmarkSensorConfig::default()
+    };
+    let det = LandmarkDetector::new(&cfg, true);
+    let mut rng = stream_rng(4, "lm");
+    let mut out = LandmarkObservations::default();
+    let (mut n_clutter, steps) = (0usize, 4000);
+    for k in 0..steps {
+        let pose = Pose2::new(0.0, 0.0, 0.01 * f64::from(k));
+        det.observe(&world, &pose, &mut rng, &mut out);
+        let ids = ids(&out);
+        let first_clutter = ids
+            .iter()
+            .position(|&i| i == TrueIds::CLUTTER)
+            .unwrap_or(ids.len());
+        assert!(
+            ids[..first_clutter].windows(2).all(|w| w[0] < w[1]),
+            "{ids:?}"
+        );
+        assert!(
+            ids[first_clutter..].iter().all(|&i| i == TrueIds::CLUTTER),
+            "clutter comes last: {ids:?}"
+        );
+        for z in &out.z[first_clutter..] {
+            assert!(
+                (0.0..12.0).contains(&z.range) && z.bearing.abs() <= 60f64.to_radians() + 1e-12
+            );
+        }
+        n_clutter += ids.len() - first_clutter;
+    }
+    let mean = n_clutter as f64 / f64::from(steps);
+    assert!(
+        (mean - 2.5).abs() < 4.0 * (2.5f64 / f64::from(steps)).sqrt(),
+        "{mean}"
+    );
+}
+
+#[test]
+fn invalid_configs_name_their_field() {
+    let f = |e: SimError| match e {
+        SimError::Invalid { field, .. } => field,
+        e => panic!("{e}"),
+    };
+    let ok = LandmarkSensorConfig::default();
+    assert!(LandmarkDetector::validate(&ok, 0.1).is_ok());
+    for (cfg, field) in [
+        (
+            LandmarkSensorConfig {
+                max_range: 0.0,
+                ..ok.clone()
+            },
+            "sensors.landmarks.max_range",
+        ),
+        (
+            LandmarkSensorConfig {
+                fov_deg: 361.0,
+                ..ok.clone()
+            },
+            "sensors.landmarks.fov_deg",
+        ),
+        (
+            LandmarkSensorConfig {
+                sigma_b_deg: -1.0,
+                ..ok.clone()
+            },
+            "sensors.landmarks.sigma_b_deg",
+        ),
+        (
+            LandmarkSensorConfig {
+                false_rate: f64::NAN,
+                ..ok.clone()
+            },
+            "sensors.landmarks.false_rate",
+        ),
+        (
+            LandmarkSensorConfig {
+                dt: 0.25,
+                ..ok.clone()
+            },
+            "sensors.landmarks.dt",
+        ),
+    ] {
+        assert_eq!(f(LandmarkDetector::validate(&cfg, 0.1).unwrap_err()), field);
+    }
+}
