@@ -1,11 +1,13 @@
 //! Per-step cost of `fastslam1`, `fastslam2` and `ekf_slam` on a Bailey-like synthetic run at
 //! N = 20, 100, 300 particles, and one whole two-loop Bailey-example trial of `fastslam1` at
 //! N = 100 (target ≤ 0.3 s on one core).
+//!
+//! `cargo bench -p swarmslam_estimators --bench fastslam -- --warm-up-time 1 --measurement-time 3`
 
 #[path = "../tests/fastslam_support/mod.rs"]
 mod fastslam_support;
 
-use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_main};
 use fastslam_support::*;
 use std::hint::black_box;
 use swarmslam_estimators::{Estimator, EstimatorConfig};
@@ -79,5 +81,8 @@ fn whole_trial(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, per_step, whole_trial);
-criterion_main!(benches);
+/// `criterion_group!` defines an undocumented `pub fn`; keep it in a private module.
+mod group {
+    criterion::criterion_group!(benches, super::per_step, super::whole_trial);
+}
+criterion_main!(group::benches);

@@ -1,7 +1,7 @@
 //! The persistent landmark tree: an update after cloning (what every particle does after
 //! resampling) costs O(log M), not O(M) (ALGORITHMS.md §1.6).
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_main};
 use nalgebra::Matrix2;
 use std::hint::black_box;
 use swarmslam_core::Point2;
@@ -63,5 +63,8 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+/// `criterion_group!` defines an undocumented `pub fn`; keep it in a private module.
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(group::benches);

@@ -112,22 +112,29 @@ impl LogWeights {
                 *l = Real::NEG_INFINITY;
             }
         }
-        let lse = log_sum_exp(&self.log);
-        if lse == Real::NEG_INFINITY || lse.is_nan() {
+        let max = self.log.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+        if max == Real::NEG_INFINITY || max.is_nan() {
             self.collapse_events += 1;
             self.reset_uniform();
             return self.neff;
         }
-        if lse == Real::INFINITY {
+        if max == Real::INFINITY {
             let k = self.log.iter().filter(|&&l| l == Real::INFINITY).count() as Real;
             for (l, w) in self.log.iter_mut().zip(&mut self.norm) {
                 *w = if *l == Real::INFINITY { 1.0 / k } else { 0.0 };
                 *l = w.ln();
             }
         } else {
+            // w̃_i = exp(ℓ_i − L) / Σ exp(ℓ_k − L), from the same differences, so the weights sum
+            // to 1 to rounding even when |ℓ| is huge and ℓ_i − L carries an absolute error.
+            let mut sum = 0.0;
+            for (l, w) in self.log.iter().zip(&mut self.norm) {
+                *w = (l - max).exp();
+                sum += *w;
+            }
             for (l, w) in self.log.iter_mut().zip(&mut self.norm) {
-                *l -= lse;
-                *w = l.exp();
+                *w /= sum;
+                *l = w.ln();
             }
         }
         self.neff = effective_sample_size(&self.norm);

@@ -210,7 +210,7 @@ pub fn simulate(p: &BaileyParams, waypoints: &[Point2], landmarks: &[Point2], se
         let n1: Real = rng.sample(StandardNormal);
         let n2: Real = rng.sample(StandardNormal);
         let u_meas = Control::new(p.speed + p.sigma_v * n1, g + p.sigma_g * n2);
-        let landmarks_obs = ((step + 1) % p.obs_every == 0).then(|| {
+        let landmarks_obs = (step + 1).is_multiple_of(p.obs_every).then(|| {
             let mut obs = LandmarkObservations::default();
             for (id, m) in landmarks.iter().enumerate() {
                 let z = range_bearing::observe(&x, m);
