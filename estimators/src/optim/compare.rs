@@ -2,12 +2,14 @@
 //! runs, best / mean / std of the final value, evaluations and wall-clock time per run.
 
 use super::{ALGORITHMS, Benchmark, OptimError, Optimiser, OptimiserConfig};
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::time::Instant;
 use swarmslam_core::{stream_rng, trial_seed};
 
-/// One optimiser's results over all runs of a [`compare`] call.
-#[derive(Clone, Debug, PartialEq)]
+/// One optimiser's results over all runs of a [`compare`] call (serialises with the field names,
+/// for `swarmslam optimize --json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ComparisonRow {
     /// Benchmark name.
     pub function: String,
@@ -127,8 +129,9 @@ pub fn compare_on(
     Ok(rows)
 }
 
-/// A plain-text table of `rows`, one line per algorithm, P4 Table I's execution time as the
-/// `time/run` column and the final-value statistics beside it.
+/// A plain-text table of `rows`, one line per algorithm: the final-value statistics, then P4
+/// Table I's execution time per run and its ratio to the first row's (`rel time`; §4 checks
+/// runtime claims as ratios within one process).
 ///
 /// ```
 /// use swarmslam_estimators::optim::{compare, render_table};
@@ -150,13 +153,22 @@ pub fn render_table(rows: &[ComparisonRow]) -> String {
     }
     let _ = writeln!(
         out,
-        "{:<10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>12}",
-        "algorithm", "best", "median", "mean", "std", "worst", "evals/run", "time/run [s]"
+        "{:<10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>10} {:>13} {:>9}",
+        "algorithm",
+        "best",
+        "median",
+        "mean",
+        "std",
+        "worst",
+        "evals/run",
+        "time/run [s]",
+        "rel time"
     );
+    let reference = rows.first().map_or(f64::NAN, |r| r.mean_time_s);
     for r in rows {
         let _ = writeln!(
             out,
-            "{:<10} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e} {:>10.0} {:>12.4}",
+            "{:<10} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>10.0} {:>13.5} {:>9.2}",
             r.algorithm,
             r.best,
             r.median,
@@ -164,21 +176,28 @@ pub fn render_table(rows: &[ComparisonRow]) -> String {
             r.std,
             r.worst,
             r.evaluations_per_run,
-            r.mean_time_s
+            r.mean_time_s,
+            r.mean_time_s / reference
         );
     }
     out
 }
 
-/// Mean and sample standard deviation (n − 1; 0 for one value). Infinite values propagate.
+/// Mean and sample standard deviation (n − 1; 0 for one value). The deviations are scaled by
+/// their largest magnitude before squaring, so that tiny values (1e-270 is common for the
+/// origin-biased optimisers) do not underflow to a zero spread. Infinite values propagate.
 fn mean_std(v: &[f64]) -> (f64, f64) {
     let n = v.len() as f64;
     let mean = v.iter().sum::<f64>() / n;
     if v.len() < 2 {
         return (mean, 0.0);
     }
-    let var = v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1.0);
-    (mean, var.sqrt())
+    let scale = v.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+    if scale == 0.0 || !scale.is_finite() {
+        return (mean, if scale == 0.0 { 0.0 } else { f64::NAN });
+    }
+    let var = v.iter().map(|x| ((x - mean) / scale).powi(2)).sum::<f64>() / (n - 1.0);
+    (mean, scale * var.sqrt())
 }
 
 /// Median of an ascending, non-empty slice.
@@ -201,6 +220,9 @@ mod tests {
         assert_eq!(m, 2.5);
         assert!((s - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
         assert_eq!(mean_std(&[3.0]), (3.0, 0.0));
+        assert_eq!(mean_std(&[2.0, 2.0]), (2.0, 0.0));
+        let (m, s) = mean_std(&[1e-270, 3e-270]);
+        assert!((m - 2e-270).abs() < 1e-284 && (s - 2f64.sqrt() * 1e-270).abs() < 1e-283);
         assert_eq!(median(&[1.0, 2.0, 10.0]), 2.0);
         assert_eq!(median(&[1.0, 2.0, 10.0, 20.0]), 6.0);
     }

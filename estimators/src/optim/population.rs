@@ -181,6 +181,8 @@ impl Population {
         rng: &mut SimRng,
     ) -> Result<(), OptimError> {
         let d = self.dim();
+        // Any error below leaves the population unstarted.
+        self.started = false;
         if let Start::Positions(p) = start {
             if p.len() != self.positions.len() {
                 return Err(OptimError::DimensionMismatch {
