@@ -5,6 +5,7 @@ use super::source_map::{SourceMap, join_key};
 use super::validate::{Issue, validate};
 use super::{SCHEMA_VERSION, ScenarioFile};
 use serde::Deserialize;
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_sim::config::{RouteConfig, SimConfig, WorldConfig};
@@ -75,6 +76,17 @@ impl Scenario {
         check_version(text, &map, origin)?;
         let file: ScenarioFile =
             toml::from_str(text).map_err(|e| schema_error(&e, &map, origin))?;
+        if let Some(path) = ignored_key(&file, &map) {
+            let key = path.rsplit('.').next().unwrap_or(&path).to_owned();
+            return Err(ScenarioError::Parse {
+                origin: Origin {
+                    file: origin.to_owned(),
+                    position: map.locate_key(&path),
+                },
+                field: Some(path),
+                message: format!("unknown field `{key}`: this table has no such key"),
+            });
+        }
         if let Some(path) = map.first_non_finite() {
             let value = path_value(text, &map, path);
             return Err(invalid(
@@ -247,13 +259,13 @@ fn schema_error(e: &toml::de::Error, map: &SourceMap, origin: &Path) -> Scenario
         if let Some(path) = map.path_at(span.start) {
             let mut path = path.to_owned();
             if let Some(key) = quoted_after(&message, "unknown field `") {
-                let child = join_key(&path, key);
-                if map.contains(&child) {
-                    position = map.locate_key(&child);
-                    path = child;
+                let expected = expected_fields(&message);
+                if let Some(child) = map.descendant_key(&path, key, &expected) {
+                    path = child.to_owned();
+                    position = map.locate_key(&path);
                 }
             } else if let Some(variant) = quoted_after(&message, "unknown variant `")
-                && let Some(child) = map.child_with_string(&path, variant)
+                && let Some(child) = map.descendant_with_string(&path, variant)
             {
                 path = child.to_owned();
                 position = map.locate(&path);
@@ -269,6 +281,45 @@ fn schema_error(e: &toml::de::Error, map: &SourceMap, origin: &Path) -> Scenario
         field,
         message,
     }
+}
+
+/// A key written in the source that serde accepted without using it, if any.
+///
+/// `deny_unknown_fields` does not reach every corner of serde: the unit variant of an internally
+/// tagged enum (`route.kind = "external"`) silently ignores the rest of its table. So the parsed
+/// file is serialised again and every key of the source must reappear in it.
+fn ignored_key(file: &ScenarioFile, map: &SourceMap) -> Option<String> {
+    let value = toml::Value::try_from(file).ok()?;
+    let mut known = BTreeSet::new();
+    collect_paths(&value, String::new(), &mut known);
+    map.key_paths()
+        .find(|p| !known.contains(*p))
+        .map(str::to_owned)
+}
+
+fn collect_paths(value: &toml::Value, path: String, out: &mut BTreeSet<String>) {
+    match value {
+        toml::Value::Table(t) => {
+            for (k, v) in t {
+                collect_paths(v, join_key(&path, k), out);
+            }
+        }
+        toml::Value::Array(a) => {
+            for (i, v) in a.iter().enumerate() {
+                collect_paths(v, format!("{path}[{i}]"), out);
+            }
+        }
+        _ => {}
+    }
+    out.insert(path);
+}
+
+/// The field names after "expected one of" in a serde unknown-field message.
+fn expected_fields(message: &str) -> Vec<&str> {
+    let Some(i) = message.find("expected ") else {
+        return Vec::new();
+    };
+    message[i..].split('`').skip(1).step_by(2).collect()
 }
 
 /// The text between `prefix` and the next backtick in `message`.

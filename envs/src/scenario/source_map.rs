@@ -109,16 +109,50 @@ impl SourceMap {
         self.entries.iter().any(|e| e.path == path)
     }
 
-    /// The direct child of table `path` whose value is the string `value` (e.g. the `kind` key
-    /// holding an unknown variant name).
-    pub fn child_with_string(&self, path: &str, value: &str) -> Option<&str> {
-        self.entries
-            .iter()
+    /// The key path of key `key` inside table `path` (at any depth). When several nested tables
+    /// hold such a key, the one whose sibling keys are all in `expected` (the keys serde expected
+    /// there) is chosen. Used for errors serde reports at an enclosing table's header.
+    pub fn descendant_key(&self, path: &str, key: &str, expected: &[&str]) -> Option<&str> {
+        let candidates: Vec<&Entry> = self
+            .descendants(path)
             .filter(|e| {
-                parent(&e.path) == Some(path) || (path.is_empty() && !e.path.contains(['.', '[']))
+                e.key.is_some() && parent(&e.path).is_some_and(|p| join_key(p, key) == e.path)
             })
+            .collect();
+        let fits = |c: &&&Entry| {
+            let table = parent(&c.path);
+            self.entries
+                .iter()
+                .filter(|e| e.key.is_some() && parent(&e.path) == table && e.path != c.path)
+                .all(|e| {
+                    expected
+                        .iter()
+                        .any(|x| join_key(table.unwrap_or(""), x) == e.path)
+                })
+        };
+        candidates
+            .iter()
+            .find(fits)
+            .or(candidates.first())
+            .map(|e| e.path.as_str())
+    }
+
+    /// The key path inside table `path` (at any depth) whose value is the string `value` (e.g. the
+    /// `kind` or `shape` key holding an unknown variant name).
+    pub fn descendant_with_string(&self, path: &str, value: &str) -> Option<&str> {
+        self.descendants(path)
             .find(|e| e.string.as_deref() == Some(value))
             .map(|e| e.path.as_str())
+    }
+
+    fn descendants<'a>(&'a self, path: &str) -> impl Iterator<Item = &'a Entry> + 'a {
+        let path = path.to_owned();
+        self.entries.iter().filter(move |e| {
+            path.is_empty()
+                || (e.path.len() > path.len()
+                    && e.path.starts_with(&path)
+                    && matches!(e.path.as_bytes()[path.len()], b'.' | b'['))
+        })
     }
 
     /// 1-based `(line, column)` of byte `offset`; the column counts characters.
@@ -134,6 +168,15 @@ impl SourceMap {
     /// Every key path in the source, in document order (parents before children).
     pub fn paths(&self) -> impl Iterator<Item = &str> {
         self.entries.iter().map(|e| e.path.as_str())
+    }
+
+    /// The key paths that end in a key written in the source (not array elements), in document
+    /// order.
+    pub fn key_paths(&self) -> impl Iterator<Item = &str> {
+        self.entries
+            .iter()
+            .filter(|e| e.key.is_some())
+            .map(|e| e.path.as_str())
     }
 }
 
@@ -298,9 +341,22 @@ mod tests {
         assert_eq!(at("2.0"), Some("route.points[1][0]"));
         assert_eq!(at("[route]"), Some("route"));
         assert_eq!(
-            m.child_with_string("estimators[1]", "x"),
+            m.descendant_with_string("estimators[1]", "x"),
             Some("estimators[1].kind")
         );
+        assert_eq!(m.descendant_key("", "a", &[]), Some("route.points[1][1].a"));
+    }
+
+    #[test]
+    fn nested_keys_are_told_apart_by_their_siblings() {
+        let m =
+            SourceMap::parse("[w]\nkind = \"k\"\nx = 1\n[w.oil]\ndensity = 1\nx = 2\n").unwrap();
+        assert_eq!(
+            m.descendant_key("w", "x", &["density", "viscosity"]),
+            Some("w.oil.x")
+        );
+        assert_eq!(m.descendant_key("w", "x", &["kind", "length"]), Some("w.x"));
+        assert_eq!(m.descendant_key("w", "y", &[]), None);
     }
 
     #[test]
