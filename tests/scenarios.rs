@@ -180,3 +180,96 @@ fn an_unknown_key_in_any_table_of_any_file_is_rejected_by_name() {
         }
     }
 }
+
+/// Builds trial 0 of every scenario and runs it for 2 s of simulated time: the clock advances by
+/// `dt_controls`, the robot moves (but no faster than its speed limit) without hitting anything,
+/// and every configured sensor reports on schedule with plausible values.
+#[test]
+fn every_scenario_builds_and_runs_two_seconds() {
+    use swarmslam_sim::config::RouteConfig;
+    use swarmslam_sim::{LidarSpec, Simulation, StepStatus};
+    const SECONDS: f64 = 2.0;
+    for path in scenario_files() {
+        let name = path.display().to_string();
+        let s = Scenario::load(&path).unwrap();
+        let cfg = s.sim_config();
+        let mut sim = Simulation::new(&cfg, swarmslam_core::trial_seed(s.seed(), 0))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let dt = cfg.timing.dt_controls;
+        let steps = (SECONDS / dt).round() as u64;
+        let start = sim.truth();
+        let (mut scans, mut observations, mut samples, mut collisions) = (0, 0, 0, 0);
+        for k in 0..steps {
+            let status = sim.step(None);
+            assert_eq!(status, StepStatus::Running, "{name}: ended after {k} steps");
+            let f = sim.frame();
+            assert!(
+                (f.t - (k + 1) as f64 * dt).abs() < 1e-9,
+                "{name}: t = {}",
+                f.t
+            );
+            let t = sim.truth();
+            assert!(
+                t.x.is_finite() && t.y.is_finite() && t.theta.is_finite(),
+                "{name}: {t:?}"
+            );
+            collisions += sim.collisions_this_step();
+            if let Some(scan) = &f.lidar {
+                scans += 1;
+                assert_eq!(scan.ranges.len(), scan.layout.beams, "{name}");
+                assert!(
+                    scan.ranges.iter().any(|r| r.is_finite()),
+                    "{name}: a scan without any return"
+                );
+            }
+            if let Some(obs) = &f.landmarks {
+                observations += 1;
+                let max_range = cfg.sensors.landmarks.as_ref().unwrap().max_range;
+                assert!(
+                    obs.z
+                        .iter()
+                        .all(|z| z.range >= 0.0 && z.range < max_range * 1.5),
+                    "{name}"
+                );
+            }
+            if let Some(c) = f.methane {
+                samples += 1;
+                assert!(c.is_finite() && c >= 0.0, "{name}: methane {c}");
+            }
+        }
+        assert!(
+            (sim.time() - SECONDS).abs() < 1e-9,
+            "{name}: time {}",
+            sim.time()
+        );
+        assert_eq!(
+            collisions, 0,
+            "{name}: the robot hit something in the first {SECONDS} s"
+        );
+        let moved = (sim.truth().position() - start.position()).norm();
+        let (v_max, _) = sim.command_limits();
+        if !matches!(cfg.route, RouteConfig::External) {
+            assert!(moved > 0.05, "{name}: moved only {moved} m in {SECONDS} s");
+        }
+        assert!(
+            moved <= 1.5 * v_max * SECONDS,
+            "{name}: moved {moved} m, v_max {v_max} m/s"
+        );
+        let expect =
+            |period: Option<f64>| period.map_or(0, |p| (SECONDS / p + 1e-9).floor() as u64);
+        let lidar = cfg
+            .sensors
+            .lidar
+            .as_ref()
+            .map(|l| LidarSpec::from_config(l, dt).unwrap().dt);
+        assert_eq!(scans, expect(lidar), "{name}: lidar scans");
+        let lm = cfg.sensors.landmarks.as_ref().map(|l| l.dt);
+        assert_eq!(
+            observations,
+            expect(lm),
+            "{name}: landmark observation steps"
+        );
+        let ch4 = cfg.sensors.methane.as_ref().map(|m| m.dt);
+        assert_eq!(samples, expect(ch4), "{name}: methane samples");
+    }
+}

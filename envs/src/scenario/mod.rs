@@ -6,6 +6,7 @@
 mod data_file;
 mod error;
 mod load;
+mod placement;
 mod schema;
 mod source_map;
 mod validate;

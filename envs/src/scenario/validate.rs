@@ -1,6 +1,6 @@
 //! Value checks of a whole scenario, after parsing: the physical sections (delegated to
 //! [`swarmslam_sim::validate::validate`]), the data files, the scenario's own keys, the estimator
-//! entries, and the checks that need the world's geometry.
+//! entries, and the checks that need the world's geometry ([`super::placement`]).
 //!
 //! Validation stops at the first problem, in file order, so that the one message a user sees is
 //! the first thing to fix.
@@ -8,6 +8,7 @@
 use super::ScenarioFile;
 use super::data_file::{PointList, read_points};
 use super::load::sim_config;
+use super::placement::check_placement;
 use std::collections::BTreeSet;
 use swarmslam_estimators::EstimatorError;
 use swarmslam_sim::SimError;
@@ -56,6 +57,7 @@ pub(crate) fn validate(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
     scenario_keys(file, name)?;
     swarmslam_sim::validate::validate(&sim_config(file))?;
     data_files(file)?;
+    check_placement(&sim_config(file))?;
     estimators(file)?;
     evaluation(file)
 }
