@@ -35,9 +35,9 @@ pub struct ComparisonRow {
     pub optimum: Option<f64>,
     /// Mean objective evaluations per run.
     pub evaluations_per_run: f64,
-    /// Mean wall-clock time per run [s]: `start` plus all iterations, evaluations included.
+    /// Mean wall-clock time per run, in seconds: `start` plus all iterations, evaluations included.
     pub mean_time_s: f64,
-    /// Sample standard deviation of the time per run [s].
+    /// Sample standard deviation of the time per run, in seconds.
     pub std_time_s: f64,
 }
 
