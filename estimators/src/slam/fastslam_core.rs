@@ -1,5 +1,11 @@
 //! The particle machinery shared by `fastslam1` and `fastslam2`: particles with shared maps,
 //! prediction, data association, weights, reporting (§1.7) and resampling (§1.6).
+//!
+//! Allocation: every per-scan buffer (associations, candidate pairs, FastSLAM 2.0's stacked
+//! innovation) lives in one [`Scratch`] reused for all particles, and resampling writes into a
+//! second particle vector that is swapped in, so steady-state steps allocate nothing except the
+//! landmark-tree nodes that a write must copy because another particle still shares them
+//! (`O(log M)` small nodes per updated landmark; unshared nodes are mutated in place).
 
 use super::association::{
     Association, AssociationScratch, KnownIds, UnknownAssociation, associate_unknown,

@@ -52,7 +52,7 @@ impl Chol2 {
 
     /// `ln det S`.
     pub fn ln_det(&self) -> Real {
-        2.0 * (self.l11.ln() + self.l22.ln())
+        2.0 * (self.l11 * self.l22).ln()
     }
 
     /// Solves `L y = v`.
