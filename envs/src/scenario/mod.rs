@@ -9,6 +9,8 @@ mod load;
 mod placement;
 mod schema;
 mod source_map;
+#[cfg(test)]
+mod tests;
 mod validate;
 
 pub use error::{Origin, ScenarioError};

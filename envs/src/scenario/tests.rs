@@ -1,0 +1,240 @@
+//! Loader tests: each kind of bad input gives one message with the file, line:column and key path.
+
+use super::{Scenario, ScenarioError};
+
+/// A small valid scenario; line numbers below refer to it.
+const BASE: &str = r#"schema_version = 1
+trials = 2
+
+[timing]
+dt_controls = 0.1
+
+[start]
+position = [2.5, 2.5]
+
+[world]
+kind = "pipeline_district"
+
+[robot]
+kind = "quadruped"
+
+[route]
+kind = "waypoints"
+points = [[2.5, 2.5], [17.5, 2.5]]
+
+[sensors.lidar]
+sigma0 = 0.01
+beams = 90
+
+[[estimators]]
+kind = "dead_reckoning"
+"#;
+
+fn load(text: &str) -> Result<Scenario, ScenarioError> {
+    Scenario::from_str(text, "scenarios/t.toml")
+}
+
+fn message(text: &str) -> String {
+    let e = load(text).expect_err("should be rejected");
+    let m = e.to_string();
+    assert!(!m.contains('\n'), "not one line: {m}");
+    m
+}
+
+#[test]
+fn the_base_scenario_is_valid_and_named_after_its_file() {
+    let s = load(BASE).unwrap();
+    assert_eq!(s.name(), "t");
+    assert_eq!(s.trials(), 2);
+    assert_eq!(s.sim_config().sensors.lidar.unwrap().beams, Some(90));
+}
+
+#[test]
+fn syntax_errors_give_line_and_column() {
+    let m = message(&BASE.replace("trials = 2", "trials = "));
+    assert!(
+        m.starts_with("scenarios/t.toml:2:10: TOML syntax error: "),
+        "{m}"
+    );
+}
+
+#[test]
+fn unknown_keys_are_named_and_located_even_inside_tagged_tables() {
+    let m = message(&BASE.replace("kind = \"quadruped\"", "kind = \"quadruped\"\nsped = 0.5"));
+    assert!(
+        m.starts_with("scenarios/t.toml:15:1: robot.sped: unknown field `sped`, expected one of"),
+        "{m}"
+    );
+    let m = message(&BASE.replace("beams = 90", "beamz = 90"));
+    assert!(
+        m.starts_with("scenarios/t.toml:22:1: sensors.lidar.beamz: unknown field `beamz`"),
+        "{m}"
+    );
+    let m = message(&BASE.replace("trials = 2", "trails = 2"));
+    assert!(
+        m.starts_with("scenarios/t.toml:2:1: trails: unknown field `trails`"),
+        "{m}"
+    );
+    let m = message(&format!("{BASE}particles = 10\n"));
+    assert!(
+        m.starts_with("scenarios/t.toml:26:1: estimators[0].particles: unknown field `particles`"),
+        "{m}"
+    );
+    let m = message(&BASE.replace("kind = \"waypoints\"", "kind = \"external\"\nspeed = 1.0"));
+    assert!(
+        m.starts_with("scenarios/t.toml:18:1: route.speed: unknown field `speed`"),
+        "{m}"
+    );
+}
+
+#[test]
+fn unknown_variants_point_at_the_kind() {
+    let m = message(&BASE.replace("\"dead_reckoning\"", "\"dead_reckonin\""));
+    assert!(
+        m.starts_with("scenarios/t.toml:25:8: estimators[0].kind: unknown variant `dead_reckonin`"),
+        "{m}"
+    );
+    let m = message(&BASE.replace("\"quadruped\"", "\"quadrupd\""));
+    assert!(
+        m.starts_with("scenarios/t.toml:14:8: robot.kind: unknown variant `quadrupd`"),
+        "{m}"
+    );
+}
+
+#[test]
+fn wrong_types_name_the_value() {
+    let m = message(&BASE.replace("trials = 2", "trials = \"2\""));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:2:10: trials: invalid type: string \"2\", expected u32"
+    );
+    let m = message(&BASE.replace("beams = 90", "beams = 9.5"));
+    assert!(
+        m.starts_with("scenarios/t.toml:22:9: sensors.lidar.beams: invalid type"),
+        "{m}"
+    );
+}
+
+#[test]
+fn non_finite_numbers_anywhere_are_rejected_by_field() {
+    let m = message(&BASE.replace("sigma0 = 0.01", "sigma0 = nan"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:21:10: sensors.lidar.sigma0: must be a finite number, got nan"
+    );
+    let m = message(&BASE.replace("[17.5, 2.5]]", "[17.5, -inf]]"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:18:30: route.points[1][1]: must be a finite number, got -inf"
+    );
+}
+
+#[test]
+fn out_of_range_values_are_located_at_their_value() {
+    let m = message(&BASE.replace("sigma0 = 0.01", "sigma0 = -0.1"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:21:10: sensors.lidar.sigma0: must be ≥ 0, got -0.1"
+    );
+    let m = message(&BASE.replace("trials = 2", "trials = 1000000000"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:2:10: trials: must be between 1 and 100000, got 1000000000"
+    );
+    let m = message(&BASE.replace("beams = 90", "beams = 1000000000"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:22:9: sensors.lidar.beams: must be between 1 and 100000, got 1000000000"
+    );
+}
+
+#[test]
+fn defaults_that_clash_are_located_at_the_enclosing_table() {
+    // The lidar's default period (0.1 s) is not a multiple of a 0.3 s control step.
+    let m = message(&BASE.replace("dt_controls = 0.1", "dt_controls = 0.3\nphysics_hz = 10.0"));
+    assert!(
+        m.starts_with("scenarios/t.toml:21:1: sensors.lidar.dt: "),
+        "{m}"
+    );
+}
+
+#[test]
+fn placement_errors_name_the_point() {
+    let m = message(&BASE.replace("[17.5, 2.5]]", "[25.0, 2.5]]"));
+    assert!(
+        m.starts_with("scenarios/t.toml:18:23: route.points[1]: (25, 2.5) is outside the world"),
+        "{m}"
+    );
+    let m = message(&BASE.replace("position = [2.5, 2.5]", "position = [6.25, 6.25]"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:8:12: start.position: (6.25, 6.25) is inside the building"
+    );
+    // On the perimeter fence's line.
+    let m = message(&BASE.replace("position = [2.5, 2.5]", "position = [0.2, 2.5]"));
+    assert!(
+        m.starts_with(
+            "scenarios/t.toml:8:12: start.position: (0.2, 2.5) is 0.200 m from the perimeter fence"
+        ),
+        "{m}"
+    );
+}
+
+#[test]
+fn estimator_entries_are_checked_by_index() {
+    let two = format!("{BASE}\n[[estimators]]\nkind = \"dead_reckoning\"\n");
+    let m = message(&two);
+    assert!(m.starts_with("scenarios/t.toml:28:8: estimators[1].kind: estimator id \"dead_reckoning\" is used twice"), "{m}");
+    let m = message(&format!(
+        "{BASE}\n[[estimators]]\nkind = \"fastslam1\"\nparticles = 0\n"
+    ));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:29:13: estimators[1].particles: must be at least 1"
+    );
+    let m = message(&format!(
+        "{BASE}\n[[estimators]]\nkind = \"fastslam1\"\nparticles = 1000000000\n"
+    ));
+    assert!(
+        m.starts_with(
+            "scenarios/t.toml:29:13: estimators[1].particles: 1000000000 particles exceed"
+        ),
+        "{m}"
+    );
+}
+
+#[test]
+fn schema_version_is_checked_first() {
+    let m = message(&BASE.replace("schema_version = 1", "schema_version = 2"));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:1:18: schema_version: this build reads version 1, got 2"
+    );
+    let m = message(&BASE.replace("schema_version = 1", ""));
+    assert!(
+        m.starts_with("scenarios/t.toml: schema_version: missing"),
+        "{m}"
+    );
+}
+
+#[test]
+fn missing_files_and_data_files_are_reported() {
+    let e = Scenario::load("/nonexistent/x.toml").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "cannot read /nonexistent/x.toml: No such file or directory"
+    );
+    let field = BASE.replace(
+        "kind = \"pipeline_district\"",
+        "kind = \"landmark_field\"\nlandmarks_file = \"nope.toml\"",
+    );
+    let m = message(&field);
+    assert!(
+        m.starts_with("scenarios/t.toml:12:18: world.landmarks_file: data file "),
+        "{m}"
+    );
+    assert!(
+        m.ends_with("scenarios/nope.toml: No such file or directory"),
+        "{m}"
+    );
+}
