@@ -3,10 +3,9 @@
 //! The score of a final map pairs the true landmarks seen at least once with the estimated ones,
 //! then reports `Σ ‖m̂ − m‖²` over the pairs and the map counts (matched, missed, spurious). How the
 //! pairs are found is a [`LandmarkAssociation`]: [`AssociateById`] for estimators that know the
-//! true ids; an assignment solver for unknown ids plugs in through the same trait and through
-//! [`association_for`].
+//! true ids, [`AssociateHungarian`] (gated assignment) otherwise; [`association_for`] picks one.
 
-use super::SquaredErrorSum;
+use super::{AssociateHungarian, SquaredErrorSum};
 use swarmslam_core::{LandmarkEstimate, Point2, Real};
 
 /// A true landmark that the robot observed at least once during the trial.
@@ -61,20 +60,17 @@ impl LandmarkAssociation for AssociateById {
     }
 }
 
-/// The association the metrics use for a map: by id when every estimate carries one, else `None`.
-///
-/// `None` means "no association available", and the landmark RMSE is then not reported. Maps
-/// without ids need the gated Hungarian assignment of §1.10 (gate `d_gate`, metres), which plugs in
-/// here.
+/// The association the metrics use for a map (§1.10): by id when every estimate carries one
+/// (known data association), else the gated Hungarian assignment with gate `d_gate` metres.
 pub fn association_for(
     estimates: &[LandmarkEstimate],
     d_gate: Real,
-) -> Option<Box<dyn LandmarkAssociation>> {
-    let _ = d_gate; // Used by the unknown-id assignment.
-    estimates
-        .iter()
-        .all(|l| l.id.is_some())
-        .then(|| Box::new(AssociateById) as Box<dyn LandmarkAssociation>)
+) -> Box<dyn LandmarkAssociation> {
+    if estimates.iter().all(|l| l.id.is_some()) {
+        Box::new(AssociateById)
+    } else {
+        Box::new(AssociateHungarian::new(d_gate))
+    }
 }
 
 /// The score of one estimated map against the seen true landmarks.
@@ -156,8 +152,16 @@ mod tests {
 
     #[test]
     fn association_by_id_only_when_every_estimate_has_an_id() {
-        assert!(association_for(&[est(Some(0), 0.0, 0.0)], 3.0).is_some());
-        assert!(association_for(&[est(Some(0), 0.0, 0.0), est(None, 1.0, 0.0)], 3.0).is_none());
+        // Estimate 0 carries the id of the far landmark: by id it pairs with it (error 10 m);
+        // once an estimate lacks an id, the gated assignment pairs both by distance instead.
+        let truth = [seen(0, 10.0, 0.0), seen(1, 0.0, 0.0)];
+        let with_ids = [est(Some(0), 0.0, 0.0), est(Some(1), 10.0, 0.0)];
+        let s = score_map(&truth, &with_ids, association_for(&with_ids, 3.0).as_ref());
+        assert_relative_eq!(s.rmse().unwrap(), 10.0, epsilon = 1e-12);
+        let mixed = [est(Some(0), 0.0, 0.1), est(None, 10.0, 0.0)];
+        let s = score_map(&truth, &mixed, association_for(&mixed, 3.0).as_ref());
+        assert_eq!((s.matched(), s.missed, s.spurious), (2, 0, 0));
+        assert_relative_eq!(s.rmse().unwrap(), 0.005f64.sqrt(), epsilon = 1e-12);
     }
 
     #[test]

@@ -1,0 +1,16 @@
+//! The files a run writes: `summary.json`, `errors.csv`, `report.svg` and per-trial TUM
+//! trajectories (`evo_ape tum truth.tum <id>.tum` reproduces the trial's position RMSE).
+
+mod error;
+mod errors_csv;
+mod report;
+mod tum;
+mod write;
+
+pub use error::OutputError;
+pub use errors_csv::{ERRORS_CSV_HEADER, errors_csv};
+pub use report::{ErrorBand, TRUTH_COLOUR, estimator_colour, hex, render_report};
+pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};
+pub use write::{
+    WrittenOutputs, check_estimator_ids, render_outputs, trial_dir_name, write_outputs,
+};

@@ -1,0 +1,50 @@
+//! [`RunError`]: why a run failed.
+
+use crate::scenario::ScenarioError;
+use swarmslam_estimators::EstimatorError;
+use swarmslam_sim::SimError;
+use thiserror::Error;
+
+/// Why [`crate::runner::run_scenario`] failed. Every variant displays as one line.
+#[derive(Debug, Error)]
+pub enum RunError {
+    /// An override in [`crate::runner::RunOptions`] makes the scenario invalid.
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    /// A [`crate::runner::RunOptions`] value is out of range.
+    #[error("{option}: {message}")]
+    Option {
+        /// The option, e.g. `threads`.
+        option: &'static str,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The simulation of a trial could not be built.
+    #[error("trial {trial}: {source}")]
+    Simulation {
+        /// Trial index.
+        trial: u32,
+        /// The simulator's error.
+        #[source]
+        source: SimError,
+    },
+    /// An estimator could not be built for a trial.
+    #[error("trial {trial}: estimator `{id}`: {source}")]
+    Estimator {
+        /// Trial index.
+        trial: u32,
+        /// Estimator id.
+        id: String,
+        /// The estimator's error.
+        #[source]
+        source: EstimatorError,
+    },
+    /// The worker thread pool could not be created.
+    #[error("cannot start {threads} worker threads: {message}")]
+    ThreadPool {
+        /// Requested thread count.
+        threads: usize,
+        /// The underlying error.
+        message: String,
+    },
+}

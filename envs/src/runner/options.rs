@@ -1,0 +1,54 @@
+//! [`RunOptions`]: what a caller may change about a run without editing the scenario file.
+
+use std::fmt;
+use std::sync::Arc;
+
+/// Called once per finished trial with `(trials done, trials in the run)`, from a worker thread.
+pub type ProgressFn = Arc<dyn Fn(usize, usize) + Send + Sync>;
+
+/// Which trials keep their per-control-step tracks (truth and every estimator's pose after each
+/// control step, for plots). The evaluation steps are always kept for every trial.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ControlTracks {
+    /// No trial: the least memory.
+    None,
+    /// Trial 0 only: what `report.svg` draws (default).
+    #[default]
+    FirstTrial,
+    /// Every trial (for callers that plot all of them).
+    All,
+}
+
+/// Overrides and execution settings of [`crate::runner::run_scenario`].
+///
+/// Every field defaults to "as the scenario says" / "rayon's current pool".
+#[derive(Clone, Default)]
+pub struct RunOptions {
+    /// Number of trials instead of the scenario's `trials`.
+    pub trials: Option<u32>,
+    /// Base seed instead of the scenario's `seed`; trial m uses `seed + m`.
+    pub seed: Option<u64>,
+    /// Time limit of each trial instead of `timing.max_time`, seconds.
+    pub max_time_override: Option<f64>,
+    /// Worker threads. `None`: rayon's current pool (the global one, or the one a caller
+    /// `install`ed); `Some(1)`: serially in the calling thread; `Some(n)`: a new pool of `n` threads.
+    /// Results are identical whatever the choice.
+    pub threads: Option<usize>,
+    /// Which trials keep per-control-step tracks.
+    pub control_tracks: ControlTracks,
+    /// Progress callback (e.g. a progress bar), called after each trial.
+    pub progress: Option<ProgressFn>,
+}
+
+impl fmt::Debug for RunOptions {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("RunOptions")
+            .field("trials", &self.trials)
+            .field("seed", &self.seed)
+            .field("max_time_override", &self.max_time_override)
+            .field("threads", &self.threads)
+            .field("control_tracks", &self.control_tracks)
+            .field("progress", &self.progress.as_ref().map(|_| "callback"))
+            .finish()
+    }
+}

@@ -1,0 +1,47 @@
+//! What one trial leaves behind: truth and every estimator's estimates at the evaluation steps,
+//! optional per-control-step tracks, final maps, landmarks seen, and timings.
+
+use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, Real};
+use swarmslam_estimators::metrics::SeenLandmark;
+
+/// One estimator's record of one trial. Index `k` of [`Self::eval`] belongs to
+/// [`TrialRecord::eval_t`]`[k]`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EstimatorTrack {
+    /// The reported estimate (mean and covariance) at each evaluation step, after that step's update.
+    pub eval: Vec<PoseEstimate>,
+    /// The estimated pose at the start (t = 0) and after every control step, when the trial keeps
+    /// control tracks (else empty); index `i` belongs to [`TrialRecord::control_t`]`[i]`.
+    pub control: Vec<Pose2>,
+    /// The map at the end of the trial (empty for pure localisers).
+    pub landmarks: Vec<LandmarkEstimate>,
+    /// Wall-clock time spent inside the estimator's `step` calls, microseconds (monotonic clock).
+    pub step_time_us: Real,
+    /// Number of `step` calls (control steps).
+    pub steps: usize,
+}
+
+/// The record of one trial of a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TrialRecord {
+    /// Trial index m.
+    pub trial: u32,
+    /// Its seed s_m = base seed + m (ALGORITHMS.md §1.2).
+    pub seed: u64,
+    /// Times of the evaluation steps, seconds (end of the control step).
+    pub eval_t: Vec<Real>,
+    /// True sensor pose at each evaluation step.
+    pub eval_truth: Vec<Pose2>,
+    /// Times of the control-track samples (0, then the end of each control step), when kept.
+    pub control_t: Vec<Real>,
+    /// True pose at each control-track sample, when kept.
+    pub control_truth: Vec<Pose2>,
+    /// One track per estimator, in scenario order.
+    pub estimators: Vec<EstimatorTrack>,
+    /// The true landmarks observed at least once (by the landmark detector), sorted by id.
+    pub seen_landmarks: Vec<SeenLandmark>,
+    /// Control steps simulated.
+    pub steps: u64,
+    /// True if the trial ended because the route was complete (false: time limit).
+    pub route_complete: bool,
+}

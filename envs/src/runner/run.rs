@@ -1,0 +1,115 @@
+//! [`run_scenario`]: every trial of a scenario, in parallel, collected in trial order.
+
+use super::trial::{TrialPlan, run_trial};
+use super::{RunError, RunOptions, RunResult, TrialRecord};
+use crate::scenario::{MAX_TRIALS, Scenario};
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use swarmslam_sim::WorldLayout;
+
+/// Runs the scenario's trials (trial m with seed `s_m = seed + m`) and returns their records.
+///
+/// Trials run in parallel on rayon (see [`RunOptions::threads`]); each trial is single-threaded
+/// and depends only on its seed, and results are collected in trial order, so the result is the
+/// same for every thread count (timings aside). Nothing is written to disk.
+///
+/// ```no_run
+/// use swarmslam_envs::runner::{RunOptions, run_scenario};
+/// use swarmslam_envs::scenario::Scenario;
+/// let scenario = Scenario::load("scenarios/default.toml").unwrap();
+/// let result = run_scenario(&scenario, RunOptions { trials: Some(2), ..Default::default() }).unwrap();
+/// println!("{}", result.summary_json());
+/// ```
+///
+/// # Errors
+/// [`RunError::Scenario`] if an override makes the scenario invalid, [`RunError::Option`] for a
+/// bad thread count, [`RunError::Simulation`] / [`RunError::Estimator`] if a trial cannot be
+/// built (the lowest failing trial is reported), [`RunError::ThreadPool`].
+pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResult, RunError> {
+    let scenario = apply_overrides(scenario, &options)?;
+    let sim = scenario.sim_config();
+    let plan = TrialPlan {
+        sim: &sim,
+        estimators: scenario.estimators(),
+        seed: scenario.seed(),
+        control_tracks: options.control_tracks,
+    };
+    let trials = scenario.trials();
+    let done = AtomicUsize::new(0);
+    let total = trials as usize;
+    let one = |m: u32| {
+        let r = run_trial(&plan, m);
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(progress) = &options.progress {
+            progress(n, total);
+        }
+        r
+    };
+    let results: Vec<Result<(TrialRecord, Option<WorldLayout>), RunError>> = match options.threads {
+        Some(0) => {
+            return Err(RunError::Option {
+                option: "threads",
+                message: "must be at least 1".to_owned(),
+            });
+        }
+        Some(1) => (0..trials).map(one).collect(),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| RunError::ThreadPool {
+                threads: n,
+                message: e.to_string(),
+            })?
+            .install(|| (0..trials).into_par_iter().map(one).collect()),
+        None => (0..trials).into_par_iter().map(one).collect(),
+    };
+    let mut records = Vec::with_capacity(results.len());
+    let mut world = None;
+    for r in results {
+        let (record, layout) = r?;
+        world = world.or(layout);
+        records.push(record);
+    }
+    Ok(RunResult::new(
+        &scenario,
+        records,
+        world.unwrap_or_default(),
+    ))
+}
+
+/// The scenario with the run's overrides applied and re-validated (so an override such as a
+/// time limit shorter than a scripted event is reported like a bad value in the file).
+fn apply_overrides(scenario: &Scenario, options: &RunOptions) -> Result<Scenario, RunError> {
+    if let Some(trials) = options.trials
+        && !(1..=MAX_TRIALS).contains(&trials)
+    {
+        return Err(RunError::Option {
+            option: "trials",
+            message: format!("must be between 1 and {MAX_TRIALS}, got {trials}"),
+        });
+    }
+    if let Some(t) = options.max_time_override
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(RunError::Option {
+            option: "max_time",
+            message: format!("must be a positive number of seconds, got {t}"),
+        });
+    }
+    if options.trials.is_none() && options.seed.is_none() && options.max_time_override.is_none() {
+        return Ok(scenario.clone());
+    }
+    let mut file = scenario.file().clone();
+    if let Some(trials) = options.trials {
+        file.trials = trials;
+    }
+    if let Some(seed) = options.seed {
+        file.seed = seed;
+    }
+    if let Some(t) = options.max_time_override {
+        file.timing.max_time = t;
+    }
+    // Keep the name the scenario was loaded with (it may be the file stem).
+    file.name = Some(scenario.name().to_owned());
+    Ok(Scenario::from_file(file, scenario.path())?)
+}

@@ -1,0 +1,218 @@
+//! [`RunSummary`]: the per-estimator metric summaries of a run (the `summary.json` file).
+
+use super::RunResult;
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum, association_for, score_map};
+
+/// The summary of a run: `scenario`, `seed`, `trials`, and per estimator id its
+/// `position_rmse_m`, `heading_rmse_deg`, `landmark_rmse_m` (when it returns a map) and
+/// `time_per_step_us`, each a [`MetricSummary`] (`pooled`, `mean`, `std`, `per_trial`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Base seed.
+    pub seed: u64,
+    /// Number of trials.
+    pub trials: u32,
+    /// Per estimator, in scenario order (serialised as a JSON object keyed by id).
+    #[serde(serialize_with = "ordered_map")]
+    pub estimators: Vec<(String, EstimatorSummary)>,
+}
+
+/// The metrics of one estimator over the trials of a run (ALGORITHMS.md §1.10).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EstimatorSummary {
+    /// Position RMSE over the evaluation steps, metres.
+    pub position_rmse_m: MetricSummary,
+    /// Wrapped heading RMSE over the evaluation steps, degrees.
+    pub heading_rmse_deg: MetricSummary,
+    /// RMSE of the final map over the matched pairs, metres (by id, or by the gated Hungarian
+    /// assignment for maps without ids: [`association_for`]); present when the estimator returned
+    /// landmarks in some trial, `null` for a trial where nothing matched.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landmark_rmse_m: Option<MetricSummary>,
+    /// Wall-clock time inside the estimator's `step`, microseconds per control step. The pooled
+    /// value is total time over total steps. Not reproducible: it depends on the machine and load.
+    pub time_per_step_us: MetricSummary,
+}
+
+impl RunSummary {
+    /// Computes the summary of `result`.
+    pub fn of(result: &RunResult) -> Self {
+        let estimators = result
+            .estimator_ids
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (id.clone(), EstimatorSummary::of(result, i)))
+            .collect();
+        Self {
+            scenario: result.scenario.clone(),
+            seed: result.seed,
+            trials: u32::try_from(result.trials.len()).unwrap_or(u32::MAX),
+            estimators,
+        }
+    }
+
+    /// Pretty-printed JSON with a final newline.
+    pub fn to_json(&self) -> String {
+        // Serialising plain structs of strings, integers and `Option<f64>` cannot fail.
+        let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
+        s.push('\n');
+        s
+    }
+
+    /// The summary of estimator `id`, if the run has it.
+    pub fn estimator(&self, id: &str) -> Option<&EstimatorSummary> {
+        self.estimators
+            .iter()
+            .find(|(k, _)| k == id)
+            .map(|(_, s)| s)
+    }
+}
+
+impl EstimatorSummary {
+    /// The summary of the estimator at index `i` of `result.estimator_ids`.
+    fn of(result: &RunResult, i: usize) -> Self {
+        let position: Vec<SquaredErrorSum> = result
+            .trials
+            .iter()
+            .map(|t| t.position_errors(i).collect())
+            .collect();
+        let heading: Vec<SquaredErrorSum> = result
+            .trials
+            .iter()
+            .map(|t| t.heading_errors_deg(i).collect())
+            .collect();
+        let time: Vec<(f64, usize)> = result
+            .trials
+            .iter()
+            .map(|t| (t.estimators[i].step_time_us, t.estimators[i].steps))
+            .collect();
+        let has_map = result
+            .trials
+            .iter()
+            .any(|t| !t.estimators[i].landmarks.is_empty());
+        let landmark_rmse_m = has_map.then(|| {
+            let per_trial: Vec<SquaredErrorSum> = result
+                .trials
+                .iter()
+                .map(|t| {
+                    let map = &t.estimators[i].landmarks;
+                    let association = association_for(map, result.d_gate);
+                    score_map(&t.seen_landmarks, map, association.as_ref()).squared_error
+                })
+                .collect();
+            MetricSummary::from_squared_errors(&per_trial)
+        });
+        Self {
+            position_rmse_m: MetricSummary::from_squared_errors(&position),
+            heading_rmse_deg: MetricSummary::from_squared_errors(&heading),
+            landmark_rmse_m,
+            time_per_step_us: MetricSummary::from_sums(&time),
+        }
+    }
+}
+
+/// Serialises `(key, value)` pairs as a JSON object, keeping their order.
+fn ordered_map<S: Serializer>(
+    entries: &[(String, EstimatorSummary)],
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    let mut map = serializer.serialize_map(Some(entries.len()))?;
+    for (k, v) in entries {
+        map.serialize_entry(k, v)?;
+    }
+    map.end()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::synthetic::synthetic_result;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn summary_of_known_errors() {
+        let s = synthetic_result().summary();
+        assert_eq!((s.scenario.as_str(), s.seed, s.trials), ("synthetic", 7, 2));
+        let dr = s.estimator("dr").unwrap();
+        let p = &dr.position_rmse_m;
+        assert_relative_eq!(p.per_trial[0].unwrap(), 0.5, epsilon = 1e-12);
+        assert_relative_eq!(p.per_trial[1].unwrap(), 1.0, epsilon = 1e-12);
+        assert_relative_eq!(p.pooled.unwrap(), 0.625f64.sqrt(), epsilon = 1e-12);
+        assert_relative_eq!(p.mean.unwrap(), 0.75, epsilon = 1e-12);
+        assert_relative_eq!(p.std.unwrap(), 0.5 / 2f64.sqrt(), epsilon = 1e-12);
+        assert_relative_eq!(dr.heading_rmse_deg.pooled.unwrap(), 2.0, epsilon = 1e-9);
+        assert!(dr.landmark_rmse_m.is_none());
+        assert_relative_eq!(dr.time_per_step_us.pooled.unwrap(), 10.0, epsilon = 1e-12);
+
+        let slam = s.estimator("slam").unwrap();
+        assert_eq!(slam.position_rmse_m.per_trial[0], Some(0.0));
+        assert_relative_eq!(
+            slam.position_rmse_m.pooled.unwrap(),
+            0.005f64.sqrt(),
+            epsilon = 1e-12
+        );
+        assert_relative_eq!(
+            slam.heading_rmse_deg.pooled.unwrap(),
+            0.5f64.sqrt(),
+            epsilon = 1e-9
+        );
+        let lm = slam.landmark_rmse_m.as_ref().unwrap();
+        assert_relative_eq!(lm.pooled.unwrap(), 0.125f64.sqrt(), epsilon = 1e-12);
+        assert_relative_eq!(lm.per_trial[1].unwrap(), 0.125f64.sqrt(), epsilon = 1e-12);
+        let t = &slam.time_per_step_us;
+        assert_eq!(t.per_trial, vec![Some(100.0), Some(200.0)]);
+        assert_relative_eq!(t.pooled.unwrap(), 150.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn json_keeps_scenario_order_and_omits_absent_maps() {
+        let json = synthetic_result().summary_json();
+        assert!(json.ends_with("}\n"));
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(v["scenario"], "synthetic");
+        assert_eq!(v["trials"], 2);
+        let est = v["estimators"].as_object().unwrap();
+        assert!(json.find("\"dr\"").unwrap() < json.find("\"slam\"").unwrap());
+        assert!(est["dr"].get("landmark_rmse_m").is_none());
+        for key in [
+            "position_rmse_m",
+            "heading_rmse_deg",
+            "landmark_rmse_m",
+            "time_per_step_us",
+        ] {
+            let m = &est["slam"][key];
+            for field in ["pooled", "mean", "std"] {
+                assert!(m[field].is_number(), "{key}.{field}: {m}");
+            }
+            assert_eq!(m["per_trial"].as_array().unwrap().len(), 2);
+        }
+    }
+
+    #[test]
+    fn a_map_without_ids_is_scored_by_gated_assignment() {
+        let mut r = synthetic_result();
+        for t in &mut r.trials {
+            t.estimators[1].landmarks[0].id = None;
+        }
+        let landmarks = |r: &super::RunResult| {
+            let s = r.summary();
+            s.estimator("slam")
+                .unwrap()
+                .landmark_rmse_m
+                .clone()
+                .unwrap()
+        };
+        // Both estimates lie within the 3 m gate of their landmark: the same score as by id.
+        assert_relative_eq!(
+            landmarks(&r).pooled.unwrap(),
+            0.125f64.sqrt(),
+            epsilon = 1e-12
+        );
+        // With a 0.4 m gate the 0.5 m-off estimate is unmatched; the exact one remains.
+        r.d_gate = 0.4;
+        assert_eq!(landmarks(&r).per_trial, vec![Some(0.0), Some(0.0)]);
+    }
+}

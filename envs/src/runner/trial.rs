@@ -1,0 +1,181 @@
+//! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
+
+use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord};
+use std::time::{Duration, Instant};
+use swarmslam_core::{TrueIds, trial_seed};
+use swarmslam_estimators::metrics::SeenLandmark;
+use swarmslam_estimators::{
+    ControlNoise, Estimator, EstimatorConfig, EstimatorContext, LandmarkSensorSpec,
+};
+use swarmslam_sim::config::SimConfig;
+use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
+
+/// What every trial of a run shares.
+pub(crate) struct TrialPlan<'a> {
+    /// The physical side, overrides applied.
+    pub sim: &'a SimConfig,
+    /// The estimators to compare, in scenario order.
+    pub estimators: &'a [EstimatorConfig],
+    /// Base seed.
+    pub seed: u64,
+    /// Which trials keep per-control-step tracks.
+    pub control_tracks: ControlTracks,
+}
+
+impl TrialPlan<'_> {
+    /// True if the scenario carries a sensor estimators correct with (landmarks or lidar): then the
+    /// evaluation steps are the observation steps (D12), else every control step.
+    fn has_observation_sensor(&self) -> bool {
+        self.sim.sensors.landmarks.is_some() || self.sim.sensors.lidar.is_some()
+    }
+
+    fn keeps_control_track(&self, trial: u32) -> bool {
+        match self.control_tracks {
+            ControlTracks::None => false,
+            ControlTracks::FirstTrial => trial == 0,
+            ControlTracks::All => true,
+        }
+    }
+}
+
+/// Runs trial `trial` with seed `trial_seed(plan.seed, trial)` to its end; trial 0 also returns
+/// its world layout (for drawing).
+///
+/// Single-threaded: the estimators are stepped one after the other on the simulation's frame,
+/// and only their `step` calls are timed (ALGORITHMS.md §4, "Timing").
+pub(crate) fn run_trial(
+    plan: &TrialPlan<'_>,
+    trial: u32,
+) -> Result<(TrialRecord, Option<WorldLayout>), RunError> {
+    let seed = trial_seed(plan.seed, u64::from(trial));
+    let mut sim =
+        Simulation::new(plan.sim, seed).map_err(|source| RunError::Simulation { trial, source })?;
+    let mut estimators = build_estimators(plan, &sim, seed, trial)?;
+    let keep_control = plan.keeps_control_track(trial);
+    let eval_every_step = !plan.has_observation_sensor();
+    let n_landmarks = sim.world().layout.landmarks.len();
+
+    let mut record = TrialRecord {
+        trial,
+        seed,
+        estimators: vec![EstimatorTrack::default(); estimators.len()],
+        ..TrialRecord::default()
+    };
+    let mut time_in_step = vec![Duration::ZERO; estimators.len()];
+    let mut seen = vec![false; n_landmarks];
+    if keep_control {
+        record.control_t.push(0.0);
+        record.control_truth.push(sim.truth());
+        for (est, track) in estimators.iter().zip(&mut record.estimators) {
+            track.control.push(est.pose().pose);
+        }
+    }
+
+    let mut status = StepStatus::Running;
+    while !sim.is_done() {
+        status = sim.step(None);
+        let frame = sim.frame();
+        for (est, spent) in estimators.iter_mut().zip(&mut time_in_step) {
+            let start = Instant::now();
+            est.step(frame);
+            *spent += start.elapsed();
+        }
+        if let Some(obs) = &frame.landmarks {
+            for &id in obs.ids.for_known_association() {
+                if id != TrueIds::CLUTTER
+                    && let Some(s) = seen.get_mut(id as usize)
+                {
+                    *s = true;
+                }
+            }
+        }
+        let truth = sim.truth();
+        if eval_every_step || frame.has_observation() {
+            record.eval_t.push(frame.t);
+            record.eval_truth.push(truth);
+            for (est, track) in estimators.iter().zip(&mut record.estimators) {
+                track.eval.push(est.pose());
+            }
+        }
+        if keep_control {
+            record.control_t.push(frame.t);
+            record.control_truth.push(truth);
+            for (est, track) in estimators.iter().zip(&mut record.estimators) {
+                track.control.push(est.pose().pose);
+            }
+        }
+        record.steps += 1;
+    }
+
+    record.route_complete = status == StepStatus::RouteComplete;
+    for ((est, track), spent) in estimators
+        .iter()
+        .zip(&mut record.estimators)
+        .zip(time_in_step)
+    {
+        track.landmarks = est.landmarks();
+        track.step_time_us = spent.as_secs_f64() * 1e6;
+        track.steps = usize::try_from(record.steps).unwrap_or(usize::MAX);
+    }
+    record.seen_landmarks = sim
+        .world()
+        .layout
+        .landmarks
+        .iter()
+        .filter(|l| seen.get(l.id as usize).copied().unwrap_or(false))
+        .map(|l| SeenLandmark {
+            id: l.id,
+            position: l.position,
+        })
+        .collect();
+    record.seen_landmarks.sort_by_key(|l| l.id);
+    let layout = (trial == 0).then(|| sim.world().layout.clone());
+    Ok((record, layout))
+}
+
+/// Builds every estimator with a context filled from the simulation (the same for all but `id`).
+fn build_estimators(
+    plan: &TrialPlan<'_>,
+    sim: &Simulation,
+    seed: u64,
+    trial: u32,
+) -> Result<Vec<Box<dyn Estimator>>, RunError> {
+    let odo = sim.odometry_noise();
+    let base = EstimatorContext {
+        initial_pose: sim.initial_pose(),
+        motion: sim.motion_model(),
+        dt_controls: plan.sim.timing.dt_controls,
+        control_noise: ControlNoise {
+            sigma_v: odo.sigma_v,
+            k_v: odo.k_v,
+            sigma_w: odo.sigma_w,
+            k_w: odo.k_w,
+            k_wv: odo.k_wv,
+        },
+        landmark_sensor: sim
+            .landmark_spec()
+            .map(|(max_range, fov, sigma_r, sigma_b)| LandmarkSensorSpec {
+                max_range,
+                fov,
+                sigma_r,
+                sigma_b,
+            }),
+        lidar_layout: sim.lidar_layout(),
+        trial_seed: seed,
+        id: String::new(),
+    };
+    plan.estimators
+        .iter()
+        .map(|cfg| {
+            let ctx = EstimatorContext {
+                id: cfg.id().to_owned(),
+                ..base.clone()
+            };
+            cfg.build(&ctx).map_err(|source| RunError::Estimator {
+                trial,
+                id: cfg.id().to_owned(),
+                source,
+            })
+        })
+        .collect()
+}
