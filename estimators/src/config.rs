@@ -1,6 +1,7 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
 use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
+use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
 use serde::{Deserialize, Serialize};
 
@@ -31,6 +32,14 @@ pub enum EstimatorKind {
     Fastslam2(FastSlamConfig),
     /// EKF-SLAM baseline (§2.0), known or gated association.
     EkfSlam(EkfSlamConfig),
+    /// PSO-FastSLAM (§2.7, §2.8, P0).
+    PsoFastslam(SwarmFastSlamConfig),
+    /// WOA-FastSLAM (§2.7, §2.9, P1).
+    WoaFastslam(SwarmFastSlamConfig),
+    /// SCSO-FastSLAM (§2.7, §2.9, P1).
+    ScsoFastslam(SwarmFastSlamConfig),
+    /// ISCSO-FastSLAM (§2.7, §2.9, P1): ISCSO swarm step and LWPO instead of resampling.
+    IscsoFastslam(SwarmFastSlamConfig),
 }
 
 /// `kind = "dead_reckoning"`: no parameters.
@@ -46,6 +55,10 @@ impl EstimatorKind {
             EstimatorKind::Fastslam1(_) => "fastslam1",
             EstimatorKind::Fastslam2(_) => "fastslam2",
             EstimatorKind::EkfSlam(_) => "ekf_slam",
+            EstimatorKind::PsoFastslam(_) => "pso_fastslam",
+            EstimatorKind::WoaFastslam(_) => "woa_fastslam",
+            EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
+            EstimatorKind::IscsoFastslam(_) => "iscso_fastslam",
         }
     }
 
@@ -67,6 +80,22 @@ impl EstimatorKind {
             (
                 "ekf_slam",
                 "EKF-SLAM: joint pose-landmark EKF, known or two-gate association",
+            ),
+            (
+                "pso_fastslam",
+                "PSO-FastSLAM: FastSLAM 1.0 with a PSO pose refinement before weighting (P0)",
+            ),
+            (
+                "woa_fastslam",
+                "WOA-FastSLAM: FastSLAM 1.0 with a whale-optimisation pose refinement (P1)",
+            ),
+            (
+                "scso_fastslam",
+                "SCSO-FastSLAM: FastSLAM 1.0 with a sand-cat-swarm pose refinement (P1)",
+            ),
+            (
+                "iscso_fastslam",
+                "ISCSO-FastSLAM: improved SCSO refinement, low-weight particle optimisation (P1)",
             ),
         ]
     }
@@ -96,6 +125,10 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam1(c) => c.validate(false),
             EstimatorKind::Fastslam2(c) => c.validate(true),
             EstimatorKind::EkfSlam(c) => c.validate(),
+            EstimatorKind::PsoFastslam(c) => c.validate(SwarmVariant::Pso),
+            EstimatorKind::WoaFastslam(c) => c.validate(SwarmVariant::Woa),
+            EstimatorKind::ScsoFastslam(c) => c.validate(SwarmVariant::Scso),
+            EstimatorKind::IscsoFastslam(c) => c.validate(SwarmVariant::Iscso),
         }
     }
 
@@ -110,6 +143,18 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam1(c) => Box::new(FastSlam1::new(c, ctx)?),
             EstimatorKind::Fastslam2(c) => Box::new(FastSlam2::new(c, ctx)?),
             EstimatorKind::EkfSlam(c) => Box::new(EkfSlam::new(c, ctx)?),
+            EstimatorKind::PsoFastslam(c) => {
+                Box::new(SwarmFastSlam::new(c, SwarmVariant::Pso, ctx)?)
+            }
+            EstimatorKind::WoaFastslam(c) => {
+                Box::new(SwarmFastSlam::new(c, SwarmVariant::Woa, ctx)?)
+            }
+            EstimatorKind::ScsoFastslam(c) => {
+                Box::new(SwarmFastSlam::new(c, SwarmVariant::Scso, ctx)?)
+            }
+            EstimatorKind::IscsoFastslam(c) => {
+                Box::new(SwarmFastSlam::new(c, SwarmVariant::Iscso, ctx)?)
+            }
         })
     }
 }

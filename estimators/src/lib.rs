@@ -25,6 +25,7 @@ pub mod metrics;
 pub mod optim;
 pub mod particle;
 pub mod slam;
+pub mod swarm_slam;
 
 pub use config::{DeadReckoningConfig, EstimatorConfig, EstimatorKind};
 pub use context::{ControlNoise, EstimatorContext, LandmarkSensorSpec};

@@ -91,6 +91,50 @@ pub(crate) struct FastSlamCore {
     best_map: LandmarkMap<Landmark>,
     snapshot: Vec<(Real, LandmarkMap<Landmark>)>,
     neff: Real,
+    hook: Option<Box<dyn UpdateHook>>,
+    /// Per-particle association sets of the current scan (hooked filters only).
+    assoc_all: Vec<Vec<Association>>,
+}
+
+/// A step inserted into the FastSLAM cycle by the swarm-refined variants (§2.7, §2.9): it moves
+/// the predicted poses after data association and before weighting, and may replace resampling.
+pub(crate) trait UpdateHook: Send {
+    /// Moves particle poses. `prev_weights` are the normalised weights of the previous step,
+    /// `assoc[i]` is particle `i`'s association set, fixed for this scan (§2.7 decision 3).
+    fn refine(
+        &mut self,
+        particles: &mut [Particle],
+        prev_weights: &[Real],
+        assoc: &[Vec<Association>],
+        scan: &Scan<'_>,
+        rng: &mut SimRng,
+    );
+
+    /// If true, resampling is replaced by [`UpdateHook::replace_resampling`] and the order of
+    /// §2.9 (ISCSO-FastSLAM) is used: weights from the prior maps, report, replacement, then the
+    /// EKF updates at the final poses.
+    fn replaces_resampling(&self) -> bool {
+        false
+    }
+
+    /// The replacement of resampling (LWPO), called when `N_eff < N_th` with the normalised
+    /// weights, before the map updates; a particle that takes another's map must also take its
+    /// association set in `assoc`. The core then resets the weights to uniform.
+    fn replace_resampling(
+        &mut self,
+        _particles: &mut [Particle],
+        _assoc: &mut [Vec<Association>],
+        _weights: &[Real],
+        _neff: Real,
+        _rng: &mut SimRng,
+    ) {
+    }
+
+    /// Objective evaluations of the last observation step.
+    fn evaluations(&self) -> u64;
+
+    /// For downcasting to the concrete hook (its reports).
+    fn as_any(&self) -> &dyn std::any::Any;
 }
 
 impl FastSlamCore {
@@ -163,9 +207,144 @@ impl FastSlamCore {
             estimate: PoseEstimate::certain(x0),
             best_map: LandmarkMap::new(),
             snapshot: Vec::with_capacity(n),
+            hook: None,
+            assoc_all: Vec::new(),
         };
         core.report();
         Ok(core)
+    }
+
+    /// Builds a filter with an [`UpdateHook`] (swarm-refined FastSLAM).
+    pub fn with_hook(
+        cfg: &FastSlamConfig,
+        ctx: &EstimatorContext,
+        variant: Variant,
+        hook: Box<dyn UpdateHook>,
+    ) -> Result<Self, EstimatorError> {
+        let mut core = Self::new(cfg, ctx, variant)?;
+        core.assoc_all = vec![Vec::new(); cfg.particles];
+        core.hook = Some(hook);
+        Ok(core)
+    }
+
+    /// The observation step of a hooked filter: associate all, refine, then weight / update.
+    fn hooked_update(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
+        let Some(mut hook) = self.hook.take() else {
+            return;
+        };
+        let Self {
+            variant,
+            noise,
+            sensor,
+            unknown,
+            prune_counters,
+            particles,
+            weights,
+            rng,
+            known,
+            scratch,
+            assoc_all,
+            ..
+        } = self;
+        if let Some(ids) = ids {
+            known.assign(ids, &mut scratch.slots);
+        }
+        let r = noise.r();
+        let scan = Scan {
+            zs,
+            ids,
+            r,
+            create_term: if unknown.mode == DataAssociation::Ml {
+                unknown.ln_p0
+            } else {
+                0.0
+            },
+        };
+        let v2 = matches!(variant, Variant::V2(_));
+        for (p, out) in particles.iter().zip(assoc_all.iter_mut()) {
+            associate_particle(p, ids.is_some(), zs, r, unknown, v2, scratch, out);
+        }
+        hook.refine(particles, weights.normalised(), assoc_all, &scan, rng);
+        let deferred = hook.replaces_resampling();
+        if deferred {
+            // §2.9 order: weights from the prior maps at the moved poses.
+            for ((p, a), lw) in particles
+                .iter()
+                .zip(assoc_all.iter())
+                .zip(weights.log_mut().iter_mut())
+            {
+                *lw += prior_log_likelihood(p, &scan, a);
+            }
+            self.neff = self.weights.normalise();
+            self.report();
+            let best = self.weights.argmax();
+            if self.threshold.is_none_or(|t| self.neff < t) {
+                hook.replace_resampling(
+                    &mut self.particles,
+                    &mut self.assoc_all,
+                    self.weights.normalised(),
+                    self.neff,
+                    &mut self.rng,
+                );
+                self.weights.reset_uniform();
+            }
+            self.apply_all(zs, ids);
+            self.best_map = self.particles[best].map.clone();
+        } else {
+            let logw = weights.log_mut();
+            for ((p, lw), a) in particles
+                .iter_mut()
+                .zip(logw.iter_mut())
+                .zip(assoc_all.iter())
+            {
+                scratch.assoc.clear();
+                scratch.assoc.extend_from_slice(a);
+                scratch.touched.clear();
+                match *variant {
+                    Variant::V1 => fastslam1::update_particle(p, lw, &scan, scratch),
+                    Variant::V2(joint) => {
+                        fastslam2::update_particle(p, lw, &scan, joint, rng, scratch)
+                    }
+                }
+                if *prune_counters {
+                    prune(
+                        p,
+                        sensor,
+                        &scratch.assoc,
+                        &scratch.touched,
+                        &mut scratch.prune,
+                    );
+                }
+            }
+            self.neff = self.weights.normalise();
+            self.report();
+            self.best_map = self.particles[self.weights.argmax()].map.clone();
+        }
+        self.hook = Some(hook);
+    }
+
+    /// EKF updates and creations of every particle with the stored association sets; the
+    /// likelihoods are discarded (the weights were computed before, §2.9).
+    fn apply_all(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
+        let scan = Scan {
+            zs,
+            ids,
+            r: self.noise.r(),
+            create_term: 0.0,
+        };
+        for (p, a) in self.particles.iter_mut().zip(self.assoc_all.iter()) {
+            self.scratch.touched.clear();
+            apply_observations(p, &scan, a, &mut self.scratch.touched);
+            if self.prune_counters {
+                prune(
+                    p,
+                    &self.sensor,
+                    a,
+                    &self.scratch.touched,
+                    &mut self.scratch.prune,
+                );
+            }
+        }
     }
 
     /// One control step: predict, then (on observation steps) update, report and resample.
@@ -175,6 +354,10 @@ impl FastSlamCore {
             Some(obs) if !obs.z.is_empty() => {
                 let ids =
                     (self.da == DataAssociation::Known).then(|| obs.ids.for_known_association());
+                if self.hook.is_some() {
+                    self.hooked_step(&obs.z, ids);
+                    return;
+                }
                 self.update(&obs.z, ids);
                 self.neff = self.weights.normalise();
                 self.report();
@@ -194,6 +377,26 @@ impl FastSlamCore {
                 }
             }
             _ => self.report(),
+        }
+    }
+
+    /// The observation step with a hook: update (see [`Self::hooked_update`]), map snapshot and
+    /// resampling unless the hook replaced it.
+    fn hooked_step(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
+        self.hooked_update(zs, ids);
+        let replaced = self.hook.as_ref().is_some_and(|h| h.replaces_resampling());
+        if self.map_estimate == MapEstimate::WeightedMean {
+            self.snapshot.clear();
+            let w = self.weights.normalised();
+            self.snapshot.extend(
+                self.particles
+                    .iter()
+                    .zip(w)
+                    .map(|(p, &w)| (w, p.map.clone())),
+            );
+        }
+        if !replaced && self.threshold.is_none_or(|t| self.neff < t) {
+            self.resample();
         }
     }
 
@@ -251,27 +454,11 @@ impl FastSlamCore {
             },
         };
         let logw = weights.log_mut();
+        let v2 = matches!(variant, Variant::V2(_));
         for (p, lw) in particles.iter_mut().zip(logw.iter_mut()) {
-            if ids.is_some() {
-                scratch.assoc.clear();
-                scratch.assoc.extend(scratch.slots.iter().map(|s| match *s {
-                    None => Association::Ignore,
-                    Some(slot) if p.map.contains(slot) => Association::Update(slot),
-                    Some(slot) => Association::Create(Some(slot)),
-                }));
-            } else {
-                let pv = matches!(variant, Variant::V2(_)).then_some(&p.pv);
-                associate_unknown(
-                    &p.map,
-                    &p.pose,
-                    pv,
-                    zs,
-                    r,
-                    unknown,
-                    &mut scratch.assoc_buf,
-                    &mut scratch.assoc,
-                );
-            }
+            let mut assoc = std::mem::take(&mut scratch.assoc);
+            associate_particle(p, ids.is_some(), zs, r, unknown, v2, scratch, &mut assoc);
+            scratch.assoc = assoc;
             scratch.touched.clear();
             match *variant {
                 Variant::V1 => fastslam1::update_particle(p, lw, &scan, scratch),
@@ -318,6 +505,11 @@ impl FastSlamCore {
         self.weights.reset_uniform();
     }
 
+    /// The update hook, if any.
+    pub fn hook(&self) -> Option<&dyn UpdateHook> {
+        self.hook.as_deref()
+    }
+
     /// The reported pose estimate.
     pub fn pose(&self) -> PoseEstimate {
         self.estimate
@@ -331,11 +523,12 @@ impl FastSlamCore {
         }
     }
 
-    /// `N_eff` of the last update (before resampling) and the collapse count.
+    /// `N_eff` of the last update (before resampling), the hook's evaluations and the collapse
+    /// count.
     pub fn diagnostics(&self) -> Diagnostics {
         Diagnostics {
             neff: Some(self.neff),
-            evaluations: 0,
+            evaluations: self.hook.as_ref().map_or(0, |h| h.evaluations()),
             weight_collapse_events: self.weights.collapse_events(),
         }
     }
@@ -349,6 +542,64 @@ impl FastSlamCore {
                 .map(|(p, &w)| (p.pose, w)),
         );
     }
+}
+
+/// The association set of one particle: from the shared id table (`known`) or by
+/// [`associate_unknown`] at the particle's pose.
+#[allow(clippy::too_many_arguments)]
+fn associate_particle(
+    p: &Particle,
+    known: bool,
+    zs: &[RangeBearing],
+    r: &Matrix2<Real>,
+    unknown: &UnknownAssociation,
+    v2: bool,
+    scratch: &mut Scratch,
+    out: &mut Vec<Association>,
+) {
+    if known {
+        out.clear();
+        out.extend(scratch.slots.iter().map(|s| match *s {
+            None => Association::Ignore,
+            Some(slot) if p.map.contains(slot) => Association::Update(slot),
+            Some(slot) => Association::Create(Some(slot)),
+        }));
+    } else {
+        let pv = v2.then_some(&p.pv);
+        associate_unknown(
+            &p.map,
+            &p.pose,
+            pv,
+            zs,
+            r,
+            unknown,
+            &mut scratch.assoc_buf,
+            out,
+        );
+    }
+}
+
+/// FastSLAM 1.0's weight term of one scan from the prior landmarks, without touching the map:
+/// `Σ log N(ν; 0, S)` over updates plus `create_term` per creation (§2.1, §2.9).
+pub(crate) fn prior_log_likelihood(p: &Particle, scan: &Scan<'_>, assoc: &[Association]) -> Real {
+    let mut logl = 0.0;
+    for (k, a) in assoc.iter().enumerate() {
+        match *a {
+            Association::Update(slot) => {
+                let Some(lm) = p.map.get(slot) else {
+                    return Real::NEG_INFINITY;
+                };
+                let lin = super::landmark_ekf::Linearised::new(&p.pose, lm, &scan.zs[k], scan.r);
+                match super::gaussian::Chol2::new(&lin.s) {
+                    Some(c) => logl += c.log_density(&lin.nu),
+                    None => return Real::NEG_INFINITY,
+                }
+            }
+            Association::Create(_) => logl += scan.create_term,
+            Association::Ignore => {}
+        }
+    }
+    logl
 }
 
 /// Applies the updates and creations of one scan to a particle's map, in observation order.

@@ -6,7 +6,7 @@ mod config;
 mod ekf_slam;
 mod fastslam1;
 mod fastslam2;
-mod fastslam_core;
+pub(crate) mod fastslam_core;
 mod gaussian;
 mod landmark_ekf;
 mod landmark_map;
