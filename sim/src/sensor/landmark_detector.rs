@@ -119,6 +119,11 @@ impl LandmarkDetector {
         out: &mut LandmarkObservations,
     ) {
         out.clear();
+        // Room for every landmark once, so that after the first call only a burst of clutter
+        // larger than any before can make the buffers grow.
+        let n = world.layout.landmarks.len();
+        out.z.reserve(n);
+        out.ids.buffer_mut().reserve(n);
         let p = pose.position();
         for lm in &world.layout.landmarks {
             if !self.in_view(pose, &lm.position)
