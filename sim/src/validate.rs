@@ -380,7 +380,7 @@ fn lidar(l: &LidarConfig, t: &TimingConfig) -> Check {
         fov("sensors.lidar.fov_deg", f)?;
     }
     if let Some(r) = l.range_min {
-        non_negative("sensors.lidar.range_min", r)?;
+        positive("sensors.lidar.range_min", r)?;
     }
     if let Some(r) = l.range_max {
         positive("sensors.lidar.range_max", r)?;
