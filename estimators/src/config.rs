@@ -1,5 +1,6 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
+use crate::features::{SimpleFastSlam, SimpleFastSlamConfig};
 use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
 use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
@@ -40,6 +41,8 @@ pub enum EstimatorKind {
     ScsoFastslam(SwarmFastSlamConfig),
     /// ISCSO-FastSLAM (§2.7, §2.9, P1): ISCSO swarm step and LWPO instead of resampling.
     IscsoFastslam(SwarmFastSlamConfig),
+    /// Simple feature-based FastSLAM (§2.10, P2): FastSLAM 1.0 preset on lidar-extracted landmarks.
+    SimpleFastslam(SimpleFastSlamConfig),
 }
 
 /// `kind = "dead_reckoning"`: no parameters.
@@ -59,6 +62,7 @@ impl EstimatorKind {
             EstimatorKind::WoaFastslam(_) => "woa_fastslam",
             EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
             EstimatorKind::IscsoFastslam(_) => "iscso_fastslam",
+            EstimatorKind::SimpleFastslam(_) => "simple_fastslam",
         }
     }
 
@@ -97,6 +101,10 @@ impl EstimatorKind {
                 "iscso_fastslam",
                 "ISCSO-FastSLAM: improved SCSO refinement, low-weight particle optimisation (P1)",
             ),
+            (
+                "simple_fastslam",
+                "FastSLAM 1.0 preset with ML association on landmarks extracted from lidar scans (P2)",
+            ),
         ]
     }
 }
@@ -129,6 +137,7 @@ impl EstimatorConfig {
             EstimatorKind::WoaFastslam(c) => c.validate(SwarmVariant::Woa),
             EstimatorKind::ScsoFastslam(c) => c.validate(SwarmVariant::Scso),
             EstimatorKind::IscsoFastslam(c) => c.validate(SwarmVariant::Iscso),
+            EstimatorKind::SimpleFastslam(c) => c.validate(),
         }
     }
 
@@ -155,6 +164,7 @@ impl EstimatorConfig {
             EstimatorKind::IscsoFastslam(c) => {
                 Box::new(SwarmFastSlam::new(c, SwarmVariant::Iscso, ctx)?)
             }
+            EstimatorKind::SimpleFastslam(c) => Box::new(SimpleFastSlam::new(c, ctx)?),
         })
     }
 }

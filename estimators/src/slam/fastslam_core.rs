@@ -349,8 +349,19 @@ impl FastSlamCore {
 
     /// One control step: predict, then (on observation steps) update, report and resample.
     pub fn step(&mut self, frame: &SensorFrame) {
-        self.predict(&frame.control, frame.dt);
-        match &frame.landmarks {
+        self.step_with(&frame.control, frame.dt, frame.landmarks.as_ref());
+    }
+
+    /// [`Self::step`] with observations that do not come from the frame (e.g. landmarks
+    /// extracted from its lidar scan by `simple_fastslam`).
+    pub fn step_with(
+        &mut self,
+        control: &Control,
+        dt: Real,
+        landmarks: Option<&swarmslam_core::LandmarkObservations>,
+    ) {
+        self.predict(control, dt);
+        match landmarks {
             Some(obs) if !obs.z.is_empty() => {
                 let ids =
                     (self.da == DataAssociation::Known).then(|| obs.ids.for_known_association());

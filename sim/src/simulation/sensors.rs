@@ -7,7 +7,7 @@ use crate::{SimError, World};
 use rapier2d::prelude::RigidBodyHandle;
 use std::sync::Arc;
 use swarmslam_core::{
-    LandmarkObservations, LidarScan, Pose2, ScanLayout, SensorFrame, SimRng, stream_rng,
+    LandmarkObservations, LidarScan, Pose2, ScanLayout, SensorFrame, SimRng, TrueIds, stream_rng,
 };
 
 /// A lidar with its schedule and buffers.
@@ -83,9 +83,19 @@ impl SensorSuite {
             }
             None => None,
         };
+        // Room for every landmark plus a generous number of false detections, so the buffers
+        // rarely grow after construction.
+        let clutter = cfg
+            .landmarks
+            .as_ref()
+            .map_or(0.0, |c| (4.0 * c.false_rate).ceil() + 8.0) as usize;
+        let capacity = world.layout.landmarks.len() + clutter;
         Ok(Self {
             landmarks,
-            spare_landmarks: Some(LandmarkObservations::default()),
+            spare_landmarks: Some(LandmarkObservations {
+                z: Vec::with_capacity(capacity),
+                ids: TrueIds::new(Vec::with_capacity(capacity)),
+            }),
             lidar,
             methane,
         })
