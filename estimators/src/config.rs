@@ -1,6 +1,7 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
 use crate::features::{SimpleFastSlam, SimpleFastSlamConfig};
+use crate::localisation::{DpsoConfig, DpsoTracker, Mcl, MclConfig};
 use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
 use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
@@ -33,6 +34,10 @@ pub enum EstimatorKind {
     Fastslam2(FastSlamConfig),
     /// EKF-SLAM baseline (§2.0), known or gated association.
     EkfSlam(EkfSlamConfig),
+    /// Monte Carlo localisation against the reference-scan database (§2.11, P3 baseline).
+    Mcl(MclConfig),
+    /// Dynamic PSO location tracker against the reference-scan database (§2.12, P3).
+    DpsoTracker(DpsoConfig),
     /// PSO-FastSLAM (§2.7, §2.8, P0).
     PsoFastslam(SwarmFastSlamConfig),
     /// WOA-FastSLAM (§2.7, §2.9, P1).
@@ -58,6 +63,8 @@ impl EstimatorKind {
             EstimatorKind::Fastslam1(_) => "fastslam1",
             EstimatorKind::Fastslam2(_) => "fastslam2",
             EstimatorKind::EkfSlam(_) => "ekf_slam",
+            EstimatorKind::Mcl(_) => "mcl",
+            EstimatorKind::DpsoTracker(_) => "dpso_tracker",
             EstimatorKind::PsoFastslam(_) => "pso_fastslam",
             EstimatorKind::WoaFastslam(_) => "woa_fastslam",
             EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
@@ -84,6 +91,14 @@ impl EstimatorKind {
             (
                 "ekf_slam",
                 "EKF-SLAM: joint pose-landmark EKF, known or two-gate association",
+            ),
+            (
+                "mcl",
+                "Monte Carlo localisation against a reference-scan database (P3 baseline)",
+            ),
+            (
+                "dpso_tracker",
+                "dynamic PSO location tracker against a reference-scan database (P3)",
             ),
             (
                 "pso_fastslam",
@@ -133,6 +148,8 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam1(c) => c.validate(false),
             EstimatorKind::Fastslam2(c) => c.validate(true),
             EstimatorKind::EkfSlam(c) => c.validate(),
+            EstimatorKind::Mcl(c) => c.validate(),
+            EstimatorKind::DpsoTracker(c) => c.validate(),
             EstimatorKind::PsoFastslam(c) => c.validate(SwarmVariant::Pso),
             EstimatorKind::WoaFastslam(c) => c.validate(SwarmVariant::Woa),
             EstimatorKind::ScsoFastslam(c) => c.validate(SwarmVariant::Scso),
@@ -152,6 +169,8 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam1(c) => Box::new(FastSlam1::new(c, ctx)?),
             EstimatorKind::Fastslam2(c) => Box::new(FastSlam2::new(c, ctx)?),
             EstimatorKind::EkfSlam(c) => Box::new(EkfSlam::new(c, ctx)?),
+            EstimatorKind::Mcl(c) => Box::new(Mcl::new(c, ctx)?),
+            EstimatorKind::DpsoTracker(c) => Box::new(DpsoTracker::new(c, ctx)?),
             EstimatorKind::PsoFastslam(c) => {
                 Box::new(SwarmFastSlam::new(c, SwarmVariant::Pso, ctx)?)
             }

@@ -1,5 +1,6 @@
 //! What an estimator is told about the robot and its sensors when it is built.
 
+use crate::localisation::ReferenceDb;
 use std::sync::Arc;
 use swarmslam_core::{MotionModel, Pose2, Real, ScanLayout};
 
@@ -47,6 +48,9 @@ pub struct EstimatorContext {
     pub landmark_sensor: Option<LandmarkSensorSpec>,
     /// The lidar's beam layout, if the scenario has one.
     pub lidar_layout: Option<Arc<ScanLayout>>,
+    /// The P3 reference-scan database (scans of a training round at their true poses: the prior
+    /// map of `mcl` and `dpso_tracker`, §2.12.1), if the runner recorded one.
+    pub reference_db: Option<Arc<ReferenceDb>>,
     /// The trial seed `s_m`; an estimator seeds its own stream from `(s_m, id)` (§1.2).
     pub trial_seed: u64,
     /// The estimator's id in the scenario (its RNG stream name and output file name).
@@ -68,6 +72,7 @@ impl EstimatorContext {
             control_noise: ControlNoise::default(),
             landmark_sensor: None,
             lidar_layout: None,
+            reference_db: None,
             trial_seed,
             id: String::new(),
         }

@@ -21,6 +21,7 @@ mod context;
 mod dead_reckoning;
 mod error;
 mod estimator;
+pub mod localisation;
 pub mod features;
 pub mod metrics;
 pub mod optim;

@@ -32,6 +32,7 @@ pub fn estimator_context(sim: &Simulation, trial_seed: u64, id: &str) -> Estimat
                 sigma_b,
             }),
         lidar_layout: sim.lidar_layout(),
+        reference_db: None,
         trial_seed,
         id: id.to_owned(),
     }

@@ -161,6 +161,7 @@ fn build_estimators(
                 sigma_b,
             }),
         lidar_layout: sim.lidar_layout(),
+        reference_db: None,
         trial_seed: seed,
         id: String::new(),
     };

@@ -1,0 +1,298 @@
+//! Monte Carlo localisation (`mcl`, ALGORITHMS.md §2.11, D22): a particle filter against the
+//! reference-scan database, weighted with the same fitness and similarity cache as the PSO.
+
+use super::{ReferenceDb, SimilarityCache};
+use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
+use crate::{ControlNoise, Diagnostics, Estimator, EstimatorContext, EstimatorError};
+use nalgebra::Matrix3;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use swarmslam_core::{
+    Control, MotionModel, Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_angle,
+};
+
+/// The weight floor added to the fitness: `w_i = f_M + 1e-6` (§2.11).
+pub const MCL_WEIGHT_FLOOR: f64 = 1e-6;
+
+/// How `mcl` moves its particles between scans.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MclMotion {
+    /// The scenario's motion model driven by every control step's odometry, with fresh noise per
+    /// particle and control step from the scenario's odometry noise (default, D22).
+    #[default]
+    Odometry,
+    /// No odometry: at every scan each position gets `N(0, random_walk_sigma²)` per axis, and each
+    /// particle's heading is taken from its nearest reference and the similarity's rotation,
+    /// `θ_i = wrap(θ_k + ψ*)` (**Decision**: the only heading information without odometry).
+    RandomWalk,
+}
+
+/// `kind = "mcl"` parameters (§2.11).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MclConfig {
+    /// Number of particles N. Default: 100 (P3 also uses 300).
+    pub n_particles: usize,
+    /// Motion model. Default: `odometry`.
+    pub motion: MclMotion,
+    /// Random-walk σ per scan, metres (`motion = "random_walk"` only). Default: 1.0.
+    pub random_walk_sigma: f64,
+    /// Distance penalty σ_pen of the fitness, metres. Default: 1.0 (D23).
+    pub sigma_pen: f64,
+    /// Resampler, run after every scan. Default: systematic.
+    pub resampler: Resampler,
+}
+
+impl Default for MclConfig {
+    fn default() -> Self {
+        Self {
+            n_particles: 100,
+            motion: MclMotion::Odometry,
+            random_walk_sigma: 1.0,
+            sigma_pen: 1.0,
+            resampler: Resampler::Systematic,
+        }
+    }
+}
+
+impl MclConfig {
+    /// Checks every parameter.
+    ///
+    /// # Errors
+    /// [`EstimatorError::InvalidParameter`] naming the key.
+    pub fn validate(&self) -> Result<(), EstimatorError> {
+        let bad = |field: &str, message: String| {
+            Err(EstimatorError::InvalidParameter {
+                field: field.into(),
+                message,
+            })
+        };
+        if !(1..=1_000_000).contains(&self.n_particles) {
+            return bad(
+                "n_particles",
+                format!("must be in 1..=1000000, got {}", self.n_particles),
+            );
+        }
+        if !(self.random_walk_sigma.is_finite() && self.random_walk_sigma >= 0.0) {
+            return bad(
+                "random_walk_sigma",
+                format!("must be finite and ≥ 0, got {}", self.random_walk_sigma),
+            );
+        }
+        if !(self.sigma_pen.is_finite() && self.sigma_pen > 0.0) {
+            return bad(
+                "sigma_pen",
+                format!("must be finite and > 0, got {}", self.sigma_pen),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// The `ReferenceDb` and lidar layout an estimator needs, or `MissingSensor`.
+pub(crate) fn require_db(ctx: &EstimatorContext) -> Result<Arc<ReferenceDb>, EstimatorError> {
+    let missing = |sensor: &str| EstimatorError::MissingSensor {
+        estimator: ctx.id.clone(),
+        sensor: sensor.into(),
+    };
+    let layout = ctx
+        .lidar_layout
+        .as_ref()
+        .ok_or_else(|| missing("sensors.lidar"))?;
+    let db = ctx
+        .reference_db
+        .clone()
+        .ok_or_else(|| missing("reference_db"))?;
+    if db.layout().beams != layout.beams {
+        return Err(EstimatorError::InvalidParameter {
+            field: "reference_db".into(),
+            message: format!(
+                "the database scans have {} beams, the lidar has {}",
+                db.layout().beams,
+                layout.beams
+            ),
+        });
+    }
+    Ok(db)
+}
+
+/// Monte Carlo localisation with global initialisation over the search area X (§2.11).
+///
+/// Per control step every particle is propagated with that step's odometry and fresh noise; at a
+/// scan each particle is weighted with `f_M(x_i, t) + 1e-6` (cached similarity, so the weight does
+/// not depend on `θ_i`), the estimate is the weighted mean before resampling (§1.7), and the set is
+/// resampled. Scans whose length differs from the database's are ignored (no update).
+#[derive(Clone, Debug)]
+pub struct Mcl {
+    config: MclConfig,
+    db: Arc<ReferenceDb>,
+    motion: MotionModel,
+    noise: ControlNoise,
+    particles: Vec<Pose2>,
+    scratch: Vec<Pose2>,
+    ancestors: Vec<usize>,
+    weights: LogWeights,
+    cache: SimilarityCache,
+    rng: SimRng,
+    estimate: PoseEstimate,
+    diagnostics: Diagnostics,
+}
+
+impl Mcl {
+    /// Builds the filter: particles uniform over X, headings uniform in [−π, π).
+    ///
+    /// # Errors
+    /// Invalid parameters, or [`EstimatorError::MissingSensor`] without a lidar or a database.
+    pub fn new(config: &MclConfig, ctx: &EstimatorContext) -> Result<Self, EstimatorError> {
+        config.validate()?;
+        let db = require_db(ctx)?;
+        let mut rng = stream_rng(ctx.trial_seed, &ctx.id);
+        let (lo, hi) = (db.search_lo(), db.search_hi());
+        let n = config.n_particles;
+        let particles: Vec<Pose2> = (0..n)
+            .map(|_| Pose2 {
+                x: rng.random_range(lo[0]..hi[0]),
+                y: rng.random_range(lo[1]..hi[1]),
+                theta: wrap_angle(rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)),
+            })
+            .collect();
+        let mut mcl = Self {
+            config: config.clone(),
+            cache: SimilarityCache::new(db.len()),
+            db,
+            motion: ctx.motion,
+            noise: ctx.control_noise,
+            scratch: particles.clone(),
+            particles,
+            ancestors: Vec::with_capacity(n),
+            weights: LogWeights::uniform(n),
+            rng,
+            estimate: PoseEstimate {
+                pose: Pose2::default(),
+                cov: Matrix3::zeros(),
+            },
+            diagnostics: Diagnostics::default(),
+        };
+        mcl.estimate_equal_weights();
+        Ok(mcl)
+    }
+
+    /// The particle poses.
+    pub fn particle_poses(&self) -> &[Pose2] {
+        &self.particles
+    }
+
+    fn estimate_equal_weights(&mut self) {
+        let m = weighted_pose_moments(
+            self.particles.iter().map(|p| (p, None)),
+            self.weights.normalised(),
+        );
+        self.estimate = PoseEstimate {
+            pose: m.mean,
+            cov: m.cov,
+        };
+    }
+
+    fn propagate(&mut self, u: &Control, dt: f64) {
+        let n = &self.noise;
+        let sv = n.sigma_v + n.k_v * u.v.abs();
+        let sw = n.sigma_w + n.k_w * u.w.abs() + n.k_wv * u.v.abs();
+        for p in &mut self.particles {
+            let ev: f64 = StandardNormal.sample(&mut self.rng);
+            let ew: f64 = StandardNormal.sample(&mut self.rng);
+            let noisy = Control {
+                v: u.v + sv * ev,
+                w: u.w + sw * ew,
+            };
+            *p = self.motion.predict(p, &noisy, dt);
+        }
+    }
+
+    fn update(&mut self, scan: &[f64]) {
+        self.cache.begin_step();
+        let (lo, hi) = (self.db.search_lo(), self.db.search_hi());
+        let inv2s2 = 0.5 / (self.config.sigma_pen * self.config.sigma_pen);
+        let random_walk = self.config.motion == MclMotion::RandomWalk;
+        for (i, p) in self.particles.iter_mut().enumerate() {
+            if random_walk {
+                let s = self.config.random_walk_sigma;
+                let ex: f64 = StandardNormal.sample(&mut self.rng);
+                let ey: f64 = StandardNormal.sample(&mut self.rng);
+                p.x = (p.x + s * ex).clamp(lo[0], hi[0]);
+                p.y = (p.y + s * ey).clamp(lo[1], hi[1]);
+            }
+            let (k, d) = self.db.nearest(p.x, p.y);
+            let sim = self.cache.get(&self.db, k, scan);
+            if random_walk {
+                p.theta =
+                    wrap_angle(self.db.pose(k).theta + self.db.matcher().shift_angle(sim.shift));
+            }
+            let f = sim.m * (-d * d * inv2s2).exp();
+            self.weights.log_mut()[i] = (f + MCL_WEIGHT_FLOOR).ln();
+        }
+        let neff = self.weights.normalise();
+        self.estimate_from_weights();
+        self.config.resampler.resample(
+            self.weights.normalised(),
+            &mut self.rng,
+            &mut self.ancestors,
+        );
+        for (dst, &a) in self.scratch.iter_mut().zip(&self.ancestors) {
+            *dst = self.particles[a];
+        }
+        std::mem::swap(&mut self.particles, &mut self.scratch);
+        self.weights.reset_uniform();
+        self.diagnostics.neff = Some(neff);
+        self.diagnostics.evaluations = self.cache.evaluations();
+    }
+
+    fn estimate_from_weights(&mut self) {
+        let m = weighted_pose_moments(
+            self.particles.iter().map(|p| (p, None)),
+            self.weights.normalised(),
+        );
+        self.estimate = PoseEstimate {
+            pose: m.mean,
+            cov: m.cov,
+        };
+    }
+}
+
+impl Estimator for Mcl {
+    fn step(&mut self, frame: &SensorFrame) {
+        self.diagnostics.evaluations = 0;
+        self.diagnostics.neff = None;
+        if self.config.motion == MclMotion::Odometry {
+            self.propagate(&frame.control, frame.dt);
+        }
+        match &frame.lidar {
+            Some(scan) if scan.ranges.len() == self.db.layout().beams => self.update(&scan.ranges),
+            _ => {
+                if self.config.motion == MclMotion::Odometry {
+                    self.estimate_equal_weights();
+                }
+            }
+        }
+        self.diagnostics.weight_collapse_events = self.weights.collapse_events();
+    }
+
+    fn pose(&self) -> PoseEstimate {
+        self.estimate
+    }
+
+    fn diagnostics(&self) -> Diagnostics {
+        self.diagnostics
+    }
+
+    fn particles(&self, out: &mut Vec<(Pose2, f64)>) {
+        out.extend(
+            self.particles
+                .iter()
+                .copied()
+                .zip(self.weights.normalised().iter().copied()),
+        );
+    }
+}
