@@ -2,6 +2,10 @@
 //! N = 20, 100, 300 particles, and one whole two-loop Bailey-example trial of `fastslam1` at
 //! N = 100 (target ≤ 0.3 s on one core).
 //!
+//! The swarm-refined variants (`pso_fastslam`, `woa_fastslam`, `scso_fastslam`,
+//! `iscso_fastslam`, §2.7–§2.9) are timed the same way at N = 20 and 100 (group
+//! `swarm_slam_per_step`).
+//!
 //! `cargo bench -p swarmslam_estimators --bench fastslam -- --warm-up-time 1 --measurement-time 3`
 
 #[path = "../tests/fastslam_support/mod.rs"]
@@ -58,6 +62,39 @@ fn per_step(c: &mut Criterion) {
     g.finish();
 }
 
+fn swarm_per_step(c: &mut Criterion) {
+    let p = BaileyParams::default();
+    let run = simulate(&p, &bailey_waypoints(), &bailey_landmarks(), 1);
+    let warm = 2000;
+    let block = &run.frames[warm..warm + 8];
+    let mut g = c.benchmark_group("swarm_slam_per_step");
+    for kind in [
+        "pso_fastslam",
+        "woa_fastslam",
+        "scso_fastslam",
+        "iscso_fastslam",
+    ] {
+        for n in [20usize, 100] {
+            let src = format!("kind = \"{kind}\"\nfilter = {{ particles = {n} }}");
+            let cfg: EstimatorConfig = toml::from_str(&src).expect("bench config");
+            let mut est = cfg.build(&p.context(1, kind)).expect("bench estimator");
+            for f in &run.frames[..warm] {
+                est.step(f);
+            }
+            g.throughput(criterion::Throughput::Elements(8));
+            g.bench_function(BenchmarkId::new(kind, n), |b| {
+                b.iter(|| {
+                    for f in block {
+                        est.step(f);
+                    }
+                    black_box(est.pose())
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
 fn whole_trial(c: &mut Criterion) {
     let p = BaileyParams::default();
     let run = simulate(&p, &bailey_waypoints(), &bailey_landmarks(), 1);
@@ -83,6 +120,11 @@ fn whole_trial(c: &mut Criterion) {
 
 /// `criterion_group!` defines an undocumented `pub fn`; keep it in a private module.
 mod group {
-    criterion::criterion_group!(benches, super::per_step, super::whole_trial);
+    criterion::criterion_group!(
+        benches,
+        super::per_step,
+        super::swarm_per_step,
+        super::whole_trial
+    );
 }
 criterion_main!(group::benches);
