@@ -18,7 +18,7 @@
 //! [`Lidar::measure`] then applies the noise model.
 
 use super::lidar_spec::LidarSpec;
-use super::lidar_sweep::{BeamFan, Rays, SweepShapes, sweep_static};
+use super::lidar_sweep::{BeamFan, Rays, SweepShapes, span_atan2, sweep_static};
 use crate::World;
 use crate::convert::f32_of;
 use rand::Rng;
@@ -157,7 +157,7 @@ impl Lidar {
                     (0.0, std::f64::consts::TAU)
                 } else {
                     let half = (radius / d).asin();
-                    (w.y.atan2(w.x) - half, 2.0 * half)
+                    (span_atan2(w.y, w.x) - half, 2.0 * half)
                 };
                 let (ranges, n) = self.fan.ranges(lo, width, rays.theta);
                 for &(s, e) in &ranges[..n] {

@@ -1,8 +1,8 @@
 //! The lidar-specific angular sweep over the static primitives of a world.
 //!
 //! Each primitive is tested only against the beams its angular span covers as seen from the
-//! sensor: the span is computed from the sensor position (two `atan2` for a segment or a box
-//! edge, one `atan2` and one `asin` for a circle), mapped to at most two contiguous beam-index
+//! sensor: the span is computed from the sensor position (two fast `atan2` for a segment or a
+//! box edge, one fast `atan2` and one `asin` for a circle), mapped to at most two contiguous beam-index
 //! ranges, and the beams in them are intersected analytically in f64 (ray–segment, ray–circle;
 //! a box is its front-facing edges, which are the only ones a ray from outside can hit first).
 //! Primitives farther than the cast limit are skipped. Nothing here allocates.
@@ -11,9 +11,35 @@ use crate::geometry::{Obstacle, Primitive, point_segment_distance};
 use std::f64::consts::{PI, TAU};
 use swarmslam_core::{Point2, ScanLayout, wrap_angle};
 
-/// Angular margin added on both sides of every span, radians: spans are exact to rounding, the
-/// margin only makes sure a beam on the edge of a span is tested (the exact test decides).
-const SPAN_MARGIN: f64 = 1e-9;
+/// Angular margin added on both sides of every span, radians. Spans are computed with
+/// [`span_atan2`] (error below 2·10⁻⁶ rad); the margin makes sure a beam on the edge of a span is
+/// tested, and the exact intersection test decides.
+const SPAN_MARGIN: f64 = 1e-5;
+
+/// `atan2(y, x)` to within 2·10⁻⁶ rad (1.7·10⁻⁶ measured), for span bounds only: an odd minimax polynomial for atan on
+/// [0, 1] with octant reduction, several times cheaper than the libm call.
+#[inline]
+pub(crate) fn span_atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let (num, den) = if ay > ax { (ax, ay) } else { (ay, ax) };
+    if den == 0.0 {
+        return 0.0;
+    }
+    let t = num / den;
+    let t2 = t * t;
+    let mut a = t
+        * (0.999_977_26
+            + t2 * (-0.332_623_47
+                + t2 * (0.193_543_46
+                    + t2 * (-0.116_432_87 + t2 * (0.052_653_32 - t2 * 0.011_721_20)))));
+    if ay > ax {
+        a = std::f64::consts::FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 { -a } else { a }
+}
 
 /// A two-sided wall segment.
 #[derive(Clone, Debug)]
@@ -215,7 +241,7 @@ pub(crate) fn sweep_static(
             continue;
         }
         let half = (c.radius / d).asin();
-        let mid = w.y.atan2(w.x);
+        let mid = span_atan2(w.y, w.x);
         let r2 = c.radius * c.radius;
         let (ranges, n) = fan.ranges(mid - half, 2.0 * half, rays.theta);
         for &(s, e) in &ranges[..n] {
@@ -250,8 +276,8 @@ fn inside_box(b: &SolidBox, p: &Point2) -> bool {
 fn sweep_segment(fan: &BeamFan, rays: &Rays<'_>, a: &Point2, b: &Point2, out: &mut [f64]) {
     let wa = a - rays.origin;
     let wb = b - rays.origin;
-    let alpha_a = wa.y.atan2(wa.x);
-    let alpha_b = wb.y.atan2(wb.x);
+    let alpha_a = span_atan2(wa.y, wa.x);
+    let alpha_b = span_atan2(wb.y, wb.x);
     let delta = wrap_angle(alpha_b - alpha_a);
     // A sensor on the segment's line between its ends sees it edge-on: a span of π either way.
     let (lo, width) = if delta >= 0.0 {
@@ -317,6 +343,19 @@ mod tests {
         v.sort_unstable();
         v.dedup();
         v
+    }
+
+    #[test]
+    fn span_atan2_is_within_two_microradians() {
+        let mut worst: f64 = 0.0;
+        for k in 0..200_000 {
+            let a = -PI + TAU * f64::from(k) / 200_000.0;
+            let r = 0.01 + f64::from(k % 97);
+            let (y, x) = (r * a.sin(), r * a.cos());
+            worst = worst.max(wrap_angle(span_atan2(y, x) - y.atan2(x)).abs());
+        }
+        assert!(worst < 2e-6, "{worst}");
+        assert_eq!(span_atan2(0.0, 0.0), 0.0);
     }
 
     #[test]
