@@ -269,6 +269,11 @@ fn schema_error(e: &toml::de::Error, map: &SourceMap, origin: &Path) -> Scenario
             {
                 path = child.to_owned();
                 position = map.locate(&path);
+            } else if let Some(raw) = invalid_type_value(&message)
+                && let Some(child) = map.descendant_with_raw(&path, &raw)
+            {
+                path = child.to_owned();
+                position = map.locate(&path);
             }
             field = Some(path);
         }
@@ -312,6 +317,19 @@ fn collect_paths(value: &toml::Value, path: String, out: &mut BTreeSet<String>) 
         _ => {}
     }
     out.insert(path);
+}
+
+/// The value serde quotes in an `invalid type` message, as it is written in TOML:
+/// ``invalid type: integer `3`, expected …`` → `3`; `invalid type: string "x", …` → `"x"`.
+fn invalid_type_value(message: &str) -> Option<String> {
+    let rest = message.strip_prefix("invalid type: ")?;
+    if let Some(s) = rest.strip_prefix("string \"") {
+        let end = s.find("\", expected")?;
+        return Some(format!("\"{}\"", &s[..end]));
+    }
+    let start = rest.find('`')? + 1;
+    let len = rest[start..].find('`')?;
+    Some(rest[start..start + len].to_owned())
 }
 
 /// The field names after "expected one of" in a serde unknown-field message.

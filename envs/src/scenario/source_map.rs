@@ -145,6 +145,26 @@ impl SourceMap {
             .map(|e| e.path.as_str())
     }
 
+    /// The key path inside table `path` (at any depth) whose value is written as `raw` (for
+    /// locating the value of an `invalid type` error reported at a table header). Strings are
+    /// compared by content, other values by their source text; `None` unless exactly one matches.
+    pub fn descendant_with_raw(&self, path: &str, raw: &str) -> Option<&str> {
+        let wanted_string = raw.strip_prefix('"').and_then(|r| r.strip_suffix('"'));
+        let mut found = self.descendants(path).filter(|e| {
+            e.key.is_some()
+                && match (wanted_string, &e.string) {
+                    (Some(w), Some(s)) => w == s,
+                    (None, None) => e
+                        .value
+                        .as_ref()
+                        .is_some_and(|v| self.text[v.clone()].trim() == raw),
+                    _ => false,
+                }
+        });
+        let first = found.next()?;
+        found.next().is_none().then_some(first.path.as_str())
+    }
+
     fn descendants<'a>(&'a self, path: &str) -> impl Iterator<Item = &'a Entry> + 'a {
         let path = path.to_owned();
         self.entries.iter().filter(move |e| {

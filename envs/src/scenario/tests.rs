@@ -108,6 +108,20 @@ fn wrong_types_name_the_value() {
         m,
         "scenarios/t.toml:2:10: trials: invalid type: string \"2\", expected u32"
     );
+    // Inside an internally tagged table serde reports the header; the value is found by its text.
+    let m = message(&BASE.replace(
+        "kind = \"quadruped\"",
+        "kind = \"quadruped\"\nspeed = \"fast\"",
+    ));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:15:9: robot.speed: invalid type: string \"fast\", expected f64"
+    );
+    let m = message(&BASE.replace("kind = \"quadruped\"", "kind = \"quadruped\"\nmass = true"));
+    assert!(
+        m.starts_with("scenarios/t.toml:15:8: robot.mass: invalid type: boolean `true`"),
+        "{m}"
+    );
     let m = message(&BASE.replace("beams = 90", "beams = 9.5"));
     assert!(
         m.starts_with("scenarios/t.toml:22:9: sensors.lidar.beams: invalid type"),
