@@ -1,6 +1,7 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
 use crate::features::{SimpleFastSlam, SimpleFastSlamConfig};
+use crate::grid_slam::{GridScanMatchConfig, GridScanMatchSlam};
 use crate::localisation::{DpsoConfig, DpsoTracker, Mcl, MclConfig};
 use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
 use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
@@ -38,6 +39,8 @@ pub enum EstimatorKind {
     Mcl(MclConfig),
     /// Dynamic PSO location tracker against the reference-scan database (§2.12, P3).
     DpsoTracker(DpsoConfig),
+    /// Grid-based scan-matching SLAM without odometry, PSO or FA matcher (§2.15, P4).
+    GridScanmatchSlam(GridScanMatchConfig),
     /// PSO-FastSLAM (§2.7, §2.8, P0).
     PsoFastslam(SwarmFastSlamConfig),
     /// WOA-FastSLAM (§2.7, §2.9, P1).
@@ -65,6 +68,7 @@ impl EstimatorKind {
             EstimatorKind::EkfSlam(_) => "ekf_slam",
             EstimatorKind::Mcl(_) => "mcl",
             EstimatorKind::DpsoTracker(_) => "dpso_tracker",
+            EstimatorKind::GridScanmatchSlam(_) => "grid_scanmatch_slam",
             EstimatorKind::PsoFastslam(_) => "pso_fastslam",
             EstimatorKind::WoaFastslam(_) => "woa_fastslam",
             EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
@@ -99,6 +103,10 @@ impl EstimatorKind {
             (
                 "dpso_tracker",
                 "dynamic PSO location tracker against a reference-scan database (P3)",
+            ),
+            (
+                "grid_scanmatch_slam",
+                "binary-grid scan-matching SLAM without odometry, PSO or FA matcher (P4)",
             ),
             (
                 "pso_fastslam",
@@ -150,6 +158,7 @@ impl EstimatorConfig {
             EstimatorKind::EkfSlam(c) => c.validate(),
             EstimatorKind::Mcl(c) => c.validate(),
             EstimatorKind::DpsoTracker(c) => c.validate(),
+            EstimatorKind::GridScanmatchSlam(c) => c.validate(),
             EstimatorKind::PsoFastslam(c) => c.validate(SwarmVariant::Pso),
             EstimatorKind::WoaFastslam(c) => c.validate(SwarmVariant::Woa),
             EstimatorKind::ScsoFastslam(c) => c.validate(SwarmVariant::Scso),
@@ -171,6 +180,7 @@ impl EstimatorConfig {
             EstimatorKind::EkfSlam(c) => Box::new(EkfSlam::new(c, ctx)?),
             EstimatorKind::Mcl(c) => Box::new(Mcl::new(c, ctx)?),
             EstimatorKind::DpsoTracker(c) => Box::new(DpsoTracker::new(c, ctx)?),
+            EstimatorKind::GridScanmatchSlam(c) => Box::new(GridScanMatchSlam::new(c, ctx)?),
             EstimatorKind::PsoFastslam(c) => {
                 Box::new(SwarmFastSlam::new(c, SwarmVariant::Pso, ctx)?)
             }

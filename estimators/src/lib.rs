@@ -23,6 +23,7 @@ mod error;
 mod estimator;
 pub mod localisation;
 pub mod features;
+pub mod grid_slam;
 pub mod metrics;
 pub mod optim;
 pub mod particle;

@@ -44,7 +44,7 @@ pub(crate) fn read_points(
     field: &str,
 ) -> Result<Vec<[f64; 2]>, Issue> {
     let fail = |m: String| Issue::new(field, format!("data file {}: {m}", path.display()));
-    let text = std::fs::read_to_string(path).map_err(|e| fail(super::error::io_message(&e)))?;
+    let text = super::load::read_text(path).map_err(|e| fail(super::error::io_message(&e)))?;
     let data: DataFile = toml::from_str(&text).map_err(|e| {
         let at = e
             .span()

@@ -54,7 +54,7 @@ impl Scenario {
     /// [`ScenarioError::Read`] if the file cannot be read, else as [`Self::from_str`].
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+        let text = read_text(path).map_err(|source| ScenarioError::Read {
             path: path.to_owned(),
             source,
         })?;
@@ -182,6 +182,22 @@ impl Scenario {
     pub fn sim_config(&self) -> SimConfig {
         sim_config(&self.file)
     }
+}
+
+/// Largest scenario or data file read, bytes (64 MiB): far above any real scenario, and a guard
+/// against pointing the loader at a huge file by mistake.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Reads a text file of at most [`MAX_FILE_BYTES`].
+pub(crate) fn read_text(path: &Path) -> std::io::Result<String> {
+    let len = std::fs::metadata(path)?.len();
+    if len > MAX_FILE_BYTES {
+        return Err(std::io::Error::other(format!(
+            "the file is {len} bytes, over the limit of {} MiB",
+            MAX_FILE_BYTES >> 20
+        )));
+    }
+    std::fs::read_to_string(path)
 }
 
 /// The physical sections of `file`.

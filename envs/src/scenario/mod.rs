@@ -14,7 +14,7 @@ mod tests;
 mod validate;
 
 pub use error::{Origin, ScenarioError};
-pub use load::Scenario;
+pub use load::{MAX_FILE_BYTES, Scenario};
 pub use schema::{EvaluationConfig, SCHEMA_VERSION, ScenarioFile};
 pub use source_map::SourceMap;
 pub use validate::{MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS};
