@@ -136,6 +136,7 @@ impl Scenario {
                 .unwrap_or_else(|| "scenario".to_owned()),
         };
         validate(&file, &name)?;
+        file.name = Some(name.clone());
         Ok(Self {
             file,
             path: origin.to_owned(),
@@ -153,7 +154,7 @@ impl Scenario {
         &self.path
     }
 
-    /// The parsed file, with data-file paths resolved (absolute).
+    /// The parsed file, with data-file paths resolved (absolute) and `name` filled in.
     pub fn file(&self) -> &ScenarioFile {
         &self.file
     }

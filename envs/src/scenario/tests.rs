@@ -252,3 +252,26 @@ fn missing_files_and_data_files_are_reported() {
         "{m}"
     );
 }
+
+#[test]
+fn names_must_be_usable_as_folder_names() {
+    let m = Scenario::from_str(BASE, "scenarios/my run.toml")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        m,
+        "scenarios/my run.toml: name: \"my run\" (the file stem; set `name` to choose another) is \
+         not usable as a folder name: use letters, digits, `_`, `-` and `.` (not first)"
+    );
+    let m = message(&BASE.replace("trials = 2", "trials = 2\nname = \"../x\""));
+    assert!(
+        m.starts_with("scenarios/t.toml:3:8: name: \"../x\" is not usable"),
+        "{m}"
+    );
+    let s = Scenario::from_str(&BASE.replace("trials = 2", "name = \"other\""), "t.toml").unwrap();
+    assert_eq!(
+        (s.name(), s.file().name.as_deref()),
+        ("other", Some("other"))
+    );
+    assert_eq!(load(BASE).unwrap().file().name.as_deref(), Some("t"));
+}

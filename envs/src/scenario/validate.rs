@@ -63,10 +63,10 @@ pub(crate) fn validate(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
 }
 
 fn scenario_keys(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
-    let field = if file.name.is_some() {
-        "name"
+    let source = if file.name.is_some() {
+        ""
     } else {
-        "name (the file stem)"
+        " (the file stem; set `name` to choose another)"
     };
     if name.is_empty()
         || name.starts_with('.')
@@ -75,10 +75,10 @@ fn scenario_keys(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
     {
         return Err(Issue::new(
-            field,
+            "name",
             format!(
-                "{name:?} is not usable as a folder name: use letters, digits, `_`, `-` and `.` \
-                 (not first)"
+                "{name:?}{source} is not usable as a folder name: use letters, digits, `_`, `-` \
+                 and `.` (not first)"
             ),
         ));
     }
