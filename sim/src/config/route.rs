@@ -2,7 +2,7 @@ use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 /// `[route]`: what the robot's controller follows, `kind = "..."` plus parameters.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RouteConfig {
     /// A waypoint list, followed with Bailey's `compute_steering` (bicycle) or the §1.3.2 controller.
@@ -74,13 +74,9 @@ pub enum RouteConfig {
         segments: Vec<ScriptSegment>,
     },
     /// No route: commands come from outside (the Gym env's agent). The trial runs to `max_time`.
+    /// The default.
+    #[default]
     External,
-}
-
-impl Default for RouteConfig {
-    fn default() -> Self {
-        RouteConfig::External
-    }
 }
 
 /// One open-loop command segment.
