@@ -29,7 +29,10 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   . "$root/.venv/bin/activate"
   python -m pip install --quiet --upgrade pip
   python -m pip install --quiet -r python/requirements-test.txt
-  (cd python && maturin develop --release --quiet)
+  # The release CLI, for the test comparing swarmslam.run_scenario with `swarmslam run`.
+  cargo build --release --locked --quiet -p swarmslam --bin swarmslam
+  export SWARMSLAM_BIN="${CARGO_TARGET_DIR:-$root/target}/release/swarmslam"
+  (cd python && maturin develop --release --locked --quiet)
   python -m pytest -q python/tests
 fi
 

@@ -1,0 +1,53 @@
+"""The Ray backend of :func:`swarmslam.sweep`: one Ray task per (grid point, trial).
+
+Each task runs one trial natively (``_swarmslam.run_trial``, single-threaded, GIL released) and
+returns its record, a dict of NumPy arrays; the driver gathers a point's records and computes
+the summary with the same Rust code as a local run (``_swarmslam.summarize``). Trial ``m`` of a
+run with base seed ``s`` depends only on ``s + m``, so the summaries equal the local backend's
+(timings aside).
+
+On a multi-node cluster the scenario file and any data file it names must be readable at the
+same path on every node (a shared filesystem, or Ray's ``runtime_env={"working_dir": ...}``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+try:
+    import ray
+except ImportError as e:  # pragma: no cover - depends on the environment
+    raise ImportError(
+        'swarmslam.sweep(..., backend="ray") needs Ray: pip install "swarmslam[ray]"'
+    ) from e
+
+from swarmslam import _swarmslam
+
+
+@ray.remote(num_cpus=1)
+def _trial(path: str, trial: int, seed: int | None, overrides: dict[str, Any]) -> dict[str, Any]:
+    return _swarmslam.run_trial(path, trial, seed=seed, overrides=overrides)
+
+
+def run_points(
+    path: str,
+    points: Sequence[dict[str, Any]],
+    trial_counts: Sequence[int],
+    *,
+    seed: int | None,
+) -> list[str]:
+    """Summary JSON texts of every point, running every (point, trial) as one Ray task.
+
+    Connects with ``ray.init()`` (a local Ray instance) unless Ray is already initialised.
+    """
+    if not ray.is_initialized():
+        ray.init()
+    pending = [
+        [_trial.remote(path, m, seed, p) for m in range(n)]
+        for p, n in zip(points, trial_counts, strict=True)
+    ]
+    return [
+        _swarmslam.summarize(path, ray.get(refs), seed=seed, overrides=p)
+        for p, refs in zip(points, pending, strict=True)
+    ]

@@ -1,0 +1,206 @@
+"""Type stubs of the native module ``swarmslam._swarmslam`` (python/src/*.rs).
+
+Private: use the ``swarmslam`` package (``SwarmslamEnv``, ``SwarmslamVectorEnv``,
+``run_scenario``, ``sweep``). Errors are the classes of ``swarmslam.errors``.
+"""
+
+import os
+from collections.abc import Iterable, Mapping
+from typing import Any, final
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+@final
+class TaskParam:
+    """A numeric task parameter (``gymnasium.make(..., params={name: value})``)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def default(self) -> float: ...
+    @property
+    def min(self) -> float: ...
+    @property
+    def max(self) -> float: ...
+    @property
+    def integer(self) -> bool: ...
+    @property
+    def unit(self) -> str: ...
+    @property
+    def doc(self) -> str: ...
+
+@final
+class TaskInfo:
+    """What the native registry knows about one task."""
+
+    @property
+    def id(self) -> str: ...
+    @property
+    def default_scenario(self) -> str: ...
+    @property
+    def max_episode_steps(self) -> int: ...
+    @property
+    def doc(self) -> str: ...
+    @property
+    def params(self) -> list[TaskParam]: ...
+
+@final
+class ObsField:
+    """One field of the observation ``Dict``: shape, bounds and units."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def shape(self) -> list[int]: ...
+    @property
+    def low(self) -> float: ...
+    @property
+    def high(self) -> float: ...
+    @property
+    def unit(self) -> str: ...
+    @property
+    def doc(self) -> str: ...
+
+def registered_tasks() -> list[TaskInfo]:
+    """Every registered task, in registration order."""
+
+@final
+class Env:
+    """One native environment (``swarmslam_envs::gym::Env``)."""
+
+    def __new__(
+        cls,
+        task: str,
+        *,
+        scenario: str | os.PathLike[str] | None = None,
+        overrides: Mapping[str, Any] | None = None,
+        estimator: str | None = None,
+        params: Mapping[str, float] | None = None,
+        render_size: tuple[int, int] | None = None,
+        max_episode_steps: int | None = None,
+    ) -> Env: ...
+    @property
+    def task(self) -> str: ...
+    @property
+    def obs_fields(self) -> list[ObsField]: ...
+    @property
+    def flat_len(self) -> int: ...
+    @property
+    def action_meaning(self) -> str: ...
+    @property
+    def render_fps(self) -> float: ...
+    @property
+    def max_episode_steps(self) -> int: ...
+    def reset(
+        self, seed: int | None, *, flatten: bool = False
+    ) -> tuple[dict[str, npt.NDArray[np.float32]] | npt.NDArray[np.float32], dict[str, Any]]:
+        """Start an episode: ``(observation, info)`` with fresh arrays."""
+    def step(
+        self, action: npt.NDArray[np.float64 | np.float32], *, flatten: bool = False
+    ) -> tuple[
+        dict[str, npt.NDArray[np.float32]] | npt.NDArray[np.float32],
+        float,
+        bool,
+        bool,
+        dict[str, Any],
+    ]:
+        """Step once: ``(observation, reward, terminated, truncated, info)``."""
+    def reset_into(self, seed: int | None, obs: npt.NDArray[np.float32]) -> None:
+        """Start an episode and write its first flat observation into ``obs``."""
+    def step_into(
+        self, action: npt.NDArray[np.float64 | np.float32], obs: npt.NDArray[np.float32]
+    ) -> tuple[float, bool, bool]:
+        """Step once, writing the flat observation into ``obs``.
+
+        Returns ``(reward, terminated, truncated)``.
+        """
+    def info(self) -> dict[str, Any]:
+        """The info dict of the current state (fresh objects on every call)."""
+    def render(self) -> npt.NDArray[np.uint8]:
+        """The current frame, shape ``(height, width, 3)``."""
+
+@final
+class VecEnv:
+    """``num_envs`` native environments stepped in parallel (``swarmslam_envs::gym::VecEnv``)."""
+
+    def __new__(
+        cls,
+        task: str,
+        num_envs: int,
+        *,
+        scenario: str | os.PathLike[str] | None = None,
+        overrides: Mapping[str, Any] | None = None,
+        estimator: str | None = None,
+        params: Mapping[str, float] | None = None,
+        render_size: tuple[int, int] | None = None,
+        max_episode_steps: int | None = None,
+    ) -> VecEnv: ...
+    @property
+    def task(self) -> str: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def obs_fields(self) -> list[ObsField]: ...
+    @property
+    def flat_len(self) -> int: ...
+    @property
+    def action_meaning(self) -> str: ...
+    @property
+    def render_fps(self) -> float: ...
+    def reset(self, seed: int | None, obs: npt.NDArray[np.float32]) -> None:
+        """Reset every sub-env (sub-env i gets ``seed + i``); write ``(num_envs, flat_len)`` obs."""
+    def step(
+        self,
+        actions: npt.NDArray[np.float64],
+        obs: npt.NDArray[np.float32],
+        rewards: npt.NDArray[np.float64],
+        terminated: npt.NDArray[np.bool_],
+        truncated: npt.NDArray[np.bool_],
+    ) -> None:
+        """Step every sub-env (GIL released, NEXT_STEP autoreset) into the given buffers."""
+    def infos(self) -> dict[str, Any]:
+        """Batched infos: one array per key and a ``_key`` mask where a value may be absent."""
+    def render(self, index: int) -> npt.NDArray[np.uint8]:
+        """Sub-env ``index``'s current frame, shape ``(height, width, 3)``."""
+
+def scenario_info(
+    path: str | os.PathLike[str],
+    *,
+    trials: int | None = None,
+    seed: int | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Load and check a scenario: ``{"name", "seed", "trials", "estimators"}``."""
+
+def run_scenario(
+    path: str | os.PathLike[str],
+    *,
+    trials: int | None = None,
+    seed: int | None = None,
+    max_time: float | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    threads: int | None = None,
+    records: bool = False,
+) -> tuple[str, list[dict[str, Any]] | None]:
+    """Every trial of a scenario: ``(summary_json, per-trial records or None)``."""
+
+def run_trial(
+    path: str | os.PathLike[str],
+    trial: int,
+    *,
+    seed: int | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Trial ``trial`` alone: its record, identical to that trial's record in a full run."""
+
+def summarize(
+    path: str | os.PathLike[str],
+    records: Iterable[dict[str, Any]],
+    *,
+    seed: int | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> str:
+    """The summary JSON of a run made of ``records`` (trials ``0..n`` exactly once)."""

@@ -1,0 +1,214 @@
+"""The single environment: :class:`SwarmslamEnv`, a thin ``gymnasium.Env`` over the native ``Env``.
+
+The episode logic (physics, sensors, estimator in the loop, reward, termination) lives in Rust
+(``swarmslam_envs::gym``); this class builds the spaces from the native observation spec, checks
+argument types and shapes, and converts the native output to Gymnasium's return values. One
+subclass per registered task carries that task's documentation (from ``TaskInfo.doc``).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from typing import Any, ClassVar
+
+import gymnasium
+import numpy as np
+from gymnasium import logger
+
+from swarmslam import _spaces, _swarmslam
+from swarmslam.errors import InvalidArgument
+
+#: Action dtypes the native step reads directly (others are converted first).
+_NATIVE_ACTION_DTYPES = (np.dtype(np.float64), np.dtype(np.float32))
+
+__all__ = [
+    "LandmarkFieldEnv",
+    "PipelineDistrictEnv",
+    "ScenarioEnv",
+    "SwarmslamEnv",
+    "TransformerTankEnv",
+]
+
+
+class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
+    """A swarmslam task as a Gymnasium environment (see the task subclasses for each task's doc).
+
+    Args:
+        task: The native task name, e.g. ``"LandmarkField-v0"`` (fixed by the task subclasses).
+        scenario: Path of a scenario TOML file; required for ``Scenario-v0``, otherwise replaces
+            the task's default scenario.
+        overrides: Dotted scenario keys and values applied to the scenario text before it is
+            parsed, e.g. ``{"sensors.lidar.beams": 360}``. An unknown key or a bad value raises
+            :class:`swarmslam.ScenarioError`, exactly as it would in the file.
+        estimator: ``id`` of the ``[[estimators]]`` entry run in the loop (default: the first;
+            ``"none"``: no estimator even if the scenario lists some).
+        params: Task parameters by name (see ``TaskInfo.params``), e.g.
+            ``{"collision_penalty": 2.0}``; an unknown name raises ``InvalidArgument``.
+        flatten: Observations as one flat float32 ``Box`` (fields concatenated in spec order)
+            instead of a ``Dict``.
+        render_mode: ``None`` or ``"rgb_array"`` (H×W×3 uint8 top-down image drawn in Rust).
+        render_size: ``(width, height)`` of rendered images in pixels (default 400 × 400).
+        max_episode_steps: The native time limit in control steps (default: the task's
+            registered ``max_episode_steps``). ``gymnasium.make`` applies its own ``TimeLimit``
+            wrapper and does not pass its ``max_episode_steps`` here: to run *longer* episodes
+            than registered, pass the larger value both to ``make`` and as this argument.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    #: The native task this class is fixed to (``None``: chosen by the ``task`` argument).
+    task_name: ClassVar[str | None] = None
+
+    def __init__(
+        self,
+        task: str | None = None,
+        *,
+        scenario: str | os.PathLike[str] | None = None,
+        overrides: Mapping[str, Any] | None = None,
+        estimator: str | None = None,
+        params: Mapping[str, float] | None = None,
+        flatten: bool = False,
+        render_mode: str | None = None,
+        render_size: tuple[int, int] | None = None,
+        max_episode_steps: int | None = None,
+    ) -> None:
+        task = _resolve_task(task, type(self).task_name)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise InvalidArgument(
+                f"render_mode must be None or one of {self.metadata['render_modes']}, "
+                f"got {render_mode!r}"
+            )
+        self._native = _swarmslam.Env(
+            task,
+            scenario=scenario,
+            overrides=overrides,
+            estimator=estimator,
+            params=params,
+            render_size=render_size,
+            max_episode_steps=max_episode_steps,
+        )
+        self.render_mode = render_mode
+        self.flatten = bool(flatten)
+        self.observation_space = _spaces.observation_space(self._native.obs_fields, self.flatten)
+        self.action_space = _spaces.action_space()
+        # Per-instance metadata: the frame rate is the scenario's control rate.
+        self.metadata = {**type(self).metadata, "render_fps": self._native.render_fps}
+
+    @property
+    def task(self) -> str:
+        """The native task name, e.g. ``"LandmarkField-v0"``."""
+        return self._native.task
+
+    @property
+    def action_meaning(self) -> str:
+        """What the two action components drive on this robot (and their scaling)."""
+        return self._native.action_meaning
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Any, dict[str, Any]]:
+        """Start an episode.
+
+        Follows Gymnasium's seeding rule: ``reset(seed=s)`` reseeds everything
+        deterministically (``self.np_random`` and the native episode stream); ``reset()``
+        continues the stream, so consecutive episodes differ but the whole sequence is
+        reproducible from the last explicit seed.
+
+        Args:
+            seed: ``None`` or an int in ``[0, 2**64)``.
+            options: Must be ``None`` or empty (no reset options exist).
+
+        Returns:
+            The first observation and the info dict.
+        """
+        seed = _spaces.check_seed(seed)
+        _spaces.check_options(options)
+        super().reset(seed=seed)
+        return self._native.reset(seed, flatten=self.flatten)
+
+    def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        """Apply one action for one control period.
+
+        Args:
+            action: Shape ``(2,)``, each component in ``[-1, 1]``, mapped to the robot's native
+                command (see :attr:`action_meaning`).
+
+        Returns:
+            ``(observation, reward, terminated, truncated, info)``.
+
+        Raises:
+            TypeError: the action is not numeric.
+            ValueError: the action's shape is not ``(2,)``.
+            swarmslam.InvalidAction: NaN/inf or a component outside ``[-1, 1]`` (a ValueError).
+            swarmslam.ResetNeeded: no ``reset()`` yet (a gymnasium.error.ResetNeeded).
+        """
+        if type(action) is not np.ndarray or action.dtype not in _NATIVE_ACTION_DTYPES:
+            action = _spaces.as_actions(action, (2,))
+        return self._native.step(action, flatten=self.flatten)
+
+    def render(self) -> np.ndarray | None:  # type: ignore[override]
+        """The current frame as an H×W×3 uint8 array when ``render_mode="rgb_array"``.
+
+        Draws the world, the robot, the lidar hits, the estimate and (for particle filters) the
+        particles, top-down. Returns ``None`` (with a warning, as Gymnasium's own environments
+        do) when no render mode was chosen.
+        """
+        if self.render_mode is None:
+            logger.warn(
+                "You are calling render() without specifying a render mode; pass "
+                'render_mode="rgb_array" to gymnasium.make.'
+            )
+            return None
+        return self._native.render()
+
+    def close(self) -> None:
+        """Nothing to release beyond the native object (freed with the env)."""
+
+def _resolve_task(task: str | None, fixed: str | None) -> str:
+    if fixed is None:
+        if task is None:
+            raise InvalidArgument("SwarmslamEnv needs a task, e.g. task='LandmarkField-v0'")
+        if not isinstance(task, str):
+            raise TypeError(f"task must be a str, got {type(task).__name__}")
+        return task
+    if task is not None and task != fixed:
+        raise InvalidArgument(f"this class is fixed to task {fixed!r}, got task={task!r}")
+    return fixed
+
+
+def task_doc(name: str) -> str | None:
+    """The Gymnasium-style documentation of native task ``name`` (e.g. ``"LandmarkField-v0"``)."""
+    for info in _swarmslam.registered_tasks():
+        if info.id.split("/", 1)[-1] == name:
+            return info.doc
+    return None
+
+
+class PipelineDistrictEnv(SwarmslamEnv):
+    """``swarmslam/PipelineDistrict-v0`` (documentation filled in from the native task)."""
+
+    task_name = "PipelineDistrict-v0"
+
+
+class TransformerTankEnv(SwarmslamEnv):
+    """``swarmslam/TransformerTank-v0`` (documentation filled in from the native task)."""
+
+    task_name = "TransformerTank-v0"
+
+
+class LandmarkFieldEnv(SwarmslamEnv):
+    """``swarmslam/LandmarkField-v0`` (documentation filled in from the native task)."""
+
+    task_name = "LandmarkField-v0"
+
+
+class ScenarioEnv(SwarmslamEnv):
+    """``swarmslam/Scenario-v0`` (documentation filled in from the native task)."""
+
+    task_name = "Scenario-v0"
+
+
+for _cls in (PipelineDistrictEnv, TransformerTankEnv, LandmarkFieldEnv, ScenarioEnv):
+    _cls.__doc__ = task_doc(_cls.task_name) or _cls.__doc__
+del _cls

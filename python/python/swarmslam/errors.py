@@ -1,0 +1,74 @@
+"""The exceptions raised by swarmslam.
+
+Every error swarmslam raises on purpose derives from :class:`SwarmslamError`. Where Python
+convention names a built-in exception, the swarmslam class derives from that too, so both
+``except swarmslam.SwarmslamError`` and the conventional ``except ValueError`` (or
+``FileNotFoundError``, or ``gymnasium.error.ResetNeeded``) catch it::
+
+    SwarmslamError(Exception)
+    ├── ScenarioError(SwarmslamError, ValueError)         bad scenario file, unknown key, bad value
+    │   └── ScenarioNotFoundError(FileNotFoundError, ScenarioError)   missing scenario file
+    ├── InvalidAction(SwarmslamError, ValueError)         NaN or out-of-range action
+    ├── InvalidArgument(SwarmslamError, ValueError)       a bad argument (num_envs=0, a bad seed)
+    ├── ResetNeeded(SwarmslamError, gymnasium.error.ResetNeeded)   step() before reset()
+    └── RunError(SwarmslamError)                          a trial failed while running
+
+Plain argument-type problems (an action that is not numeric, a scenario path that is not a
+string) raise the built-in ``TypeError``; a wrongly shaped action raises the built-in
+``ValueError``. The native module raises these classes (``python/src/errors.rs`` maps the Rust
+error variants onto them), so a Rust panic never reaches Python as a normal error path.
+"""
+
+from __future__ import annotations
+
+import gymnasium.error
+
+__all__ = [
+    "InvalidAction",
+    "InvalidArgument",
+    "ResetNeeded",
+    "RunError",
+    "ScenarioError",
+    "ScenarioNotFoundError",
+    "SwarmslamError",
+]
+
+
+class SwarmslamError(Exception):
+    """Base class of every exception swarmslam raises on purpose."""
+
+
+class ScenarioError(SwarmslamError, ValueError):
+    """A scenario cannot be used: a parse error, an unknown key, or a value out of range.
+
+    The message names the file and, where known, the line, column and dotted key (for
+    overrides passed through ``gymnasium.make(..., overrides={...})``, the override's key).
+    """
+
+
+class ScenarioNotFoundError(FileNotFoundError, ScenarioError):
+    """The scenario file (or a data file it names) does not exist.
+
+    A :class:`FileNotFoundError`, so ``errno`` and ``filename`` are set as for ``open()``.
+    """
+
+
+class InvalidAction(SwarmslamError, ValueError):
+    """An action contains NaN or infinity, or lies outside the action space ``[-1, 1]²``."""
+
+
+class InvalidArgument(SwarmslamError, ValueError):
+    """An argument has the right type but an unusable value (``num_envs=0``, a negative seed...)."""
+
+
+class ResetNeeded(SwarmslamError, gymnasium.error.ResetNeeded):
+    """``step()`` was called before the first ``reset()``.
+
+    Also a :class:`gymnasium.error.ResetNeeded`, the exception Gymnasium's own
+    ``OrderEnforcing`` wrapper raises for the same mistake, so code written against
+    Gymnasium's convention catches it unchanged.
+    """
+
+
+class RunError(SwarmslamError):
+    """A scenario run failed after it started (for example an estimator diverged fatally)."""

@@ -1,0 +1,177 @@
+"""Batch runs from Python: :func:`run_scenario` and :func:`sweep`.
+
+:func:`run_scenario` is ``swarmslam run``; :func:`sweep` runs a grid of scenario overrides, on
+this machine or as Ray tasks on a cluster.
+
+Both return the CLI's ``summary.json`` structure as a dict, with every ``per_trial`` list as a
+float64 NumPy array (``null`` → NaN). Every metric is a pure function of the scenario, the
+overrides and the seed, so the two sweep backends give identical summaries; the one exception is
+``time_per_step_us``, wall-clock time that depends on the machine and its load.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+
+from swarmslam import _swarmslam
+from swarmslam._spaces import check_seed
+from swarmslam.errors import InvalidArgument
+
+__all__ = ["SweepPoint", "grid_points", "run_scenario", "summary_from_json", "sweep"]
+
+PathLike = str | os.PathLike[str]
+
+
+def summary_from_json(text: str) -> dict[str, Any]:
+    """A ``summary.json`` text as a dict, ``per_trial`` lists as float64 arrays (null → NaN)."""
+    return _arrays(json.loads(text))
+
+
+def _arrays(node: Any) -> Any:
+    if isinstance(node, dict):
+        return {
+            k: (
+                np.array([np.nan if x is None else x for x in v], dtype=np.float64)
+                if k == "per_trial" and isinstance(v, list)
+                else _arrays(v)
+            )
+            for k, v in node.items()
+        }
+    return node
+
+
+def run_scenario(
+    path: PathLike,
+    trials: int | None = None,
+    seed: int | None = None,
+    *,
+    max_time: float | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    threads: int | None = None,
+    records: bool = False,
+) -> dict[str, Any]:
+    """Run every trial of a scenario, as ``swarmslam run`` does, and return its summary.
+
+    Args:
+        path: The scenario TOML file.
+        trials: Number of trials instead of the file's ``trials``.
+        seed: Base seed instead of the file's ``seed``; trial ``m`` uses ``seed + m``.
+        max_time: Time limit of each trial in seconds instead of ``timing.max_time``.
+        overrides: Dotted scenario keys and values applied to the text before parsing
+            (``{"estimators.0.particles": 50}``); unknown keys raise ``ScenarioError``.
+        threads: Worker threads (``None``: all cores; the result does not depend on it).
+        records: Also return each trial's record (truth and estimates at the evaluation steps,
+            errors, final maps) under the key ``"records"``: a list of dicts of NumPy arrays.
+
+    Returns:
+        The ``summary.json`` structure (``scenario``, ``seed``, ``trials``, ``estimators`` →
+        ``{id: {metric: {pooled, mean, std, per_trial}}}``) with ``per_trial`` as NumPy arrays.
+
+    Raises:
+        swarmslam.ScenarioNotFoundError: the file does not exist.
+        swarmslam.ScenarioError: the scenario (with its overrides) is invalid.
+        swarmslam.InvalidArgument: ``trials`` or ``threads`` is out of range.
+    """
+    text, recs = _swarmslam.run_scenario(
+        os.fspath(path),
+        trials=trials,
+        seed=check_seed(seed),
+        max_time=max_time,
+        overrides=overrides,
+        threads=threads,
+        records=records,
+    )
+    summary = summary_from_json(text)
+    if records:
+        summary["records"] = recs
+    return summary
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    """One grid point of a :func:`sweep` and its run summary."""
+
+    #: The overrides of this point, ``{dotted key: value}``, in grid order.
+    overrides: dict[str, Any]
+    #: The run summary, as returned by :func:`run_scenario`.
+    summary: dict[str, Any] = field(repr=False)
+
+
+def grid_points(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
+    """The Cartesian product of ``grid`` as override dicts, the last key varying fastest.
+
+    Raises:
+        TypeError: a key is not a str, or a value list is a str or not a sequence.
+        InvalidArgument: a value list is empty.
+    """
+    keys = list(grid)
+    values = []
+    for k in keys:
+        if not isinstance(k, str):
+            raise TypeError(f"grid keys must be dotted scenario keys (str), got {k!r}")
+        v = grid[k]
+        if isinstance(v, (str, bytes)) or not isinstance(v, Sequence):
+            raise TypeError(f"grid[{k!r}] must be a list of values, got {type(v).__name__}")
+        if len(v) == 0:
+            raise InvalidArgument(f"grid[{k!r}] is empty")
+        values.append(list(v))
+    return [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*values)]
+
+
+def sweep(
+    path: PathLike,
+    grid: Mapping[str, Sequence[Any]],
+    *,
+    trials: int | None = None,
+    seed: int | None = None,
+    backend: Literal["local", "ray"] = "local",
+    threads: int | None = None,
+) -> list[SweepPoint]:
+    """Run a scenario at every point of a grid of overrides.
+
+    Args:
+        path: The scenario TOML file.
+        grid: Dotted scenario key → list of values, e.g.
+            ``{"estimators.0.particles": [10, 50, 100], "sensors.lidar.beams": [90, 360]}``;
+            every combination is run (``itertools.product`` order, last key fastest).
+        trials: Trials per point instead of the file's ``trials``.
+        seed: Base seed of every point instead of the file's (common random numbers: point
+            ``p`` trial ``m`` uses seed ``seed + m`` for every ``p``).
+        backend: ``"local"`` runs each point's trials on this machine's cores (rayon);
+            ``"ray"`` submits one Ray task per (point, trial) to the Ray cluster that
+            ``ray.init()`` connected to (started locally if none), needs ``pip install
+            swarmslam[ray]``, and gathers the records into the same summaries.
+        threads: Worker threads of the local backend (``None``: all cores).
+
+    Returns:
+        One :class:`SweepPoint` per grid point, in grid order.
+
+    Raises:
+        swarmslam.ScenarioError: a point's overrides make the scenario invalid (an unknown
+            key, a bad value); every point is checked before any trial runs.
+        ImportError: ``backend="ray"`` without Ray installed.
+    """
+    points = grid_points(grid)
+    seed = check_seed(seed)
+    path = os.fspath(path)
+    if backend not in ("local", "ray"):
+        raise InvalidArgument(f'backend must be "local" or "ray", got {backend!r}')
+    # Check every point before running any, so a bad key fails fast.
+    infos = [_swarmslam.scenario_info(path, trials=trials, seed=seed, overrides=p) for p in points]
+    if backend == "local":
+        return [
+            SweepPoint(p, run_scenario(path, trials, seed, overrides=p, threads=threads))
+            for p in points
+        ]
+    from swarmslam import _ray_backend
+
+    counts = [info["trials"] for info in infos]
+    texts = _ray_backend.run_points(path, points, counts, seed=seed)
+    return [SweepPoint(p, summary_from_json(t)) for p, t in zip(points, texts, strict=True)]

@@ -1,0 +1,254 @@
+"""The vector environment: :class:`SwarmslamVectorEnv`, over the native ``VecEnv``.
+
+All sub-environments step in Rust, in parallel (rayon), with the GIL released, writing into
+batch arrays preallocated here (envpool's design). Autoreset follows Gymnasium 1.x's default
+``AutoresetMode.NEXT_STEP``: a sub-environment that terminates or truncates on step ``k`` is
+reset on step ``k + 1``, whose action for it is ignored; that step returns its reset observation
+with reward 0 and ``terminated = truncated = False``. Sub-environment ``i`` of ``reset(seed=s)``
+matches a single environment reset with ``seed=s + i``, step for step.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium import logger
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from swarmslam import _spaces, _swarmslam
+from swarmslam.envs import _resolve_task, task_doc
+from swarmslam.errors import InvalidArgument
+
+__all__ = [
+    "LandmarkFieldVectorEnv",
+    "PipelineDistrictVectorEnv",
+    "ScenarioVectorEnv",
+    "SwarmslamVectorEnv",
+    "TransformerTankVectorEnv",
+]
+
+
+class SwarmslamVectorEnv(VectorEnv):
+    """``num_envs`` copies of a swarmslam task stepped natively in parallel.
+
+    Args:
+        task: The native task name (fixed by the task subclasses).
+        num_envs: Number of sub-environments (≥ 1).
+        scenario: Scenario TOML path (required for ``Scenario-v0``).
+        overrides: Dotted scenario keys and values, as for :class:`swarmslam.SwarmslamEnv`.
+        estimator: ``id`` of the ``[[estimators]]`` entry run in the loop (default: the first).
+        params: Task parameters by name, as for :class:`swarmslam.SwarmslamEnv`.
+        flatten: Batched flat ``Box`` observations instead of a batched ``Dict``.
+        render_mode: ``None`` or ``"rgb_array"`` (``render()`` returns one frame per sub-env).
+        render_size: ``(width, height)`` of rendered images in pixels (default 400 × 400).
+        max_episode_steps: Truncate each sub-episode after this many steps (``gymnasium.make_vec``
+            passes the registered value); ``None``: only the scenario's own time limit.
+        copy: Return fresh arrays from ``reset``/``step`` (default). ``False`` returns the
+            preallocated batch buffers themselves, overwritten by the next call.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "render_modes": ["rgb_array"],
+        "render_fps": 10,
+        "autoreset_mode": AutoresetMode.NEXT_STEP,
+    }
+
+    #: The native task this class is fixed to (``None``: chosen by the ``task`` argument).
+    task_name: ClassVar[str | None] = None
+
+    def __init__(
+        self,
+        task: str | None = None,
+        num_envs: int = 1,
+        *,
+        scenario: str | os.PathLike[str] | None = None,
+        overrides: Mapping[str, Any] | None = None,
+        estimator: str | None = None,
+        params: Mapping[str, float] | None = None,
+        flatten: bool = False,
+        render_mode: str | None = None,
+        render_size: tuple[int, int] | None = None,
+        max_episode_steps: int | None = None,
+        copy: bool = True,
+    ) -> None:
+        task = _resolve_task(task, type(self).task_name)
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
+            raise TypeError(f"num_envs must be an int, got {type(num_envs).__name__}")
+        if num_envs < 1:
+            raise InvalidArgument(f"num_envs must be at least 1, got {num_envs}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise InvalidArgument(
+                f"render_mode must be None or one of {self.metadata['render_modes']}, "
+                f"got {render_mode!r}"
+            )
+        self._native = _swarmslam.VecEnv(
+            task,
+            int(num_envs),
+            scenario=scenario,
+            overrides=overrides,
+            estimator=estimator,
+            params=params,
+            render_size=render_size,
+            max_episode_steps=max_episode_steps,
+        )
+        self.num_envs = int(num_envs)
+        self.render_mode = render_mode
+        self.flatten = bool(flatten)
+        self.copy = bool(copy)
+        fields = self._native.obs_fields
+        self._layout = _spaces.field_slices(fields)
+        self.single_observation_space = _spaces.observation_space(fields, self.flatten)
+        self.single_action_space = _spaces.action_space()
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.metadata = {**type(self).metadata, "render_fps": self._native.render_fps}
+        # The batch buffers the native step writes into (envpool-style preallocation).
+        n, flat_len = self.num_envs, self._native.flat_len
+        self._obs = np.zeros((n, flat_len), dtype=np.float32)
+        self._rewards = np.zeros(n, dtype=np.float64)
+        self._terminated = np.zeros(n, dtype=np.bool_)
+        self._truncated = np.zeros(n, dtype=np.bool_)
+
+    @property
+    def task(self) -> str:
+        """The native task name, e.g. ``"LandmarkField-v0"``."""
+        return self._native.task
+
+    def reset(
+        self,
+        *,
+        seed: int | Sequence[int] | None = None,
+        options: dict[str, Any] | None = None,
+    ) -> tuple[Any, dict[str, Any]]:
+        """Reset every sub-environment.
+
+        Args:
+            seed: ``None`` (every sub-env continues its own stream), an int ``s`` (sub-env ``i``
+                gets ``s + i``), or a list of ``num_envs`` seeds that is either consecutive
+                (``[s, s + 1, ...]``, the same as ``s``) or all ``None``. Other lists raise
+                :class:`swarmslam.InvalidArgument`: the native batch reseeds as a block.
+            options: Must be ``None`` or empty.
+
+        Returns:
+            The batched first observations and the batched info dict.
+        """
+        _spaces.check_options(options)
+        base = _base_seed(seed, self.num_envs)
+        super().reset(seed=base)
+        self._native.reset(base, self._obs)
+        self._rewards[:] = 0.0
+        self._terminated[:] = False
+        self._truncated[:] = False
+        return self._observation(), self._native.infos()
+
+    def step(
+        self, actions: np.ndarray
+    ) -> tuple[Any, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """Step every sub-environment once (in parallel, GIL released).
+
+        Args:
+            actions: Shape ``(num_envs, 2)``, components in ``[-1, 1]``. The action of a
+                sub-environment being autoreset this step is ignored (but still checked).
+
+        Returns:
+            ``(observations, rewards, terminations, truncations, infos)``, batched.
+
+        Raises:
+            TypeError, ValueError, swarmslam.InvalidAction, swarmslam.ResetNeeded: as for
+                :meth:`swarmslam.SwarmslamEnv.step`.
+        """
+        acts = _spaces.as_actions(actions, (self.num_envs, 2))
+        self._native.step(acts, self._obs, self._rewards, self._terminated, self._truncated)
+        if self.copy:
+            return (
+                self._observation(),
+                self._rewards.copy(),
+                self._terminated.copy(),
+                self._truncated.copy(),
+                self._native.infos(),
+            )
+        return (
+            self._observation(),
+            self._rewards,
+            self._terminated,
+            self._truncated,
+            self._native.infos(),
+        )
+
+    def render(self) -> tuple[np.ndarray, ...] | None:
+        """One H×W×3 uint8 frame per sub-environment when ``render_mode="rgb_array"``."""
+        if self.render_mode is None:
+            logger.warn(
+                "You are calling render() without specifying a render mode; pass "
+                'render_mode="rgb_array" to gymnasium.make_vec.'
+            )
+            return None
+        return tuple(self._native.render(i) for i in range(self.num_envs))
+
+    def close_extras(self, **kwargs: Any) -> None:
+        """Nothing to release beyond the native object (freed with the env)."""
+
+    def _observation(self) -> Any:
+        if self.flatten:
+            return self._obs.copy() if self.copy else self._obs
+        # split_batch copies each field, so the Dict never aliases the batch buffer.
+        return _spaces.split_batch(self._obs, self._layout)
+
+
+def _base_seed(seed: int | Sequence[int | None] | None, num_envs: int) -> int | None:
+    """The block seed of a vector reset: sub-env ``i`` gets ``base + i``."""
+    if seed is None or isinstance(seed, (int, np.integer)):
+        return _spaces.check_seed(seed)
+    seeds = list(seed)
+    if len(seeds) != num_envs:
+        raise InvalidArgument(f"reset(seed=[...]) needs {num_envs} seeds, got {len(seeds)}")
+    if all(s is None for s in seeds):
+        return None
+    checked = [_spaces.check_seed(s) for s in seeds]
+    base = checked[0]
+    if base is None or any(s != base + i for i, s in enumerate(checked)):
+        raise InvalidArgument(
+            "reset(seed=[...]) must list consecutive seeds [s, s + 1, ...] (or only None): "
+            f"got {seeds}; pass seed=s instead"
+        )
+    return base
+
+
+class PipelineDistrictVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/PipelineDistrict-v0`` (documentation from the native task)."""
+
+    task_name = "PipelineDistrict-v0"
+
+
+class TransformerTankVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/TransformerTank-v0`` (documentation from the native task)."""
+
+    task_name = "TransformerTank-v0"
+
+
+class LandmarkFieldVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/LandmarkField-v0`` (documentation from the native task)."""
+
+    task_name = "LandmarkField-v0"
+
+
+class ScenarioVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/Scenario-v0`` (documentation from the native task)."""
+
+    task_name = "Scenario-v0"
+
+
+for _cls in (
+    PipelineDistrictVectorEnv,
+    TransformerTankVectorEnv,
+    LandmarkFieldVectorEnv,
+    ScenarioVectorEnv,
+):
+    _doc = task_doc(_cls.task_name)
+    if _doc is not None:
+        _cls.__doc__ = f"Vector form ({SwarmslamVectorEnv.__name__}) of:\n\n{_doc}"
+del _cls, _doc

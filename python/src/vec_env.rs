@@ -1,0 +1,222 @@
+//! `VecEnv`: `num_envs` native environments stepped in parallel (rayon) with the GIL released,
+//! writing into batch arrays the caller preallocates (Gymnasium `NEXT_STEP` autoreset).
+
+use crate::errors::{env_err, value_err};
+use crate::info::batched_info_dict;
+use crate::options::{env_options, task_kind};
+use crate::tasks::ObsField;
+use numpy::{
+    PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArray1, PyReadwriteArrayDyn,
+    PyUntypedArrayMethods,
+};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use swarmslam_envs::gym;
+
+/// A batch of environments (`swarmslam_envs::gym::VecEnv`).
+///
+/// As for `Env`, the `Mutex` only makes the class `Sync`; access goes through `get_mut`.
+#[pyclass(module = "swarmslam._swarmslam")]
+pub struct VecEnv {
+    inner: Mutex<gym::VecEnv>,
+    task: &'static str,
+    num_envs: usize,
+    flat_len: usize,
+    fields: Vec<ObsField>,
+    action_meaning: &'static str,
+    dt: f64,
+    /// The actions of the current step, copied out of the NumPy array (reused).
+    actions: Vec<[f64; 2]>,
+    frame: Vec<u8>,
+}
+
+impl VecEnv {
+    fn envs(&mut self) -> &mut gym::VecEnv {
+        self.inner.get_mut().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+/// The mutable slice of a C-contiguous array of exactly `len` elements.
+fn batch_slice<'a, T: numpy::Element>(
+    arr: &'a mut PyReadwriteArrayDyn<'_, T>,
+    len: usize,
+    what: &str,
+) -> PyResult<&'a mut [T]> {
+    let shape = arr.shape().to_vec();
+    let slice = arr
+        .as_slice_mut()
+        .map_err(|_| value_err(format!("{what} must be a C-contiguous array")))?;
+    if slice.len() != len {
+        return Err(value_err(format!(
+            "{what} must hold {len} elements, got shape {shape:?}"
+        )));
+    }
+    Ok(slice)
+}
+
+fn column<'a, T: numpy::Element>(
+    arr: &'a mut PyReadwriteArray1<'_, T>,
+    len: usize,
+    what: &str,
+) -> PyResult<&'a mut [T]> {
+    crate::env::out_slice(arr, len, what)
+}
+
+#[pymethods]
+impl VecEnv {
+    #[new]
+    #[pyo3(signature = (task, num_envs, *, scenario=None, overrides=None, estimator=None,
+                        params=None, render_size=None, max_episode_steps=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        task: &str,
+        num_envs: usize,
+        scenario: Option<PathBuf>,
+        overrides: Option<&Bound<'_, PyAny>>,
+        estimator: Option<String>,
+        params: Option<&Bound<'_, PyAny>>,
+        render_size: Option<(i64, i64)>,
+        max_episode_steps: Option<u32>,
+    ) -> PyResult<Self> {
+        let kind = task_kind(py, task)?;
+        let opts = env_options(
+            scenario,
+            overrides,
+            estimator,
+            params,
+            render_size,
+            max_episode_steps,
+        )?;
+        let envs = py
+            .detach(|| gym::VecEnv::new(kind, opts, num_envs))
+            .map_err(|e| env_err(py, &e))?;
+        let spec = envs.obs_spec();
+        let first = envs
+            .env(0)
+            .ok_or_else(|| value_err("num_envs must be at least 1"))?;
+        Ok(VecEnv {
+            task: kind.name(),
+            num_envs: envs.num_envs(),
+            flat_len: spec.flat_len(),
+            fields: spec.fields().iter().map(ObsField::from).collect(),
+            action_meaning: first.action_meaning(),
+            dt: first.dt(),
+            actions: vec![[0.0; 2]; envs.num_envs()],
+            frame: Vec::new(),
+            inner: Mutex::new(envs),
+        })
+    }
+
+    /// The task name without namespace.
+    #[getter]
+    fn task(&self) -> &'static str {
+        self.task
+    }
+
+    /// Number of sub-environments.
+    #[getter]
+    fn num_envs(&self) -> usize {
+        self.num_envs
+    }
+
+    /// The observation fields of one sub-env, in flat order.
+    #[getter]
+    fn obs_fields(&self) -> Vec<ObsField> {
+        self.fields.clone()
+    }
+
+    /// Length of one sub-env's flat observation.
+    #[getter]
+    fn flat_len(&self) -> usize {
+        self.flat_len
+    }
+
+    /// What the two action components drive.
+    #[getter]
+    fn action_meaning(&self) -> &'static str {
+        self.action_meaning
+    }
+
+    /// Control steps per second, the natural render frame rate.
+    #[getter]
+    fn render_fps(&self) -> f64 {
+        1.0 / self.dt
+    }
+
+    /// Resets every sub-env (sub-env i with `seed + i`; `None`: each continues its stream) and
+    /// writes the `(num_envs, flat_len)` observations into `obs`.
+    #[pyo3(signature = (seed, obs))]
+    fn reset(
+        &mut self,
+        py: Python<'_>,
+        seed: Option<u64>,
+        mut obs: PyReadwriteArrayDyn<'_, f32>,
+    ) -> PyResult<()> {
+        let out = batch_slice(&mut obs, self.num_envs * self.flat_len, "obs")?;
+        let envs = self.envs();
+        py.detach(|| {
+            envs.reset(seed)?;
+            envs.write_obs(out)
+        })
+        .map_err(|e| env_err(py, &e))
+    }
+
+    /// Steps every sub-env with its row of `actions` (`(num_envs, 2)` float64), writing the
+    /// observations, rewards and flags into the given arrays.
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        actions: PyReadonlyArrayDyn<'_, f64>,
+        mut obs: PyReadwriteArrayDyn<'_, f32>,
+        mut rewards: PyReadwriteArray1<'_, f64>,
+        mut terminated: PyReadwriteArray1<'_, bool>,
+        mut truncated: PyReadwriteArray1<'_, bool>,
+    ) -> PyResult<()> {
+        let n = self.num_envs;
+        if actions.shape() != [n, 2] {
+            return Err(value_err(format!(
+                "actions must have shape ({n}, 2), got {:?}",
+                actions.shape()
+            )));
+        }
+        let flat = actions
+            .as_slice()
+            .map_err(|_| value_err("actions must be a C-contiguous array"))?;
+        for (dst, src) in self.actions.iter_mut().zip(flat.chunks_exact(2)) {
+            *dst = [src[0], src[1]];
+        }
+        let obs = batch_slice(&mut obs, n * self.flat_len, "obs")?;
+        let rewards = column(&mut rewards, n, "rewards")?;
+        let terminated = column(&mut terminated, n, "terminated")?;
+        let truncated = column(&mut truncated, n, "truncated")?;
+        let VecEnv { inner, actions, .. } = self;
+        let envs = inner.get_mut().unwrap_or_else(|p| p.into_inner());
+        py.detach(|| envs.step(actions, obs, rewards, terminated, truncated))
+            .map_err(|e| env_err(py, &e))
+    }
+
+    /// Batched infos (Gymnasium's vector form: one array per key plus its `_key` mask).
+    fn infos<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let infos = self.envs().infos();
+        batched_info_dict(py, &infos)
+    }
+
+    /// Sub-env `index`'s current frame as a new `(height, width, 3)` uint8 array.
+    fn render<'py>(&mut self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyAny>> {
+        let n = self.num_envs;
+        let mut frame = std::mem::take(&mut self.frame);
+        let Some(env) = self.envs().env(index) else {
+            self.frame = frame;
+            return Err(value_err(format!(
+                "index must be below num_envs = {n}, got {index}"
+            )));
+        };
+        let (h, w) = env.render_rgb(&mut frame);
+        let arr = PyArray1::from_slice(py, &frame).reshape([h, w, 3])?;
+        self.frame = frame;
+        Ok(arr.into_any())
+    }
+}

@@ -1,0 +1,62 @@
+"""sweep(): the Cartesian grid, early errors, and the Ray backend equal to the local one."""
+
+from __future__ import annotations
+
+import importlib.util
+
+import pytest
+
+import swarmslam
+from swarmslam.sweep import grid_points
+from test_run_scenario import assert_same
+
+GRID = {"estimators.1.particles": [5, 15], "sensors.landmarks.sigma_r": [0.1, 0.3]}
+
+
+def test_grid_points_are_the_cartesian_product_last_key_fastest():
+    assert grid_points({"a": [1, 2], "b": ["x", "y", "z"]}) == [
+        {"a": 1, "b": "x"},
+        {"a": 1, "b": "y"},
+        {"a": 1, "b": "z"},
+        {"a": 2, "b": "x"},
+        {"a": 2, "b": "y"},
+        {"a": 2, "b": "z"},
+    ]
+    with pytest.raises(TypeError):
+        grid_points({"a": "12"})
+    with pytest.raises(swarmslam.InvalidArgument):
+        grid_points({"a": []})
+
+
+def test_local_sweep_runs_each_point_like_run_scenario(small_field):
+    points = swarmslam.sweep(small_field, GRID, trials=2, seed=1)
+    assert [p.overrides for p in points] == grid_points(GRID)
+    for p in points:
+        assert_same(p.summary, swarmslam.run_scenario(small_field, 2, 1, overrides=p.overrides))
+    rmse = [p.summary["estimators"]["fastslam1"]["position_rmse_m"]["pooled"] for p in points]
+    assert len(set(rmse)) == len(rmse), "the overrides must change the runs"
+
+
+def test_a_bad_point_fails_before_anything_runs(small_field):
+    with pytest.raises(swarmslam.ScenarioError, match="bogus"):
+        swarmslam.sweep(small_field, {"estimators.1.bogus": [1]}, trials=1)
+    with pytest.raises(swarmslam.InvalidArgument, match="backend"):
+        swarmslam.sweep(small_field, GRID, backend="dask")
+
+
+@pytest.mark.skipif(
+    importlib.util.find_spec("ray") is None,
+    reason="Ray is not installed (pip install 'swarmslam[ray]'); the Ray backend is untested",
+)
+def test_ray_backend_equals_local(small_field):
+    import ray
+
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = swarmslam.sweep(small_field, GRID, trials=2, seed=7, backend="ray")
+    finally:
+        ray.shutdown()
+    local = swarmslam.sweep(small_field, GRID, trials=2, seed=7, backend="local")
+    assert [p.overrides for p in remote] == [p.overrides for p in local]
+    for r, loc in zip(remote, local, strict=True):
+        assert_same(r.summary, loc.summary)
