@@ -4,7 +4,8 @@
 //! The world, robot and route are built exactly as `Simulation::new` builds them
 //! ([`build_layout`], [`Drive::from_config`], [`Route::from_config`], the bounds of a
 //! `landmark_field` without `bounds` grown round the route), so an error here is an error the
-//! simulator would otherwise hit, or a run that would start inside a wall.
+//! simulator would otherwise hit, or a run that would start inside a wall. Finally
+//! `Simulation::new` itself is run once (trial seed 0), so that a scenario that validates builds.
 //!
 //! **Clearance** (decision): the start and kidnap destinations must be free by the robot's
 //! bounding radius in physics mode, where the body is a collider that a wall would expel
@@ -17,7 +18,7 @@ use swarmslam_core::Point2;
 use swarmslam_sim::config::{EventConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
 use swarmslam_sim::robot::Drive;
 use swarmslam_sim::worlds::{FIELD_BOUNDS_MARGIN, grow_bounds};
-use swarmslam_sim::{LidarSpec, Obstacle, Route, World, build_layout};
+use swarmslam_sim::{LidarSpec, Obstacle, Route, Simulation, World, build_layout};
 
 /// Builds the world of `cfg` and checks where the robot starts, goes and is moved to.
 pub(crate) fn check_placement(cfg: &SimConfig) -> Result<(), Issue> {
@@ -60,6 +61,9 @@ pub(crate) fn check_placement(cfg: &SimConfig) -> Result<(), Issue> {
             }
         }
     }
+    // Last, the simulator's own construction (sensor suite, odometry, events): whatever it would
+    // reject at run time is rejected here, so a scenario that validates also builds.
+    Simulation::new(cfg, 0)?;
     Ok(())
 }
 
