@@ -1,0 +1,140 @@
+//! The tasks: reward, termination and targets of each registered environment.
+//!
+//! Each task file holds its registry entry (`INFO`, with the docstring from the `.md` file beside
+//! it), its parameters and its per-episode state. [`TaskState`] dispatches to them.
+
+pub(crate) mod landmark_field;
+pub(crate) mod pipeline_district;
+mod route_progress;
+pub(crate) mod scenario;
+pub(crate) mod transformer_tank;
+
+use crate::gym::task::TaskParams;
+use crate::gym::{EnvError, TaskKind};
+use swarmslam_core::{Point2, Pose2, PoseEstimate};
+use swarmslam_sim::Simulation;
+use swarmslam_sim::config::SimConfig;
+
+/// A place the robot has to visit (inspection point, waypoint).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Target {
+    /// Position, metres.
+    pub position: Point2,
+    /// Whether it has been visited in this episode.
+    pub visited: bool,
+}
+
+/// What a task sees after a control step.
+pub(crate) struct StepContext<'a> {
+    /// True sensor pose at the end of the step.
+    pub truth: Pose2,
+    /// The estimator's estimate after this step's frame, when one runs.
+    pub estimate: Option<&'a PoseEstimate>,
+    /// Contacts of the robot with obstacles during the step.
+    pub collisions: u32,
+}
+
+/// A task's verdict on one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct TaskStep {
+    /// Reward of the step.
+    pub reward: f64,
+    /// The episode reached a terminal state (success, or failure the task defines).
+    pub terminated: bool,
+    /// The task was accomplished this step.
+    pub success: bool,
+}
+
+/// What a task needs to know when an episode starts.
+pub(crate) struct TaskSetup<'a> {
+    /// The freshly built simulation (before its first step).
+    pub sim: &'a Simulation,
+    /// The physical sections of the scenario.
+    pub config: &'a SimConfig,
+    /// Whether an estimator runs in the loop.
+    pub has_estimator: bool,
+}
+
+/// The per-episode state of the selected task.
+#[derive(Clone, Debug)]
+pub(crate) enum TaskState {
+    /// `PipelineDistrict-v0`.
+    Pipeline(pipeline_district::LeakSearch),
+    /// `TransformerTank-v0`.
+    Tank(transformer_tank::InspectionTour),
+    /// `LandmarkField-v0`.
+    Field(landmark_field::WaypointTour),
+    /// `Scenario-v0`.
+    Scenario(scenario::RouteFollow),
+}
+
+impl TaskState {
+    /// The task's state at the start of an episode.
+    ///
+    /// # Errors
+    /// [`EnvError::InvalidArgument`] when the scenario lacks what the task needs (a leak for the
+    /// district task, inspection points for the tank, waypoints for the field) or a parameter
+    /// needs an estimator and none runs.
+    pub(crate) fn new(
+        kind: TaskKind,
+        params: &TaskParams,
+        setup: &TaskSetup<'_>,
+    ) -> Result<Self, EnvError> {
+        Ok(match kind {
+            TaskKind::PipelineDistrict => {
+                TaskState::Pipeline(pipeline_district::LeakSearch::new(params, setup)?)
+            }
+            TaskKind::TransformerTank => {
+                TaskState::Tank(transformer_tank::InspectionTour::new(params, setup)?)
+            }
+            TaskKind::LandmarkField => {
+                TaskState::Field(landmark_field::WaypointTour::new(params, setup)?)
+            }
+            TaskKind::Scenario => TaskState::Scenario(scenario::RouteFollow::new(params, setup)?),
+        })
+    }
+
+    /// Scores one step.
+    pub(crate) fn step(&mut self, ctx: &StepContext<'_>) -> TaskStep {
+        match self {
+            TaskState::Pipeline(t) => t.step(ctx),
+            TaskState::Tank(t) => t.step(ctx),
+            TaskState::Field(t) => t.step(ctx),
+            TaskState::Scenario(t) => t.step(ctx),
+        }
+    }
+
+    /// The targets shown in the observation and the picture (empty for tasks without).
+    pub(crate) fn targets(&self) -> &[Target] {
+        match self {
+            TaskState::Tank(t) => t.targets(),
+            TaskState::Field(t) => t.targets(),
+            TaskState::Pipeline(_) | TaskState::Scenario(_) => &[],
+        }
+    }
+
+    /// A goal region to draw: `(centre, radius)` (the leak and its success radius).
+    pub(crate) fn goal(&self) -> Option<(Point2, f64)> {
+        match self {
+            TaskState::Pipeline(t) => Some(t.goal()),
+            _ => None,
+        }
+    }
+
+    /// The route polyline to draw, if the task follows one.
+    pub(crate) fn route(&self) -> &[Point2] {
+        match self {
+            TaskState::Scenario(t) => t.route(),
+            _ => &[],
+        }
+    }
+}
+
+/// Distance from `p` to the nearest unvisited target, `None` when all are visited.
+pub(crate) fn nearest_unvisited(targets: &[Target], p: Point2) -> Option<f64> {
+    targets
+        .iter()
+        .filter(|t| !t.visited)
+        .map(|t| (t.position - p).norm())
+        .min_by(f64::total_cmp)
+}

@@ -1,0 +1,78 @@
+//! `render_rgb` returns an H×W×3 image that shows the world, the robot and its lidar hits.
+
+use swarmslam_envs::gym::{Env, EnvOptions, TaskKind};
+
+fn count(img: &[u8], pred: impl Fn([u8; 3]) -> bool) -> usize {
+    img.chunks_exact(3)
+        .filter(|p| pred([p[0], p[1], p[2]]))
+        .count()
+}
+
+#[test]
+fn frames_have_the_requested_size_and_show_the_scene() {
+    for task in TaskKind::ALL {
+        let mut env = Env::new(
+            task,
+            EnvOptions {
+                render_size: (320, 240),
+                ..EnvOptions::default()
+            },
+        )
+        .unwrap();
+        let mut img = Vec::new();
+        assert_eq!(env.render_rgb(&mut img), (240, 320));
+        assert_eq!(img.len(), 240 * 320 * 3);
+        let first = [img[0], img[1], img[2]];
+        assert_eq!(
+            count(&img, |p| p != first),
+            0,
+            "before reset: plain background"
+        );
+        env.reset(Some(3)).unwrap();
+        for _ in 0..30 {
+            env.step([0.8, 0.3]).unwrap();
+        }
+        assert_eq!(env.render_rgb(&mut img), (240, 320));
+        let mut colours: Vec<[u8; 3]> = img.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+        colours.sort_unstable();
+        colours.dedup();
+        assert!(
+            colours.len() >= 5,
+            "{task:?}: only {} colours",
+            colours.len()
+        );
+        // The robot is drawn green, and is big enough to see.
+        assert!(
+            count(&img, |p| p == [20, 150, 50]) >= 20,
+            "{task:?}: robot missing"
+        );
+        if task != TaskKind::LandmarkField && task != TaskKind::Scenario {
+            assert!(
+                count(&img, |p| p == [230, 30, 30]) >= 20,
+                "{task:?}: lidar hits missing"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_leak_and_the_targets_are_drawn() {
+    let mut env = Env::new(TaskKind::PipelineDistrict, EnvOptions::default()).unwrap();
+    env.reset(Some(0)).unwrap();
+    let mut img = Vec::new();
+    env.render_rgb(&mut img);
+    assert!(
+        count(&img, |p| p == [220, 20, 20]) > 30,
+        "leak ring missing"
+    );
+    // The plume: the floor tinted orange (red stays high, blue drops most).
+    let orange = |p: [u8; 3]| p[0] >= 245 && p[1] < 245 && p[2] + 10 < p[1];
+    assert!(count(&img, orange) > 100, "plume missing");
+    let mut env = Env::new(TaskKind::TransformerTank, EnvOptions::default()).unwrap();
+    env.reset(Some(0)).unwrap();
+    env.render_rgb(&mut img);
+    assert!(
+        count(&img, |p| p == [240, 140, 0]) > 4 * 20,
+        "inspection points missing"
+    );
+}
