@@ -9,16 +9,16 @@ mod error;
 mod options;
 mod record;
 mod result;
-// mod run; (enabled once swarmslam_sim::Simulation lands)
+mod run;
 mod summary;
 #[cfg(test)]
 pub(crate) mod synthetic;
-// mod trial;
+mod trial;
 
 pub use context::estimator_context;
 pub use error::RunError;
 pub use options::{ControlTracks, ProgressFn, RunOptions};
 pub use record::{EstimatorTrack, TrialRecord};
 pub use result::RunResult;
-// pub use run::run_scenario;
+pub use run::run_scenario;
 pub use summary::{EstimatorSummary, RunSummary};

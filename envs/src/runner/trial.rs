@@ -1,12 +1,10 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
-use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord};
+use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord, estimator_context};
 use std::time::{Duration, Instant};
 use swarmslam_core::{TrueIds, trial_seed};
 use swarmslam_estimators::metrics::SeenLandmark;
-use swarmslam_estimators::{
-    ControlNoise, Estimator, EstimatorConfig, EstimatorContext, LandmarkSensorSpec,
-};
+use swarmslam_estimators::{Estimator, EstimatorConfig};
 use swarmslam_sim::config::SimConfig;
 use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
@@ -133,45 +131,18 @@ pub(crate) fn run_trial(
     Ok((record, layout))
 }
 
-/// Builds every estimator with a context filled from the simulation (the same for all but `id`).
+/// Builds every estimator with the context [`estimator_context`] fills from the simulation (the
+/// same for all of them but the id, which names each one's RNG stream).
 fn build_estimators(
     plan: &TrialPlan<'_>,
     sim: &Simulation,
     seed: u64,
     trial: u32,
 ) -> Result<Vec<Box<dyn Estimator>>, RunError> {
-    let odo = sim.odometry_noise();
-    let base = EstimatorContext {
-        initial_pose: sim.initial_pose(),
-        motion: sim.motion_model(),
-        dt_controls: plan.sim.timing.dt_controls,
-        control_noise: ControlNoise {
-            sigma_v: odo.sigma_v,
-            k_v: odo.k_v,
-            sigma_w: odo.sigma_w,
-            k_w: odo.k_w,
-            k_wv: odo.k_wv,
-        },
-        landmark_sensor: sim
-            .landmark_spec()
-            .map(|(max_range, fov, sigma_r, sigma_b)| LandmarkSensorSpec {
-                max_range,
-                fov,
-                sigma_r,
-                sigma_b,
-            }),
-        lidar_layout: sim.lidar_layout(),
-        reference_db: None,
-        trial_seed: seed,
-        id: String::new(),
-    };
     plan.estimators
         .iter()
         .map(|cfg| {
-            let ctx = EstimatorContext {
-                id: cfg.id().to_owned(),
-                ..base.clone()
-            };
+            let ctx = estimator_context(sim, seed, cfg.id());
             cfg.build(&ctx).map_err(|source| RunError::Estimator {
                 trial,
                 id: cfg.id().to_owned(),

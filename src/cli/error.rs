@@ -1,0 +1,26 @@
+//! [`CliError`]: every way a command can fail, each displayed as one line.
+
+use swarmslam_envs::output::OutputError;
+use swarmslam_envs::runner::RunError;
+use swarmslam_envs::scenario::ScenarioError;
+use thiserror::Error;
+
+/// Why a command failed.
+#[derive(Debug, Error)]
+pub enum CliError {
+    /// The scenario file could not be loaded.
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    /// The run failed.
+    #[error("{0}")]
+    Run(#[from] RunError),
+    /// The outputs could not be written.
+    #[error("{0}")]
+    Output(#[from] OutputError),
+    /// `swarmslam optimize` failed (its one-line message).
+    #[error("{0}")]
+    Optimize(String),
+    /// Standard output could not be written.
+    #[error("cannot write to standard output: {0}")]
+    Stdout(std::io::Error),
+}

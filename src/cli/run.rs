@@ -1,0 +1,119 @@
+//! `swarmslam run SCENARIO`: the trials, a progress bar, the summary table and the output files.
+
+use super::table::summary_table;
+use super::{CliError, print_out};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use swarmslam_envs::output::{check_estimator_ids, write_outputs};
+use swarmslam_envs::runner::{RunOptions, run_scenario};
+use swarmslam_envs::scenario::Scenario;
+
+/// The scenario run without arguments: `scenarios/default.toml` of this source tree.
+const BUILT_IN_DEFAULT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/default.toml");
+
+/// Arguments of `swarmslam run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file (`scenarios/*.toml`).
+    pub scenario: PathBuf,
+    /// Number of Monte Carlo trials (default: the scenario's `trials`).
+    #[arg(long, value_name = "N")]
+    pub trials: Option<u32>,
+    /// Base seed; trial m uses seed + m (default: the scenario's `seed`).
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+    /// Time limit of each trial, seconds (default: the scenario's `timing.max_time`).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub max_time: Option<f64>,
+    /// Output folder (default: runs/<scenario name>/).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads for the trials (default: one per core). Results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+}
+
+impl RunArgs {
+    /// `run scenarios/default.toml` with the scenario's own settings: the source tree's copy when
+    /// it exists (`cargo run` from anywhere), else `./scenarios/default.toml`.
+    pub fn default_scenario() -> Self {
+        let built_in = Path::new(BUILT_IN_DEFAULT);
+        let scenario = if built_in.is_file() {
+            built_in.to_owned()
+        } else {
+            PathBuf::from("scenarios").join("default.toml")
+        };
+        Self {
+            scenario,
+            trials: None,
+            seed: None,
+            max_time: None,
+            out: None,
+            quiet: false,
+            threads: None,
+        }
+    }
+}
+
+/// Runs the trials, writes the outputs (only once every trial succeeded) and prints the table.
+pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    let scenario = Scenario::load(&args.scenario)?;
+    let ids: Vec<&str> = scenario.estimators().iter().map(|e| e.id()).collect();
+    check_estimator_ids(&ids)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("runs").join(scenario.name()));
+    let trials = args.trials.unwrap_or(scenario.trials());
+    let bar = progress_bar(u64::from(trials), args.quiet);
+    let on_trial = bar.clone();
+    let options = RunOptions {
+        trials: args.trials,
+        seed: args.seed,
+        max_time_override: args.max_time,
+        threads: args.threads,
+        progress: Some(Arc::new(move |done, _total| {
+            on_trial.set_position(done as u64)
+        })),
+        ..RunOptions::default()
+    };
+    let result = run_scenario(&scenario, options);
+    bar.finish_and_clear();
+    let result = result?;
+    let written = write_outputs(&result, &out)?;
+    let summary = result.summary();
+    let mut text = format!(
+        "{} — {} trial{}, seed {}\n\n",
+        summary.scenario,
+        summary.trials,
+        if summary.trials == 1 { "" } else { "s" },
+        summary.seed
+    );
+    text.push_str(&summary_table(&summary));
+    text.push_str(&format!(
+        "\nwrote {} files to {} (summary.json, errors.csv, report.svg, trial-*/*.tum)\n",
+        written.files.len(),
+        written.dir.display()
+    ));
+    print_out(&text)
+}
+
+/// A bar on stderr when it is a terminal and `--quiet` is not given, else a hidden one.
+fn progress_bar(trials: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(trials);
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} trials  {elapsed_precise} (eta {eta})")
+    {
+        bar.set_style(style);
+    }
+    bar
+}

@@ -1,0 +1,241 @@
+//! End-to-end tests of `swarmslam run / validate / list`: the files a run writes, their
+//! agreement with the summary, and the one-line errors with exit code 2.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use swarmslam_envs::output::parse_tum;
+
+const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/tiny_field.toml");
+const IDS: [&str; 2] = ["dead_reckoning", "fastslam1"];
+
+fn swarmslam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_swarmslam"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8(bytes.to_vec()).unwrap()
+}
+
+/// Runs the fixture with two trials into a fresh folder and returns it with the parsed summary.
+fn run_fixture() -> (tempfile::TempDir, PathBuf, serde_json::Value) {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
+    let o = swarmslam(&[
+        "run",
+        FIXTURE,
+        "--trials",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    let stdout = text(&o.stdout);
+    for id in IDS {
+        assert!(
+            stdout.lines().any(|l| l.starts_with(id)),
+            "no row for {id}:\n{stdout}"
+        );
+    }
+    assert!(
+        stdout.contains(&format!("to {}", out.display())),
+        "{stdout}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    (tmp, out, serde_json::from_str(&summary).unwrap())
+}
+
+fn position_rmse(
+    truth: &[(f64, swarmslam_core::Pose2)],
+    est: &[(f64, swarmslam_core::Pose2)],
+) -> f64 {
+    assert_eq!(truth.len(), est.len());
+    let sq: f64 = truth
+        .iter()
+        .zip(est)
+        .map(|((ta, a), (tb, b))| {
+            assert_eq!(ta, tb, "stamps differ");
+            a.distance(b).powi(2)
+        })
+        .sum();
+    (sq / truth.len() as f64).sqrt()
+}
+
+#[test]
+fn a_run_writes_files_that_reproduce_the_summary() {
+    let (_tmp, out, summary) = run_fixture();
+    assert_eq!(summary["scenario"], "tiny_field");
+    assert_eq!(summary["seed"], 11);
+    assert_eq!(summary["trials"], 2);
+
+    // TUM pairs: what `evo_ape tum truth.tum <id>.tum` computes (translation, no alignment).
+    let mut eval_steps = 0;
+    for trial in 0..2 {
+        let dir = out.join(format!("trial-00{trial}"));
+        let truth = parse_tum(&std::fs::read_to_string(dir.join("truth.tum")).unwrap()).unwrap();
+        assert!(truth.len() > 10, "{} evaluation steps", truth.len());
+        eval_steps += truth.len();
+        for id in IDS {
+            let est = parse_tum(&std::fs::read_to_string(dir.join(format!("{id}.tum"))).unwrap())
+                .unwrap();
+            let expected = summary["estimators"][id]["position_rmse_m"]["per_trial"][trial]
+                .as_f64()
+                .unwrap();
+            let got = position_rmse(&truth, &est);
+            assert!(
+                (got - expected).abs() < 1e-6,
+                "{id} trial {trial}: {got} vs {expected}"
+            );
+        }
+    }
+
+    // errors.csv: one row per trial, evaluation step and estimator; its pooled RMSE matches.
+    let csv = std::fs::read_to_string(out.join("errors.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), eval_steps * IDS.len());
+    for id in IDS {
+        let e: Vec<f64> = rows
+            .iter()
+            .filter(|r| r[2] == id)
+            .map(|r| r[3].parse().unwrap())
+            .collect();
+        let pooled = (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt();
+        let expected = summary["estimators"][id]["position_rmse_m"]["pooled"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            (pooled - expected).abs() < 1e-6,
+            "{id}: {pooled} vs {expected}"
+        );
+    }
+
+    // FastSLAM with known association returns a map; dead reckoning does not.
+    assert!(summary["estimators"]["fastslam1"]["landmark_rmse_m"]["pooled"].is_number());
+    assert!(
+        summary["estimators"]["dead_reckoning"]
+            .get("landmark_rmse_m")
+            .is_none()
+    );
+    let t = &summary["estimators"]["fastslam1"]["time_per_step_us"];
+    assert!(t["pooled"].as_f64().unwrap() > 0.0);
+    assert_eq!(t["per_trial"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn the_report_is_an_svg_with_a_path_per_estimator() {
+    let (_tmp, out, _) = run_fixture();
+    let svg = std::fs::read_to_string(out.join("report.svg")).unwrap();
+    assert!(svg.len() > 1000);
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert_eq!(svg.matches("<svg").count(), 1);
+    for (i, id) in IDS.iter().enumerate() {
+        let stroke = format!(
+            "stroke=\"{}\"",
+            swarmslam_envs::output::hex(swarmslam_envs::output::estimator_colour(i))
+        );
+        let long_paths = svg
+            .split("<polyline")
+            .skip(1)
+            .filter(|p| {
+                let tag = p.split('>').next().unwrap();
+                tag.contains(&stroke) && tag.matches(',').count() > 10
+            })
+            .count();
+        // The map path and the error curve.
+        assert!(long_paths >= 2, "{id}: {long_paths} long polylines");
+        assert!(
+            svg.contains(&format!(">\n{id}\n</text>")),
+            "no legend entry for {id}"
+        );
+    }
+}
+
+fn assert_one_line_error(o: &Output, starts: &str) {
+    assert_eq!(o.status.code(), Some(2), "stdout: {}", text(&o.stdout));
+    let err = text(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with(&format!("error: {starts}")), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn errors_are_one_line_with_exit_code_2_and_write_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("never");
+    let out_s = out.to_str().unwrap();
+    assert_one_line_error(
+        &swarmslam(&["run", "no/such.toml", "--out", out_s]),
+        "cannot read",
+    );
+    assert_one_line_error(
+        &swarmslam(&["run", FIXTURE, "--threads", "0", "--out", out_s]),
+        "threads",
+    );
+    assert_one_line_error(
+        &swarmslam(&["run", FIXTURE, "--max-time", "-1", "--out", out_s]),
+        "max_time",
+    );
+    assert_one_line_error(
+        &swarmslam(&["run", FIXTURE, "--trials", "0", "--out", out_s]),
+        "trials",
+    );
+    assert_one_line_error(
+        &swarmslam(&["run", FIXTURE, "--bogus"]),
+        "unexpected argument",
+    );
+    assert_one_line_error(&swarmslam(&["frobnicate"]), "unrecognized subcommand");
+    assert!(!out.exists(), "an error left files in {}", out.display());
+
+    let bad = tmp.path().join("bad.toml");
+    let fixture = std::fs::read_to_string(FIXTURE).unwrap();
+    std::fs::write(&bad, fixture.replace("sigma_r = 0.1", "sigma_r = -0.1")).unwrap();
+    let o = swarmslam(&["validate", bad.to_str().unwrap()]);
+    assert_one_line_error(&o, &bad.display().to_string());
+    assert!(
+        text(&o.stderr).contains("sensors.landmarks.sigma_r"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn validate_and_list_print_what_they_checked() {
+    let o = swarmslam(&["validate", FIXTURE]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(
+        text(&o.stdout),
+        format!("ok: {FIXTURE} (3 trials, dead_reckoning, fastslam1)\n")
+    );
+    let o = swarmslam(&["list"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let listing = text(&o.stdout);
+    for name in [
+        "landmark_field",
+        "bicycle",
+        "lidar",
+        "dead_reckoning",
+        "fastslam1",
+    ] {
+        assert!(
+            listing.lines().any(|l| l.trim_start().starts_with(name)),
+            "{name} missing:\n{listing}"
+        );
+    }
+}
+
+#[test]
+fn the_default_scenario_path_points_into_the_source_tree() {
+    // `cargo run` without arguments runs scenarios/default.toml of this tree.
+    let default = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/default.toml");
+    if default.is_file() {
+        let o = swarmslam(&["validate", default.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+}
