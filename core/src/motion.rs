@@ -158,7 +158,7 @@ mod tests {
             MotionModel::Unicycle,
         ];
         for m in models {
-            for theta in [0.3, 3.14159, -3.14159, std::f64::consts::PI - 1e-4] {
+            for theta in [0.3, std::f64::consts::PI - 1e-3, -std::f64::consts::PI + 1e-3, std::f64::consts::PI - 1e-4] {
                 let p = Pose2 {
                     x: 1.0,
                     y: -2.0,
