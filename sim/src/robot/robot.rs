@@ -65,7 +65,7 @@ impl Drive {
         }
     }
 
-    /// Radius of a circle about the reference point's body centre that contains the body, metres.
+    /// Radius of a circle about the body's centre that contains the body, metres.
     pub fn bounding_radius(&self) -> f64 {
         match self {
             Drive::Bicycle(b) => b.bounding_radius(),
