@@ -158,7 +158,12 @@ mod tests {
             MotionModel::Unicycle,
         ];
         for m in models {
-            for theta in [0.3, std::f64::consts::PI - 1e-3, -std::f64::consts::PI + 1e-3, std::f64::consts::PI - 1e-4] {
+            for theta in [
+                0.3,
+                std::f64::consts::PI - 1e-3,
+                -std::f64::consts::PI + 1e-3,
+                std::f64::consts::PI - 1e-4,
+            ] {
                 let p = Pose2 {
                     x: 1.0,
                     y: -2.0,

@@ -56,7 +56,12 @@ fn every_variant_stays_finite_normalised_and_is_deterministic() {
             b.step(f);
             c.step(f);
             let (ea, eb): (PoseEstimate, PoseEstimate) = (a.pose(), b.pose());
-            assert_eq!(ea, eb, "{}: same seed must give identical estimates", v.kind_name());
+            assert_eq!(
+                ea,
+                eb,
+                "{}: same seed must give identical estimates",
+                v.kind_name()
+            );
             assert!(ea.pose.x.is_finite() && ea.pose.y.is_finite() && ea.pose.theta.is_finite());
             assert!(ea.cov.iter().all(|x| x.is_finite()));
             differs |= ea != c.pose();
@@ -64,12 +69,20 @@ fn every_variant_stays_finite_normalised_and_is_deterministic() {
             a.particles(&mut buf);
             assert_eq!(buf.len(), 10);
             let s: f64 = buf.iter().map(|(_, w)| w).sum();
-            assert!((s - 1.0).abs() < 1e-9, "{}: weights sum to {s}", v.kind_name());
+            assert!(
+                (s - 1.0).abs() < 1e-9,
+                "{}: weights sum to {s}",
+                v.kind_name()
+            );
             assert!(buf.iter().all(|(q, w)| q.x.is_finite() && *w >= 0.0));
             ran += usize::from(a.last_swarm_step().ran && f.landmarks.is_some());
         }
         assert!(differs, "{}: another seed must differ", v.kind_name());
-        assert!(ran > 40, "{}: the swarm ran on {ran} observation steps", v.kind_name());
+        assert!(
+            ran > 40,
+            "{}: the swarm ran on {ran} observation steps",
+            v.kind_name()
+        );
         let err = run.truth.last().unwrap().distance(&a.pose().pose);
         assert!(err < 2.0, "{}: final position error {err} m", v.kind_name());
     }
@@ -94,7 +107,11 @@ fn pbest_write_back_never_worsens_an_individual() {
                 improved += usize::from(e < s);
             }
         }
-        assert!(improved > 0, "{}: the swarm never improved anyone", v.kind_name());
+        assert!(
+            improved > 0,
+            "{}: the swarm never improved anyone",
+            v.kind_name()
+        );
     }
 }
 
@@ -140,7 +157,9 @@ fn evaluation_counts_match_the_documented_formula() {
         let mut est = build(v, &extra, &p, 5);
         let expected = (n * (t + 1)) as u64
             + if v == SwarmVariant::Iscso {
-                (1..=t).map(|k| 1 + Iscso::elitism_size(n, k, t) as u64).sum()
+                (1..=t)
+                    .map(|k| 1 + Iscso::elitism_size(n, k, t) as u64)
+                    .sum()
             } else {
                 0
             };
@@ -206,7 +225,11 @@ fn iscso_lwpo_moves_exactly_the_low_weight_particles() {
         assert_eq!(r.lwpo_moved.len(), n - n_h);
         after.clear();
         est.particles(&mut after);
-        assert!(after.iter().all(|(_, w)| (w - 1.0 / n as f64).abs() < 1e-12));
+        assert!(
+            after
+                .iter()
+                .all(|(_, w)| (w - 1.0 / n as f64).abs() < 1e-12)
+        );
     }
     assert!(lwpo_steps > 5, "LWPO ran on {lwpo_steps} steps");
 }
@@ -251,14 +274,23 @@ fn config_rejects_foreign_tables_unknown_keys_and_bad_values() {
     };
     bad("kind = \"pso_fastslam\"\nwoa = {}", "woa");
     bad("kind = \"woa_fastslam\"\nlwpo = {}", "lwpo");
-    bad("kind = \"scso_fastslam\"\nswarm = { iterations = 0 }", "swarm.iterations");
-    bad("kind = \"pso_fastslam\"\nswarm = { k_b = -1.0 }", "swarm.k_b");
+    bad(
+        "kind = \"scso_fastslam\"\nswarm = { iterations = 0 }",
+        "swarm.iterations",
+    );
+    bad(
+        "kind = \"pso_fastslam\"\nswarm = { k_b = -1.0 }",
+        "swarm.k_b",
+    );
     bad(
         "kind = \"pso_fastslam\"\nswarm = { b_min = [0.1, 0.1, 0.5] }",
         "swarm.b_max",
     );
     bad("kind = \"pso_fastslam\"\npso = { w = nan }", "pso.w");
-    bad("kind = \"woa_fastslam\"\nfilter = { particles = 0 }", "particles");
+    bad(
+        "kind = \"woa_fastslam\"\nfilter = { particles = 0 }",
+        "particles",
+    );
     for src in [
         "kind = \"pso_fastslam\"\nswarm = { iteration = 3 }",
         "kind = \"pso_fastslam\"\nparticles = 3",

@@ -20,7 +20,11 @@ fn lwpo_moves_exactly_the_low_set_onto_segments_towards_the_high_set() {
         let poses0: Vec<Pose2> = (0..n)
             .map(|i| {
                 let t = i as f64 + 0.1 * trial as f64;
-                Pose2::new(t.cos() * 5.0, t.sin() * 3.0, wrap_angle(3.0 + 0.3 * t.sin()))
+                Pose2::new(
+                    t.cos() * 5.0,
+                    t.sin() * 3.0,
+                    wrap_angle(3.0 + 0.3 * t.sin()),
+                )
             })
             .collect();
         let mut poses = poses0.clone();
@@ -61,7 +65,14 @@ fn lwpo_keeps_at_least_one_high_particle_and_handles_degenerate_neff() {
     let (mut order, mut partner) = (Vec::new(), Vec::new());
     let mut rng = stream_rng(1, "lwpo-test");
     for neff in [0.3, f64::NAN] {
-        let n_h = lwpo(&mut poses.clone(), &w, neff, &mut rng, &mut order, &mut partner);
+        let n_h = lwpo(
+            &mut poses.clone(),
+            &w,
+            neff,
+            &mut rng,
+            &mut order,
+            &mut partner,
+        );
         assert_eq!(n_h, 1);
         assert_eq!(order[0], 2);
         assert!(partner[2].is_none());

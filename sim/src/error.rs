@@ -28,6 +28,9 @@ pub enum SimError {
 impl SimError {
     /// Shorthand for [`SimError::Invalid`].
     pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
-        SimError::Invalid { field: field.into(), message: message.into() }
+        SimError::Invalid {
+            field: field.into(),
+            message: message.into(),
+        }
     }
 }

@@ -22,7 +22,7 @@ pub use error::SimError;
 pub use geometry::{Obstacle, ObstacleKind, Primitive};
 pub use robot::{Drive, Robot};
 pub use route::Route;
-pub use simulation::{Simulation, StepStatus};
 pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor, Plume};
+pub use simulation::{Simulation, StepStatus};
 pub use world::{Landmark, Mover, Oil, World, WorldLayout};
 pub use worlds::build_layout;
