@@ -56,7 +56,7 @@ fn quantile(v: &mut [f64], q: f64) -> f64 {
 /// physics quadruped (foot forces limited by μN, per-stride foot-placement error, same sway and
 /// odometry noise) over 20 seeds must have its median within ×0.5–×2.5 of the kinematic median
 /// and its whole 5–95 % range inside [kinematic p5 / 3, 3 × kinematic p95]. (Measured: physics
-/// median ≈ 0.49 m, 5–95 % 0.16–1.04 m; the physics drifts more in heading, the rigid fit of two
+/// median ≈ 0.42 m, 5–95 % 0.14–1.11 m; the physics drifts more in heading, the rigid fit of two
 /// misplaced feet turning the base by ≈ 0.9° per stride, and less in length, having no mean
 /// under-travel.)
 #[test]

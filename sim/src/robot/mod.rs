@@ -20,4 +20,4 @@ pub use bicycle::Bicycle;
 pub use diff_drive::DiffDrive;
 pub use quadruped::{Quadruped, TrotSlip};
 pub use robot::{Drive, Robot};
-pub use sphere::{MAX_DIAMETER as SPHERE_MAX_DIAMETER, Sphere};
+pub use sphere::Sphere;

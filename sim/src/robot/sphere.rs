@@ -38,14 +38,13 @@ use super::rigid::RigidState;
 use crate::SimError;
 use crate::config::SphereConfig;
 use crate::convert::f32_of;
+use crate::validate::MAX_SPHERE_DIAMETER;
 use crate::world::Oil;
 use rand::Rng;
 use rand_distr::StandardNormal;
 use rapier2d::prelude::ColliderBuilder;
 use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng, wrap_angle};
 
-/// Largest sphere diameter, metres (§1.3.4: D ≤ 0.2 m).
-pub const MAX_DIAMETER: f64 = 0.2;
 /// Yaw-rate command limit, rad/s (above the D4 controller's default ω_max = 1 rad/s).
 const MAX_YAW_RATE: f64 = 2.0;
 
@@ -82,10 +81,10 @@ impl Sphere {
     /// Checks `robot.*` (D ≤ 0.2 m) and combines it with the world's oil.
     pub fn from_config(c: &SphereConfig, oil: Option<&Oil>) -> Result<Self, SimError> {
         let diameter = positive("robot.diameter", c.diameter)?;
-        if diameter > MAX_DIAMETER {
+        if diameter > MAX_SPHERE_DIAMETER {
             return Err(SimError::invalid(
                 "robot.diameter",
-                format!("the sphere's diameter is at most {MAX_DIAMETER} m, got {diameter}"),
+                format!("the sphere's diameter is at most {MAX_SPHERE_DIAMETER} m, got {diameter}"),
             ));
         }
         let mass = positive("robot.mass", c.mass)?;
