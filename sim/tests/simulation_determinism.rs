@@ -58,6 +58,18 @@ fn same_bits(a: &SensorFrame, b: &SensorFrame) -> bool {
         && a.methane.map(f64::to_bits) == b.methane.map(f64::to_bits)
 }
 
+/// Trials run on worker threads (the runner uses rayon across trials).
+#[test]
+fn simulations_can_move_between_threads() {
+    fn send<T: Send>() {}
+    send::<Simulation>();
+    let handle = std::thread::Builder::new()
+        .name("trial".into())
+        .spawn(|| run(21).last().map(|(p, _, _)| *p))
+        .unwrap();
+    assert_eq!(handle.join().unwrap(), run(21).last().map(|(p, _, _)| *p));
+}
+
 #[test]
 fn same_seed_twice_gives_bit_identical_trajectories_and_frames() {
     let (a, b) = (run(21), run(21));
