@@ -19,8 +19,7 @@ else
   cargo test --workspace --locked --no-fail-fast
 fi
 
-step "benchmarks compile (criterion; run them with cargo bench)"
-cargo bench --workspace --locked --no-run --quiet
+# Benchmarks are type-checked by clippy --all-targets above; run them with `cargo bench`.
 
 if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/null; then
   step "Python: venv, package, pytest"
