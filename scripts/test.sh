@@ -13,10 +13,11 @@ scripts/check.sh
 
 step "Rust tests (workspace, release-optimised dependencies)"
 if command -v cargo-nextest >/dev/null 2>&1; then
-  cargo nextest run --workspace --locked --no-fail-fast
-  cargo test --workspace --doc --locked
+  # default-members: every crate but the pyo3 extension, which only links inside Python
+  cargo nextest run --locked --no-fail-fast
+  cargo test --doc --locked
 else
-  cargo test --workspace --locked --no-fail-fast
+  cargo test --locked --no-fail-fast
 fi
 
 # Benchmarks are type-checked by clippy --all-targets above; run them with `cargo bench`.
