@@ -8,8 +8,9 @@ use thiserror::Error;
 /// Why [`crate::runner::run_scenario`] failed. Every variant displays as one line.
 #[derive(Debug, Error)]
 pub enum RunError {
-    /// An override in [`crate::runner::RunOptions`] makes the scenario invalid.
-    #[error("{0}")]
+    /// An override in [`crate::runner::RunOptions`] makes the scenario invalid (e.g. a time limit
+    /// before a scripted event); the message names the scenario key it conflicts with.
+    #[error("with the run's overrides, {0}")]
     Scenario(#[from] ScenarioError),
     /// A [`crate::runner::RunOptions`] value is out of range.
     #[error("{option}: {message}")]

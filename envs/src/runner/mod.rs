@@ -13,6 +13,8 @@ mod run;
 mod summary;
 #[cfg(test)]
 pub(crate) mod synthetic;
+#[cfg(test)]
+mod tests;
 mod trial;
 
 pub use context::estimator_context;

@@ -79,7 +79,8 @@ pub(super) fn draw_map<DB: DrawingBackend>(
             .legend(move |(x, y)| Cross::new((x + 10, y), 4, style));
     }
 
-    let truth_style = TRUTH_COLOUR.stroke_width(2);
+    // Wider than the estimates, so that an exact estimate drawn on top leaves it visible.
+    let truth_style = TRUTH_COLOUR.stroke_width(3);
     draw_path(&mut chart, &truth, &view, truth_style, "truth")?;
     if let Some(start) = truth.first() {
         chart

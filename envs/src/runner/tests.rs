@@ -1,0 +1,193 @@
+//! Tests of the runner on real simulations: frame sharing (D1), evaluation steps (D12), seeds
+//! (§1.2), overrides and errors.
+
+use super::{ControlTracks, RunError, RunOptions, run_scenario};
+use crate::scenario::Scenario;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// A kinematic-truth bicycle in a landmark field; `sensors` and `estimators` are appended.
+fn scenario(extra: &str) -> Scenario {
+    let text = format!(
+        r#"
+        schema_version = 1
+        name = "runner_test"
+        seed = 5
+        trials = 2
+        truth = "kinematic"
+        [timing]
+        dt_controls = 0.05
+        max_time = 4.0
+        [robot]
+        kind = "bicycle"
+        [world]
+        kind = "landmark_field"
+        landmarks = [[4.0, 3.0], [8.0, -3.0], [40.0, 30.0]]
+        [route]
+        kind = "waypoints"
+        points = [[30.0, 0.0]]
+        {extra}
+        "#
+    );
+    Scenario::from_str(&text, "runner_test.toml").unwrap()
+}
+
+const LANDMARKS: &str = r#"
+    [sensors.landmarks]
+    max_range = 10.0
+    dt = 0.2
+"#;
+
+fn run(s: &Scenario, options: RunOptions) -> super::RunResult {
+    run_scenario(s, options).unwrap()
+}
+
+#[test]
+fn noiseless_dead_reckoning_matches_the_kinematic_truth_at_every_stamp() {
+    // Zero odometry noise: the estimate equals the truth, so any misalignment between the
+    // recorded truth and estimate (an off-by-one step) would show up as an error.
+    let s = scenario(&format!(
+        "{LANDMARKS}\n[sensors.odometry]\nsigma_v = 0.0\nsigma_w = 0.0\n[[estimators]]\nkind = \"dead_reckoning\""
+    ));
+    let r = run(&s, RunOptions::default());
+    let p = &r.summary().estimators[0].1.position_rmse_m;
+    assert!(p.pooled.unwrap() < 1e-9, "{p:?}");
+    let t = &r.trials[0];
+    assert!(t.eval_truth.last().unwrap().x > 5.0, "the robot moved");
+    for (truth, est) in t.control_truth.iter().zip(&t.estimators[0].control) {
+        assert!(truth.distance(est) < 1e-9);
+    }
+}
+
+#[test]
+fn every_estimator_sees_the_same_frames_and_its_own_stream() {
+    let two = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\"\nid = \"a\"\n\
+         [[estimators]]\nkind = \"fastslam1\"\nparticles = 10\n\
+         [[estimators]]\nkind = \"dead_reckoning\"\nid = \"b\""
+    ));
+    let r = run(&two, RunOptions::default());
+    for t in &r.trials {
+        // Two deterministic estimators fed the same frames agree exactly (D1).
+        assert_eq!(t.estimators[0].eval, t.estimators[2].eval);
+        assert_eq!(t.estimators[0].control, t.estimators[2].control);
+    }
+    // Removing the other estimators changes nothing for fastslam1: its stream is (s_m, id) and
+    // the world stream does not depend on who listens (§1.2).
+    let alone = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"fastslam1\"\nparticles = 10"
+    ));
+    let r1 = run(&alone, RunOptions::default());
+    for (a, b) in r.trials.iter().zip(&r1.trials) {
+        assert_eq!(a.estimators[1].eval, b.estimators[0].eval);
+        assert_eq!(a.estimators[1].landmarks, b.estimators[0].landmarks);
+        assert_eq!(a.eval_truth, b.eval_truth);
+    }
+}
+
+#[test]
+fn evaluation_steps_are_the_observation_steps() {
+    let with_sensor = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\""
+    ));
+    let r = run(&with_sensor, RunOptions::default());
+    let t = &r.trials[0];
+    // 4 s of 0.05 s steps with an observation every 0.2 s: 80 steps, 20 evaluation steps.
+    assert_eq!(t.steps, 80);
+    assert_eq!(t.eval_t.len(), 20);
+    for (k, stamp) in t.eval_t.iter().enumerate() {
+        assert!((stamp - 0.2 * (k + 1) as f64).abs() < 1e-9, "{k}: {stamp}");
+    }
+    // Trial 0 keeps its control track (start + every step), the others do not.
+    assert_eq!(t.control_t.len(), 81);
+    assert_eq!(t.control_t[0], 0.0);
+    assert!(r.trials[1].control_t.is_empty() && r.trials[1].estimators[0].control.is_empty());
+    // The far landmark (40, 30) is never within 10 m; the two near ones are seen.
+    let seen: Vec<u32> = t.seen_landmarks.iter().map(|l| l.id).collect();
+    assert_eq!(seen, [0, 1]);
+    assert!(!t.route_complete, "4 s is too short for the route");
+
+    let no_sensor = scenario("[[estimators]]\nkind = \"dead_reckoning\"");
+    let r = run(
+        &no_sensor,
+        RunOptions {
+            control_tracks: ControlTracks::All,
+            ..RunOptions::default()
+        },
+    );
+    // Without an observation sensor every control step is evaluated.
+    assert_eq!(r.trials[0].eval_t.len(), 80);
+    assert!(r.trials[0].seen_landmarks.is_empty());
+    assert_eq!(r.trials[1].control_t.len(), 81);
+}
+
+#[test]
+fn overrides_apply_and_progress_is_reported() {
+    let s = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\""
+    ));
+    let calls = Arc::new(AtomicUsize::new(0));
+    let last = Arc::new(AtomicUsize::new(0));
+    let (c, l) = (calls.clone(), last.clone());
+    let r = run(
+        &s,
+        RunOptions {
+            trials: Some(3),
+            seed: Some(100),
+            max_time_override: Some(1.0),
+            progress: Some(Arc::new(move |done, total| {
+                assert_eq!(total, 3);
+                c.fetch_add(1, Ordering::SeqCst);
+                l.fetch_max(done, Ordering::SeqCst);
+            })),
+            ..RunOptions::default()
+        },
+    );
+    assert_eq!(r.trials.len(), 3);
+    assert_eq!((r.seed, r.trials[2].seed), (100, 102));
+    assert_eq!(r.trials[0].steps, 20);
+    assert_eq!(r.trials[0].estimators[0].steps, 20);
+    assert_eq!(
+        (calls.load(Ordering::SeqCst), last.load(Ordering::SeqCst)),
+        (3, 3)
+    );
+    assert_eq!(r.summary().trials, 3);
+}
+
+#[test]
+fn bad_options_are_errors_not_panics() {
+    let s = scenario("[[estimators]]\nkind = \"dead_reckoning\"");
+    let err = |o: RunOptions| run_scenario(&s, o).unwrap_err();
+    let e = err(RunOptions {
+        threads: Some(0),
+        ..RunOptions::default()
+    });
+    assert!(
+        matches!(
+            e,
+            RunError::Option {
+                option: "threads",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = err(RunOptions {
+            max_time_override: Some(bad),
+            ..RunOptions::default()
+        });
+        assert!(e.to_string().starts_with("max_time: "), "{e}");
+    }
+    let e = err(RunOptions {
+        trials: Some(0),
+        ..RunOptions::default()
+    });
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "trials: must be between 1 and {}, got 0",
+            crate::scenario::MAX_TRIALS
+        )
+    );
+}
