@@ -44,8 +44,17 @@ def test_a_bad_point_fails_before_anything_runs(small_field):
         swarmslam.sweep(small_field, GRID, backend="dask")
 
 
+def ray_installed() -> bool:
+    """True if Ray is importable (not just a stray ``ray/`` folder, e.g. Ray's own /tmp/ray)."""
+    if importlib.util.find_spec("ray") is None:
+        return False
+    import ray
+
+    return hasattr(ray, "remote")
+
+
 @pytest.mark.skipif(
-    importlib.util.find_spec("ray") is None,
+    not ray_installed(),
     reason="Ray is not installed (pip install 'swarmslam[ray]'); the Ray backend is untested",
 )
 def test_ray_backend_equals_local(small_field):

@@ -15,14 +15,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from swarmslam import _swarmslam
+
+_NEEDS_RAY = 'swarmslam.sweep(..., backend="ray") needs Ray: pip install "swarmslam[ray]"'
 try:
     import ray
 except ImportError as e:  # pragma: no cover - depends on the environment
-    raise ImportError(
-        'swarmslam.sweep(..., backend="ray") needs Ray: pip install "swarmslam[ray]"'
-    ) from e
-
-from swarmslam import _swarmslam
+    raise ImportError(_NEEDS_RAY) from e
+if not hasattr(ray, "remote"):  # a stray `ray/` folder on sys.path, not the package
+    raise ImportError(_NEEDS_RAY)
 
 
 @ray.remote(num_cpus=1)

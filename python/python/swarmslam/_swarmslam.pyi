@@ -11,6 +11,20 @@ from typing import Any, final
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "__version__",
+    "TaskInfo",
+    "TaskParam",
+    "ObsField",
+    "registered_tasks",
+    "Env",
+    "VecEnv",
+    "scenario_info",
+    "run_scenario",
+    "run_trial",
+    "summarize",
+]
+
 __version__: str
 
 @final

@@ -55,7 +55,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             than registered, pass the larger value both to ``make`` and as this argument.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     #: The native task this class is fixed to (``None``: chosen by the ``task`` argument).
     task_name: ClassVar[str | None] = None
@@ -164,6 +164,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
 
     def close(self) -> None:
         """Nothing to release beyond the native object (freed with the env)."""
+
 
 def _resolve_task(task: str | None, fixed: str | None) -> str:
     if fixed is None:

@@ -51,7 +51,7 @@ class SwarmslamVectorEnv(VectorEnv):
             preallocated batch buffers themselves, overwritten by the next call.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {
+    metadata: dict[str, Any] = {
         "render_modes": ["rgb_array"],
         "render_fps": 10,
         "autoreset_mode": AutoresetMode.NEXT_STEP,
