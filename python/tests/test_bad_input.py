@@ -170,3 +170,26 @@ def test_native_buffers_are_checked_too():
     assert r1[0] == r2
     with pytest.raises(swarmslam.InvalidArgument, match="unknown task"):
         swarmslam._swarmslam.Env("CartPole-v1")
+
+
+def test_task_parameters_as_keywords_or_params():
+    a = gymnasium.make(LANDMARK, collision_penalty=3.0).unwrapped
+    b = gymnasium.make(LANDMARK, params={"collision_penalty": 3.0}).unwrapped
+    a.reset(seed=1)
+    b.reset(seed=1)
+    for _ in range(5):
+        assert a.step(np.array([1.0, 0.3]))[1] == b.step(np.array([1.0, 0.3]))[1]
+    with pytest.raises(TypeError, match="unexpected keyword argument 'colision_penalty'"):
+        gymnasium.make(LANDMARK, colision_penalty=3.0)
+    with pytest.raises(TypeError, match="both"):
+        gymnasium.make(LANDMARK, params={"step_cost": 0.1}, step_cost=0.2)
+    with pytest.raises(swarmslam.InvalidArgument, match="reach_radius"):
+        gymnasium.make(LANDMARK, reach_radius=-1.0)
+    envs = gymnasium.make_vec(
+        LANDMARK, num_envs=2, vectorization_mode="vector_entry_point", step_cost=0.5
+    )
+    envs.reset(seed=0)
+    _, rewards, *_ = envs.step(np.zeros((2, 2)))
+    single = gymnasium.make(LANDMARK, step_cost=0.5).unwrapped
+    single.reset(seed=0)
+    assert rewards[0] == single.step(np.zeros(2))[1]

@@ -45,6 +45,10 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             ``"none"``: no estimator even if the scenario lists some).
         params: Task parameters by name (see ``TaskInfo.params``), e.g.
             ``{"collision_penalty": 2.0}``; an unknown name raises ``InvalidArgument``.
+        **task_params: The same task parameters as keyword arguments
+            (``gymnasium.make(id, collision_penalty=2.0)``, as the task docs write them); a
+            name that is no parameter of the task raises ``TypeError`` like any unexpected
+            keyword.
         flatten: Observations as one flat float32 ``Box`` (fields concatenated in spec order)
             instead of a ``Dict``.
         render_mode: ``None`` or ``"rgb_array"`` (H×W×3 uint8 top-down image drawn in Rust).
@@ -72,8 +76,10 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         render_mode: str | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        **task_params: float,
     ) -> None:
         task = _resolve_task(task, type(self).task_name)
+        params = merge_task_params(task, params, task_params)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise InvalidArgument(
                 f"render_mode must be None or one of {self.metadata['render_modes']}, "
@@ -178,12 +184,42 @@ def _resolve_task(task: str | None, fixed: str | None) -> str:
     return fixed
 
 
+def merge_task_params(
+    task: str, params: Mapping[str, float] | None, keywords: Mapping[str, float]
+) -> dict[str, float] | None:
+    """``params`` and the task-parameter keywords as one mapping for the native side.
+
+    Raises:
+        TypeError: a keyword is not a parameter of ``task`` (Python's unexpected-keyword
+            convention), or a name is given both ways.
+    """
+    if not keywords:
+        return dict(params) if params is not None else None
+    info = _task_info(task)
+    known = [p.name for p in info.params] if info is not None else []
+    for name in keywords:
+        if name not in known:
+            raise TypeError(
+                f"unexpected keyword argument {name!r}; the parameters of {task} are "
+                f"{', '.join(known) or 'none'}"
+            )
+        if params is not None and name in params:
+            raise TypeError(f"task parameter {name!r} given both in params= and as a keyword")
+    return {**(params or {}), **keywords}
+
+
+def _task_info(name: str) -> _swarmslam.TaskInfo | None:
+    bare = name.split("/", 1)[-1]
+    for info in _swarmslam.registered_tasks():
+        if info.id.split("/", 1)[-1] == bare:
+            return info
+    return None
+
+
 def task_doc(name: str) -> str | None:
     """The Gymnasium-style documentation of native task ``name`` (e.g. ``"LandmarkField-v0"``)."""
-    for info in _swarmslam.registered_tasks():
-        if info.id.split("/", 1)[-1] == name:
-            return info.doc
-    return None
+    info = _task_info(name)
+    return info.doc if info is not None else None
 
 
 class PipelineDistrictEnv(SwarmslamEnv):

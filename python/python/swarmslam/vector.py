@@ -20,7 +20,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from swarmslam import _spaces, _swarmslam
-from swarmslam.envs import _resolve_task, task_doc
+from swarmslam.envs import _resolve_task, merge_task_params, task_doc
 from swarmslam.errors import InvalidArgument
 
 __all__ = [
@@ -49,6 +49,7 @@ class SwarmslamVectorEnv(VectorEnv):
             passes the registered value); ``None``: only the scenario's own time limit.
         copy: Return fresh arrays from ``reset``/``step`` (default). ``False`` returns the
             preallocated batch buffers themselves, overwritten by the next call.
+        **task_params: Task parameters as keywords, as for :class:`swarmslam.SwarmslamEnv`.
     """
 
     metadata: dict[str, Any] = {
@@ -74,8 +75,10 @@ class SwarmslamVectorEnv(VectorEnv):
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
         copy: bool = True,
+        **task_params: float,
     ) -> None:
         task = _resolve_task(task, type(self).task_name)
+        params = merge_task_params(task, params, task_params)
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
             raise TypeError(f"num_envs must be an int, got {type(num_envs).__name__}")
         if num_envs < 1:
