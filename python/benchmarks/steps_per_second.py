@@ -12,7 +12,10 @@ For each id it prints the lidar beam count and four rates (median of --repeats r
 * the vector/single-raw ratio.
 
 Actions are drawn up front (uniform in [-1, 1]²) so sampling is not timed; episodes that end are
-reset inside the timed loop, as a training loop would. Ids without a lidar get
+reset inside the timed loop, as a training loop would. The first line measures how much
+parallelism the machine gives right now (two threads of SHA-256, which release the GIL, against
+one): on a shared machine the vector figures are bounded by it. ``RAYON_NUM_THREADS`` sets the
+vector env's worker threads (default: one per core). Ids without a lidar get
 ``--lidar-preset`` (default generic360: 360 beams) unless ``--no-add-lidar`` is given, so every
 figure is "with a 360-beam lidar".
 """
@@ -20,8 +23,10 @@ figure is "with a 360-beam lidar".
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import statistics
+import threading
 import time
 
 import gymnasium
@@ -62,6 +67,22 @@ def timed_vector(envs, actions: np.ndarray, seconds: float) -> float:
             return steps * envs.num_envs / (now - start)
 
 
+def parallel_capacity(threads: int = 2, megabytes: int = 32) -> float:
+    """Throughput of ``threads`` GIL-free threads relative to one (2.0: two idle cores)."""
+    data = b"x" * (megabytes << 20)
+
+    def rate(k: int) -> float:
+        workers = [threading.Thread(target=hashlib.sha256, args=(data,)) for _ in range(k)]
+        start = time.perf_counter()
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        return k / (time.perf_counter() - start)
+
+    return statistics.median(rate(threads) / rate(1) for _ in range(3))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ids", nargs="*", default=[t.id for t in swarmslam.registered_tasks()])
@@ -76,6 +97,7 @@ def main() -> None:
     single_actions = rng.uniform(-1, 1, (4096, 2))
     vector_actions = rng.uniform(-1, 1, (256, args.num_envs, 2))
     print(f"cores: {os.cpu_count()}, swarmslam {swarmslam.__version__}, numpy {np.__version__}")
+    print(f"parallel capacity now: 2 threads = {parallel_capacity():.2f} x 1 thread")
     header = (
         f"{'id':34} {'beams':>5} {'single raw':>12} {'single make':>12} {'vector':>12} {'ratio':>6}"
     )

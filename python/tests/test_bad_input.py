@@ -193,3 +193,82 @@ def test_task_parameters_as_keywords_or_params():
     single = gymnasium.make(LANDMARK, step_cost=0.5).unwrapped
     single.reset(seed=0)
     assert rewards[0] == single.step(np.zeros(2))[1]
+
+
+ALLOWED = (swarmslam.SwarmslamError, ValueError, TypeError, OverflowError)
+
+WEIRD_VALUES = [
+    None,
+    -1,
+    0,
+    2**63,
+    -(2**63) - 1,
+    1e308,
+    float("nan"),
+    float("-inf"),
+    "",
+    "🙂",
+    [],
+    [[1, [2, [3]]]],
+    {"a": {"b": [1.5, "x"]}},
+    (1, 2),
+    True,
+    np.int64(7),
+    np.float32(0.5),
+    b"bytes",
+    object(),
+]
+
+WEIRD_KEYS = [
+    "sensors.landmarks.sigma_r",
+    "robot.kind",
+    "estimators.0.kind",
+    "estimators.7.particles",
+    "estimators[0]",
+    "world.landmarks.0.1",
+    "timing.dt_controls",
+    "a..b",
+    "",
+    "[0]",
+    "seed",
+    "trials",
+    "world",
+]
+
+
+def raises_cleanly(fn):
+    """Call fn; it may succeed or raise an allowed exception, never anything else (a panic)."""
+    try:
+        fn()
+    except ALLOWED:
+        pass
+    except BaseException as e:  # pyo3's PanicException derives from BaseException
+        pytest.fail(f"{type(e).__module__}.{type(e).__name__}: {e}")
+
+
+def test_no_override_makes_a_panic():
+    for key in WEIRD_KEYS:
+        for value in WEIRD_VALUES:
+            overrides = {key: value}
+            raises_cleanly(lambda o=overrides: gymnasium.make(LANDMARK, overrides=o).reset(seed=0))
+
+
+def test_no_action_makes_a_panic(env):
+    rng = np.random.default_rng(0)
+    candidates = [
+        *WEIRD_VALUES,
+        np.array([5e-324, -0.0]),
+        np.array([1.0 + 1e-6, -1.0 - 1e-6]),
+        np.array([1.0 + 2e-6, 0.0]),
+        np.full((2,), np.nan, dtype=np.float32),
+        np.zeros((2, 1)),
+        np.zeros((0,)),
+        np.array(["1", "2"]),
+        np.array([1 + 2j, 0]),
+        np.array([object(), object()]),
+        *(rng.normal(0, 3, 2) for _ in range(50)),
+    ]
+    for action in candidates:
+        raises_cleanly(lambda a=action: env.step(a))
+    env.reset(seed=0)
+    env.step(np.zeros(2))
