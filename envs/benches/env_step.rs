@@ -19,13 +19,20 @@ use swarmslam_envs::gym::{Env, EnvOptions, TaskKind, VecEnv};
 use swarmslam_envs::scenario::Scenario;
 use swarmslam_sim::Simulation;
 
-/// Long episodes: no reset or time limit inside a measurement.
-fn opts() -> EnvOptions {
-    EnvOptions {
+/// Long episodes: no time limit, and a goal that cannot be met (so no reset inside a
+/// measurement; one would still be handled).
+fn opts(task: TaskKind) -> EnvOptions {
+    let o = EnvOptions {
         max_episode_steps: Some(u32::MAX),
         ..EnvOptions::default()
     }
-    .with_override("timing.max_time", 1.0e6)
+    .with_override("timing.max_time", 5.0e4);
+    match task {
+        TaskKind::PipelineDistrict => o.with_param("dwell_steps", 1e6),
+        TaskKind::TransformerTank => o.with_param("visit_radius", 0.001),
+        TaskKind::LandmarkField => o.with_param("reach_radius", 0.01),
+        TaskKind::Scenario => o,
+    }
 }
 
 /// 4096 actions, each held for 20 steps.
@@ -51,20 +58,25 @@ fn env_step(c: &mut Criterion) {
         let info = task.info();
         let text = info
             .default_scenario_text()
-            .replace("max_time = 600.0", "max_time = 1.0e6");
+            .replace("max_time = 600.0", "max_time = 5.0e4");
         let scenario = Scenario::from_str(&text, info.default_scenario).unwrap();
-        let mut sim = Simulation::new(&scenario.sim_config(), 0).unwrap();
+        let cfg = scenario.sim_config();
+        let mut sim = Simulation::new(&cfg, 0).unwrap();
         let (v, w) = sim.command_limits();
         let mut k = 0;
         c.bench_function(&format!("sim_step/{name}"), |b| {
             b.iter(|| {
                 let a = acts[k % acts.len()];
                 k += 1;
+                if sim.is_done() {
+                    // Only the kinematic field is fast enough to reach its time limit here.
+                    sim = Simulation::new(&cfg, k as u64).unwrap();
+                }
                 black_box(sim.step(Some(Control::new(a[0] * v, a[1] * w))))
             })
         });
 
-        let mut env = Env::new(task, opts()).unwrap();
+        let mut env = Env::new(task, opts(task)).unwrap();
         env.reset(Some(0)).unwrap();
         let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
         let mut k = 0;
@@ -73,6 +85,9 @@ fn env_step(c: &mut Criterion) {
                 let out = env.step(acts[k % acts.len()]).unwrap();
                 k += 1;
                 env.write_obs(&mut obs);
+                if out.terminated || out.truncated {
+                    env.reset(None).unwrap();
+                }
                 black_box((out, obs[0]))
             })
         });
@@ -91,7 +106,7 @@ fn env_step(c: &mut Criterion) {
         });
     }
 
-    let mut env = Env::new(TaskKind::PipelineDistrict, opts()).unwrap();
+    let mut env = Env::new(TaskKind::PipelineDistrict, opts(TaskKind::PipelineDistrict)).unwrap();
     env.reset(Some(0)).unwrap();
     env.step([1.0, 0.0]).unwrap();
     let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
@@ -103,7 +118,12 @@ fn env_step(c: &mut Criterion) {
     });
 
     const N: usize = 16;
-    let mut venv = VecEnv::new(TaskKind::PipelineDistrict, opts(), N).unwrap();
+    let mut venv = VecEnv::new(
+        TaskKind::PipelineDistrict,
+        opts(TaskKind::PipelineDistrict),
+        N,
+    )
+    .unwrap();
     venv.reset(Some(0)).unwrap();
     let flat = venv.obs_spec().flat_len();
     let mut batch = vec![0.0f32; N * flat];

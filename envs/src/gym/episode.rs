@@ -5,6 +5,7 @@ use crate::gym::task::TaskParams;
 use crate::gym::tasks::{StepContext, TaskSetup, TaskState, TaskStep};
 use crate::gym::{EnvError, TaskKind};
 use crate::runner::estimator_context;
+use std::sync::OnceLock;
 use swarmslam_core::{Control, Point2, Pose2, PoseEstimate};
 use swarmslam_estimators::{Estimator, EstimatorConfig};
 use swarmslam_sim::config::SimConfig;
@@ -77,6 +78,8 @@ pub(crate) struct Episode {
     pub trail: Vec<Point2>,
     /// Estimated positions from the start on, when an estimator runs (decimated likewise).
     pub estimate_trail: Vec<Point2>,
+    /// The picture's static layer (floor, plume, obstacles, landmarks), drawn on first render.
+    pub background: OnceLock<Vec<u8>>,
 }
 
 impl Episode {
@@ -144,6 +147,7 @@ impl Episode {
             success: false,
             trail,
             estimate_trail,
+            background: OnceLock::new(),
         })
     }
 

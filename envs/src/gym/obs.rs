@@ -248,24 +248,28 @@ impl ObsLayout {
     pub(crate) fn write(&self, input: &ObsInput<'_>, out: &mut [f32]) {
         assert_eq!(out.len(), self.spec.flat_len(), "observation buffer length");
         let mut at = 0;
+        if let Some(beams) = self.lidar_beams {
+            // Invalid beams (+inf) read range_max, as documented; rounding to f32 is monotone,
+            // so a range below range_max stays at or below its f32 bound.
+            let max = self.lidar_max;
+            for (j, o) in out[..beams].iter_mut().enumerate() {
+                let r = input.lidar.get(j).copied().unwrap_or(f64::INFINITY);
+                *o = if r < max {
+                    r.max(0.0) as f32
+                } else {
+                    max as f32
+                };
+            }
+            at = beams;
+        }
         let mut put = |v: f64, lo: f64, hi: f64| {
             out[at] = if v.is_finite() {
                 v.clamp(lo, hi) as f32
             } else {
                 0.0
             };
-            // Rounding to f32 must not leave the (f32) bounds either.
-            out[at] = out[at].clamp(lo as f32, hi as f32);
             at += 1;
         };
-        if let Some(beams) = self.lidar_beams {
-            for j in 0..beams {
-                let r = input.lidar.get(j).copied().unwrap_or(f64::INFINITY);
-                // Invalid beams (+inf) read range_max, as documented.
-                let r = if r.is_finite() { r } else { self.lidar_max };
-                put(r, 0.0, self.lidar_max);
-            }
-        }
         let b = self.odometry_bound;
         put(input.odometry.v, -b, b);
         put(input.odometry.w, -b, b);

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 /// ```
 /// use swarmslam_envs::gym::EnvOptions;
 /// let opts = EnvOptions::default()
-///     .with_override("sensors.lidar.beams", 180)
+///     .with_override("sensors.lidar.beams", 180i64)
 ///     .with_param("collision_penalty", 2.0);
 /// assert_eq!(opts.render_size, (400, 400));
 /// assert_eq!(opts.overrides[0].0, "sensors.lidar.beams");

@@ -86,14 +86,33 @@ fn obstacle_colour(kind: ObstacleKind) -> Rgb {
 }
 
 /// Draws `episode` (or a plain background before the first reset) into `out` (`w·h·3` bytes).
+///
+/// The static layer (floor, plume, obstacles, landmarks) is drawn once per episode and cached
+/// in [`Episode::background`]; each frame copies it and draws the moving parts on top.
 pub(crate) fn draw(episode: Option<&Episode>, out: &mut [u8], w: usize, h: usize) {
-    let mut c = Canvas::new(out, w, h);
-    c.clear(OUTSIDE);
     let Some(ep) = episode else {
+        Canvas::new(out, w, h).clear(OUTSIDE);
         return;
     };
     let layout = &ep.sim.world().layout;
     let view = View::new(layout.bounds.0, layout.bounds.1, w, h);
+    let background = ep.background.get_or_init(|| {
+        let mut bg = vec![0u8; w * h * 3];
+        draw_static(ep, &view, &mut Canvas::new(&mut bg, w, h), w, h);
+        bg
+    });
+    if background.len() == out.len() {
+        out.copy_from_slice(background);
+    } else {
+        draw_static(ep, &view, &mut Canvas::new(out, w, h), w, h);
+    }
+    draw_dynamic(ep, &view, &mut Canvas::new(out, w, h));
+}
+
+/// Floor, plume overlay, static obstacles and landmarks.
+fn draw_static(ep: &Episode, view: &View, c: &mut Canvas<'_>, w: usize, h: usize) {
+    let layout = &ep.sim.world().layout;
+    c.clear(OUTSIDE);
     let (fx0, fy0) = view.px(Point2::new(layout.bounds.0.x, layout.bounds.1.y));
     let (fx1, fy1) = view.px(Point2::new(layout.bounds.1.x, layout.bounds.0.y));
     c.fill_rect(fx0, fy0, fx1, fy1, FLOOR, 1.0);
@@ -128,14 +147,19 @@ pub(crate) fn draw(episode: Option<&Episode>, out: &mut [u8], w: usize, h: usize
             }
         }
     }
-    for m in &layout.movers {
-        let (x, y) = view.px(mover_position(m, ep.sim.time()));
-        c.fill_circle(x, y, (m.radius * view.scale).max(2.0), MOVER, 1.0);
-    }
     let dot = (w.min(h) as f64 / 160.0).max(2.0);
     for l in &layout.landmarks {
         let (x, y) = view.px(l.position);
         c.dot(x, y, dot, LANDMARK, 1.0);
+    }
+}
+
+/// Movers, route, targets, goal, trails, lidar hits, particles, estimate and robot.
+fn draw_dynamic(ep: &Episode, view: &View, c: &mut Canvas<'_>) {
+    let layout = &ep.sim.world().layout;
+    for m in &layout.movers {
+        let (x, y) = view.px(mover_position(m, ep.sim.time()));
+        c.fill_circle(x, y, (m.radius * view.scale).max(2.0), MOVER, 1.0);
     }
     let route = ep.task.route();
     for seg in route.windows(2) {
@@ -156,8 +180,8 @@ pub(crate) fn draw(episode: Option<&Episode>, out: &mut [u8], w: usize, h: usize
         c.line((x - 4.0, y - 4.0), (x + 4.0, y + 4.0), 2.0, LEAK, 1.0);
         c.line((x - 4.0, y + 4.0), (x + 4.0, y - 4.0), 2.0, LEAK, 1.0);
     }
-    polyline(&mut c, &view, &ep.trail, TRAIL);
-    polyline(&mut c, &view, &ep.estimate_trail, EST);
+    polyline(c, view, &ep.trail, TRAIL);
+    polyline(c, view, &ep.estimate_trail, EST);
     if let Some(scan) = ep.sim.lidar_layout() {
         for (j, r) in ep.lidar.iter().enumerate() {
             if r.is_finite() {
@@ -178,12 +202,12 @@ pub(crate) fn draw(episode: Option<&Episode>, out: &mut [u8], w: usize, h: usize
     }
     if let Some(e) = &ep.estimate {
         ellipse(
-            &mut c,
-            &view,
+            c,
+            view,
             &e.pose,
             [e.cov[(0, 0)], e.cov[(0, 1)], e.cov[(1, 1)]],
         );
-        pose_marker(&mut c, &view, &e.pose, 4.0, EST);
+        pose_marker(c, view, &e.pose, 4.0, EST);
     }
     let radius = (ep.sim.robot().drive().bounding_radius() * view.scale).max(4.0);
     let truth = ep.sim.truth();
@@ -207,9 +231,18 @@ fn mover_position(m: &swarmslam_sim::world::Mover, t: f64) -> Point2 {
     m.from + d * (s / len)
 }
 
+/// Draws a trail, merging runs of points closer than 1.5 px (a long trail has thousands).
 fn polyline(c: &mut Canvas<'_>, view: &View, pts: &[Point2], col: Rgb) {
-    for seg in pts.windows(2) {
-        c.line(view.px(seg[0]), view.px(seg[1]), 1.5, col, 0.9);
+    let Some(first) = pts.first() else {
+        return;
+    };
+    let mut last = view.px(*first);
+    for (i, p) in pts.iter().enumerate().skip(1) {
+        let q = view.px(*p);
+        if (q.0 - last.0).hypot(q.1 - last.1) >= 1.5 || i + 1 == pts.len() {
+            c.line(last, q, 1.5, col, 0.9);
+            last = q;
+        }
     }
 }
 
