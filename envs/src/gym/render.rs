@@ -165,7 +165,7 @@ fn draw_dynamic(ep: &Episode, view: &View, c: &mut Canvas<'_>) {
     for seg in route.windows(2) {
         c.line(view.px(seg[0]), view.px(seg[1]), 2.0, ROUTE, 0.8);
     }
-    let ring = (0.15 * view.scale).max(4.0);
+    let ring = (ep.task.target_radius() * view.scale).max(4.0);
     for t in ep.task.targets() {
         let (x, y) = view.px(t.position);
         if t.visited {

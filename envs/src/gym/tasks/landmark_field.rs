@@ -100,6 +100,11 @@ impl WaypointTour {
             .map_or(0.0, |t| -self.w_d * (t.position - p).norm())
     }
 
+    /// The radius within which a target counts as reached, metres.
+    pub(crate) fn reach_radius(&self) -> f64 {
+        self.reach_radius
+    }
+
     /// Scores one step (see the docstring's Rewards and Episode End).
     pub(crate) fn step(&mut self, ctx: &StepContext<'_>) -> TaskStep {
         let p = ctx.truth.position();

@@ -113,6 +113,15 @@ impl TaskState {
         }
     }
 
+    /// The radius within which a target counts as visited, metres (0 without targets).
+    pub(crate) fn target_radius(&self) -> f64 {
+        match self {
+            TaskState::Tank(t) => t.visit_radius(),
+            TaskState::Field(t) => t.reach_radius(),
+            TaskState::Pipeline(_) | TaskState::Scenario(_) => 0.0,
+        }
+    }
+
     /// A goal region to draw: `(centre, radius)` (the leak and its success radius).
     pub(crate) fn goal(&self) -> Option<(Point2, f64)> {
         match self {

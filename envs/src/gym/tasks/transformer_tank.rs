@@ -86,6 +86,11 @@ impl InspectionTour {
         nearest_unvisited(&self.targets, p).map_or(0.0, |d| -self.w_d * d)
     }
 
+    /// The radius within which a target counts as reached, metres.
+    pub(crate) fn visit_radius(&self) -> f64 {
+        self.visit_radius
+    }
+
     /// Scores one step (see the docstring's Rewards and Episode End).
     pub(crate) fn step(&mut self, ctx: &StepContext<'_>) -> TaskStep {
         let p = ctx.truth.position();
