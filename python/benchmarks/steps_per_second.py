@@ -9,6 +9,8 @@ For each id it prints the lidar beam count and four rates (median of --repeats r
 * ``single make``: through ``gymnasium.make``'s wrappers (TimeLimit, OrderEnforcing, checker);
 * ``vector``: ``gymnasium.make_vec(..., vectorization_mode="vector_entry_point")``, env steps/s
   (batch steps × num_envs), native parallel stepping on every core;
+* ``vec native``: the native ``VecEnv.step`` alone into the preallocated buffers (no Dict
+  split, no infos), to separate the Python wrapper's cost from the native batch's;
 * the vector/single-raw ratio.
 
 Actions are drawn up front (uniform in [-1, 1]²) so sampling is not timed; episodes that end are
@@ -50,6 +52,23 @@ def timed_single(env, actions: np.ndarray, seconds: float) -> float:
         now = time.perf_counter()
         if now >= deadline:
             return steps / (now - start)
+
+
+def timed_native_vector(envs, actions: np.ndarray, seconds: float) -> float:
+    envs.reset(seed=0)
+    native = envs._native
+    buffers = (envs._obs, envs._rewards, envs._terminated, envs._truncated)
+    n, i, start = len(actions), 0, time.perf_counter()
+    deadline = start + seconds
+    steps = 0
+    while True:
+        for _ in range(16):
+            native.step(actions[i], *buffers)
+            i = (i + 1) % n
+        steps += 16
+        now = time.perf_counter()
+        if now >= deadline:
+            return steps * envs.num_envs / (now - start)
 
 
 def timed_vector(envs, actions: np.ndarray, seconds: float) -> float:
@@ -99,7 +118,8 @@ def main() -> None:
     print(f"cores: {os.cpu_count()}, swarmslam {swarmslam.__version__}, numpy {np.__version__}")
     print(f"parallel capacity now: 2 threads = {parallel_capacity():.2f} x 1 thread")
     header = (
-        f"{'id':34} {'beams':>5} {'single raw':>12} {'single make':>12} {'vector':>12} {'ratio':>6}"
+        f"{'id':34} {'beams':>5} {'single raw':>12} {'single make':>12} {'vector':>12}"
+        f" {'vec native':>12} {'ratio':>6}"
     )
     print(header)
     for task_id in args.ids:
@@ -117,15 +137,19 @@ def main() -> None:
         )
         space = raw.observation_space.spaces
         beams = space["lidar"].shape[0] if "lidar" in space else 0
-        rates = {"raw": [], "make": [], "vector": []}
+        rates: dict[str, list[float]] = {"raw": [], "make": [], "vector": [], "native": []}
         for _ in range(args.repeats):
             rates["raw"].append(timed_single(raw, single_actions, args.seconds))
             rates["make"].append(timed_single(made, single_actions, args.seconds))
             rates["vector"].append(timed_vector(envs, vector_actions, args.seconds))
+            rates["native"].append(
+                timed_native_vector(envs.unwrapped, vector_actions, args.seconds)
+            )
         med = {k: statistics.median(v) for k, v in rates.items()}
         print(
             f"{task_id:34} {beams:>5} {med['raw']:>12,.0f} {med['make']:>12,.0f} "
-            f"{med['vector']:>12,.0f} {med['vector'] / med['raw']:>6.2f}",
+            f"{med['vector']:>12,.0f} {med['native']:>12,.0f} "
+            f"{med['vector'] / med['raw']:>6.2f}",
             flush=True,
         )
         envs.close()

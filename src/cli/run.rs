@@ -28,7 +28,7 @@ pub struct RunArgs {
     /// Time limit of each trial, seconds (default: the scenario's `timing.max_time`).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub max_time: Option<f64>,
-    /// Output folder (default: runs/<scenario name>/).
+    /// Output folder (default: `runs/<scenario name>/`).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// No progress bar.
