@@ -32,6 +32,12 @@ impl Chol2 {
         })
     }
 
+    /// Factors `s` exactly as given (no jitter): `None` unless it is numerically positive
+    /// definite. This is the positive-definiteness test of the landmark covariances.
+    pub fn factor(s: &Matrix2<Real>) -> Option<Self> {
+        Self::try_factor(s)
+    }
+
     fn try_factor(s: &Matrix2<Real>) -> Option<Self> {
         let a = s[(0, 0)];
         if !(a.is_finite() && a > 0.0) {

@@ -39,7 +39,7 @@ impl Landmark {
         let cov = gz * r * gz.transpose();
         Self {
             mean,
-            cov: 0.5 * (cov + cov.transpose()),
+            cov: ensure_positive_definite(0.5 * (cov + cov.transpose())),
             id,
             counter: 1,
         }
@@ -104,16 +104,65 @@ pub fn update_landmark(
 
 /// Applies the EKF update for a linearisation whose `S` has been factored.
 ///
-/// `K = Σ H_mᵀ S⁻¹`, `μ ← μ + K ν`, `Σ ← (I − K H_m) Σ (I − K H_m)ᵀ + K R_e Kᵀ`.
+/// `K = Σ H_mᵀ S⁻¹`, `μ ← μ + K ν`, `Σ ← (I − K H_m) Σ (I − K H_m)ᵀ + K R_e Kᵀ` (§1.8).
+///
+/// Decision (numerical safeguard): the Joseph form is exact for any gain, but it cancels
+/// catastrophically when `‖K H_m‖ ≫ 1`, which happens when both the prior `Σ` and `R_e` are
+/// extremely thin in different directions (e.g. a filter `σ_r = 1e-6 m` against a bearing spread
+/// `r σ_b` of metres: condition numbers ~1e13, gains ~1e4). The result can then be indefinite
+/// with a thin-direction error far larger than the true thin eigenvalue. Whenever the Joseph
+/// result is not numerically positive definite, the posterior is recomputed in the algebraically
+/// equal information form `Σ⁺ = (Σ⁻¹ + H_mᵀ R_e⁻¹ H_m)⁻¹`, which involves no large gain; if that
+/// is unavailable too (singular `Σ` or `R_e`, e.g. a zero-noise filter), the eigenvalue floor of
+/// [`ensure_positive_definite`] is applied. Well-conditioned updates never reach the fallback, so
+/// they are bit-identical to the plain Joseph form.
 pub fn apply_update(lm: &mut Landmark, lin: &Linearised, chol: &Chol2, r: &Matrix2<Real>) {
     let k = lm.cov * lin.hm.transpose() * chol.inverse();
     let mean = lm.mean + k * lin.nu;
     let a = Matrix2::identity() - k * lin.hm;
-    let cov = a * lm.cov * a.transpose() + k * r * k.transpose();
+    let joseph = a * lm.cov * a.transpose() + k * r * k.transpose();
+    let mut cov = 0.5 * (joseph + joseph.transpose());
+    if Chol2::factor(&cov).is_none() {
+        cov = information_posterior(&lm.cov, &lin.hm, r)
+            .unwrap_or_else(|| ensure_positive_definite(cov));
+    }
     if mean.iter().all(|v| v.is_finite()) && cov.iter().all(|v| v.is_finite()) {
         lm.mean = mean;
-        lm.cov = 0.5 * (cov + cov.transpose());
+        lm.cov = cov;
     }
+}
+
+/// The information-form posterior `(Σ⁻¹ + H_mᵀ R_e⁻¹ H_m)⁻¹`, symmetrised; `None` if `Σ` or `R_e`
+/// is singular or the result is not positive definite. With 2×2 closed-form inverses it keeps
+/// the relative precision of both eigenvalues where the Joseph form cancels.
+fn information_posterior(
+    sigma: &Matrix2<Real>,
+    hm: &Matrix2<Real>,
+    r: &Matrix2<Real>,
+) -> Option<Matrix2<Real>> {
+    let info = sigma.try_inverse()? + hm.transpose() * r.try_inverse()? * hm;
+    let post = info.try_inverse()?;
+    let post = 0.5 * (post + post.transpose());
+    Chol2::factor(&post).map(|_| post)
+}
+
+/// Relative eigenvalue floor of [`ensure_positive_definite`]: a landmark covariance keeps a
+/// condition number of at most `1 / MIN_RELATIVE_EIGENVALUE`.
+pub const MIN_RELATIVE_EIGENVALUE: Real = 1e-12;
+
+/// Returns `cov` unchanged if it is numerically positive definite (a 2×2 Cholesky factor
+/// exists); otherwise its eigenvalues are clamped to at least `λ_max · 1e-12` (a covariance that
+/// is exactly zero stays zero). Used where a landmark covariance is degenerate by construction
+/// (a filter `R_e` with a zero entry gives a rank-1 `Σ₀`) or lost definiteness to rounding.
+pub fn ensure_positive_definite(cov: Matrix2<Real>) -> Matrix2<Real> {
+    if Chol2::factor(&cov).is_some() || !cov.iter().all(|v| v.is_finite()) {
+        return cov;
+    }
+    let eig = cov.symmetric_eigen();
+    let floor = eig.eigenvalues.max().max(0.0) * MIN_RELATIVE_EIGENVALUE;
+    let d = eig.eigenvalues.map(|l| l.max(floor));
+    let out = eig.eigenvectors * Matrix2::from_diagonal(&d) * eig.eigenvectors.transpose();
+    0.5 * (out + out.transpose())
 }
 
 /// `G_x^g = ∂g/∂x` of the inverse model `g(x, z) = (x + r cos(θ + b), y + r sin(θ + b))` (§2.0,

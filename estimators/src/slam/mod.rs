@@ -24,7 +24,8 @@ pub use fastslam1::FastSlam1;
 pub use fastslam2::{FastSlam2, JOINT_WEIGHT_MAX_OBSERVATIONS};
 pub use gaussian::{Chol2, JITTER, LN_2PI, cholesky_in_place, log_density_stacked};
 pub use landmark_ekf::{
-    Landmark, Linearised, apply_update, inverse_jacobian_pose, update_landmark,
+    Landmark, Linearised, MIN_RELATIVE_EIGENVALUE, apply_update, ensure_positive_definite,
+    inverse_jacobian_pose, update_landmark,
 };
 pub use landmark_map::{BRANCHING, LandmarkMap, Positioned};
 pub use noise::{FilterNoise, NoiseOverrides};
