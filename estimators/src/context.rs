@@ -48,6 +48,11 @@ pub struct EstimatorContext {
     pub landmark_sensor: Option<LandmarkSensorSpec>,
     /// The lidar's beam layout, if the scenario has one.
     pub lidar_layout: Option<Arc<ScanLayout>>,
+    /// The sensor mount `(l_x, l_y, l_θ)` (metres, radians) in the robot frame (`sensors.offset`,
+    /// ALGORITHMS.md §1.1): the lidar and the landmark detector measure from `x ⊕ sensor_offset`.
+    /// Zero (the default) puts them at the robot's reference point; landmark models compose a
+    /// non-zero one with `swarmslam_core::range_bearing::{observe,jacobians,inverse}_mounted`.
+    pub sensor_offset: Pose2,
     /// The P3 reference-scan database (scans of a training round at their true poses: the prior
     /// map of `mcl` and `dpso_tracker`, §2.12.1), if the runner recorded one.
     pub reference_db: Option<Arc<ReferenceDb>>,
@@ -72,6 +77,7 @@ impl EstimatorContext {
             control_noise: ControlNoise::default(),
             landmark_sensor: None,
             lidar_layout: None,
+            sensor_offset: Pose2::default(),
             reference_db: None,
             trial_seed,
             id: String::new(),

@@ -9,8 +9,8 @@
 use crate::SimError;
 use crate::config::{
     ControllerConfig, DistrictConfig, EventConfig, FieldConfig, LandmarkSensorConfig, LidarConfig,
-    MethaneConfig, ObstacleConfig, OdometryConfig, RobotConfig, RouteConfig, SensorsConfig,
-    SimConfig, StartConfig, TankConfig, TimingConfig, TruthMode, WorldConfig,
+    MethaneConfig, ObstacleConfig, OdometryConfig, RobotConfig, RouteConfig, SensorOffsetConfig,
+    SensorsConfig, SimConfig, StartConfig, TankConfig, TimingConfig, TruthMode, WorldConfig,
 };
 
 /// Largest number of control steps one trial may take (`max_time / dt_controls`).
@@ -29,6 +29,9 @@ pub const MAX_LOOPS: u32 = 10_000;
 pub const MAX_FALSE_RATE: f64 = 1_000.0;
 /// Largest sphere diameter, metres (ALGORITHMS.md §1.3.4: D ≤ 0.2 m).
 pub const MAX_SPHERE_DIAMETER: f64 = 0.2;
+/// Largest magnitude of each sensor mount offset coordinate `sensors.offset.position`, metres
+/// (a mount on the robot, not a remote sensor).
+pub const MAX_SENSOR_OFFSET: f64 = 10.0;
 /// Relative tolerance of the "whole multiple" checks (sensor periods, physics substeps).
 pub const MULTIPLE_TOLERANCE: f64 = 1e-9;
 
@@ -334,6 +337,7 @@ fn controller(c: &ControllerConfig) -> Check {
 
 fn sensors(s: &SensorsConfig, t: &TimingConfig) -> Check {
     odometry(&s.odometry)?;
+    sensor_offset(&s.offset)?;
     if let Some(l) = &s.lidar {
         lidar(l, t)?;
     }
@@ -352,6 +356,21 @@ fn odometry(o: &OdometryConfig) -> Check {
     non_negative("sensors.odometry.sigma_w", o.sigma_w)?;
     non_negative("sensors.odometry.k_w", o.k_w)?;
     non_negative("sensors.odometry.k_wv", o.k_wv)
+}
+
+/// Checks `[sensors.offset]`: finite, each position coordinate within [`MAX_SENSOR_OFFSET`].
+pub(crate) fn sensor_offset(o: &SensorOffsetConfig) -> Check {
+    for (i, &v) in o.position.iter().enumerate() {
+        let key = format!("sensors.offset.position[{i}]");
+        finite(&key, v)?;
+        if v.abs() > MAX_SENSOR_OFFSET {
+            return Err(SimError::invalid(
+                key,
+                format!("must be within ±{MAX_SENSOR_OFFSET} m, got {v}"),
+            ));
+        }
+    }
+    finite("sensors.offset.heading_deg", o.heading_deg)
 }
 
 fn lidar(l: &LidarConfig, t: &TimingConfig) -> Check {

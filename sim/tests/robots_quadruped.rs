@@ -104,3 +104,58 @@ fn quadruped_without_noise_drifts_only_by_its_start_up_slip() {
     let slips = q.slip_steps();
     assert!((1..=30).contains(&slips), "{slips} slipping physics steps");
 }
+
+/// The reduced model's truth after each step of a turn, against the §1.3.2 midpoint unicycle of
+/// the applied commands from the previous truth: returns the largest position and heading
+/// deviation over steps `from..`, and the odometry errors `(v_o − v_c, ω_o − ω_c)` of every step.
+fn unicycle_deviation(s: &mut Simulation, from: u64) -> (f64, f64, Vec<(f64, f64)>) {
+    let (mut dp, mut dth, mut odo) = (0.0_f64, 0.0_f64, Vec::new());
+    loop {
+        let before = s.truth();
+        let k = s.step_index();
+        let done = s.step(None).is_terminal();
+        let u = s.robot().last_command();
+        let f = s.frame();
+        odo.push((f.control.v - u.v, f.control.w - u.w));
+        if k >= from {
+            let want = MotionModel::Unicycle.predict(&before, &u, f.dt);
+            dp = dp.max((want.position() - s.truth().position()).norm());
+            dth = dth.max(swarmslam_core::wrap_angle(want.theta - s.truth().theta).abs());
+        }
+        if done {
+            break;
+        }
+    }
+    (dp, dth, odo)
+}
+
+/// `enabled = false` (§1.3.3: "reduces this model to §1.3.2 with the odometry noise above").
+/// Kinematic truth: every step is exactly the midpoint unicycle of the command, while the full
+/// model (same seed) departs from it by its slip. Physics truth: once the start-up is over
+/// (t ≥ 1 s), each 0.1 s step follows the unicycle within 0.5 mm and 0.001° (measured 0.09 mm,
+/// 7e-5°: the physics integrates the same motion in ten 0.01 s steps; the full model departs by
+/// 14 mm), with no sway, the same truth for any seed
+/// (no actuator draws), and the odometry error is the `[sensors.odometry]` noise, σ = 0.05.
+#[test]
+fn disabled_quadruped_moves_as_the_unicycle_with_odometry_noise() {
+    let (dp, dth, _) = unicycle_deviation(&mut turn_sim("kinematic", 4, "enabled = false"), 0);
+    assert!(dp < 1e-12 && dth < 1e-12, "{dp} m, {dth} rad");
+    let (dp, _, _) = unicycle_deviation(&mut turn_sim("kinematic", 4, ""), 0);
+    assert!(dp > 1e-3, "the full model slips: {dp} m");
+
+    let mut a = turn_sim("physics", 5, "enabled = false");
+    let (dp, dth, odo) = unicycle_deviation(&mut a, 10);
+    assert!(dp < 5e-4 && dth < 2e-5, "{dp} m, {dth} rad");
+    let mut b = turn_sim("physics", 6, "enabled = false");
+    while !b.step(None).is_terminal() {}
+    assert_eq!(a.truth(), b.truth(), "no random draws in the reduced truth");
+    let rms = |e: &dyn Fn(&(f64, f64)) -> f64| {
+        (odo.iter().map(|o| e(o).powi(2)).sum::<f64>() / odo.len() as f64).sqrt()
+    };
+    let (sd_v, sd_w) = (rms(&|o| o.0), rms(&|o| o.1));
+    assert!((0.04..0.06).contains(&sd_v), "σ_v = {sd_v}");
+    assert!((0.04..0.06).contains(&sd_w), "σ_w = {sd_w}");
+    // The full physical model on the same turn does not follow the unicycle this closely.
+    let (dp, _, _) = unicycle_deviation(&mut turn_sim("physics", 5, ""), 10);
+    assert!(dp > 5e-3, "full model {dp} m");
+}

@@ -7,7 +7,8 @@ use swarmslam_sim::Simulation;
 
 /// The context of estimator `id` in the trial (or episode) seeded `trial_seed` of `sim`: the
 /// shared initial pose, the filter-form motion model, the control step, the scenario's odometry
-/// noise (the default filter Q), the landmark detector's geometry and noise, and the lidar layout.
+/// noise (the default filter Q), the landmark detector's geometry and noise, the lidar layout and
+/// the sensor mount offset.
 ///
 /// Nothing of the truth beyond the initial pose goes in (ALGORITHMS.md §4).
 pub fn estimator_context(sim: &Simulation, trial_seed: u64, id: &str) -> EstimatorContext {
@@ -32,6 +33,7 @@ pub fn estimator_context(sim: &Simulation, trial_seed: u64, id: &str) -> Estimat
                 sigma_b,
             }),
         lidar_layout: sim.lidar_layout(),
+        sensor_offset: sim.sensor_offset(),
         reference_db: None,
         trial_seed,
         id: id.to_owned(),

@@ -19,7 +19,8 @@ pub use robot::{
 };
 pub use route::{ControllerConfig, RouteConfig, ScriptSegment};
 pub use sensors::{
-    LandmarkSensorConfig, LidarConfig, LidarPreset, MethaneConfig, OdometryConfig, SensorsConfig,
+    LandmarkSensorConfig, LidarConfig, LidarPreset, MethaneConfig, OdometryConfig,
+    SensorOffsetConfig, SensorsConfig,
 };
 pub use timing::TimingConfig;
 pub use world::{

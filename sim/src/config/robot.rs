@@ -151,6 +151,10 @@ pub struct QuadrupedConfig {
     pub yaw_wobble_deg: f64,
     /// Standard deviation of the per-stride foot-placement error, as a fraction of the stride (default 0.05).
     pub stride_noise: f64,
+    /// The gait effects (default true). `false` reduces the quadruped to the §1.3.2 unicycle
+    /// (ALGORITHMS.md §1.3.3): no foot-placement error, no slip model (kinematic truth), no body
+    /// sway or yaw wobble; the odometry noise stays that of `[sensors.odometry]`.
+    pub enabled: bool,
 }
 
 impl Default for QuadrupedConfig {
@@ -164,6 +168,7 @@ impl Default for QuadrupedConfig {
             sway: 0.01,
             yaw_wobble_deg: 1.5,
             stride_noise: 0.05,
+            enabled: true,
         }
     }
 }

@@ -12,6 +12,41 @@ pub struct SensorsConfig {
     pub landmarks: Option<LandmarkSensorConfig>,
     /// `[sensors.methane]`: a methane concentration sensor (absent = none).
     pub methane: Option<MethaneConfig>,
+    /// `[sensors.offset]`: where the exteroceptive sensors sit on the robot (default: at its
+    /// reference point, pointing along its heading).
+    pub offset: SensorOffsetConfig,
+}
+
+/// `[sensors.offset]`: the sensor mount offset `(l_x, l_y, l_θ)` of ALGORITHMS.md §1.1, in the
+/// robot frame of its reference point (the front axle for the bicycle, the body centre otherwise).
+///
+/// The lidar, the landmark detector and the methane sensor all measure from the *sensor pose*
+/// `x ⊕ (l_x, l_y, l_θ)` (SE(2) composition), where `x` is the ground-truth robot pose; the
+/// truth itself stays the robot pose, which is what the estimators' motion models propagate.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SensorOffsetConfig {
+    /// `[l_x, l_y]`: forward and left offset of the sensor, metres (default `[0, 0]`; each at
+    /// most [`crate::validate::MAX_SENSOR_OFFSET`] in magnitude).
+    pub position: [f64; 2],
+    /// `l_θ`: the sensor's heading relative to the robot's, degrees counter-clockwise (default 0).
+    pub heading_deg: f64,
+}
+
+impl SensorOffsetConfig {
+    /// The offset as a pose `(l_x, l_y, l_θ)` (radians, wrapped) in the robot frame.
+    pub fn pose(&self) -> swarmslam_core::Pose2 {
+        swarmslam_core::Pose2::new(
+            self.position[0],
+            self.position[1],
+            self.heading_deg.to_radians(),
+        )
+    }
+
+    /// True when the sensors sit at the robot's reference point, pointing along its heading.
+    pub fn is_zero(&self) -> bool {
+        self.position == [0.0, 0.0] && self.heading_deg == 0.0
+    }
 }
 
 /// Odometry noise: `(v_o, w_o) = (v, w) + N(0, diag(σ_v², σ_w²))` with

@@ -25,6 +25,13 @@
 //! control step, plus the same sway and wobble.
 //!
 //! **Odometry** reports the commanded strides, i.e. the commanded `(v_c, ω_c)`.
+//!
+//! **`enabled = false`** reduces the model to the §1.3.2 unicycle (as §1.3.3 says): the
+//! kinematic truth is the noiseless midpoint unicycle, and the physical base is pushed to the
+//! commanded `(v_c, ω_c)` with no foot-placement error; neither form sways or wobbles, and no
+//! random draws are made. The physical feet keep their friction limit `μN`, because that is the
+//! contact law that keeps the base from pushing through obstacles; on free ground it only shapes
+//! the first steps of an acceleration (≤ `μ g` = 4.9 m/s² with the defaults).
 
 use super::checks::{non_negative, positive};
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
@@ -95,6 +102,8 @@ pub struct Quadruped {
     pub stride_noise: f64,
     /// The kinematic-truth slip model.
     pub slip: TrotSlip,
+    /// Gait effects on (`robot.enabled`); off reduces the model to the §1.3.2 unicycle.
+    pub enabled: bool,
     /// Index of the current stance phase (physics truth).
     phase: Option<u64>,
     /// This stride's target error: body-frame velocity (m/s) and yaw rate (rad/s).
@@ -119,6 +128,7 @@ impl Quadruped {
             yaw_wobble: non_negative("robot.yaw_wobble_deg", c.yaw_wobble_deg)?.to_radians(),
             stride_noise: non_negative("robot.stride_noise", c.stride_noise)?,
             slip: TrotSlip::default(),
+            enabled: c.enabled,
             phase: None,
             stride_error: (Point2::zeros(), 0.0),
             slip_steps: 0,
@@ -162,8 +172,11 @@ impl Quadruped {
     }
 
     /// The sensor (ground-truth) pose of a base at `body` at time `t`: body pose plus gait sway
-    /// and yaw wobble (§1.3.3).
+    /// and yaw wobble (§1.3.3); with the gait effects off, the body pose.
     pub fn sensor_pose(&self, body: &Pose2, t: f64) -> Pose2 {
+        if !self.enabled {
+            return *body;
+        }
         let phi = 2.0 * PI * self.gait_hz * t;
         let e_y = self.sway * phi.sin();
         let e_psi = self.yaw_wobble * (phi + PI / 2.0).sin();
@@ -201,7 +214,9 @@ impl Quadruped {
         let phase = (k as f64 * dt * 2.0 * self.gait_hz + 1e-9).floor() as u64;
         if self.phase != Some(phase) {
             self.phase = Some(phase);
-            self.draw_stride_error(u, rng);
+            if self.enabled {
+                self.draw_stride_error(u, rng);
+            }
         }
         let [l, w] = self.body;
         // Pair A = {front-left, rear-right}, pair B = {front-right, rear-left}: arm of the front foot.
@@ -227,7 +242,8 @@ impl Quadruped {
         (f1 + f2, cross(r, f1 - f2))
     }
 
-    /// One control step of the §1.3.3 kinematic truth (base pose, before sway and wobble).
+    /// One control step of the §1.3.3 kinematic truth (base pose, before sway and wobble); with
+    /// the gait effects off, of the noiseless §1.3.2 unicycle.
     pub(crate) fn kinematic_step(
         &self,
         pose: &Pose2,
@@ -235,6 +251,9 @@ impl Quadruped {
         dt: f64,
         rng: &mut SimRng,
     ) -> Pose2 {
+        if !self.enabled {
+            return MotionModel::Unicycle.predict(pose, &u, dt);
+        }
         let m = &self.slip;
         let n = |rng: &mut SimRng| -> f64 { rng.sample(StandardNormal) };
         let s = 1.0 - m.mu_s + m.sigma_s * n(rng);

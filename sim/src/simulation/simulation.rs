@@ -22,7 +22,8 @@ use swarmslam_core::{
 /// used; the command is limited to the robot's range; the robot moves (`n = dt_controls ·
 /// physics_hz` physics steps with its actuator forces, or one step of the kinematic truth);
 /// scripted events (kidnaps) apply; then the odometry and the sensors due this step fill the
-/// [`SensorFrame`]. Sensors fire on integer step counters (D2).
+/// [`SensorFrame`]. Sensors fire on integer step counters (D2) and measure from the sensor pose
+/// [`Simulation::sensor_pose`], the truth composed with the mount offset `sensors.offset`.
 ///
 /// Random streams, all from the trial seed `s`: `(s, "world/robot")` actuator noise (stride errors,
 /// slip, oil current), `(s, "world/odometry")`, `(s, "world/landmarks")`, `(s, "world/lidar")`,
@@ -58,6 +59,8 @@ pub struct Simulation {
     next_kidnap: usize,
     frame: SensorFrame,
     truth: Pose2,
+    /// The sensor mount `(l_x, l_y, l_θ)` in the robot frame.
+    offset: Pose2,
     initial: Pose2,
     dt: f64,
     substeps: u32,
@@ -132,6 +135,7 @@ impl Simulation {
         let mut world = World::new(layout, world_hz);
         let robot = Robot::new(drive, cfg.truth, &mut world, &start, dt, substeps);
         world.sync_queries();
+        crate::validate::sensor_offset(&cfg.sensors.offset)?;
         let odometry = Odometry::new(&cfg.sensors.odometry)?;
         let sensors = SensorSuite::new(&cfg.sensors, cfg.truth, &world, dt, trial_seed)?;
         let initial = robot.sensor_pose(&world);
@@ -143,6 +147,7 @@ impl Simulation {
                 ..SensorFrame::default()
             },
             truth: initial,
+            offset: cfg.sensors.offset.pose(),
             initial,
             dt,
             substeps,
@@ -200,8 +205,9 @@ impl Simulation {
             .odometry
             .measure(self.robot.reported(), &mut self.rng_odometry);
         let exclude = self.robot.body_handle();
+        let sensor = self.sensor_pose();
         self.sensors
-            .fill(&mut self.frame, &self.world, &self.truth, exclude, k);
+            .fill(&mut self.frame, &self.world, &sensor, exclude, k);
 
         let status = if last {
             StepStatus::RouteComplete
@@ -221,9 +227,25 @@ impl Simulation {
         &self.frame
     }
 
-    /// The ground-truth sensor pose at the end of the last step (the initial pose before it).
+    /// The ground-truth robot pose at the end of the last step (the initial pose before it): the
+    /// reference point (front axle for the bicycle, body centre otherwise) with the quadruped's
+    /// gait sway and yaw wobble. With a zero `sensors.offset` (the default) this is also the
+    /// sensor pose.
     pub fn truth(&self) -> Pose2 {
         self.truth
+    }
+
+    /// The sensor mount offset `(l_x, l_y, l_θ)` (metres, radians) in the robot frame
+    /// (`sensors.offset`, ALGORITHMS.md §1.1). Estimators compose it into their observation
+    /// models: `h(x ⊕ offset, m)`.
+    pub fn sensor_offset(&self) -> Pose2 {
+        self.offset
+    }
+
+    /// The ground-truth sensor pose `truth() ⊕ sensor_offset()` the lidar, landmark detector and
+    /// methane sensor measured from at the end of the last step.
+    pub fn sensor_pose(&self) -> Pose2 {
+        self.truth.compose(&self.offset)
     }
 
     /// Simulated time at the end of the last step, seconds.
@@ -266,7 +288,7 @@ impl Simulation {
         self.truth_mode
     }
 
-    /// The ground-truth sensor pose at t = 0, the estimators' shared initial pose.
+    /// The ground-truth robot pose ([`Self::truth`]) at t = 0, the estimators' shared initial pose.
     pub fn initial_pose(&self) -> Pose2 {
         self.initial
     }
