@@ -19,6 +19,20 @@
 //! filter is optimistic whatever N. §4's expectation that N = 100 stays "mostly inside" over the
 //! whole P0 run is therefore not met; the tests below check the short-term consistency that
 //! FastSLAM 2.0 does have, and that it improves with N.
+//!
+//! Checked for bugs before accepting this (re-measured 2026-12-12, same seeds, identical figures):
+//! * the world's noise and the filter's `Q_e`, `R_e` agree (σ_V = 0.3 m/s, σ_G = 3° on the
+//!   measured controls, σ_r = 0.1 m, σ_b = 1°), and EKF-SLAM on the same frames is consistent;
+//! * the position-only NEES (2 dof) leaves the band at the same rate as the pose NEES
+//!   (first 25: 1.00, first 100: 0.25, whole run: 0.04 inside), so it is not a heading-wrap
+//!   artefact;
+//! * over the first 400 observation steps (10 trials) FastSLAM 2.0 at N = 1000 matches EKF-SLAM
+//!   in both position RMSE (0.54 vs 0.59 m at step 360) and reported σ (√tr P_xy: 0.55 vs
+//!   0.78 m), while at N = 100 the RMSE is 0.80 m and the reported σ stays at 0.2–0.3 m: the
+//!   estimate is reasonable, the particle spread is what collapses — the sample-impoverishment
+//!   mechanism of Bailey et al., not a wrong proposal, weight or reported covariance;
+//! * the N_eff at observation steps stays at 60–75 of 100, so resampling happens every second
+//!   or third scan, which is what coalesces the path histories.
 
 mod fastslam_support;
 

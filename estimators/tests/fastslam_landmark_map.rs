@@ -1,5 +1,7 @@
 //! The persistent landmark tree against a plain `Vec<Option<_>>` model (ALGORITHMS.md §1.6).
 
+mod proptest_seed;
+
 use proptest::prelude::*;
 use swarmslam_estimators::slam::{LandmarkMap, Positioned};
 
@@ -73,7 +75,7 @@ fn check(map: &LandmarkMap<Item>, model: &[Option<Item>]) -> Result<(), TestCase
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(96))]
+    #![proptest_config(proptest_seed::config(96))]
 
     #[test]
     fn persistent_map_matches_a_vec_model_and_snapshots_never_change(ops in proptest::collection::vec(op(), 1..120)) {

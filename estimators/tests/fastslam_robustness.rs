@@ -2,6 +2,7 @@
 //! normalised weights, symmetric positive (semi-)definite covariances and finite estimates.
 
 mod fastslam_support;
+mod proptest_seed;
 
 use fastslam_support::*;
 use nalgebra::{Matrix2, Matrix3};
@@ -21,21 +22,8 @@ fn pd2(m: &Matrix2<f64>) -> bool {
     (m - m.transpose()).norm() <= 1e-12 * m.norm().max(1.0) && m.cholesky().is_some()
 }
 
-/// The proptest configuration: a fixed RNG seed (deterministic in CI) unless `PROPTEST_RNG_SEED`
-/// is set, and 48 cases unless `PROPTEST_CASES` is set (e.g. `PROPTEST_CASES=2000` for a soak run).
-fn config() -> ProptestConfig {
-    let mut c = ProptestConfig::default();
-    if std::env::var_os("PROPTEST_CASES").is_none() {
-        c.cases = 48;
-    }
-    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
-        c.rng_seed = proptest::test_runner::RngSeed::Fixed(0x5eed_fa57_51a3);
-    }
-    c
-}
-
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(proptest_seed::config(48))]
 
     #[test]
     fn filters_stay_finite_and_normalised(

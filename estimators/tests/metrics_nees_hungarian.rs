@@ -1,6 +1,8 @@
 //! NEES with its χ² band, the Hungarian assignment and the gated landmark association (§1.10).
 
 use nalgebra::{Matrix2, Matrix3};
+mod proptest_seed;
+
 use proptest::prelude::*;
 use swarmslam_core::{LandmarkEstimate, Point2, Pose2, PoseEstimate};
 use swarmslam_estimators::metrics::{
@@ -95,7 +97,7 @@ fn brute_force(cost: &[f64], rows: usize, cols: usize) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(proptest_seed::config(200))]
 
     #[test]
     fn hungarian_matches_brute_force(rows in 1usize..7, cols in 1usize..7, seed in proptest::collection::vec(0.0f64..10.0, 36)) {

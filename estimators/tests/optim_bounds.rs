@@ -2,6 +2,8 @@
 //! after the start and after every iteration, for random boxes, seeds, objectives and
 //! algorithms — including objectives whose optimum lies outside the box.
 
+mod proptest_seed;
+
 use proptest::prelude::*;
 use swarmslam_core::stream_rng;
 use swarmslam_estimators::optim::{
@@ -53,7 +55,7 @@ fn boxes() -> impl Strategy<Value = (Vec<f64>, Vec<f64>)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(96))]
+    #![proptest_config(proptest_seed::config(96))]
 
     #[test]
     fn every_agent_stays_in_the_box(

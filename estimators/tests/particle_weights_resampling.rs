@@ -1,5 +1,7 @@
 //! Particle weights, N_eff and the resamplers (ALGORITHMS.md §1.6, §4 unit checks).
 
+mod proptest_seed;
+
 use proptest::prelude::*;
 use rand::Rng;
 use swarmslam_core::stream_rng;
@@ -72,7 +74,7 @@ fn stratified_copy_counts_equal_n_w_in_expectation() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(proptest_seed::config(64))]
 
     #[test]
     fn normalised_weights_sum_to_one_and_resampling_stays_in_range(

@@ -44,6 +44,14 @@ pub struct MclConfig {
     pub sigma_pen: f64,
     /// Resampler, run after every scan. Default: systematic.
     pub resampler: Resampler,
+    /// Augmented MCL (*Probabilistic Robotics* Table 8.3): after resampling, each particle is
+    /// replaced with probability `max(0, 1 − w_fast / w_slow)` by a pose drawn like the global
+    /// initialisation (uniform over X, heading uniform). Default: false (§2.11).
+    pub augmented: bool,
+    /// Rate of the long-term average `w_slow` of the mean weight (augmented only). Default: 0.001.
+    pub alpha_slow: f64,
+    /// Rate of the short-term average `w_fast` of the mean weight (augmented only). Default: 0.1.
+    pub alpha_fast: f64,
 }
 
 impl Default for MclConfig {
@@ -54,6 +62,9 @@ impl Default for MclConfig {
             random_walk_sigma: 1.0,
             sigma_pen: 1.0,
             resampler: Resampler::Systematic,
+            augmented: false,
+            alpha_slow: 0.001,
+            alpha_fast: 0.1,
         }
     }
 }
@@ -86,6 +97,15 @@ impl MclConfig {
             return bad(
                 "sigma_pen",
                 format!("must be finite and > 0, got {}", self.sigma_pen),
+            );
+        }
+        if !(self.alpha_slow > 0.0 && self.alpha_slow < self.alpha_fast && self.alpha_fast <= 1.0) {
+            return bad(
+                "alpha_slow",
+                format!(
+                    "need 0 < alpha_slow < alpha_fast ≤ 1, got alpha_slow = {}, alpha_fast = {}",
+                    self.alpha_slow, self.alpha_fast
+                ),
             );
         }
         Ok(())
@@ -139,6 +159,11 @@ pub struct Mcl {
     rng: SimRng,
     estimate: PoseEstimate,
     diagnostics: Diagnostics,
+    /// Augmented MCL's long- and short-term averages of the mean weight (0 before the first scan).
+    w_slow: f64,
+    w_fast: f64,
+    /// Particles replaced by random poses at the last scan (augmented MCL).
+    injected: usize,
 }
 
 impl Mcl {
@@ -150,15 +175,8 @@ impl Mcl {
         config.validate()?;
         let db = require_db(ctx)?;
         let mut rng = stream_rng(ctx.trial_seed, &ctx.id);
-        let (lo, hi) = (db.search_lo(), db.search_hi());
         let n = config.n_particles;
-        let particles: Vec<Pose2> = (0..n)
-            .map(|_| Pose2 {
-                x: rng.random_range(lo[0]..hi[0]),
-                y: rng.random_range(lo[1]..hi[1]),
-                theta: wrap_angle(rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)),
-            })
-            .collect();
+        let particles: Vec<Pose2> = (0..n).map(|_| global_pose(&db, &mut rng)).collect();
         let mut mcl = Self {
             config: config.clone(),
             cache: SimilarityCache::new(db.len()),
@@ -175,6 +193,9 @@ impl Mcl {
                 cov: Matrix3::zeros(),
             },
             diagnostics: Diagnostics::default(),
+            w_slow: 0.0,
+            w_fast: 0.0,
+            injected: 0,
         };
         mcl.estimate_equal_weights();
         Ok(mcl)
@@ -183,6 +204,12 @@ impl Mcl {
     /// The particle poses.
     pub fn particle_poses(&self) -> &[Pose2] {
         &self.particles
+    }
+
+    /// The number of particles augmented MCL replaced by random poses at the last scan (always 0
+    /// with `augmented = false`).
+    pub fn injected(&self) -> usize {
+        self.injected
     }
 
     fn estimate_equal_weights(&mut self) {
@@ -216,6 +243,7 @@ impl Mcl {
         let (lo, hi) = (self.db.search_lo(), self.db.search_hi());
         let inv2s2 = 0.5 / (self.config.sigma_pen * self.config.sigma_pen);
         let random_walk = self.config.motion == MclMotion::RandomWalk;
+        let mut w_sum = 0.0;
         for (i, p) in self.particles.iter_mut().enumerate() {
             if random_walk {
                 let s = self.config.random_walk_sigma;
@@ -232,6 +260,7 @@ impl Mcl {
             }
             let f = sim.m * (-d * d * inv2s2).exp();
             self.weights.log_mut()[i] = (f + MCL_WEIGHT_FLOOR).ln();
+            w_sum += f + MCL_WEIGHT_FLOOR;
         }
         let neff = self.weights.normalise();
         self.estimate_from_weights();
@@ -245,8 +274,42 @@ impl Mcl {
         }
         std::mem::swap(&mut self.particles, &mut self.scratch);
         self.weights.reset_uniform();
+        self.injected = 0;
+        if self.config.augmented {
+            self.inject(w_sum / self.particles.len() as f64);
+        }
         self.diagnostics.neff = Some(neff);
         self.diagnostics.evaluations = self.cache.evaluations();
+    }
+
+    /// Augmented MCL (*Probabilistic Robotics* Table 8.3): updates `w_slow`, `w_fast` with the mean
+    /// weight `w_avg` of this scan and replaces each resampled particle with probability
+    /// `max(0, 1 − w_fast / w_slow)` by a globally drawn pose.
+    ///
+    /// Decision (as ROS AMCL's `pf.c`): both averages start at the first scan's `w_avg` instead of
+    /// 0, so the ratio is 1 from the start rather than ≈ `α_fast / α_slow` = 100 for the first
+    /// hundreds of scans, which would disable injection for most of a run.
+    fn inject(&mut self, w_avg: f64) {
+        if self.w_slow == 0.0 {
+            self.w_slow = w_avg;
+            self.w_fast = w_avg;
+        } else {
+            self.w_slow += self.config.alpha_slow * (w_avg - self.w_slow);
+            self.w_fast += self.config.alpha_fast * (w_avg - self.w_fast);
+        }
+        if self.w_slow <= 0.0 {
+            return;
+        }
+        let p_inject = (1.0 - self.w_fast / self.w_slow).max(0.0);
+        if p_inject <= 0.0 {
+            return;
+        }
+        for p in &mut self.particles {
+            if self.rng.random::<f64>() < p_inject {
+                *p = global_pose(&self.db, &mut self.rng);
+                self.injected += 1;
+            }
+        }
     }
 
     fn estimate_from_weights(&mut self) {
@@ -258,6 +321,17 @@ impl Mcl {
             pose: m.mean,
             cov: m.cov,
         };
+    }
+}
+
+/// A pose of the global initialisation: uniform over the search area X, heading uniform in
+/// [−π, π).
+fn global_pose(db: &ReferenceDb, rng: &mut SimRng) -> Pose2 {
+    let (lo, hi) = (db.search_lo(), db.search_hi());
+    Pose2 {
+        x: rng.random_range(lo[0]..hi[0]),
+        y: rng.random_range(lo[1]..hi[1]),
+        theta: wrap_angle(rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)),
     }
 }
 
