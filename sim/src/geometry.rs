@@ -236,6 +236,34 @@ impl Primitive {
     }
 }
 
+/// Conservative test whether the closed segment `pq` can touch the axis-aligned box `[lo, hi]`
+/// grown by `margin` metres on every side: `false` only if it certainly does not (separating-axis
+/// test on x, y and the segment's normal). With `margin` far above the rounding of the exact
+/// tests (1e-6 m against their ~1e-14 m in a world of tens of metres) it never rejects a pair an
+/// exact test would accept, so it can prefilter them without changing any result.
+#[inline]
+pub fn segment_may_touch_aabb(
+    p: &Point2,
+    q: &Point2,
+    lo: &Point2,
+    hi: &Point2,
+    margin: f64,
+) -> bool {
+    if p.x.max(q.x) < lo.x - margin
+        || p.x.min(q.x) > hi.x + margin
+        || p.y.max(q.y) < lo.y - margin
+        || p.y.min(q.y) > hi.y + margin
+    {
+        return false;
+    }
+    let d = q - p;
+    let c = (lo + hi) * 0.5 - p;
+    let e = (hi - lo) * 0.5 + Point2::new(margin, margin);
+    // Signed distance (times |d|) of the box centre from the segment's line, against the box's
+    // half-width along the normal (−d.y, d.x).
+    cross(&d, &c).abs() <= d.y.abs() * e.x + d.x.abs() * e.y
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,5 +328,63 @@ mod tests {
         let t = ray_circle(&p, &Point2::new(1.0, 0.0), &Point2::new(5.0, 0.0), 1.0).unwrap();
         assert!((t - 4.0).abs() < 1e-12);
         assert!(ray_circle(&p, &Point2::new(-1.0, 0.0), &Point2::new(5.0, 0.0), 1.0).is_none());
+    }
+
+    /// The prefilter never rejects a pair the exact test accepts (random segments against random
+    /// circles, boxes and segments, including touching, grazing and degenerate ones), and rejects
+    /// most of the pairs that miss.
+    #[test]
+    fn aabb_prefilter_is_conservative_and_selective() {
+        use rand::Rng;
+        let mut rng = swarmslam_core::stream_rng(11, "prefilter");
+        let pt = |rng: &mut swarmslam_core::SimRng| {
+            // Snap half the coordinates to a 0.5 m grid so exact touches and collinear cases occur.
+            let v: f64 = rng.random_range(-5.0..5.0);
+            if rng.random::<bool>() {
+                (v * 2.0).round() / 2.0
+            } else {
+                v
+            }
+        };
+        let (mut misses, mut rejected) = (0_u32, 0_u32);
+        for i in 0..20_000 {
+            let shape = match i % 3 {
+                0 => Primitive::Circle {
+                    center: Point2::new(pt(&mut rng), pt(&mut rng)),
+                    radius: rng.random_range(0.0..1.5),
+                },
+                1 => Primitive::Box {
+                    center: Point2::new(pt(&mut rng), pt(&mut rng)),
+                    half_extents: [rng.random_range(0.01..1.5), rng.random_range(0.01..1.5)],
+                    yaw: if rng.random::<bool>() {
+                        0.0
+                    } else {
+                        rng.random_range(-3.2..3.2)
+                    },
+                },
+                _ => Primitive::Segment {
+                    a: Point2::new(pt(&mut rng), pt(&mut rng)),
+                    b: Point2::new(pt(&mut rng), pt(&mut rng)),
+                },
+            };
+            let p = Point2::new(pt(&mut rng), pt(&mut rng));
+            let q = if i % 50 == 0 {
+                p
+            } else {
+                Point2::new(pt(&mut rng), pt(&mut rng))
+            };
+            let (lo, hi) = shape.aabb();
+            let may = segment_may_touch_aabb(&p, &q, &lo, &hi, 1e-6);
+            if shape.intersects_segment(&p, &q) {
+                assert!(may, "{shape:?} touches {p:?}–{q:?} but was rejected");
+            } else {
+                misses += 1;
+                rejected += u32::from(!may);
+            }
+        }
+        assert!(
+            rejected * 10 > misses * 7,
+            "rejected {rejected} of {misses} misses"
+        );
     }
 }

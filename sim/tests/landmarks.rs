@@ -253,3 +253,62 @@ fn invalid_configs_name_their_field() {
         assert_eq!(f(LandmarkDetector::validate(&cfg, 0.1).unwrap_err()), field);
     }
 }
+
+/// The occlusion test with its bounding-box prefilter gives exactly the exhaustive answer (every
+/// obstacle tested exactly) for the sight lines from random points to every landmark of every
+/// world kind, including lines from inside obstacles and to landmarks on their own objects.
+#[test]
+fn prefiltered_occlusion_equals_the_exhaustive_test_in_every_world() {
+    use rand::Rng;
+    let worlds = [
+        WorldConfig::PipelineDistrict(DistrictConfig::default()),
+        WorldConfig::TransformerTank(TankConfig::default()),
+        WorldConfig::BuildingLoop(BuildingLoopConfig::default()),
+        WorldConfig::LandmarkField(FieldConfig {
+            landmarks: vec![[1.0, 1.0], [4.0, -2.0], [-3.0, 3.0]],
+            objects: vec![
+                ObstacleConfig::Box {
+                    center: [2.0, 0.0],
+                    size: [1.0, 2.0],
+                    yaw_deg: 30.0,
+                    landmark: true,
+                    label: String::new(),
+                },
+                ObstacleConfig::Circle {
+                    center: [-1.0, 2.0],
+                    radius: 0.5,
+                    landmark: true,
+                    label: String::new(),
+                },
+                ObstacleConfig::Segment {
+                    a: [0.0, -3.0],
+                    b: [0.0, 3.0],
+                },
+            ],
+            ..FieldConfig::default()
+        }),
+    ];
+    let mut rng = stream_rng(5, "occlusion-prefilter");
+    for cfg in worlds {
+        let w = World::new(build_layout(&cfg).unwrap(), 100.0);
+        let (lo, hi) = w.layout.bounds;
+        let (mut blocked, mut total) = (0_usize, 0_usize);
+        for _ in 0..200 {
+            let from = Point2::new(rng.random_range(lo.x..hi.x), rng.random_range(lo.y..hi.y));
+            for lm in &w.layout.landmarks {
+                let m = lm.position;
+                let exhaustive = w.layout.obstacles.iter().any(|o| {
+                    o.shape.intersects_segment(&from, &m)
+                        && o.shape.distance(&m) > swarmslam_sim::sensor::OWN_OBJECT_TOLERANCE
+                });
+                assert_eq!(LandmarkDetector::occluded(&w, &from, &m), exhaustive);
+                blocked += usize::from(exhaustive);
+                total += 1;
+            }
+        }
+        assert!(
+            blocked > 0 && blocked < total,
+            "{cfg:?}: {blocked} of {total}"
+        );
+    }
+}

@@ -2,6 +2,7 @@
 
 use super::lidar_spec::check_period;
 use crate::config::LandmarkSensorConfig;
+use crate::geometry::segment_may_touch_aabb;
 use crate::{SimError, World};
 use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
@@ -13,6 +14,10 @@ use swarmslam_core::{
 /// A primitive within this distance of a landmark (metres) is the landmark's own object and does
 /// not occlude it.
 pub const OWN_OBJECT_TOLERANCE: f64 = 1e-3;
+
+/// Growth of the obstacles' bounding boxes in the occlusion prefilter, metres: far above the
+/// rounding of the exact segment tests, so the prefilter never drops a blocking obstacle.
+pub const OCCLUSION_PREFILTER_MARGIN: f64 = 1e-6;
 
 /// Detects the world's point landmarks from a pose.
 ///
@@ -103,10 +108,23 @@ impl LandmarkDetector {
 
     /// Whether the line of sight from `from` to landmark `m` is blocked by a static obstacle
     /// that is not `m`'s own (see the type doc).
+    ///
+    /// Obstacles whose bounding box the sight line cannot touch ([`segment_may_touch_aabb`] with
+    /// [`OCCLUSION_PREFILTER_MARGIN`]) are skipped before the exact test, which leaves the answer
+    /// unchanged.
     pub fn occluded(world: &World, from: &Point2, m: &Point2) -> bool {
-        world.layout.obstacles.iter().any(|o| {
-            o.shape.intersects_segment(from, m) && o.shape.distance(m) > OWN_OBJECT_TOLERANCE
-        })
+        let bounds = world.obstacle_bounds();
+        debug_assert_eq!(bounds.len(), world.layout.obstacles.len());
+        world
+            .layout
+            .obstacles
+            .iter()
+            .zip(bounds)
+            .any(|(o, (lo, hi))| {
+                segment_may_touch_aabb(from, m, lo, hi, OCCLUSION_PREFILTER_MARGIN)
+                    && o.shape.intersects_segment(from, m)
+                    && o.shape.distance(m) > OWN_OBJECT_TOLERANCE
+            })
     }
 
     /// Fills `out` (cleared first) with this step's noisy observations from `pose`, ordered by

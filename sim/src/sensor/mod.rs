@@ -8,7 +8,7 @@ mod methane;
 mod odometry;
 mod plume;
 
-pub use landmark_detector::{LandmarkDetector, OWN_OBJECT_TOLERANCE};
+pub use landmark_detector::{LandmarkDetector, OCCLUSION_PREFILTER_MARGIN, OWN_OBJECT_TOLERANCE};
 pub use lidar::Lidar;
 pub use lidar_spec::{LidarSpec, MAX_BEAMS, check_period};
 pub use methane::MethaneSensor;

@@ -29,6 +29,8 @@ pub struct World {
     pub dt: f64,
     /// Physics steps taken so far.
     pub steps: u64,
+    /// [`Primitive::aabb`] of each obstacle of `layout.obstacles`, same order.
+    obstacle_bounds: Vec<(Point2, Point2)>,
 }
 
 impl World {
@@ -56,7 +58,9 @@ impl World {
                 physics.insert(body, mover_collider(m)).0
             })
             .collect();
+        let obstacle_bounds = layout.obstacles.iter().map(|o| o.shape.aabb()).collect();
         let mut world = Self {
+            obstacle_bounds,
             layout,
             physics,
             obstacle_colliders,
@@ -66,6 +70,12 @@ impl World {
         };
         world.sync_queries();
         world
+    }
+
+    /// The axis-aligned bounding box `(min, max)` of each static obstacle of `layout.obstacles`,
+    /// same order, computed once by [`World::new`] (the layout's obstacles do not change after).
+    pub fn obstacle_bounds(&self) -> &[(Point2, Point2)] {
+        &self.obstacle_bounds
     }
 
     /// Advances the physics by one step of `self.dt`, moving every mover to its pose at the end
