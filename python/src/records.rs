@@ -143,6 +143,7 @@ pub fn from_py(d: &Bound<'_, PyAny>, ids: &[String]) -> PyResult<TrialRecord> {
         seen_landmarks,
         steps: item(d, "steps")?.extract()?,
         route_complete: item(d, "route_complete")?.extract()?,
+        ..TrialRecord::default()
     })
 }
 
@@ -191,6 +192,7 @@ fn track_from_py(e: &Bound<'_, PyDict>) -> PyResult<EstimatorTrack> {
         landmarks,
         step_time_us: item(e, "step_time_us")?.extract()?,
         steps: item(e, "steps")?.extract()?,
+        ..EstimatorTrack::default()
     })
 }
 

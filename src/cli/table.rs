@@ -1,45 +1,122 @@
 //! The summary table printed after a run: one row per estimator.
 
-use swarmslam_envs::runner::RunSummary;
+use swarmslam_envs::runner::{EstimatorSummary, RunSummary};
 use swarmslam_estimators::metrics::MetricSummary;
 
-/// Column headers.
-const HEADER: [&str; 6] = [
-    "estimator",
-    "pos RMSE [m]",
-    "mean ± sd [m]",
-    "heading RMSE [deg]",
-    "landmark RMSE [m]",
-    "time/step [µs]",
+/// A column: its header, whether it is always shown, and how a row fills it.
+struct Column {
+    header: &'static str,
+    always: bool,
+    cell: fn(&EstimatorSummary) -> Option<String>,
+}
+
+/// The columns, in order. Optional columns appear only when some estimator has the metric.
+const COLUMNS: &[Column] = &[
+    Column {
+        header: "pos RMSE [m]",
+        always: true,
+        cell: |s| Some(num(s.position_rmse_m.pooled, 3)),
+    },
+    Column {
+        header: "mean ± sd [m]",
+        always: true,
+        cell: |s| Some(mean_sd(&s.position_rmse_m)),
+    },
+    Column {
+        header: "heading RMSE [deg]",
+        always: true,
+        cell: |s| Some(num(s.heading_rmse_deg.pooled, 2)),
+    },
+    Column {
+        header: "landmark RMSE [m]",
+        always: true,
+        cell: |s| s.landmark_rmse_m.as_ref().map(|l| num(l.pooled, 3)),
+    },
+    Column {
+        header: "map ok/miss/spur",
+        always: false,
+        cell: |s| {
+            s.map_counts.as_ref().map(|c| {
+                format!(
+                    "{}/{}/{}",
+                    num(c.matched.mean, 1),
+                    num(c.missed.mean, 1),
+                    num(c.spurious.mean, 1)
+                )
+            })
+        },
+    },
+    Column {
+        header: "NEES (in band)",
+        always: false,
+        cell: |s| {
+            s.nees
+                .as_ref()
+                .map(|n| format!("{} ({:.0}%)", compact(n.mean), 100.0 * n.inside))
+        },
+    },
+    Column {
+        header: "evals/step",
+        always: false,
+        cell: |s| s.evals_per_step.as_ref().map(|e| num(e.pooled, 1)),
+    },
+    Column {
+        header: "recovery [s] (ok)",
+        always: false,
+        cell: |s| {
+            s.recovery_s
+                .as_ref()
+                .map(|r| format!("{} ({}/{})", num(r.pooled, 1), r.recovered, r.kidnaps))
+        },
+    },
+    Column {
+        header: "time/step [µs]",
+        always: true,
+        cell: |s| Some(num(s.time_per_step_us.pooled, 1)),
+    },
 ];
 
 /// The table of `summary`: pooled RMSEs (position also as mean ± sd of the per-trial values),
-/// landmark RMSE or `-`, and the pooled time per control step. Missing values print as `-`.
+/// landmark RMSE, the mean map counts per trial (matched/missed/spurious), the mean
+/// trial-averaged NEES with the fraction of steps inside its 95 % χ² band, evaluations per step,
+/// the mean recovery time after kidnaps with recovered/kidnaps, and the pooled time per control
+/// step. Optional columns appear only when some estimator has the metric; missing values print
+/// as `-`.
 pub fn summary_table(summary: &RunSummary) -> String {
-    let rows: Vec<[String; 6]> = summary
+    if summary.estimators.is_empty() {
+        return "(the scenario has no estimators)\n".to_owned();
+    }
+    let shown: Vec<&Column> = COLUMNS
+        .iter()
+        .filter(|c| {
+            c.always
+                || summary
+                    .estimators
+                    .iter()
+                    .any(|(_, s)| (c.cell)(s).is_some())
+        })
+        .collect();
+    let mut header = vec!["estimator".to_owned()];
+    header.extend(shown.iter().map(|c| c.header.to_owned()));
+    let rows: Vec<Vec<String>> = summary
         .estimators
         .iter()
         .map(|(id, s)| {
-            [
-                id.clone(),
-                num(s.position_rmse_m.pooled, 3),
-                mean_sd(&s.position_rmse_m),
-                num(s.heading_rmse_deg.pooled, 2),
-                s.landmark_rmse_m
-                    .as_ref()
-                    .map_or_else(|| "-".to_owned(), |l| num(l.pooled, 3)),
-                num(s.time_per_step_us.pooled, 1),
-            ]
+            let mut row = vec![id.clone()];
+            row.extend(
+                shown
+                    .iter()
+                    .map(|c| (c.cell)(s).unwrap_or_else(|| "-".to_owned())),
+            );
+            row
         })
         .collect();
-    if rows.is_empty() {
-        return "(the scenario has no estimators)\n".to_owned();
-    }
-    render(&HEADER.map(str::to_owned), &rows)
+    render(&header, &rows)
 }
 
 /// Aligned columns: the first left-aligned, the others right-aligned (widths in characters).
-fn render(header: &[String; 6], rows: &[[String; 6]]) -> String {
+fn render(header: &[String], rows: &[Vec<String>]) -> String {
+    let n = header.len();
     let width = |c: usize| {
         rows.iter()
             .map(|r| r[c].chars().count())
@@ -47,8 +124,8 @@ fn render(header: &[String; 6], rows: &[[String; 6]]) -> String {
             .max()
             .unwrap_or(0)
     };
-    let widths: Vec<usize> = (0..6).map(width).collect();
-    let line = |cells: &[String; 6]| {
+    let widths: Vec<usize> = (0..n).map(width).collect();
+    let line = |cells: &[String]| {
         let mut s = String::new();
         for (c, cell) in cells.iter().enumerate() {
             let pad = " ".repeat(widths[c] - cell.chars().count());
@@ -66,7 +143,7 @@ fn render(header: &[String; 6], rows: &[[String; 6]]) -> String {
         s
     };
     let mut out = line(header);
-    out.push_str(&"-".repeat(widths.iter().sum::<usize>() + 2 * (widths.len() - 1)));
+    out.push_str(&"-".repeat(widths.iter().sum::<usize>() + 2 * (n - 1)));
     out.push('\n');
     for r in rows {
         out.push_str(&line(r));
@@ -76,6 +153,17 @@ fn render(header: &[String; 6], rows: &[[String; 6]]) -> String {
 
 fn num(v: Option<f64>, decimals: usize) -> String {
     v.map_or_else(|| "-".to_owned(), |x| format!("{x:.decimals$}"))
+}
+
+/// Three significant figures for values spanning many decades (NEES), `-` if missing.
+fn compact(v: Option<f64>) -> String {
+    match v {
+        None => "-".to_owned(),
+        Some(x) if x.abs() >= 1e4 => format!("{x:.1e}"),
+        Some(x) if x.abs() >= 100.0 => format!("{x:.0}"),
+        Some(x) if x.abs() >= 10.0 => format!("{x:.1}"),
+        Some(x) => format!("{x:.2}"),
+    }
 }
 
 fn mean_sd(s: &MetricSummary) -> String {
@@ -89,7 +177,7 @@ fn mean_sd(s: &MetricSummary) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use swarmslam_envs::runner::EstimatorSummary;
+    use swarmslam_envs::runner::{MapCounts, NeesSummary};
 
     fn metric(pooled: Option<f64>, mean: Option<f64>, std: Option<f64>) -> MetricSummary {
         MetricSummary {
@@ -100,32 +188,41 @@ mod tests {
         }
     }
 
+    fn summary(
+        position: MetricSummary,
+        heading: MetricSummary,
+        time: MetricSummary,
+    ) -> EstimatorSummary {
+        EstimatorSummary {
+            position_rmse_m: position,
+            heading_rmse_deg: heading,
+            landmark_rmse_m: None,
+            map_counts: None,
+            nees: None,
+            evals_per_step: None,
+            recovery_s: None,
+            time_per_step_us: time,
+        }
+    }
+
     #[test]
     fn rows_are_aligned_and_missing_values_are_dashes() {
+        let mut slam = summary(
+            metric(Some(1.23456), Some(1.2), Some(0.05)),
+            metric(Some(2.5), None, None),
+            metric(Some(812.34), None, None),
+        );
+        slam.landmark_rmse_m = Some(metric(None, None, None));
+        let dr = summary(
+            metric(Some(10.0), Some(10.0), None),
+            metric(None, None, None),
+            metric(Some(0.4), None, None),
+        );
         let s = RunSummary {
             scenario: "x".into(),
             seed: 1,
             trials: 2,
-            estimators: vec![
-                (
-                    "fastslam1".into(),
-                    EstimatorSummary {
-                        position_rmse_m: metric(Some(1.23456), Some(1.2), Some(0.05)),
-                        heading_rmse_deg: metric(Some(2.5), None, None),
-                        landmark_rmse_m: Some(metric(None, None, None)),
-                        time_per_step_us: metric(Some(812.34), None, None),
-                    },
-                ),
-                (
-                    "dr".into(),
-                    EstimatorSummary {
-                        position_rmse_m: metric(Some(10.0), Some(10.0), None),
-                        heading_rmse_deg: metric(None, None, None),
-                        landmark_rmse_m: None,
-                        time_per_step_us: metric(Some(0.4), None, None),
-                    },
-                ),
-            ],
+            estimators: vec![("fastslam1".into(), slam), ("dr".into(), dr)],
         };
         let t = summary_table(&s);
         let lines: Vec<&str> = t.lines().collect();
@@ -138,9 +235,67 @@ mod tests {
         assert!(lines[2].ends_with("812.3"), "{t}");
         let cells: Vec<&str> = lines[3].split_whitespace().collect();
         assert_eq!(cells, ["dr", "10.000", "10.000", "-", "-", "0.4"], "{t}");
+        // No optional metric anywhere: no optional column.
+        assert!(!t.contains("NEES") && !t.contains("evals"), "{t}");
         // Right-aligned numeric columns end at the same character position.
         let len = |l: &str| l.chars().count();
         assert_eq!(len(lines[0]), len(lines[2]), "{t}");
         assert_eq!(len(lines[2]), len(lines[3]), "{t}");
+    }
+
+    #[test]
+    fn optional_columns_show_map_counts_and_nees_where_present() {
+        let mut slam = summary(
+            metric(Some(0.5), Some(0.5), None),
+            metric(Some(1.0), None, None),
+            metric(Some(100.0), None, None),
+        );
+        let count = |x: f64| metric(Some(x), Some(x), None);
+        slam.map_counts = Some(MapCounts {
+            matched: count(30.0),
+            missed: count(1.5),
+            spurious: count(0.0),
+        });
+        slam.nees = Some(NeesSummary {
+            dof: 3,
+            lower: 2.0,
+            upper: 4.2,
+            mean: Some(3.14159),
+            inside: 0.875,
+            above: 0.125,
+            below: 0.0,
+            nan_steps: 0,
+            regularised: 0,
+            per_trial: Vec::new(),
+        });
+        let dr = summary(
+            metric(Some(9.0), None, None),
+            metric(None, None, None),
+            metric(Some(1.0), None, None),
+        );
+        let s = RunSummary {
+            scenario: "x".into(),
+            seed: 1,
+            trials: 1,
+            estimators: vec![("slam".into(), slam), ("dr".into(), dr)],
+        };
+        let t = summary_table(&s);
+        let lines: Vec<&str> = t.lines().collect();
+        assert!(
+            lines[0].contains("map ok/miss/spur") && lines[0].contains("NEES"),
+            "{t}"
+        );
+        assert!(
+            !lines[0].contains("evals") && !lines[0].contains("recovery"),
+            "{t}"
+        );
+        assert!(lines[2].contains("30.0/1.5/0.0"), "{t}");
+        assert!(lines[2].contains("3.14 (88%)"), "{t}");
+        let cells: Vec<&str> = lines[3].split_whitespace().collect();
+        assert_eq!(
+            cells,
+            ["dr", "9.000", "-", "-", "-", "-", "-", "1.0"],
+            "{t}"
+        );
     }
 }

@@ -1,14 +1,17 @@
-//! The files a run writes: `summary.json`, `errors.csv`, `report.svg` and per-trial TUM
-//! trajectories (`evo_ape tum truth.tum <id>.tum` reproduces the trial's position RMSE).
+//! The files a run writes: `summary.json`, `errors.csv`, `report.svg`, per-trial TUM
+//! trajectories (`evo_ape tum truth.tum <id>.tum` reproduces the trial's position RMSE) and
+//! per-trial final maps (`<id>_landmarks.csv`).
 
 mod error;
 mod errors_csv;
+mod landmarks_csv;
 mod report;
 mod tum;
 mod write;
 
 pub use error::OutputError;
 pub use errors_csv::{ERRORS_CSV_HEADER, errors_csv};
+pub use landmarks_csv::{LANDMARKS_CSV_HEADER, has_map, landmarks_csv};
 pub use report::{ErrorBand, TRUTH_COLOUR, estimator_colour, hex, render_report};
 pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};
 pub use write::{

@@ -2,7 +2,7 @@
 
 use super::report::render_report;
 use super::tum::tum_trajectory;
-use super::{OutputError, errors_csv};
+use super::{OutputError, errors_csv, has_map, landmarks_csv};
 use crate::runner::RunResult;
 use std::path::{Path, PathBuf};
 
@@ -36,13 +36,17 @@ pub fn check_estimator_ids<S: AsRef<str>>(ids: &[S]) -> Result<(), OutputError> 
 }
 
 /// Every output file of `result` as `(path relative to the output folder, contents)`:
-/// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum` and
-/// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples).
+/// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum`,
+/// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples) and,
+/// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`.
 ///
 /// # Errors
 /// [`OutputError::IdClash`], [`OutputError::Plot`].
 pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, OutputError> {
     check_estimator_ids(&result.estimator_ids)?;
+    let mapping: Vec<bool> = (0..result.estimator_ids.len())
+        .map(|i| has_map(result, i))
+        .collect();
     let mut files = vec![
         (PathBuf::from("summary.json"), result.summary_json()),
         (PathBuf::from("errors.csv"), errors_csv(result)),
@@ -54,11 +58,22 @@ pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, Outp
             dir.join("truth.tum"),
             tum_trajectory(&trial.eval_t, trial.eval_truth.iter().copied()),
         ));
-        for (id, track) in result.estimator_ids.iter().zip(&trial.estimators) {
+        for (i, (id, track)) in result
+            .estimator_ids
+            .iter()
+            .zip(&trial.estimators)
+            .enumerate()
+        {
             files.push((
                 dir.join(format!("{id}.tum")),
                 tum_trajectory(&trial.eval_t, track.eval.iter().map(|e| e.pose)),
             ));
+            if mapping[i] {
+                files.push((
+                    dir.join(format!("{id}_landmarks.csv")),
+                    landmarks_csv(trial, i, result.d_gate),
+                ));
+            }
         }
     }
     Ok(files)
@@ -104,7 +119,9 @@ fn io_error(path: &Path, e: &std::io::Error) -> OutputError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::{ERRORS_CSV_HEADER, estimator_colour, hex, parse_tum};
+    use crate::output::{
+        ERRORS_CSV_HEADER, LANDMARKS_CSV_HEADER, estimator_colour, hex, parse_tum,
+    };
     use crate::runner::synthetic::synthetic_result;
 
     fn file<'a>(files: &'a [(PathBuf, String)], name: &str) -> &'a str {
@@ -124,9 +141,11 @@ mod tests {
                 "trial-000/truth.tum",
                 "trial-000/dr.tum",
                 "trial-000/slam.tum",
+                "trial-000/slam_landmarks.csv",
                 "trial-001/truth.tum",
                 "trial-001/dr.tum",
                 "trial-001/slam.tum",
+                "trial-001/slam_landmarks.csv",
             ]
         );
     }
@@ -171,6 +190,39 @@ mod tests {
     }
 
     #[test]
+    fn landmarks_csv_lists_the_final_map_with_its_paired_truth() {
+        let result = synthetic_result();
+        let files = render_outputs(&result).unwrap();
+        let csv = file(&files, "trial-001/slam_landmarks.csv");
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], LANDMARKS_CSV_HEADER.trim_end());
+        assert_eq!(lines.len(), 3);
+        // Landmark 0 is 0.5 m off its truth (5, 3); landmark 1 is exact.
+        assert_eq!(
+            lines[1],
+            "0,5.300000000,3.400000000,1.000000000,0.000000000,1.000000000,\
+             0,5.000000000,3.000000000,0.500000000"
+        );
+        assert!(lines[2].ends_with(",1,0.000000000,-2.000000000,0.000000000"));
+        // Without ids and with a 0.4 m gate the far estimate is spurious: empty truth columns.
+        let mut r = result;
+        r.d_gate = 0.4;
+        r.trials[1].estimators[1].landmarks[0].id = None;
+        let csv = landmarks_csv(&r.trials[1], 1, r.d_gate);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert!(
+            lines[1].starts_with(",5.300000000,") && lines[1].ends_with(",,,"),
+            "{csv}"
+        );
+        assert!(
+            lines[2].ends_with(",1,0.000000000,-2.000000000,0.000000000"),
+            "{csv}"
+        );
+        // Dead reckoning has no map, so no file.
+        assert!(!files.iter().any(|(p, _)| p.ends_with("dr_landmarks.csv")));
+    }
+
+    #[test]
     fn report_is_an_svg_with_a_path_per_estimator() {
         let svg = render_report(&synthetic_result()).unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
@@ -187,6 +239,14 @@ mod tests {
         }
         // The band of two trials is drawn as a translucent polygon.
         assert!(svg.contains("<polygon opacity=\"0.18\""));
+        // The final map of trial 0: one ring per slam landmark in its colour, none for dr.
+        let rings = |i: usize| {
+            let stroke = format!("stroke=\"{}\"", hex(estimator_colour(i)));
+            svg.match_indices("<circle")
+                .filter(|(at, _)| svg[*at..].split('>').next().unwrap().contains(&stroke))
+                .count()
+        };
+        assert_eq!((rings(0), rings(1)), (0, 2));
     }
 
     #[test]
@@ -195,7 +255,7 @@ mod tests {
         let dir = tmp.path().join("runs").join("synthetic");
         let result = synthetic_result();
         let written = write_outputs(&result, &dir).unwrap();
-        assert_eq!(written.files.len(), 9);
+        assert_eq!(written.files.len(), 11);
         let summary = std::fs::read_to_string(dir.join("summary.json")).unwrap();
         assert_eq!(summary, result.summary_json());
         assert!(dir.join("trial-001/slam.tum").is_file());

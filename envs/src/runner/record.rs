@@ -19,6 +19,10 @@ pub struct EstimatorTrack {
     pub step_time_us: Real,
     /// Number of `step` calls (control steps).
     pub steps: usize,
+    /// Fitness / similarity evaluations over the trial, the sum of
+    /// [`swarmslam_estimators::Diagnostics::evaluations`] after every step (0 for estimators that
+    /// do not count them).
+    pub evaluations: u64,
 }
 
 /// The record of one trial of a run.
@@ -44,4 +48,9 @@ pub struct TrialRecord {
     pub steps: u64,
     /// True if the trial ended because the route was complete (false: time limit).
     pub route_complete: bool,
+    /// Control step Δt of the trial, seconds.
+    pub dt_controls: Real,
+    /// Times at which the scenario's kidnaps took effect (the end of the control step each fired
+    /// in), seconds, in time order; empty without kidnaps.
+    pub kidnap_t: Vec<Real>,
 }

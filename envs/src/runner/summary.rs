@@ -1,13 +1,17 @@
 //! [`RunSummary`]: the per-estimator metric summaries of a run (the `summary.json` file).
 
-use super::RunResult;
+use super::map_counts::{MapCounts, final_map_scores};
+use super::{NeesSummary, RecoverySummary, RunResult};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
-use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum, association_for, score_map};
+use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
 
 /// The summary of a run: `scenario`, `seed`, `trials`, and per estimator id its
-/// `position_rmse_m`, `heading_rmse_deg`, `landmark_rmse_m` (when it returns a map) and
-/// `time_per_step_us`, each a [`MetricSummary`] (`pooled`, `mean`, `std`, `per_trial`).
+/// `position_rmse_m`, `heading_rmse_deg` and `time_per_step_us`, each a [`MetricSummary`]
+/// (`pooled`, `mean`, `std`, `per_trial`), and where they apply `landmark_rmse_m` and
+/// `map_counts` (estimators that return a map), `nees` (estimators that report a covariance),
+/// `evals_per_step` (estimators that count fitness / similarity evaluations) and `recovery_s`
+/// (runs with kidnaps). Keys that do not apply are left out of the JSON.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunSummary {
     /// Scenario name.
@@ -33,6 +37,21 @@ pub struct EstimatorSummary {
     /// landmarks in some trial, `null` for a trial where nothing matched.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landmark_rmse_m: Option<MetricSummary>,
+    /// Matched, missed and spurious landmarks of the final map (ALGORITHMS.md §1.10), with the same
+    /// association as `landmark_rmse_m`; present when `landmark_rmse_m` is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub map_counts: Option<MapCounts>,
+    /// Pose NEES against its χ² band; present when the estimator reports a covariance.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nees: Option<NeesSummary>,
+    /// Fitness / similarity evaluations per evaluation (observation) step, P3's "similarity
+    /// evaluations per step" (§1.10): per trial the evaluations of the whole trial over its
+    /// evaluation steps, pooled over all trials; present when the estimator counts evaluations.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evals_per_step: Option<MetricSummary>,
+    /// Recovery after the scenario's kidnaps (§2.12.4); present when the run has kidnaps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub recovery_s: Option<RecoverySummary>,
     /// Wall-clock time inside the estimator's `step`, microseconds per control step. The pooled
     /// value is total time over total steps. Not reproducible: it depends on the machine and load.
     pub time_per_step_us: MetricSummary,
@@ -94,22 +113,31 @@ impl EstimatorSummary {
             .trials
             .iter()
             .any(|t| !t.estimators[i].landmarks.is_empty());
-        let landmark_rmse_m = has_map.then(|| {
-            let per_trial: Vec<SquaredErrorSum> = result
+        let scores = has_map.then(|| final_map_scores(result, i));
+        let landmark_rmse_m = scores.as_ref().map(|scores| {
+            let per_trial: Vec<SquaredErrorSum> = scores.iter().map(|s| s.squared_error).collect();
+            MetricSummary::from_squared_errors(&per_trial)
+        });
+        let counts_evaluations = result
+            .trials
+            .iter()
+            .any(|t| t.estimators[i].evaluations > 0);
+        let evals_per_step = counts_evaluations.then(|| {
+            let per_trial: Vec<(f64, usize)> = result
                 .trials
                 .iter()
-                .map(|t| {
-                    let map = &t.estimators[i].landmarks;
-                    let association = association_for(map, result.d_gate);
-                    score_map(&t.seen_landmarks, map, association.as_ref()).squared_error
-                })
+                .map(|t| (t.estimators[i].evaluations as f64, t.eval_t.len()))
                 .collect();
-            MetricSummary::from_squared_errors(&per_trial)
+            MetricSummary::from_sums(&per_trial)
         });
         Self {
             position_rmse_m: MetricSummary::from_squared_errors(&position),
             heading_rmse_deg: MetricSummary::from_squared_errors(&heading),
             landmark_rmse_m,
+            map_counts: scores.as_deref().map(MapCounts::of),
+            nees: NeesSummary::of(result, i),
+            evals_per_step,
+            recovery_s: RecoverySummary::of(result, i),
             time_per_step_us: MetricSummary::from_sums(&time),
         }
     }

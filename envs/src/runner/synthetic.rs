@@ -86,6 +86,8 @@ pub(crate) fn synthetic_result() -> RunResult {
                 ],
                 steps: 8,
                 route_complete: true,
+                dt_controls: 0.1,
+                kidnap_t: Vec::new(),
             }
         })
         .collect();

@@ -1,11 +1,13 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
+use super::training::{needs_reference_db, record_reference_db};
 use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord, estimator_context};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 use swarmslam_core::{TrueIds, trial_seed};
 use swarmslam_estimators::metrics::SeenLandmark;
 use swarmslam_estimators::{Estimator, EstimatorConfig};
-use swarmslam_sim::config::SimConfig;
+use swarmslam_sim::config::{EventConfig, SimConfig};
 use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
 /// What every trial of a run shares.
@@ -57,6 +59,8 @@ pub(crate) fn run_trial(
         trial,
         seed,
         estimators: vec![EstimatorTrack::default(); estimators.len()],
+        dt_controls: sim.dt(),
+        kidnap_t: kidnap_times(plan.sim, sim.dt()),
         ..TrialRecord::default()
     };
     let mut time_in_step = vec![Duration::ZERO; estimators.len()];
@@ -73,10 +77,15 @@ pub(crate) fn run_trial(
     while !sim.is_done() {
         status = sim.step(None);
         let frame = sim.frame();
-        for (est, spent) in estimators.iter_mut().zip(&mut time_in_step) {
+        for ((est, spent), track) in estimators
+            .iter_mut()
+            .zip(&mut time_in_step)
+            .zip(&mut record.estimators)
+        {
             let start = Instant::now();
             est.step(frame);
             *spent += start.elapsed();
+            track.evaluations += est.diagnostics().evaluations;
         }
         if let Some(obs) = &frame.landmarks {
             for &id in obs.ids.for_known_association() {
@@ -131,18 +140,39 @@ pub(crate) fn run_trial(
     Ok((record, layout))
 }
 
+/// The times at which the kidnaps of `sim` take effect: an event at `t` fires at the end of the
+/// first control step ending at or after `t` (the simulator's rule), sorted.
+fn kidnap_times(sim: &SimConfig, dt: f64) -> Vec<f64> {
+    let mut times: Vec<f64> = sim
+        .events
+        .iter()
+        .map(|e| match e {
+            EventConfig::Kidnap { t, .. } => ((t / dt - 1e-9).ceil()).max(1.0) * dt,
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times
+}
+
 /// Builds every estimator with the context [`estimator_context`] fills from the simulation (the
-/// same for all of them but the id, which names each one's RNG stream).
+/// same for all of them but the id, which names each one's RNG stream), plus the trial's
+/// reference-scan database when a localiser needs one (recorded once, shared by all of them).
 fn build_estimators(
     plan: &TrialPlan<'_>,
     sim: &Simulation,
     seed: u64,
     trial: u32,
 ) -> Result<Vec<Box<dyn Estimator>>, RunError> {
+    let reference_db = if needs_reference_db(plan.estimators) {
+        record_reference_db(plan.sim, seed, trial)?.map(Arc::new)
+    } else {
+        None
+    };
     plan.estimators
         .iter()
         .map(|cfg| {
-            let ctx = estimator_context(sim, seed, cfg.id());
+            let mut ctx = estimator_context(sim, seed, cfg.id());
+            ctx.reference_db = reference_db.clone();
             cfg.build(&ctx).map_err(|source| RunError::Estimator {
                 trial,
                 id: cfg.id().to_owned(),

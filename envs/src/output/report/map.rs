@@ -1,5 +1,6 @@
 //! The top-down panel: world obstacles and landmarks, the true path and every estimator's path
-//! of trial 0, with a legend.
+//! and final map of trial 0 (each estimated landmark a ring in the estimator's colour, joined to
+//! the true landmark the metrics paired it with), with a legend.
 
 use super::bounds::Bounds;
 use super::decimate::decimate;
@@ -10,6 +11,7 @@ use crate::runner::{RunResult, TrialRecord};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_core::{Point2, Pose2};
+use swarmslam_estimators::metrics::association_for;
 use swarmslam_sim::Primitive;
 
 /// Most points drawn per path.
@@ -97,6 +99,9 @@ pub(super) fn draw_map<DB: DrawingBackend>(
             let style = estimator_colour(i).stroke_width(2);
             draw_path(&mut chart, &path, &view, style, id)?;
         }
+        for i in 0..result.estimator_ids.len() {
+            draw_final_map(&mut chart, trial, i, result.d_gate, &view)?;
+        }
     }
     chart
         .configure_series_labels()
@@ -159,6 +164,41 @@ fn draw_path<DB: DrawingBackend>(
         .map_err(err)?
         .label(label)
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    Ok(())
+}
+
+/// Estimator `i`'s final map in `trial`: a ring per estimated landmark inside `view`, and a thin
+/// line from it to the true landmark it is paired with (the association of the metrics).
+fn draw_final_map<DB: DrawingBackend>(
+    chart: &mut MapChart<'_, DB>,
+    trial: &TrialRecord,
+    i: usize,
+    d_gate: f64,
+    view: &Bounds,
+) -> Result<(), String> {
+    let map = &trial.estimators[i].landmarks;
+    if map.is_empty() {
+        return Ok(());
+    }
+    let colour = estimator_colour(i);
+    let association = association_for(map, d_gate);
+    let mut pairs = Vec::new();
+    association.associate(&trial.seen_landmarks, map, &mut pairs);
+    let inside = |p: &Point2| p.x.is_finite() && p.y.is_finite() && view.contains(p);
+    chart
+        .draw_series(pairs.iter().filter_map(|&(t, j)| {
+            let (a, b) = (map[j].mean, trial.seen_landmarks[t].position);
+            (inside(&a) && inside(&b))
+                .then(|| PathElement::new(vec![(a.x, a.y), (b.x, b.y)], colour.stroke_width(1)))
+        }))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            map.iter()
+                .filter(|l| inside(&l.mean))
+                .map(|l| Circle::new((l.mean.x, l.mean.y), 5, colour.stroke_width(2))),
+        )
+        .map_err(err)?;
     Ok(())
 }
 

@@ -1,0 +1,98 @@
+//! [`NeesSummary`]: the pose NEES of an estimator over a run against its χ² band (ALGORITHMS.md
+//! §1.10; Bar-Shalom, Li & Kirubarajan 2001).
+
+use super::RunResult;
+use serde::Serialize;
+use swarmslam_core::Real;
+use swarmslam_estimators::metrics::{NeesBand, average_over_trials, pose_nees};
+
+/// Confidence of the two-sided band of the trial-averaged NEES (§1.10: 95 %).
+pub const NEES_CONFIDENCE: Real = 0.95;
+/// Degrees of freedom of the pose NEES `(x, y, θ)`.
+pub const NEES_DOF: usize = 3;
+
+/// The pose NEES of one estimator (`nees` in `summary.json`).
+///
+/// At every evaluation step k, `ε̄_k = (1/M) Σ_m ε_{k,m}` is the NEES averaged over the M trials
+/// (over the trials that reached step k when their lengths differ); the filter is consistent at
+/// 95 % where `ε̄_k` lies in `[χ²_{0.025}(3M)/M, χ²_{0.975}(3M)/M]`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NeesSummary {
+    /// State dimension n (3: position and heading).
+    pub dof: usize,
+    /// Lower bound of the band (below: pessimistic).
+    pub lower: Real,
+    /// Upper bound of the band (above: overconfident).
+    pub upper: Real,
+    /// Mean over the evaluation steps of `ε̄_k` (finite values; `None` if there are none).
+    pub mean: Option<Real>,
+    /// Fraction of the steps with `ε̄_k` inside the band.
+    pub inside: Real,
+    /// Fraction of the steps with `ε̄_k` above the band.
+    pub above: Real,
+    /// Fraction of the steps with `ε̄_k` below the band.
+    pub below: Real,
+    /// Steps left out of the fractions because `ε̄_k` is not a number.
+    pub nan_steps: usize,
+    /// How many (trial, step) covariances were not positive definite and needed the
+    /// regularisation `diag(1e-6, 1e-6, 1e-8)` (§1.10).
+    pub regularised: usize,
+    /// Per trial, the mean NEES over its evaluation steps (`None` without a finite value).
+    pub per_trial: Vec<Option<Real>>,
+}
+
+impl NeesSummary {
+    /// The NEES summary of estimator `i` of `result`; `None` if it never reports a covariance
+    /// (every evaluation covariance zero: NEES is meaningless for it).
+    pub fn of(result: &RunResult, i: usize) -> Option<Self> {
+        let has_cov = result.trials.iter().any(|t| {
+            t.estimators[i]
+                .eval
+                .iter()
+                .any(|e| e.cov.iter().any(|v| *v != 0.0))
+        });
+        if !has_cov {
+            return None;
+        }
+        let mut regularised = 0usize;
+        let per_trial_series: Vec<Vec<Real>> = result
+            .trials
+            .iter()
+            .map(|t| {
+                t.eval_truth
+                    .iter()
+                    .zip(&t.estimators[i].eval)
+                    .map(|(truth, est)| {
+                        let n = pose_nees(truth, est);
+                        regularised += usize::from(n.regularised);
+                        n.value
+                    })
+                    .collect()
+            })
+            .collect();
+        let avg = average_over_trials(&per_trial_series);
+        let band = NeesBand::new(NEES_DOF, result.trials.len().max(1), NEES_CONFIDENCE);
+        let fractions = band.classify(&avg);
+        Some(Self {
+            dof: NEES_DOF,
+            lower: band.lower,
+            upper: band.upper,
+            mean: finite_mean(&avg),
+            inside: fractions.inside,
+            above: fractions.above,
+            below: fractions.below,
+            nan_steps: fractions.nan,
+            regularised,
+            per_trial: per_trial_series.iter().map(|s| finite_mean(s)).collect(),
+        })
+    }
+}
+
+/// Mean of the finite values, `None` if there are none.
+fn finite_mean(values: &[Real]) -> Option<Real> {
+    let (s, n) = values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    (n > 0).then(|| s / n as Real)
+}

@@ -1,0 +1,94 @@
+//! The P3 training round (ALGORITHMS.md §2.12.1, §2.12.4, §3.4): the reference-scan database of
+//! `mcl` and `dpso_tracker`, recorded along the training route.
+//!
+//! **Decisions** (§3.4 leaves the mechanics to the testbed):
+//! - *One training round per trial.* §2.12.4: "a run pairs a training round, which builds the
+//!   database, with a different test round"; a P3 run is one of our trials, so every trial records
+//!   its own database and the spread over trials includes the database's. The database is a pure
+//!   function of the trial seed, so a trial still depends on its seed only.
+//! - *The training round is the scenario's own route without its scripted events* (no kidnap: the
+//!   database is the undisturbed route), same world, robot, speed and lidar (same condition and
+//!   noise), driven by a simulation seeded [`training_seed`]`(s_m)`, a seed drawn from the trial's
+//!   own stream [`TRAINING_STREAM`]. Its odometry, lidar noise and dropouts are therefore
+//!   independent of the test round's ("different noise seeds", §3.4).
+//! - *Reference poses are the true poses* (`ref_pose_noise = 0`, §3.4): at every scan step the
+//!   database stores the simulation's ground truth ([`swarmslam_sim::Simulation::truth`], the pose
+//!   the metrics compare estimates with) and the scan's ranges.
+//! - The round ends where the test round's would (route complete or the time limit, with the
+//!   run's overrides applied), so a shortened test run also has a shortened database.
+//!
+//! The training round is not timed: building a prior map is not part of the estimators' cost.
+
+use super::RunError;
+use rand::Rng;
+use swarmslam_core::{Pose2, stream_rng};
+use swarmslam_estimators::localisation::ReferenceDb;
+use swarmslam_estimators::{EstimatorConfig, EstimatorKind};
+use swarmslam_sim::Simulation;
+use swarmslam_sim::config::SimConfig;
+
+/// Name of the stream (ALGORITHMS.md §1.2) the training round's simulation seed is drawn from.
+pub const TRAINING_STREAM: &str = "training_round";
+
+/// True if some estimator of the list localises against the reference-scan database
+/// (`mcl`, `dpso_tracker`), i.e. the trial needs a training round.
+pub fn needs_reference_db(estimators: &[EstimatorConfig]) -> bool {
+    estimators.iter().any(|e| {
+        matches!(
+            e.kind,
+            EstimatorKind::Mcl(_) | EstimatorKind::DpsoTracker(_)
+        )
+    })
+}
+
+/// The seed of the training round of the trial seeded `trial_seed`: the first `u64` of the
+/// stream `stream_rng(trial_seed, "training_round")`.
+pub fn training_seed(trial_seed: u64) -> u64 {
+    stream_rng(trial_seed, TRAINING_STREAM).random()
+}
+
+/// The physical side of the training round: `sim` without its scripted events.
+pub fn training_config(sim: &SimConfig) -> SimConfig {
+    let mut cfg = sim.clone();
+    cfg.events.clear();
+    cfg
+}
+
+/// Drives the training round of the trial seeded `trial_seed` and returns its reference-scan
+/// database, or `None` if the scenario has no lidar (the localisers then report the missing
+/// sensor themselves).
+///
+/// `trial` only labels errors.
+///
+/// # Errors
+/// [`RunError::Simulation`] if the training simulation cannot be built, [`RunError::Estimator`]
+/// with id `reference_db` if the round produced no usable scan.
+pub fn record_reference_db(
+    sim: &SimConfig,
+    trial_seed: u64,
+    trial: u32,
+) -> Result<Option<ReferenceDb>, RunError> {
+    if sim.sensors.lidar.is_none() {
+        return Ok(None);
+    }
+    let cfg = training_config(sim);
+    let mut training = Simulation::new(&cfg, training_seed(trial_seed))
+        .map_err(|source| RunError::Simulation { trial, source })?;
+    let Some(layout) = training.lidar_layout() else {
+        return Ok(None);
+    };
+    let mut entries: Vec<(Pose2, Vec<f64>)> = Vec::new();
+    while !training.is_done() {
+        training.step(None);
+        if let Some(scan) = &training.frame().lidar {
+            entries.push((training.truth(), scan.ranges.clone()));
+        }
+    }
+    ReferenceDb::new(layout, entries)
+        .map(Some)
+        .map_err(|source| RunError::Estimator {
+            trial,
+            id: "reference_db".to_owned(),
+            source,
+        })
+}
