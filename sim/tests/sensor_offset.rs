@@ -43,24 +43,21 @@ fn standing(truth: &str, offset: &str) -> Simulation {
     Simulation::new(&cfg, 3).unwrap()
 }
 
+/// Distance along one axis from coordinate `p` moving at rate `d` to the wall at `lo` or `hi`.
+fn to_wall(p: f64, d: f64, lo: f64, hi: f64) -> f64 {
+    if d > 0.0 {
+        (hi - p) / d
+    } else if d < 0.0 {
+        (lo - p) / d
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// Exact range from `p` along world direction `a` to the walls of the room [−4, 6] × [−3, 9].
 fn room_range(p: &Pose2, a: f64) -> f64 {
     let (s, c) = a.sin_cos();
-    let tx = if c > 0.0 {
-        (6.0 - p.x) / c
-    } else if c < 0.0 {
-        (-4.0 - p.x) / c
-    } else {
-        f64::INFINITY
-    };
-    let ty = if s > 0.0 {
-        (9.0 - p.y) / s
-    } else if s < 0.0 {
-        (-3.0 - p.y) / s
-    } else {
-        f64::INFINITY
-    };
-    tx.min(ty)
+    to_wall(p.x, c, -4.0, 6.0).min(to_wall(p.y, s, -3.0, 9.0))
 }
 
 /// Mount (0.5 m forward, 0.2 m left, 30° left) on a robot at (1, 2) heading 90°: the sensor sits

@@ -124,10 +124,12 @@ impl Episode {
         }
         let mut lidar = vec![f64::INFINITY; beams];
         let mut methane = 0.0;
+        // The sensors sit at the mount offset (`sensors.offset`) from the robot pose.
+        let sensor = sim.sensor_pose();
         if let Some(init) = initial {
-            init.scan(&sim, &start, seed, &mut lidar);
+            init.scan(&sim, &sensor, seed, &mut lidar);
             lidar.resize(beams, f64::INFINITY);
-            methane = init.methane(&sim, &start, seed);
+            methane = init.methane(&sim, &sensor, seed);
         }
         Ok(Self {
             seed,
@@ -136,7 +138,7 @@ impl Episode {
             estimate,
             task,
             lidar,
-            lidar_pose: start,
+            lidar_pose: sensor,
             methane,
             odometry: Control::default(),
             steps: 0,
@@ -164,7 +166,7 @@ impl Episode {
         if let Some(scan) = &frame.lidar {
             let n = self.lidar.len().min(scan.ranges.len());
             self.lidar[..n].copy_from_slice(&scan.ranges[..n]);
-            self.lidar_pose = truth;
+            self.lidar_pose = self.sim.sensor_pose();
         }
         if let Some(m) = frame.methane {
             self.methane = m;

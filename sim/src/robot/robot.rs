@@ -282,7 +282,8 @@ impl Robot {
     }
 
     /// The sensor pose now (the ground truth): the reference pose, plus the gait's sway and yaw
-    /// wobble for the quadruped.
+    /// wobble for the quadruped. The scenario's sensor mount offset (`sensors.offset`) is composed
+    /// on top of it by [`crate::Simulation::sensor_pose`].
     pub fn sensor_pose(&self, world: &World) -> Pose2 {
         let p = self.pose(world);
         match &self.drive {
