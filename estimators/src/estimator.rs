@@ -1,5 +1,6 @@
 //! The [`Estimator`] trait every estimator implements.
 
+use crate::grid_slam::OccupancyGrid;
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
 
 /// Per-step diagnostics an estimator may report (all optional).
@@ -34,5 +35,18 @@ pub trait Estimator: Send {
     /// Appends the particle (or swarm) poses and normalised weights, for display. Default: none.
     fn particles(&self, out: &mut Vec<(Pose2, f64)>) {
         let _ = out;
+    }
+
+    /// Appends the optimiser swarm of the last step, for display: the individuals' poses at the
+    /// start and after each iteration, `n` poses per iteration in agent order, and returns `n`
+    /// (0, with nothing appended, if no swarm ran). Default: none.
+    fn swarm(&self, out: &mut Vec<Pose2>) -> usize {
+        let _ = out;
+        0
+    }
+
+    /// The occupancy grid the estimator maps into, if it builds one (grid SLAM). Default: none.
+    fn occupancy(&self) -> Option<&OccupancyGrid> {
+        None
     }
 }

@@ -1,1 +1,29 @@
-//! The swarmslam inspector: the egui/eframe app behind `swarmslam view` (issue 5; placeholder).
+//! # swarmslam_inspector — the interactive inspector behind `swarmslam view`
+//!
+//! An egui/eframe app (glow renderer) that shows what the estimators believe during one trial:
+//! the world, the true path, each estimator's path, particles, map with 2σ ellipses, the
+//! optimiser swarm, lidar rays, occupancy grids and the methane plume; with play/pause/step,
+//! a timeline over the recorded history, editable parameters, live numbers and plots.
+//!
+//! Structure: [`session`] holds the simulation state and its history and knows nothing of the
+//! UI; [`InspectorApp`] is the UI as one `ui(&mut egui::Ui)` function (driven by egui_kittest in
+//! the tests); [`native::run`] wraps it in an eframe window. What the world looks like comes
+//! from the simulator's backend-free [`swarmslam_sim::debug_draw`] description.
+
+mod app;
+pub mod canvas;
+mod error;
+pub mod export;
+pub mod layers;
+pub mod native;
+pub mod palette;
+mod panels;
+pub mod params;
+pub mod scenario_list;
+pub mod screenshot;
+pub mod session;
+pub mod view_transform;
+
+pub use app::InspectorApp;
+pub use error::InspectorError;
+pub use native::{ViewOptions, run};

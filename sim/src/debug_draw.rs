@@ -113,6 +113,32 @@ impl DebugShape {
     }
 }
 
+/// The shape of an obstacle primitive (boxes as polygons).
+pub fn primitive_shape(shape: &Primitive, role: ColorRole) -> DebugShape {
+    match *shape {
+        Primitive::Segment { a, b } => DebugShape::Line { a, b, role },
+        Primitive::Circle { center, radius } => DebugShape::Circle {
+            center,
+            radius,
+            role,
+        },
+        Primitive::Box { .. } => DebugShape::Polygon {
+            points: shape.box_corners().expect("a box has corners").to_vec(),
+            role,
+        },
+    }
+}
+
+/// Appends the moving obstacles of `layout` at time `t` (seconds), role [`ColorRole::Mover`].
+pub fn draw_movers(layout: &WorldLayout, t: f64, out: &mut Vec<DebugShape>) {
+    out.extend(
+        layout
+            .movers
+            .iter()
+            .map(|m| primitive_shape(&m.primitive_at(t), ColorRole::Mover)),
+    );
+}
+
 /// Appends the shapes of `layout` to `out`: the bounds, every obstacle (boxes as polygons),
 /// movers at t = 0, landmarks (key ones marked), inspection points and the leak source.
 pub fn draw_world(layout: &WorldLayout, out: &mut Vec<DebugShape>) {
@@ -132,18 +158,7 @@ pub fn draw_world(layout: &WorldLayout, out: &mut Vec<DebugShape>) {
                 .map(|m| (m.primitive_at(0.0), ColorRole::Mover)),
         );
     for (shape, role) in shapes {
-        out.push(match shape {
-            Primitive::Segment { a, b } => DebugShape::Line { a, b, role },
-            Primitive::Circle { center, radius } => DebugShape::Circle {
-                center,
-                radius,
-                role,
-            },
-            Primitive::Box { .. } => DebugShape::Polygon {
-                points: shape.box_corners().expect("a box has corners").to_vec(),
-                role,
-            },
-        });
+        out.push(primitive_shape(&shape, role));
     }
     for l in &layout.landmarks {
         let key = layout.key_landmarks.contains(&l.id);

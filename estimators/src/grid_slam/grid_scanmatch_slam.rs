@@ -312,4 +312,8 @@ impl Estimator for GridScanMatchSlam {
     fn diagnostics(&self) -> Diagnostics {
         self.diagnostics
     }
+
+    fn occupancy(&self) -> Option<&OccupancyGrid> {
+        Some(&self.grid)
+    }
 }

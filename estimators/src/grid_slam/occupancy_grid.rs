@@ -38,6 +38,16 @@ impl OccupancyGrid {
         (self.nx, self.ny)
     }
 
+    /// World position of the grid's lower-left corner `(x_min, y_min)`, metres.
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+
+    /// The cells, row by row from `y_min` (cell `(i, j)` at `j · nx + i`), 1 if occupied.
+    pub fn cells(&self) -> &[u8] {
+        &self.cells
+    }
+
     #[inline]
     fn index(&self, x: f64, y: f64) -> Option<(usize, usize)> {
         let i = ((x - self.origin[0]) * self.inv_cell).floor();

@@ -88,4 +88,13 @@ impl Estimator for SwarmFastSlam {
     fn particles(&self, out: &mut Vec<(Pose2, f64)>) {
         self.core.particles(out);
     }
+
+    fn swarm(&self, out: &mut Vec<Pose2>) -> usize {
+        let r = self.last_swarm_step();
+        if !self.observed || !r.ran || r.start_costs.is_empty() {
+            return 0;
+        }
+        out.extend_from_slice(&r.trace);
+        r.start_costs.len()
+    }
 }

@@ -34,6 +34,19 @@ pub struct SwarmStepReport {
     pub final_costs: Vec<Real>,
     /// Particles moved by LWPO in this step (empty if LWPO did not run), ascending.
     pub lwpo_moved: Vec<usize>,
+    /// The swarm's world poses `x_ref ⊞ y_i` at the start and after each iteration, one block of
+    /// N (agents in order) per iteration (empty if the swarm did not run), for the inspector.
+    pub trace: Vec<Pose2>,
+}
+
+impl SwarmStepReport {
+    /// Appends the world poses of every individual `y` of `positions` (N · 3 values), i.e. one
+    /// iteration's block of [`Self::trace`].
+    fn push_trace(&mut self, positions: &[f64]) {
+        let x_ref = self.x_ref;
+        self.trace
+            .extend(positions.chunks_exact(3).map(|y| boxplus(&x_ref, y)));
+    }
 }
 
 /// The update hook of the four swarm-refined FastSLAM variants.
@@ -153,6 +166,7 @@ impl UpdateHook for SwarmRefiner {
         r.start_costs.clear();
         r.final_costs.clear();
         r.lwpo_moved.clear();
+        r.trace.clear();
         if !assoc.iter().any(|a| has_terms(a)) {
             return;
         }
@@ -186,6 +200,8 @@ impl UpdateHook for SwarmRefiner {
         self.report
             .start_costs
             .extend_from_slice(o.population().costs());
+        self.report.x_ref = x_ref;
+        self.report.push_trace(o.population().positions());
         let mut stale = 0;
         while !o.is_finished() {
             let before = o.population().best_cost();
@@ -193,6 +209,7 @@ impl UpdateHook for SwarmRefiner {
                 break;
             }
             self.report.iterations += 1;
+            self.report.push_trace(o.population().positions());
             if let Some((tol, patience)) = self.early_stop {
                 let gain = before - o.population().best_cost();
                 stale = if gain < tol { stale + 1 } else { 0 };

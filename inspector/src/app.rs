@@ -1,0 +1,360 @@
+//! [`InspectorApp`]: the whole inspector as one egui UI function, independent of eframe so that
+//! tests drive it with egui_kittest.
+
+use crate::InspectorError;
+use crate::canvas::{self, CanvasState, Selection};
+use crate::export::ExportJob;
+use crate::layers::Layers;
+use crate::panels;
+use crate::params::ParamSet;
+use crate::scenario_list::{default_scenarios_dir, list_scenarios};
+use crate::screenshot::{crop, write_png};
+use crate::session::{Playback, Session};
+use egui::{ColorImage, Rect};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use swarmslam_envs::scenario::Scenario;
+
+/// A PNG of the canvas being captured: the window screenshot arrives in `slot` a frame or two
+/// after the request.
+struct PendingPng {
+    path: PathBuf,
+    rect: Rect,
+    pixels_per_point: f32,
+    slot: Arc<Mutex<Option<Arc<ColorImage>>>>,
+}
+
+/// The inspector's state and UI.
+pub struct InspectorApp {
+    pub(crate) session: Option<Session>,
+    pub(crate) params: Option<ParamSet>,
+    /// The last error (scenario, parameters, kidnap, export), shown in a banner until dismissed.
+    pub(crate) error: Option<String>,
+    /// The last success message (screenshot saved, outputs written).
+    pub(crate) status: Option<String>,
+    pub(crate) playback: Playback,
+    pub(crate) layers: Layers,
+    pub(crate) canvas: CanvasState,
+    pub(crate) selection: Option<Selection>,
+    pub(crate) scenarios_dir: PathBuf,
+    pub(crate) scenarios: Vec<PathBuf>,
+    /// The "open file" text field.
+    pub(crate) open_text: String,
+    /// The "save PNG" path field.
+    pub(crate) png_text: String,
+    /// The "write run outputs" folder field.
+    pub(crate) outputs_text: String,
+    pub(crate) export: Option<ExportJob>,
+    pending_png: Option<PendingPng>,
+    canvas_rect: Option<Rect>,
+    /// Wall-clock seconds per frame used for playback instead of the measured one (screenshots
+    /// and tests: deterministic progress per frame).
+    pub(crate) fixed_frame_dt: Option<f64>,
+    /// Results of finished PNG captures (for the screenshot mode).
+    pub(crate) png_results: Vec<Result<PathBuf, String>>,
+}
+
+impl Default for InspectorApp {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl InspectorApp {
+    /// An inspector with no scenario open, listing `./scenarios` (or the source tree's).
+    pub fn new() -> Self {
+        let scenarios_dir = default_scenarios_dir();
+        Self {
+            session: None,
+            params: None,
+            error: None,
+            status: None,
+            playback: Playback::default(),
+            layers: Layers::default(),
+            canvas: CanvasState::default(),
+            selection: None,
+            scenarios: list_scenarios(&scenarios_dir),
+            scenarios_dir,
+            open_text: String::new(),
+            png_text: String::new(),
+            outputs_text: String::new(),
+            export: None,
+            pending_png: None,
+            canvas_rect: None,
+            fixed_frame_dt: None,
+            png_results: Vec::new(),
+        }
+    }
+
+    /// Opens the scenario file at `path`. A file that does not load leaves the current session
+    /// as it was and shows the located error message.
+    pub fn open_path(&mut self, path: &Path) {
+        self.open_text = path.display().to_string();
+        match Scenario::load(path) {
+            Ok(s) => {
+                if let Some(dir) = path.parent().filter(|d| d.is_dir()) {
+                    self.scenarios_dir = dir.to_owned();
+                    self.scenarios = list_scenarios(dir);
+                }
+                self.open_scenario(s);
+            }
+            Err(e) => self.error = Some(e.to_string()),
+        }
+    }
+
+    /// Starts a session of `scenario` (paused at t = 0), replacing the current one; errors are
+    /// shown in the UI.
+    pub fn open_scenario(&mut self, scenario: Scenario) {
+        match ParamSet::of(&scenario) {
+            Ok(p) => self.params = Some(p),
+            Err(e) => {
+                self.error = Some(e.to_string());
+                return;
+            }
+        }
+        self.start_session(scenario);
+    }
+
+    /// Builds a session of `scenario`, keeping the edited parameters.
+    fn start_session(&mut self, scenario: Scenario) {
+        let name = scenario.name().to_owned();
+        match Session::new(scenario) {
+            Ok(s) => {
+                self.layers.estimator_visible = vec![true; s.estimator_ids().len()];
+                self.session = Some(s);
+                self.error = None;
+                self.selection = None;
+                self.playback.playing = false;
+                self.canvas.reset();
+                self.png_text = format!("runs/{name}/inspector.png");
+                self.outputs_text = format!("runs/{name}");
+            }
+            Err(e) => self.error = Some(e.to_string()),
+        }
+    }
+
+    /// Applies the edited parameters and restarts the session with them ("re-run").
+    pub fn rerun(&mut self) {
+        let (Some(session), Some(params)) = (&self.session, &self.params) else {
+            return;
+        };
+        match params.apply(session.scenario()) {
+            Ok(s) => self.start_session(s),
+            Err(e) => self.error = Some(e.to_string()),
+        }
+    }
+
+    /// The session on display, if a scenario is open.
+    pub fn session(&self) -> Option<&Session> {
+        self.session.as_ref()
+    }
+
+    /// The session on display, mutably.
+    pub fn session_mut(&mut self) -> Option<&mut Session> {
+        self.session.as_mut()
+    }
+
+    /// The editable parameters of the open scenario.
+    pub fn params_mut(&mut self) -> Option<&mut ParamSet> {
+        self.params.as_mut()
+    }
+
+    /// The error banner's text, if any.
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
+    }
+
+    /// The canvas's world ↔ screen transform (as of the last frame).
+    pub fn view(&self) -> &crate::view_transform::ViewTransform {
+        &self.canvas.view
+    }
+
+    /// The layer toggles.
+    pub fn layers(&self) -> &Layers {
+        &self.layers
+    }
+
+    /// The playback clock (play/pause, speed).
+    pub fn playback_mut(&mut self) -> &mut Playback {
+        &mut self.playback
+    }
+
+    /// Uses `dt` wall-clock seconds per frame for playback instead of the measured frame time.
+    pub fn set_fixed_frame_dt(&mut self, dt: Option<f64>) {
+        self.fixed_frame_dt = dt;
+    }
+
+    /// Asks for a PNG of the canvas at `path` (written once the window's screenshot arrives;
+    /// needs a renderer, so not under egui_kittest).
+    pub fn request_png(&mut self, ctx: &egui::Context, path: PathBuf) {
+        let Some(rect) = self.canvas_rect else {
+            self.error = Some("nothing to save: no scenario is open".to_owned());
+            return;
+        };
+        let slot = Arc::new(Mutex::new(None));
+        let sink = Arc::clone(&slot);
+        ctx.request_screenshot(move |img| {
+            if let Ok(mut s) = sink.lock() {
+                *s = Some(img);
+            }
+        });
+        self.pending_png = Some(PendingPng {
+            path,
+            rect,
+            pixels_per_point: ctx.pixels_per_point(),
+            slot,
+        });
+    }
+
+    /// True while a PNG capture is waiting for its screenshot.
+    pub fn png_pending(&self) -> bool {
+        self.pending_png.is_some()
+    }
+
+    /// Starts writing the run's outputs (all trials, as `swarmslam run`) in the background.
+    pub fn start_export(&mut self, dir: PathBuf) {
+        let scenario = match (&self.session, &self.params) {
+            (Some(s), Some(p)) => p.apply(s.scenario()),
+            _ => return,
+        };
+        match scenario {
+            Ok(s) => {
+                self.status = Some(format!("running {} for its outputs…", s.name()));
+                self.export = Some(ExportJob::start(s, dir));
+            }
+            Err(e) => self.error = Some(e.to_string()),
+        }
+    }
+
+    /// The whole UI for one frame.
+    pub fn ui(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        self.take_dropped_files(&ctx);
+        self.advance(&ctx);
+        self.poll_background(&ctx);
+
+        egui::Panel::top("toolbar").show(ui, |ui| panels::toolbar::show(ui, self));
+        egui::Panel::bottom("plots")
+            .resizable(true)
+            .default_size(190.0)
+            .show(ui, |ui| panels::plots::show(ui, self));
+        egui::Panel::left("scenario")
+            .resizable(true)
+            .default_size(290.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    panels::scenario_picker::show(ui, self);
+                    ui.separator();
+                    panels::layers_panel::show(ui, self);
+                    ui.separator();
+                    panels::params_panel::show(ui, self);
+                });
+            });
+        egui::Panel::right("numbers")
+            .resizable(true)
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    panels::numbers::show(ui, self);
+                    ui.separator();
+                    panels::selection::show(ui, self);
+                    ui.separator();
+                    panels::export_panel::show(ui, self);
+                });
+            });
+        egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui));
+    }
+
+    fn canvas_ui(&mut self, ui: &mut egui::Ui) {
+        let Some(session) = self.session.as_mut() else {
+            self.canvas_rect = None;
+            ui.centered_and_justified(|ui| {
+                ui.label("Pick a scenario on the left, or drop a .toml file here.");
+            });
+            return;
+        };
+        let (rect, events) = canvas::show(
+            ui,
+            &mut self.canvas,
+            session,
+            &self.layers,
+            &mut self.selection,
+        );
+        self.canvas_rect = Some(rect);
+        if let Some(e) = events.error {
+            self.error = Some(e);
+        }
+    }
+
+    /// Opens the first dropped file.
+    fn take_dropped_files(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_owned())
+                .next()
+        });
+        if let Some(p) = dropped {
+            self.open_path(&p);
+        }
+    }
+
+    /// Plays: simulates or replays the steps due this frame.
+    fn advance(&mut self, ctx: &egui::Context) {
+        let Some(session) = self.session.as_mut() else {
+            return;
+        };
+        let frame_dt = self
+            .fixed_frame_dt
+            .unwrap_or_else(|| f64::from(ctx.input(|i| i.stable_dt)));
+        let due = self.playback.steps_due(frame_dt, session.dt());
+        for _ in 0..due {
+            if !session.step() {
+                self.playback.playing = false;
+                break;
+            }
+        }
+        if self.playback.playing {
+            ctx.request_repaint();
+        }
+    }
+
+    /// Finishes a PNG capture or an export when its result has arrived.
+    fn poll_background(&mut self, ctx: &egui::Context) {
+        if let Some(p) = &self.pending_png {
+            let img = p.slot.lock().ok().and_then(|mut s| s.take());
+            match img {
+                Some(img) => {
+                    let shot = crop(&img, p.rect, p.pixels_per_point);
+                    let r = write_png(&shot, &p.path);
+                    match &r {
+                        Ok(()) => self.status = Some(format!("saved {}", p.path.display())),
+                        Err(e) => self.error = Some(e.to_string()),
+                    }
+                    self.png_results
+                        .push(r.map(|()| p.path.clone()).map_err(|e| e.to_string()));
+                    self.pending_png = None;
+                }
+                None => ctx.request_repaint(),
+            }
+        }
+        if let Some(job) = &self.export {
+            match job.poll() {
+                Some(r) => {
+                    match r {
+                        Ok(m) => self.status = Some(m),
+                        Err(e) => self.error = Some(report(&e)),
+                    }
+                    self.export = None;
+                }
+                None => ctx.request_repaint_after(std::time::Duration::from_millis(200)),
+            }
+        }
+    }
+}
+
+/// One line for the banner.
+fn report(e: &InspectorError) -> String {
+    e.to_string().replace(['\n', '\r'], " ")
+}

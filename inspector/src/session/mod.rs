@@ -1,0 +1,12 @@
+//! The state of one inspected run, independent of any UI: the simulation and estimators stepped
+//! together, every step's state recorded for scrubbing, and the playback clock.
+
+mod grid_history;
+mod playback;
+mod session;
+mod snapshot;
+
+pub use grid_history::GridHistory;
+pub use playback::{MAX_SPEED, MIN_SPEED, Playback};
+pub use session::{HEAVY_HISTORY_STEPS, Session};
+pub use snapshot::{EstimatorFrame, Snapshot};

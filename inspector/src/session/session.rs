@@ -1,0 +1,281 @@
+//! [`Session`]: one trial of a scenario stepped by the inspector, with its recorded history.
+
+use super::{EstimatorFrame, GridHistory, Snapshot};
+use crate::InspectorError;
+use std::sync::Arc;
+use std::time::Instant;
+use swarmslam_core::{Pose2, ScanLayout, TrueIds, trial_seed};
+use swarmslam_envs::runner::estimator_context;
+use swarmslam_envs::scenario::Scenario;
+use swarmslam_estimators::Estimator;
+use swarmslam_sim::debug_draw::{DebugShape, draw_world};
+use swarmslam_sim::{Simulation, WorldLayout};
+
+/// Particles and swarms are kept for this many most recent steps only (older snapshots keep
+/// poses, maps and numbers): a 1000-particle filter over a long run would otherwise hold
+/// gigabytes.
+pub const HEAVY_HISTORY_STEPS: usize = 2000;
+
+/// Trial 0 of a scenario, as `swarmslam run` runs it (seed `trial_seed(seed, 0)`, every
+/// estimator stepped on the same frame, D1), one control step at a time, with the state after
+/// every step recorded so that the view can scrub back without re-simulating.
+///
+/// The *cursor* is the recorded step on display. [`Session::step`] moves it forward: through the
+/// recording if it is behind, else by simulating one more step.
+pub struct Session {
+    scenario: Scenario,
+    sim: Simulation,
+    estimators: Vec<Box<dyn Estimator>>,
+    ids: Vec<String>,
+    layout: WorldLayout,
+    shapes: Vec<DebugShape>,
+    history: Vec<Snapshot>,
+    grids: Vec<Option<GridHistory>>,
+    lidar: Option<Arc<ScanLayout>>,
+    cursor: usize,
+}
+
+impl Session {
+    /// Builds the simulation and the estimators of trial 0 and records the initial state.
+    ///
+    /// # Errors
+    /// [`InspectorError::Simulation`] or [`InspectorError::Estimator`].
+    pub fn new(scenario: Scenario) -> Result<Self, InspectorError> {
+        let seed = trial_seed(scenario.seed(), 0);
+        let sim = Simulation::new(&scenario.sim_config(), seed)?;
+        let estimators = scenario
+            .estimators()
+            .iter()
+            .map(|cfg| {
+                cfg.build(&estimator_context(&sim, seed, cfg.id()))
+                    .map_err(|source| InspectorError::Estimator {
+                        id: cfg.id().to_owned(),
+                        source,
+                    })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let ids = scenario
+            .estimators()
+            .iter()
+            .map(|e| e.id().to_owned())
+            .collect();
+        let layout = sim.world().layout.clone();
+        let mut shapes = Vec::new();
+        draw_world(&layout, &mut shapes);
+        let grids = estimators
+            .iter()
+            .map(|e| e.occupancy().map(GridHistory::new))
+            .collect();
+        let lidar = sim.lidar_layout();
+        let mut session = Self {
+            scenario,
+            sim,
+            estimators,
+            ids,
+            layout,
+            shapes,
+            history: Vec::new(),
+            grids,
+            lidar,
+            cursor: 0,
+        };
+        let first = session.capture(vec![0.0; session.estimators.len()]);
+        session.history.push(first);
+        Ok(session)
+    }
+
+    /// The scenario being inspected.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The estimator ids, in scenario order.
+    pub fn estimator_ids(&self) -> &[String] {
+        &self.ids
+    }
+
+    /// The world's layout (trial 0).
+    pub fn layout(&self) -> &WorldLayout {
+        &self.layout
+    }
+
+    /// The world's static drawing: bounds, obstacles, movers at t = 0, landmarks, inspection
+    /// targets, leak source ([`draw_world`]).
+    pub fn world_shapes(&self) -> &[DebugShape] {
+        &self.shapes
+    }
+
+    /// The control step, seconds.
+    pub fn dt(&self) -> f64 {
+        self.sim.dt()
+    }
+
+    /// Every recorded step, oldest first (index = step number).
+    pub fn history(&self) -> &[Snapshot] {
+        &self.history
+    }
+
+    /// Index of the snapshot on display.
+    pub fn cursor(&self) -> usize {
+        self.cursor
+    }
+
+    /// The snapshot on display.
+    pub fn current(&self) -> &Snapshot {
+        &self.history[self.cursor]
+    }
+
+    /// Shows recorded step `index` (clamped to the recording).
+    pub fn set_cursor(&mut self, index: usize) {
+        self.cursor = index.min(self.history.len() - 1);
+    }
+
+    /// True if the cursor is on the newest recorded step (where simulation continues).
+    pub fn is_live(&self) -> bool {
+        self.cursor + 1 == self.history.len()
+    }
+
+    /// True if the trial has ended (route complete, time limit, or a terminal status).
+    pub fn is_finished(&self) -> bool {
+        self.sim.is_done()
+    }
+
+    /// The occupancy grid history of estimator `i`, if it maps into a grid.
+    pub fn grid(&self, i: usize) -> Option<&GridHistory> {
+        self.grids.get(i).and_then(Option::as_ref)
+    }
+
+    /// Moves the cursor one step forward: replays the recording, or simulates one control step
+    /// when the cursor is at its end. Returns false (and does nothing) at the end of the trial.
+    pub fn step(&mut self) -> bool {
+        if !self.is_live() {
+            self.cursor += 1;
+            return true;
+        }
+        if self.sim.is_done() {
+            return false;
+        }
+        self.sim.step(None);
+        let frame = self.sim.frame();
+        let mut times = Vec::with_capacity(self.estimators.len());
+        for est in &mut self.estimators {
+            let start = Instant::now();
+            est.step(frame);
+            times.push(start.elapsed().as_secs_f64() * 1e6);
+        }
+        let step = frame.step;
+        for (grid, est) in self.grids.iter_mut().zip(&self.estimators) {
+            if let (Some(h), Some(g)) = (grid.as_mut(), est.occupancy()) {
+                h.record(g, step);
+            }
+        }
+        let snapshot = self.capture(times);
+        self.history.push(snapshot);
+        self.cursor = self.history.len() - 1;
+        self.trim_heavy();
+        true
+    }
+
+    /// Moves the cursor one step back (no-op at the start).
+    pub fn step_back(&mut self) {
+        self.cursor = self.cursor.saturating_sub(1);
+    }
+
+    /// Kidnaps the robot to `position` (heading kept) now; the estimators are not told, as with
+    /// a scripted kidnap event. Only at the newest recorded step.
+    ///
+    /// # Errors
+    /// [`InspectorError::NotLive`] when the cursor is scrubbed back.
+    pub fn kidnap_to(&mut self, position: [f64; 2]) -> Result<(), InspectorError> {
+        if !self.is_live() {
+            return Err(InspectorError::NotLive);
+        }
+        let heading = self.sim.truth().theta;
+        self.sim
+            .kidnap(Pose2::new(position[0], position[1], heading));
+        let truth = self.sim.truth();
+        let last = self
+            .history
+            .last_mut()
+            .expect("a session always holds its initial snapshot");
+        last.truth = truth;
+        last.kidnapped = true;
+        Ok(())
+    }
+
+    /// The state now, as a snapshot (`times`: each estimator's step time, µs).
+    fn capture(&self, times: Vec<f64>) -> Snapshot {
+        let frame = self.sim.frame();
+        let estimators = self
+            .estimators
+            .iter()
+            .zip(times)
+            .map(|(est, step_time_us)| {
+                let mut particles = Vec::new();
+                est.particles(&mut particles);
+                let mut swarm = Vec::new();
+                let swarm_agents = est.swarm(&mut swarm);
+                EstimatorFrame {
+                    pose: est.pose(),
+                    particles,
+                    landmarks: est.landmarks(),
+                    swarm,
+                    swarm_agents,
+                    diagnostics: est.diagnostics(),
+                    step_time_us,
+                }
+            })
+            .collect();
+        let observed = frame
+            .landmarks
+            .as_ref()
+            .map(|o| {
+                o.ids
+                    .for_known_association()
+                    .iter()
+                    .copied()
+                    .filter(|&id| id != TrueIds::CLUTTER)
+                    .collect()
+            })
+            .unwrap_or_default();
+        Snapshot {
+            step: self.sim.step_index(),
+            t: self.sim.time(),
+            truth: self.sim.truth(),
+            estimators,
+            lidar: frame.lidar.as_ref().map(|s| s.ranges.clone()),
+            observed,
+            kidnapped: false,
+        }
+    }
+
+    /// Frees the particles and swarms of the snapshot that just fell out of the recent window.
+    fn trim_heavy(&mut self) {
+        if let Some(old) = self
+            .history
+            .len()
+            .checked_sub(HEAVY_HISTORY_STEPS + 1)
+            .and_then(|i| self.history.get_mut(i))
+        {
+            for e in &mut old.estimators {
+                e.particles = Vec::new();
+                e.swarm = Vec::new();
+            }
+        }
+    }
+
+    /// The lidar scan on display: the newest at or before the cursor, with the truth it was
+    /// taken from (within the last 50 steps, so a stale scan is not drawn).
+    pub fn recent_scan(&self) -> Option<(&Snapshot, &[f64])> {
+        let lo = self.cursor.saturating_sub(50);
+        self.history[lo..=self.cursor]
+            .iter()
+            .rev()
+            .find_map(|s| s.lidar.as_deref().map(|r| (s, r)))
+    }
+
+    /// The lidar's beam layout, if the scenario has a lidar.
+    pub fn lidar_layout(&self) -> Option<&ScanLayout> {
+        self.lidar.as_deref()
+    }
+}
