@@ -1,0 +1,375 @@
+//! Numbers the reports need beyond [`crate::runner::RunSummary`], computed from the trial records:
+//! NEES against its χ² band, map counts, key-landmark errors, per-step error profiles, kidnap
+//! recovery, and paired comparisons of two estimators on the same trials (D1).
+
+use crate::runner::RunResult;
+use swarmslam_core::Real;
+use swarmslam_estimators::metrics::{
+    BandFractions, MapScore, MetricSummary, NeesBand, SeenLandmark, association_for,
+    average_over_trials, mean_and_sample_std, pose_nees, score_map,
+};
+
+/// Confidence of the two-sided NEES band (ALGORITHMS.md §1.10).
+pub const NEES_CONFIDENCE: Real = 0.95;
+
+/// The index of estimator `id` in `result`.
+pub fn index_of(result: &RunResult, id: &str) -> Option<usize> {
+    result.estimator_ids.iter().position(|e| e == id)
+}
+
+/// The pose NEES of one estimator over a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NeesStats {
+    /// The 95 % band of the trial-averaged NEES for the run's number of trials.
+    pub band: NeesBand,
+    /// Where the trial-averaged series lies relative to the band.
+    pub fractions: BandFractions,
+    /// Mean of the finite values of the trial-averaged series.
+    pub mean: Option<Real>,
+}
+
+/// Pose NEES (3 dof) of estimator `i` averaged over trials per evaluation step, against its band.
+///
+/// Estimators without a covariance (all zero) get the regularised value, which is huge: they
+/// show as "above" the band, which is what an estimator claiming certainty is.
+pub fn nees(result: &RunResult, i: usize) -> NeesStats {
+    let per_trial: Vec<Vec<Real>> = result
+        .trials
+        .iter()
+        .map(|t| {
+            t.eval_truth
+                .iter()
+                .zip(&t.estimators[i].eval)
+                .map(|(truth, est)| pose_nees(truth, est).value)
+                .collect()
+        })
+        .collect();
+    let avg = average_over_trials(&per_trial);
+    let band = NeesBand::new(3, result.trials.len().max(1), NEES_CONFIDENCE);
+    let fractions = band.classify(&avg);
+    let finite: Vec<Real> = avg.iter().copied().filter(|v| v.is_finite()).collect();
+    let mean = (!finite.is_empty()).then(|| finite.iter().sum::<Real>() / finite.len() as Real);
+    NeesStats {
+        band,
+        fractions,
+        mean,
+    }
+}
+
+/// Mean over trials of the final map's counts: `(estimated, matched, missed, spurious)`, with
+/// the association the metrics use (by id, or gated Hungarian with the scenario's `d_gate`).
+pub fn map_counts(result: &RunResult, i: usize) -> [Real; 4] {
+    let m = result.trials.len().max(1) as Real;
+    let mut sums = [0.0; 4];
+    for t in &result.trials {
+        let map = &t.estimators[i].landmarks;
+        let association = association_for(map, result.d_gate);
+        let score = score_map(&t.seen_landmarks, map, association.as_ref());
+        sums[0] += map.len() as Real;
+        sums[1] += score.matched() as Real;
+        sums[2] += score.missed as Real;
+        sums[3] += score.spurious as Real;
+    }
+    sums.map(|s| s / m)
+}
+
+/// Every landmark of the run's world (trial 0's layout), for scenarios whose landmarks are seen
+/// only through the lidar: the runner's "seen" list comes from the landmark detector, which such
+/// scenarios do not carry.
+pub fn world_landmarks(result: &RunResult) -> Vec<SeenLandmark> {
+    result
+        .world
+        .landmarks
+        .iter()
+        .map(|l| SeenLandmark {
+            id: l.id,
+            position: l.position,
+        })
+        .collect()
+}
+
+/// The final map of estimator `i` in each trial scored against `truth` (same for every trial)
+/// with the metrics' association (by id, or gated Hungarian with the run's `d_gate`).
+pub fn map_scores(result: &RunResult, i: usize, truth: &[SeenLandmark]) -> Vec<MapScore> {
+    result
+        .trials
+        .iter()
+        .map(|t| {
+            let map = &t.estimators[i].landmarks;
+            let association = association_for(map, result.d_gate);
+            score_map(truth, map, association.as_ref())
+        })
+        .collect()
+}
+
+/// Mean over trials of the number of landmarks of `truth` that have two or more estimates of
+/// estimator `i` within `radius` metres (P2's duplicate criterion, §2.10: 0.5 m).
+pub fn duplicates(result: &RunResult, i: usize, truth: &[SeenLandmark], radius: Real) -> Real {
+    let m = result.trials.len().max(1) as Real;
+    let total: usize = result
+        .trials
+        .iter()
+        .map(|t| {
+            truth
+                .iter()
+                .filter(|s| {
+                    t.estimators[i]
+                        .landmarks
+                        .iter()
+                        .filter(|l| (l.mean - s.position).norm() <= radius)
+                        .count()
+                        >= 2
+                })
+                .count()
+        })
+        .sum();
+    total as Real / m
+}
+
+/// Final error of the estimate of true landmark `id` (by id: known association), per trial;
+/// `None` for a trial whose map lacks it.
+pub fn key_landmark_errors(result: &RunResult, i: usize, id: u32) -> Vec<Option<Real>> {
+    result
+        .trials
+        .iter()
+        .map(|t| {
+            let truth = t.seen_landmarks.iter().find(|s| s.id == id)?;
+            let est = t.estimators[i]
+                .landmarks
+                .iter()
+                .find(|l| l.id == Some(id))?;
+            Some((est.mean - truth.position).norm())
+        })
+        .collect()
+}
+
+/// Per-step position errors of estimator `i`, pooled over all trials and evaluation steps.
+pub fn pooled_position_errors(result: &RunResult, i: usize) -> Vec<Real> {
+    result
+        .trials
+        .iter()
+        .flat_map(|t| t.position_errors(i))
+        .collect()
+}
+
+/// The `q` quantile (0…1, nearest rank) of `values`; `None` if empty or not all finite.
+pub fn quantile(values: &[Real], q: Real) -> Option<Real> {
+    if values.is_empty() || !values.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let mut v = values.to_vec();
+    v.sort_by(Real::total_cmp);
+    let k = ((q.clamp(0.0, 1.0) * (v.len() - 1) as Real).round()) as usize;
+    Some(v[k])
+}
+
+/// The fraction of `values` above `threshold` (0 for none).
+pub fn fraction_above(values: &[Real], threshold: Real) -> Real {
+    if values.is_empty() {
+        return 0.0;
+    }
+    values.iter().filter(|v| **v > threshold).count() as Real / values.len() as Real
+}
+
+/// Mean position error over the evaluation steps of each trial (P3's error metric, §2.12.4).
+pub fn mean_error_per_trial(result: &RunResult, i: usize) -> Vec<Real> {
+    result
+        .trials
+        .iter()
+        .map(|t| {
+            let e: Vec<Real> = t.position_errors(i).collect();
+            if e.is_empty() {
+                Real::NAN
+            } else {
+                e.iter().sum::<Real>() / e.len() as Real
+            }
+        })
+        .collect()
+}
+
+/// What happened after a kidnap at `t_kidnap` seconds in one trial.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Recovery {
+    /// Mean error over the evaluation steps before the kidnap, metres.
+    pub before_m: Real,
+    /// Error at the first evaluation step after the kidnap, metres.
+    pub jump_m: Real,
+    /// Evaluation steps from the kidnap until the error is below the threshold for the required
+    /// number of consecutive steps (counted to the first of them); `None` if it never is.
+    pub steps: Option<usize>,
+    /// The same in seconds (from the kidnap to the first of those steps).
+    pub seconds: Option<Real>,
+}
+
+/// Recovery of estimator `i` after a kidnap at `t_kidnap` (§2.12.4: error below `threshold`
+/// metres for `consecutive` evaluation steps), per trial; `None` for a trial without evaluation
+/// steps after the kidnap.
+pub fn recovery(
+    result: &RunResult,
+    i: usize,
+    t_kidnap: Real,
+    threshold: Real,
+    consecutive: usize,
+) -> Vec<Option<Recovery>> {
+    result
+        .trials
+        .iter()
+        .map(|t| {
+            let errors: Vec<Real> = t.position_errors(i).collect();
+            let first_after = t.eval_t.iter().position(|&s| s > t_kidnap)?;
+            let before: Vec<Real> = errors[..first_after].to_vec();
+            let before_m = if before.is_empty() {
+                Real::NAN
+            } else {
+                before.iter().sum::<Real>() / before.len() as Real
+            };
+            let after = &errors[first_after..];
+            let mut run = 0usize;
+            let mut found = None;
+            for (k, e) in after.iter().enumerate() {
+                if *e < threshold {
+                    run += 1;
+                    if run >= consecutive.max(1) {
+                        found = Some(k + 1 - run);
+                        break;
+                    }
+                } else {
+                    run = 0;
+                }
+            }
+            Some(Recovery {
+                before_m,
+                jump_m: *after.first()?,
+                steps: found,
+                seconds: found.map(|k| t.eval_t[first_after + k] - t_kidnap),
+            })
+        })
+        .collect()
+}
+
+/// Mean over trials of the time spent inside estimator `i`'s `step` calls per trial, seconds.
+pub fn run_time_s(result: &RunResult, i: usize) -> Real {
+    let m = result.trials.len().max(1) as Real;
+    result
+        .trials
+        .iter()
+        .map(|t| t.estimators[i].step_time_us * 1e-6)
+        .sum::<Real>()
+        / m
+}
+
+/// Mean and sample standard deviation of the finite values.
+pub fn mean_std(values: &[Real]) -> (Option<Real>, Option<Real>) {
+    let finite: Vec<Real> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    mean_and_sample_std(&finite)
+}
+
+/// The result of comparing two estimators' per-trial values on the same trials.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Paired {
+    /// Pooled value of the first.
+    pub a: Real,
+    /// Pooled value of the second.
+    pub b: Real,
+    /// Mean over trials of `a_m − b_m`.
+    pub mean_diff: Real,
+    /// Standard error of that mean (sd / √M; 0 for one trial).
+    pub se: Real,
+}
+
+impl Paired {
+    /// Compares the pooled values of `a` and `b` and their per-trial differences (trials where
+    /// either is missing are left out). `None` if a pooled value is missing.
+    pub fn of(a: &MetricSummary, b: &MetricSummary) -> Option<Self> {
+        let (pa, pb) = (a.pooled?, b.pooled?);
+        let d: Vec<Real> = a
+            .per_trial
+            .iter()
+            .zip(&b.per_trial)
+            .filter_map(|(x, y)| Some((*x)? - (*y)?))
+            .collect();
+        let (mean, sd) = mean_and_sample_std(&d);
+        let n = d.len().max(1) as Real;
+        Some(Self {
+            a: pa,
+            b: pb,
+            mean_diff: mean.unwrap_or(pa - pb),
+            se: sd.map_or(0.0, |s| s / n.sqrt()),
+        })
+    }
+
+    /// True if `a < b` in the pooled value.
+    pub fn a_lower(&self) -> bool {
+        self.a < self.b
+    }
+
+    /// True if the paired difference is at least two standard errors from zero (and nonzero).
+    pub fn significant(&self) -> bool {
+        self.mean_diff.abs() > 2.0 * self.se && self.mean_diff != 0.0
+    }
+
+    /// `a − b` relative to `b`, percent.
+    pub fn relative_percent(&self) -> Real {
+        100.0 * (self.a - self.b) / self.b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testdata::two_trial_result;
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn recovery_counts_steps_to_the_first_of_the_consecutive_good_ones() {
+        // Errors of estimator 0: 1, 1, 20, 9, 2, 2, 2 at t = 1…7; kidnap at 2.5.
+        let r = two_trial_result();
+        let rec = recovery(&r, 0, 2.5, 5.0, 3);
+        let first = rec[0].unwrap();
+        assert_relative_eq!(first.before_m, 1.0, epsilon = 1e-12);
+        assert_relative_eq!(first.jump_m, 20.0, epsilon = 1e-12);
+        assert_eq!(first.steps, Some(2));
+        assert_relative_eq!(first.seconds.unwrap(), 2.5, epsilon = 1e-12);
+        // Trial 1 never gets below 5 m for 3 steps.
+        assert_eq!(rec[1].unwrap().steps, None);
+    }
+
+    #[test]
+    fn paired_comparison_and_quantiles() {
+        let a = MetricSummary {
+            pooled: Some(1.0),
+            mean: None,
+            std: None,
+            per_trial: vec![Some(1.0), Some(1.1), Some(0.9)],
+        };
+        let b = MetricSummary {
+            pooled: Some(2.0),
+            per_trial: vec![Some(2.0), Some(2.2), Some(1.9)],
+            ..a.clone()
+        };
+        let p = Paired::of(&a, &b).unwrap();
+        assert!(p.a_lower() && p.significant());
+        assert_relative_eq!(p.relative_percent(), -50.0, epsilon = 1e-12);
+        assert_eq!(quantile(&[3.0, 1.0, 2.0], 0.5), Some(2.0));
+        assert_eq!(quantile(&[], 0.5), None);
+        assert_relative_eq!(fraction_above(&[1.0, 2.0, 3.0, 4.0], 2.5), 0.5);
+    }
+
+    #[test]
+    fn map_counts_nees_and_key_landmarks() {
+        let r = two_trial_result();
+        let [est, matched, missed, spurious] = map_counts(&r, 1);
+        assert_relative_eq!(est, 2.0);
+        assert_relative_eq!(matched, 1.0);
+        assert_relative_eq!(missed, 1.0);
+        assert_relative_eq!(spurious, 1.0);
+        let e = key_landmark_errors(&r, 1, 0);
+        assert_relative_eq!(e[0].unwrap(), 0.1, epsilon = 1e-12);
+        assert_relative_eq!(duplicates(&r, 1, &r.trials[0].seen_landmarks, 0.5), 0.0);
+        let n = nees(&r, 1);
+        assert!(n.band.lower < 1.0 && n.band.upper > 1.0);
+        // Error (1, 0, 0) with unit covariance: NEES 1 at every step.
+        assert_relative_eq!(n.mean.unwrap(), 1.0, epsilon = 1e-12);
+        assert_relative_eq!(n.fractions.inside, 1.0, epsilon = 1e-12);
+    }
+}

@@ -1,0 +1,44 @@
+//! [`ReproduceError`]: every way a reproduction can fail, each displayed as one line.
+
+use crate::runner::RunError;
+use crate::scenario::ScenarioError;
+use swarmslam_estimators::optim::OptimError;
+use thiserror::Error;
+
+/// Why a reproduction could not be run.
+#[derive(Debug, Error)]
+pub enum ReproduceError {
+    /// The paper name is not one of `p0`…`p4` or `all`.
+    #[error("unknown paper `{0}`: expected one of p0, p1, p2, p3, p4 or all")]
+    UnknownPaper(String),
+    /// A `--trials` value could not be read.
+    #[error("bad trial count `{value}`: {message}")]
+    BadTrials {
+        /// The text given.
+        value: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A shipped scenario could not be loaded, or a protocol override made it invalid.
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    /// An estimator entry of a protocol could not be built from its TOML.
+    #[error("protocol estimator `{id}`: {message}")]
+    Estimator {
+        /// The estimator id in the protocol.
+        id: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A run of a protocol failed.
+    #[error("run `{label}`: {source}")]
+    Run {
+        /// The protocol's label for the run.
+        label: String,
+        /// The runner's error.
+        source: RunError,
+    },
+    /// The optimiser benchmark (P4) failed.
+    #[error("optimiser benchmark: {0}")]
+    Optim(#[from] OptimError),
+}

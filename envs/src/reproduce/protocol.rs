@@ -1,0 +1,212 @@
+//! [`Protocol`]: how a paper's protocol builds its runs — a shipped scenario, its overrides and the
+//! protocol's estimator entries — and runs them with [`run_scenario`].
+
+use super::{Paper, ReproduceError, ReproduceOptions};
+use crate::runner::{ControlTracks, RunOptions, RunResult, RunSummary, run_scenario};
+use crate::scenario::{Scenario, ScenarioFile};
+use std::sync::Arc;
+use std::time::Instant;
+use swarmslam_estimators::EstimatorConfig;
+
+/// One finished run of a protocol: what was run and everything it produced.
+#[derive(Clone, Debug)]
+pub struct Measured {
+    /// The protocol's label of the run (e.g. `noncircular N=50`).
+    pub label: String,
+    /// The shipped scenario file it started from (file name).
+    pub scenario_file: String,
+    /// Trials run.
+    pub trials: u32,
+    /// The estimator entries as run (after merging with the scenario's entries).
+    pub estimators: Vec<EstimatorConfig>,
+    /// The records of every trial.
+    pub result: RunResult,
+    /// Their metric summary.
+    pub summary: RunSummary,
+    /// Wall-clock time of the whole run, seconds (machine- and load-dependent).
+    pub wall_s: f64,
+}
+
+/// The runs of one paper: the shipped scenarios, the trial counts and the progress callback.
+pub(crate) struct Protocol<'a> {
+    /// The paper whose protocol this is.
+    pub paper: Paper,
+    options: &'a ReproduceOptions,
+}
+
+impl<'a> Protocol<'a> {
+    /// The protocol of `paper` under `options`.
+    pub fn new(paper: Paper, options: &'a ReproduceOptions) -> Self {
+        Self { paper, options }
+    }
+
+    /// Loads the shipped scenario `file` (a name in the scenarios folder).
+    pub fn load(&self, file: &str) -> Result<Scenario, ReproduceError> {
+        Ok(Scenario::load(self.options.scenarios_dir.join(file))?)
+    }
+
+    /// The trial count to use where the paper's protocol says `protocol`.
+    pub fn trials(&self, protocol: u32) -> u32 {
+        self.options
+            .trials
+            .for_paper(self.paper)
+            .unwrap_or(protocol)
+    }
+
+    /// True if the caller overrode the protocol's trial counts for this paper.
+    pub fn trials_overridden(&self) -> bool {
+        self.options.trials.for_paper(self.paper).is_some()
+    }
+
+    /// Runs `scenario` with `edit` applied to its file, the estimator list replaced by
+    /// `estimators` and `protocol_trials` trials (or the override), keeping only the evaluation
+    /// steps of every trial and the per-control-step tracks of trial 0 (for `report.svg`).
+    pub fn run(
+        &self,
+        label: &str,
+        scenario: &Scenario,
+        estimators: Vec<EstimatorConfig>,
+        protocol_trials: u32,
+        edit: impl FnOnce(&mut ScenarioFile),
+    ) -> Result<Measured, ReproduceError> {
+        let mut file = scenario.file().clone();
+        edit(&mut file);
+        file.estimators = estimators.clone();
+        let trials = self.trials(protocol_trials);
+        file.trials = trials;
+        let prepared = Scenario::from_file(file, scenario.path())?;
+        let progress = self.options.progress.clone();
+        if let Some(p) = &progress {
+            p(label, 0, trials as usize);
+        }
+        let run_label = label.to_owned();
+        let options = RunOptions {
+            threads: self.options.threads,
+            max_time_override: self.options.max_time,
+            control_tracks: ControlTracks::FirstTrial,
+            progress: progress.map(|p| {
+                Arc::new(move |done: usize, total: usize| p(&run_label, done, total))
+                    as crate::runner::ProgressFn
+            }),
+            ..RunOptions::default()
+        };
+        let start = Instant::now();
+        let result = run_scenario(&prepared, options).map_err(|source| ReproduceError::Run {
+            label: label.to_owned(),
+            source,
+        })?;
+        let wall_s = start.elapsed().as_secs_f64();
+        let summary = result.summary();
+        Ok(Measured {
+            label: label.to_owned(),
+            scenario_file: scenario
+                .path()
+                .file_name()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            trials,
+            estimators,
+            result,
+            summary,
+            wall_s,
+        })
+    }
+}
+
+/// An estimator entry of a protocol: the TOML `snippet` (with its `kind`) merged over the first
+/// entry of the same kind in `scenario` (if the shipped file has one), with id `id`.
+///
+/// **Decision:** a protocol starts from the shipped scenario's own entry of a kind, so that
+/// `swarmslam run` on the file and `swarmslam reproduce` use the same filter settings (noise,
+/// gates, swarm box); the snippet then sets what the paper's protocol fixes (population, the
+/// variant's switches, the §3 filter noise), key by key, nested tables merged.
+///
+/// # Errors
+/// [`ReproduceError::Estimator`] if the merged entry is not a valid estimator entry.
+pub(crate) fn estimator(
+    scenario: &Scenario,
+    id: &str,
+    snippet: &str,
+) -> Result<EstimatorConfig, ReproduceError> {
+    let err = |message: String| ReproduceError::Estimator {
+        id: id.to_owned(),
+        message,
+    };
+    let overlay: toml::Table = toml::from_str(snippet).map_err(|e| err(e.message().to_owned()))?;
+    let kind = overlay
+        .get("kind")
+        .and_then(toml::Value::as_str)
+        .ok_or_else(|| err("the protocol entry has no `kind`".to_owned()))?;
+    let mut base = match scenario.estimators().iter().find(|e| e.kind.name() == kind) {
+        Some(entry) => toml::Table::try_from(entry).map_err(|e| err(e.to_string()))?,
+        None => toml::Table::new(),
+    };
+    base.remove("id");
+    merge(&mut base, overlay);
+    base.insert("id".to_owned(), toml::Value::String(id.to_owned()));
+    let config: EstimatorConfig = toml::Value::Table(base)
+        .try_into()
+        .map_err(|e: toml::de::Error| err(e.message().to_owned()))?;
+    config.validate().map_err(|e| err(e.to_string()))?;
+    Ok(config)
+}
+
+/// Writes every key of `overlay` into `base`, merging nested tables.
+fn merge(base: &mut toml::Table, overlay: toml::Table) {
+    for (k, v) in overlay {
+        match (base.get_mut(&k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            (_, v) => {
+                base.insert(k, v);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use swarmslam_estimators::EstimatorKind;
+
+    /// The shipped P0 scenario with only a `fastslam1` entry (id `fs`, 7 particles, p0 0.01).
+    fn scenario_with_fastslam1() -> Scenario {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/bailey_example.toml"
+        );
+        let mut file = Scenario::load(path).unwrap().into_file();
+        let entry: EstimatorConfig =
+            toml::from_str("kind = \"fastslam1\"\nid = \"fs\"\nparticles = 7\np0 = 0.01").unwrap();
+        file.estimators = vec![entry];
+        Scenario::from_file(file, path).unwrap()
+    }
+
+    #[test]
+    fn protocol_keys_override_the_scenario_entry_and_keep_the_rest() {
+        let s = scenario_with_fastslam1();
+        let e = estimator(&s, "fs-100", "kind = \"fastslam1\"\nparticles = 100").unwrap();
+        assert_eq!(e.id(), "fs-100");
+        let EstimatorKind::Fastslam1(c) = &e.kind else {
+            panic!("kind changed")
+        };
+        assert_eq!((c.particles, c.p0), (100, 0.01));
+        let w = estimator(
+            &s,
+            "woa",
+            "kind = \"woa_fastslam\"\n[filter]\nparticles = 20\nq_sigma_v = 0.1",
+        )
+        .unwrap();
+        let EstimatorKind::WoaFastslam(c) = &w.kind else {
+            panic!("kind changed")
+        };
+        assert_eq!((c.filter.particles, c.filter.q_sigma_v), (20, Some(0.1)));
+        assert!(matches!(
+            estimator(&s, "x", "kind = \"fastslam1\"\nparticles = 0"),
+            Err(ReproduceError::Estimator { .. })
+        ));
+        assert!(matches!(
+            estimator(&s, "x", "particles = 3"),
+            Err(ReproduceError::Estimator { .. })
+        ));
+    }
+}
