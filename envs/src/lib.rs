@@ -5,5 +5,6 @@
 
 pub mod gym;
 pub mod output;
+pub mod reproduce;
 pub mod runner;
 pub mod scenario;
