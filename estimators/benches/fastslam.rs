@@ -1,6 +1,6 @@
-//! Per-step cost of `fastslam1`, `fastslam2` and `ekf_slam` on a Bailey-like synthetic run at
-//! N = 20, 100, 300 particles, and one whole two-loop Bailey-example trial of `fastslam1` at
-//! N = 100 (target ≤ 0.3 s on one core).
+//! Per-step cost of `fastslam1`, `fastslam2`, `ekf_slam` and `dead_reckoning` on a Bailey-like
+//! synthetic run at N = 20, 100, 300 particles, and one whole two-loop Bailey-example trial of
+//! `fastslam1` at N = 100 (target ≤ 0.3 s on one core).
 //!
 //! The swarm-refined variants (`pso_fastslam`, `woa_fastslam`, `scso_fastslam`,
 //! `iscso_fastslam`, §2.7–§2.9) are timed the same way at N = 20, 100 and 300 (group
@@ -11,9 +11,9 @@
 //!
 //! Measured 2026-12-12 on the shared 2-core machine at load average 9–13 (so wall times are
 //! inflated ~2×; criterion medians per block of 8 control steps): `fastslam1` 62 / 320 / 1041 µs
-//! at N = 20 / 100 / 300, `fastslam2` 134 / 622 / 1800 µs, `ekf_slam` 49 µs; whole two-loop trial
-//! of `fastslam1` at N = 100 (10 982 steps): 393 ms wall, 0.20 s CPU (user time of repeated
-//! trials), inside the 0.3 s target on one core.
+//! at N = 20 / 100 / 300, `fastslam2` 134 / 622 / 1800 µs, `ekf_slam` 49 µs, `dead_reckoning`
+//! 1.9 µs. Whole two-loop trial of `fastslam1` at N = 100 (10 982 steps): 393 ms wall, 0.20 s
+//! CPU (user time of repeated trials), inside the 0.3 s target on one core.
 
 #[path = "../tests/fastslam_support/mod.rs"]
 mod fastslam_support;
@@ -25,7 +25,7 @@ use std::time::{Duration, Instant};
 use swarmslam_estimators::{Estimator, EstimatorConfig};
 
 fn build(kind: &str, n: usize, p: &BaileyParams) -> Box<dyn Estimator> {
-    let src = if kind == "ekf_slam" {
+    let src = if matches!(kind, "ekf_slam" | "dead_reckoning") {
         format!("kind = \"{kind}\"")
     } else {
         format!("kind = \"{kind}\"\nparticles = {n}")
@@ -77,12 +77,13 @@ fn per_step(c: &mut Criterion) {
     let run = simulate(&p, &bailey_waypoints(), &bailey_landmarks(), 1);
     let mut g = c.benchmark_group("slam_per_step");
     g.throughput(criterion::Throughput::Elements(8));
-    for kind in ["fastslam1", "fastslam2", "ekf_slam"] {
+    for kind in ["fastslam1", "fastslam2", "ekf_slam", "dead_reckoning"] {
+        let single = matches!(kind, "ekf_slam" | "dead_reckoning");
         for n in [20usize, 100, 300] {
-            if kind == "ekf_slam" && n != 20 {
+            if single && n != 20 {
                 continue;
             }
-            let label = if kind == "ekf_slam" {
+            let label = if single {
                 "-".to_string()
             } else {
                 n.to_string()
