@@ -23,7 +23,7 @@ fn pd2(m: &Matrix2<f64>) -> bool {
 }
 
 proptest! {
-    #![proptest_config(proptest_seed::config(48))]
+    #![proptest_config(proptest_seed::config(128))]
 
     #[test]
     fn filters_stay_finite_and_normalised(
