@@ -9,11 +9,9 @@
 //! `cargo bench -p swarmslam_sim --bench control_step -- --warm-up-time 2 --measurement-time 5`
 //! (the median is in `target/criterion/<bench>/new/estimates.json`).
 //!
-//! On a shared machine the wall-clock figures include the time the bench thread waits for a
-//! core, so each simulation is also measured in *on-CPU time* of the bench thread (the
-//! `…/cpu_time` variants, read from `/proc/thread-self/schedstat`; Linux only, skipped
-//! elsewhere): the cost on one core, less only the cache sharing with the other load. Instruction
-//! counts, independent of load, come from callgrind:
+//! Each simulation is also measured in on-CPU time (`<name>/cpu_time/step`, see
+//! `common/mod.rs`), the one-core cost on a loaded machine. Instruction counts, independent of
+//! load, come from callgrind:
 //! `valgrind --tool=callgrind --toggle-collect='*Simulation*step*' <bench binary> --bench
 //! --profile-time 2 control_step_quadruped` (divide the collected Ir by the number of
 //! `Simulation::step` calls `callgrind_annotate --tree=caller` reports).
@@ -21,9 +19,11 @@
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
 
-use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
+mod common;
+
+use common::bench_on_cpu;
+use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use std::time::Duration;
 use swarmslam_sim::Simulation;
 use swarmslam_sim::config::SimConfig;
 
@@ -90,14 +90,6 @@ fn bailey_bicycle() -> Simulation {
     Simulation::new(&cfg, 1).expect("valid simulation")
 }
 
-/// Time the calling thread has spent on a CPU, from `/proc/thread-self/schedstat` (its first
-/// field, nanoseconds); `None` where that file does not exist.
-fn thread_cpu_time() -> Option<Duration> {
-    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns = stat.split_whitespace().next()?.parse::<u64>().ok()?;
-    Some(Duration::from_nanos(ns))
-}
-
 fn bench_steps(c: &mut Criterion, name: &str, make: fn() -> Simulation) {
     let mut sim = make();
     // Past the start-up so that every buffer has its size.
@@ -111,22 +103,7 @@ fn bench_steps(c: &mut Criterion, name: &str, make: fn() -> Simulation) {
         black_box(sim.truth());
     };
     c.bench_function(name, |b| b.iter(&mut step));
-    if thread_cpu_time().is_some_and(|t| t > Duration::ZERO) {
-        // The kernel advances this clock at scheduler ticks and switches (~1–4 ms), so every
-        // sample must be long: flat sampling gives each the same ~measurement-time/100.
-        let mut group = c.benchmark_group(name);
-        group.sampling_mode(SamplingMode::Flat);
-        group.bench_function("cpu_time", |b| {
-            b.iter_custom(|iters| {
-                let start = thread_cpu_time().unwrap_or_default();
-                for _ in 0..iters {
-                    step();
-                }
-                thread_cpu_time().unwrap_or_default().saturating_sub(start)
-            })
-        });
-        group.finish();
-    }
+    bench_on_cpu(c, name, "step", None, step);
 }
 
 fn control_step(c: &mut Criterion) {

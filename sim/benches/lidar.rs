@@ -1,12 +1,16 @@
 //! One lidar scan by the angular sweep and by Rapier's ray casts, in the full pipeline district
 //! (10 m range), the transformer tank (3 m range) and the cloudy building loop (30 m, movers).
-//! Throughput is in rays (beams) per second.
+//! Throughput is in rays (beams) per second; each is also measured in on-CPU time
+//! (`<world>/cpu_time/<method>`, see `common/mod.rs`).
 //!
 //! `cargo bench -p swarmslam_sim --bench lidar -- --warm-up-time 1 --measurement-time 3`
 
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
 
+mod common;
+
+use common::bench_on_cpu;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rand::Rng;
 use std::hint::black_box;
@@ -61,6 +65,17 @@ fn bench_world(c: &mut Criterion, name: &str, cfg: WorldConfig, range_max: f64) 
         })
     });
     group.finish();
+    let beams = Some(lidar.beams() as u64);
+    bench_on_cpu(c, name, "sweep", beams, || {
+        k = (k + 1) % poses.len();
+        lidar.cast_sweep(&world, &poses[k], None, &mut out);
+        black_box(&out);
+    });
+    bench_on_cpu(c, name, "reference", beams, || {
+        k = (k + 1) % poses.len();
+        lidar.cast_reference(&world, &poses[k], None, &mut out);
+        black_box(&out);
+    });
 }
 
 fn lidar(c: &mut Criterion) {

@@ -1,11 +1,15 @@
 //! One physics step (100 Hz) of an empty-ish world: a 10 × 8 m room and one dynamic ball
-//! pushed by a constant force against linear damping, bouncing off the walls.
+//! pushed by a constant force against linear damping, bouncing off the walls; also in on-CPU
+//! time (`physics_step_one_ball/cpu_time/step`, see `common/mod.rs`).
 //!
 //! `cargo bench -p swarmslam_sim --bench physics -- --warm-up-time 1 --measurement-time 3`
 
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
 
+mod common;
+
+use common::bench_on_cpu;
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier2d::prelude::*;
 use std::hint::black_box;
@@ -38,6 +42,10 @@ fn physics(c: &mut Criterion) {
             world.step();
             black_box(world.steps);
         })
+    });
+    bench_on_cpu(c, "physics_step_one_ball", "step", None, || {
+        world.step();
+        black_box(world.steps);
     });
 }
 
