@@ -243,9 +243,14 @@ impl Simulation {
     }
 
     /// The ground-truth sensor pose `truth() ⊕ sensor_offset()` the lidar, landmark detector and
-    /// methane sensor measured from at the end of the last step.
+    /// methane sensor measured from at the end of the last step; with a zero offset, the truth
+    /// itself, bit for bit.
     pub fn sensor_pose(&self) -> Pose2 {
-        self.truth.compose(&self.offset)
+        if self.offset == Pose2::default() {
+            self.truth
+        } else {
+            self.truth.compose(&self.offset)
+        }
     }
 
     /// Simulated time at the end of the last step, seconds.
