@@ -129,6 +129,78 @@ fn a_run_writes_files_that_reproduce_the_summary() {
 }
 
 #[test]
+fn landmark_files_reproduce_the_map_metrics_of_the_summary() {
+    let (_tmp, out, summary) = run_fixture();
+    let f = &summary["estimators"]["fastslam1"];
+    let counts = &f["map_counts"];
+    let mut pooled_sq = (0.0, 0usize);
+    for trial in 0..2 {
+        let dir = out.join(format!("trial-00{trial}"));
+        assert!(!dir.join("dead_reckoning_landmarks.csv").exists());
+        let csv = std::fs::read_to_string(dir.join("fastslam1_landmarks.csv")).unwrap();
+        let rows: Vec<Vec<&str>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect())
+            .collect();
+        assert!(!rows.is_empty());
+        let matched: Vec<f64> = rows
+            .iter()
+            .filter(|r| !r[6].is_empty())
+            .map(|r| r[9].parse().unwrap())
+            .collect();
+        // Known association: every estimate carries the id of the landmark it is paired with.
+        for r in rows.iter().filter(|r| !r[6].is_empty()) {
+            assert_eq!(r[0], r[6], "{r:?}");
+        }
+        let spurious = rows.len() - matched.len();
+        assert_eq!(
+            counts["matched"]["per_trial"][trial].as_f64().unwrap(),
+            matched.len() as f64
+        );
+        assert_eq!(
+            counts["spurious"]["per_trial"][trial].as_f64().unwrap(),
+            spurious as f64
+        );
+        let sq: f64 = matched.iter().map(|e| e * e).sum();
+        let rmse = (sq / matched.len() as f64).sqrt();
+        let expected = f["landmark_rmse_m"]["per_trial"][trial].as_f64().unwrap();
+        assert!((rmse - expected).abs() < 1e-6, "{rmse} vs {expected}");
+        pooled_sq = (pooled_sq.0 + sq, pooled_sq.1 + matched.len());
+        // A covariance is symmetric positive definite: positive diagonal, |cov_xy| < sqrt(xx·yy).
+        for r in &rows {
+            let (xx, xy, yy): (f64, f64, f64) = (
+                r[3].parse().unwrap(),
+                r[4].parse().unwrap(),
+                r[5].parse().unwrap(),
+            );
+            assert!(xx > 0.0 && yy > 0.0 && xy * xy < xx * yy, "{r:?}");
+        }
+    }
+    let pooled = (pooled_sq.0 / pooled_sq.1 as f64).sqrt();
+    let expected = f["landmark_rmse_m"]["pooled"].as_f64().unwrap();
+    assert!((pooled - expected).abs() < 1e-6, "{pooled} vs {expected}");
+    // Both estimators report a covariance, so both have a NEES; neither counts evaluations and
+    // the fixture has no kidnap.
+    for id in IDS {
+        let e = &summary["estimators"][id];
+        let n = &e["nees"];
+        assert_eq!(n["dof"], 3, "{id}");
+        let fractions: f64 = ["inside", "above", "below"]
+            .iter()
+            .map(|k| n[k].as_f64().unwrap())
+            .sum();
+        assert!((fractions - 1.0).abs() < 1e-9, "{id}: {n}");
+        assert!(e.get("evals_per_step").is_none() && e.get("recovery_s").is_none());
+    }
+    assert!(
+        summary["estimators"]["dead_reckoning"]
+            .get("map_counts")
+            .is_none()
+    );
+}
+
+#[test]
 fn the_report_is_an_svg_with_a_path_per_estimator() {
     let (_tmp, out, _) = run_fixture();
     let svg = std::fs::read_to_string(out.join("report.svg")).unwrap();

@@ -29,7 +29,7 @@ const COLUMNS: &[Column] = &[
     },
     Column {
         header: "landmark RMSE [m]",
-        always: true,
+        always: false,
         cell: |s| s.landmark_rmse_m.as_ref().map(|l| num(l.pooled, 3)),
     },
     Column {
@@ -47,12 +47,12 @@ const COLUMNS: &[Column] = &[
         },
     },
     Column {
-        header: "NEES (in band)",
+        header: "NEES med (in band)",
         always: false,
         cell: |s| {
             s.nees
                 .as_ref()
-                .map(|n| format!("{} ({:.0}%)", compact(n.mean), 100.0 * n.inside))
+                .map(|n| format!("{} ({:.0}%)", compact(n.median), 100.0 * n.inside))
         },
     },
     Column {
@@ -77,8 +77,8 @@ const COLUMNS: &[Column] = &[
 ];
 
 /// The table of `summary`: pooled RMSEs (position also as mean ± sd of the per-trial values),
-/// landmark RMSE, the mean map counts per trial (matched/missed/spurious), the mean
-/// trial-averaged NEES with the fraction of steps inside its 95 % χ² band, evaluations per step,
+/// landmark RMSE, the mean map counts per trial (matched/missed/spurious), the median over steps
+/// of the trial-averaged NEES with the fraction of steps inside its 95 % χ² band, evaluations per step,
 /// the mean recovery time after kidnaps with recovered/kidnaps, and the pooled time per control
 /// step. Optional columns appear only when some estimator has the metric; missing values print
 /// as `-`.
@@ -235,6 +235,7 @@ mod tests {
         assert!(lines[2].ends_with("812.3"), "{t}");
         let cells: Vec<&str> = lines[3].split_whitespace().collect();
         assert_eq!(cells, ["dr", "10.000", "10.000", "-", "-", "0.4"], "{t}");
+        assert!(lines[0].contains("landmark RMSE"), "{t}");
         // No optional metric anywhere: no optional column.
         assert!(!t.contains("NEES") && !t.contains("evals"), "{t}");
         // Right-aligned numeric columns end at the same character position.
@@ -250,6 +251,7 @@ mod tests {
             metric(Some(1.0), None, None),
             metric(Some(100.0), None, None),
         );
+        slam.landmark_rmse_m = Some(metric(Some(0.2), Some(0.2), None));
         let count = |x: f64| metric(Some(x), Some(x), None);
         slam.map_counts = Some(MapCounts {
             matched: count(30.0),
@@ -260,7 +262,8 @@ mod tests {
             dof: 3,
             lower: 2.0,
             upper: 4.2,
-            mean: Some(3.14159),
+            mean: Some(1e40),
+            median: Some(3.14159),
             inside: 0.875,
             above: 0.125,
             below: 0.0,

@@ -26,6 +26,9 @@ pub struct NeesSummary {
     pub upper: Real,
     /// Mean over the evaluation steps of `ε̄_k` (finite values; `None` if there are none).
     pub mean: Option<Real>,
+    /// Median over the evaluation steps of `ε̄_k` (finite values): robust to the huge values of
+    /// collapsed, regularised covariances that dominate the mean.
+    pub median: Option<Real>,
     /// Fraction of the steps with `ε̄_k` inside the band.
     pub inside: Real,
     /// Fraction of the steps with `ε̄_k` above the band.
@@ -78,6 +81,7 @@ impl NeesSummary {
             lower: band.lower,
             upper: band.upper,
             mean: finite_mean(&avg),
+            median: finite_median(&avg),
             inside: fractions.inside,
             above: fractions.above,
             below: fractions.below,
@@ -95,4 +99,20 @@ fn finite_mean(values: &[Real]) -> Option<Real> {
         .filter(|v| v.is_finite())
         .fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
     (n > 0).then(|| s / n as Real)
+}
+
+/// Median of the finite values (the mean of the two middle ones for an even count), `None` if
+/// there are none.
+fn finite_median(values: &[Real]) -> Option<Real> {
+    let mut v: Vec<Real> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(Real::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    })
 }
