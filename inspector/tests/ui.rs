@@ -24,6 +24,12 @@ fn harness() -> Harness<'static, InspectorApp> {
         .build_ui_state(|ui, app: &mut InspectorApp| app.ui(ui), app)
 }
 
+/// True if the error banner is on screen and some text on screen contains `needle`.
+fn banner_shows(h: &Harness<'_, InspectorApp>, needle: &str) -> bool {
+    h.query_by_label_contains("error: ").is_some()
+        && h.query_all_by_label_contains(needle).next().is_some()
+}
+
 fn time(h: &Harness<'_, InspectorApp>) -> f64 {
     h.state().session().unwrap().current().t
 }
@@ -75,7 +81,7 @@ fn toggling_a_layer_changes_the_state() {
     h.run();
     assert!(!h.state().layers().truth);
     // The legend's per-estimator toggle.
-    h.get_by_label("━ fastslam1").click();
+    h.get_by_label("— fastslam1").click();
     h.run();
     assert!(!h.state().layers().shows_estimator(1));
     assert!(h.state().layers().shows_estimator(0));
@@ -112,7 +118,7 @@ fn changing_a_parameter_and_rerunning_restarts_with_it() {
     h.run();
     let e = h.state().error().unwrap().to_owned();
     assert!(e.contains("sensors.landmarks.max_range"), "{e}");
-    h.get_by_label_contains("sensors.landmarks.max_range");
+    assert!(banner_shows(&h, "sensors.landmarks.max_range"));
     assert!(h.state().session().is_some());
 }
 
@@ -127,7 +133,8 @@ fn scrubbing_back_shows_the_recorded_state() {
     let at2 = s.history()[2].clone();
     let recorded = s.history().len();
     assert_eq!(recorded, 7);
-    h.get_by_label("timeline").set_value_accesskit(2.0);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "timeline")
+        .set_value_accesskit(2.0);
     h.run();
     let s = h.state().session().unwrap();
     assert_eq!(s.cursor(), 2);
@@ -166,15 +173,14 @@ fn a_broken_scenario_shows_its_error_and_keeps_the_session() {
         e.contains("broken.toml:11:") && e.contains("sensors.odometry.sigma_v"),
         "{e}"
     );
-    h.get_by_label_contains("sensors.odometry.sigma_v");
+    assert!(banner_shows(&h, "sensors.odometry.sigma_v"));
     assert!(h.state().session().is_some());
-    // Through the path field as a user would type it.
     h.get_by_label("dismiss").click();
     h.run();
     assert!(h.state().error().is_none());
     h.state_mut().open_path(&fixture("missing.toml"));
     h.run();
-    h.get_by_label_contains("missing.toml");
+    assert!(banner_shows(&h, "missing.toml"));
 }
 
 #[test]

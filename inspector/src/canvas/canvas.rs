@@ -83,7 +83,10 @@ pub fn show(
         state.fit(session);
     }
     if response.drag_started() {
-        let near_robot = response.interact_pointer_pos().is_some_and(|p| {
+        let origin = ui
+            .input(|i| i.pointer.press_origin())
+            .or(response.interact_pointer_pos());
+        let near_robot = origin.is_some_and(|p| {
             state
                 .view
                 .to_screen(session.current().truth.position())

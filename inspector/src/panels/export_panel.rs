@@ -11,7 +11,9 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
         return;
     }
     ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(&mut app.png_text).desired_width(200.0));
+        let label = ui.label("PNG file");
+        ui.add(egui::TextEdit::singleline(&mut app.png_text).desired_width(180.0))
+            .labelled_by(label.id);
         if ui
             .add_enabled(!app.png_pending(), egui::Button::new("Save PNG"))
             .clicked()
@@ -21,7 +23,9 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
         }
     });
     ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(&mut app.outputs_text).desired_width(200.0));
+        let label = ui.label("outputs folder");
+        ui.add(egui::TextEdit::singleline(&mut app.outputs_text).desired_width(150.0))
+            .labelled_by(label.id);
         let running = app.export.is_some();
         if ui
             .add_enabled(!running, egui::Button::new("Write run outputs"))

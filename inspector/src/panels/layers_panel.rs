@@ -14,13 +14,13 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
         return;
     };
     ui.label("Legend");
-    ui.label(RichText::new("━ truth").color(palette::TRUTH));
+    ui.label(RichText::new("— truth").color(palette::TRUTH));
     let ids = session.estimator_ids();
     app.layers.estimator_visible.resize(ids.len(), true);
     for (i, id) in ids.iter().enumerate() {
         ui.checkbox(
             &mut app.layers.estimator_visible[i],
-            RichText::new(format!("━ {id}")).color(palette::estimator(i)),
+            RichText::new(format!("— {id}")).color(palette::estimator(i)),
         );
     }
 }

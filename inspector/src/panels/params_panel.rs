@@ -10,6 +10,29 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
         ui.label("No scenario open.");
         return;
     };
+    let changed = params.is_changed();
+    ui.horizontal(|ui| {
+        if ui
+            .button("Re-run")
+            .on_hover_text("restart the trial with these values")
+            .clicked()
+        {
+            app.rerun();
+        }
+        if ui
+            .add_enabled(changed, egui::Button::new("Reset values"))
+            .clicked()
+            && let Some(p) = app.params.as_mut()
+        {
+            for q in &mut p.params {
+                q.value = q.original;
+            }
+        }
+    });
+    // Re-run may have replaced the parameter set.
+    let Some(params) = app.params.as_mut() else {
+        return;
+    };
     let mut group_start = 0;
     while group_start < params.params.len() {
         let group = group_of(&params.params[group_start].path).to_owned();
@@ -52,25 +75,6 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
             });
         group_start = end;
     }
-    let changed = params.is_changed();
-    ui.horizontal(|ui| {
-        if ui
-            .button("Re-run")
-            .on_hover_text("restart the trial with these values")
-            .clicked()
-        {
-            app.rerun();
-        }
-        if ui
-            .add_enabled(changed, egui::Button::new("Reset values"))
-            .clicked()
-            && let Some(p) = app.params.as_mut()
-        {
-            for q in &mut p.params {
-                q.value = q.original;
-            }
-        }
-    });
 }
 
 /// The group a parameter is listed under: `estimators[i]` entries each get their own.

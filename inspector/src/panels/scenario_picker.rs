@@ -41,11 +41,13 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
             }
         });
     ui.horizontal(|ui| {
+        let label = ui.label("file");
         ui.add(
             egui::TextEdit::singleline(&mut app.open_text)
                 .hint_text("path/to/scenario.toml")
-                .desired_width(180.0),
-        );
+                .desired_width(170.0),
+        )
+        .labelled_by(label.id);
         if ui.button("Open").clicked() && !app.open_text.trim().is_empty() {
             chosen = Some(PathBuf::from(app.open_text.trim()));
         }
