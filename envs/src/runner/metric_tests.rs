@@ -163,6 +163,28 @@ fn a_run_without_landmarks_has_no_map_keys_and_noisy_dead_reckoning_has_a_nees()
 }
 
 #[test]
+fn without_a_detector_landmarks_inside_a_scan_footprint_count_as_seen() {
+    let lidar = |fov: f64| {
+        format!(
+            "[sensors.lidar]\nbeams = 90\nfov_deg = {fov}\nrange_max = 10.0\ndt = 0.5\n\
+             [[estimators]]\nkind = \"dead_reckoning\""
+        )
+    };
+    // 360°: the two landmarks near the route are within 10 m at some scan, (40, 30) never.
+    let r = run_scenario(&field(&lidar(360.0)), RunOptions::default()).unwrap();
+    let seen: Vec<u32> = r.trials[0].seen_landmarks.iter().map(|l| l.id).collect();
+    assert_eq!(seen, [0, 1]);
+    // A 20° forward cone along +x: (4, 3) and (8, −3) lie 37° and 21° off the heading at the
+    // start and fall further behind, so nothing is seen.
+    let r = run_scenario(&field(&lidar(20.0)), RunOptions::default()).unwrap();
+    assert!(
+        r.trials[0].seen_landmarks.is_empty(),
+        "{:?}",
+        r.trials[0].seen_landmarks
+    );
+}
+
+#[test]
 fn the_training_round_is_the_route_without_events_on_its_own_stream() {
     let s = room(
         r#"

@@ -42,7 +42,9 @@ pub struct TrialRecord {
     pub control_truth: Vec<Pose2>,
     /// One track per estimator, in scenario order.
     pub estimators: Vec<EstimatorTrack>,
-    /// The true landmarks observed at least once (by the landmark detector), sorted by id.
+    /// The true landmarks observed at least once, sorted by id: by the landmark detector, or, in
+    /// a scenario without one, inside the footprint of some lidar scan (range and angular span
+    /// from the true sensor pose, no occlusion check).
     pub seen_landmarks: Vec<SeenLandmark>,
     /// Control steps simulated.
     pub steps: u64,

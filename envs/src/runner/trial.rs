@@ -4,7 +4,7 @@ use super::training::{needs_reference_db, record_reference_db};
 use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord, estimator_context};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use swarmslam_core::{TrueIds, trial_seed};
+use swarmslam_core::{ScanLayout, TrueIds, trial_seed, wrap_angle};
 use swarmslam_estimators::metrics::SeenLandmark;
 use swarmslam_estimators::{Estimator, EstimatorConfig};
 use swarmslam_sim::config::{EventConfig, SimConfig};
@@ -54,6 +54,8 @@ pub(crate) fn run_trial(
     let keep_control = plan.keeps_control_track(trial);
     let eval_every_step = !plan.has_observation_sensor();
     let n_landmarks = sim.world().layout.landmarks.len();
+    // Without a landmark detector, landmarks (e.g. object centres, P2) are seen through the lidar.
+    let lidar_only = plan.sim.sensors.landmarks.is_none() && n_landmarks > 0;
 
     let mut record = TrialRecord {
         trial,
@@ -95,6 +97,8 @@ pub(crate) fn run_trial(
                     *s = true;
                 }
             }
+        } else if lidar_only && let Some(scan) = &frame.lidar {
+            mark_in_scan_footprint(&sim, &scan.layout, &mut seen);
         }
         let truth = sim.truth();
         if eval_every_step || frame.has_observation() {
@@ -138,6 +142,52 @@ pub(crate) fn run_trial(
     record.seen_landmarks.sort_by_key(|l| l.id);
     let layout = (trial == 0).then(|| sim.world().layout.clone());
     Ok((record, layout))
+}
+
+/// Marks as seen every world landmark inside the footprint of a scan taken from the true sensor
+/// pose now: within `[range_min, range_max]` and inside the beams' angular span (half a beam
+/// spacing beyond the first and last beam).
+///
+/// **Decision** (§1.10 defines "seen at least once" for the landmark detector): for scenarios
+/// whose landmarks are observed only through the lidar (P2's object centres), a landmark counts as
+/// seen when it was inside the scanned region at some scan. Occlusion is not checked: a landmark
+/// hidden behind another object all the time counts as seen, so it shows as missed if the
+/// estimator never mapped it (a conservative count).
+fn mark_in_scan_footprint(sim: &Simulation, layout: &ScanLayout, seen: &mut [bool]) {
+    let pose = sim.sensor_pose();
+    let half = 0.5 * layout.angle_increment.abs();
+    let (a0, a1) = {
+        let last = layout.angle(layout.beams.saturating_sub(1));
+        (
+            layout.angle_min.min(last) - half,
+            layout.angle_min.max(last) + half,
+        )
+    };
+    let full_circle = a1 - a0 >= std::f64::consts::TAU - 1e-9;
+    for l in &sim.world().layout.landmarks {
+        let Some(s) = seen.get_mut(l.id as usize) else {
+            continue;
+        };
+        if *s {
+            continue;
+        }
+        let (dx, dy) = (l.position.x - pose.x, l.position.y - pose.y);
+        let r = dx.hypot(dy);
+        if !(layout.range_min..=layout.range_max).contains(&r) {
+            continue;
+        }
+        let bearing = wrap_angle(dy.atan2(dx) - pose.theta);
+        // The span may start below −π (e.g. a 360° scanner from −π − half a beam).
+        let inside = full_circle
+            || [
+                bearing,
+                bearing + std::f64::consts::TAU,
+                bearing - std::f64::consts::TAU,
+            ]
+            .iter()
+            .any(|b| (a0..=a1).contains(b));
+        *s = inside;
+    }
 }
 
 /// The times at which the kidnaps of `sim` take effect: an event at `t` fires at the end of the
