@@ -191,3 +191,63 @@ fn bad_options_are_errors_not_panics() {
         )
     );
 }
+
+/// `s` with the P4 matcher's iterations per scan capped at 20: its cost is per iteration
+/// (m = 100 agents × K = 500 iterations per scan would take most of a minute here), and what
+/// this test checks, that every estimator builds and runs, does not depend on K.
+fn trimmed(s: &Scenario) -> Scenario {
+    let mut file = s.file().clone();
+    for e in &mut file.estimators {
+        if let swarmslam_estimators::EstimatorKind::GridScanmatchSlam(c) = &mut e.kind {
+            c.iterations = c.iterations.min(20);
+        }
+    }
+    file.name = Some(s.name().to_owned());
+    Scenario::from_file(file, s.path()).unwrap()
+}
+
+/// Every shipped `scenarios/*.toml` builds and steps all of its estimators (the P3 localisers
+/// with their training-round database) for a short time without a NaN estimate: one trial,
+/// 1.5 s of simulated time, or until 2 s after the last scripted event (a time limit before an
+/// event is refused), with [`trimmed`] matcher iterations.
+#[test]
+fn every_shipped_scenario_runs_its_estimators_briefly() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 8, "{files:?}");
+    for path in files {
+        let s = trimmed(&Scenario::load(&path).unwrap());
+        let last_event = s
+            .sim_config()
+            .events
+            .iter()
+            .map(|e| match e {
+                swarmslam_sim::config::EventConfig::Kidnap { t, .. } => *t + 2.0,
+            })
+            .fold(1.5, f64::max);
+        let r = run(
+            &s,
+            RunOptions {
+                trials: Some(1),
+                max_time_override: Some(last_event),
+                control_tracks: ControlTracks::None,
+                ..RunOptions::default()
+            },
+        );
+        let t = &r.trials[0];
+        assert!(!t.eval_t.is_empty(), "{}", path.display());
+        for (id, track) in r.estimator_ids.iter().zip(&t.estimators) {
+            assert_eq!(track.eval.len(), t.eval_t.len(), "{id}");
+            assert!(
+                track.eval.iter().all(|e| e.pose.is_finite()),
+                "{}: {id} reported a non-finite pose",
+                path.display()
+            );
+        }
+    }
+}
