@@ -3,7 +3,9 @@
 
 use nalgebra::Matrix2;
 use swarmslam_core::{Point2, Pose2, RangeBearing, range_bearing};
-use swarmslam_estimators::slam::{Chol2, Landmark, Linearised, apply_update, update_landmark};
+use swarmslam_estimators::slam::{
+    Chol2, Landmark, Linearised, SensorMount, apply_update, update_landmark,
+};
 
 #[test]
 fn landmark_update_matches_the_closed_form() {
@@ -22,7 +24,7 @@ fn landmark_update_matches_the_closed_form() {
         bearing: zt.bearing - 0.01,
     };
     // Closed form of the linearised problem: Σ⁺ = (Σ⁻¹ + Hᵀ R⁻¹ H)⁻¹, μ⁺ = μ + Σ⁺ Hᵀ R⁻¹ ν.
-    let lin = Linearised::new(&pose, &prior, &z, &r);
+    let lin = Linearised::new(&pose, &SensorMount::ZERO, &prior, &z, &r);
     let h = lin.hm;
     let rinv = r.try_inverse().unwrap();
     let post_cov = (prior.cov.try_inverse().unwrap() + h.transpose() * rinv * h)
@@ -34,7 +36,7 @@ fn landmark_update_matches_the_closed_form() {
         - (2.0 * std::f64::consts::PI * s).determinant().ln() * 0.5;
 
     let mut lm = prior;
-    let ll = update_landmark(&mut lm, &pose, &z, &r);
+    let ll = update_landmark(&mut lm, &pose, &SensorMount::ZERO, &z, &r);
     assert!(
         (lm.mean - post_mean).norm() < 1e-10,
         "{} vs {}",
@@ -56,7 +58,7 @@ fn a_new_landmark_has_the_inverse_model_covariance() {
         range: 10.0,
         bearing: std::f64::consts::FRAC_PI_2,
     };
-    let lm = Landmark::from_observation(&pose, &z, &r, Some(4));
+    let lm = Landmark::from_observation(&pose, &SensorMount::ZERO, &z, &r, Some(4));
     assert!((lm.mean - Point2::new(0.0, 10.0)).norm() < 1e-12);
     // Along the beam (y) the range variance, across it (x) r² σ_b².
     assert!((lm.cov - Matrix2::new(100.0 * 1e-4, 0.0, 0.0, 0.01)).norm() < 1e-12);
@@ -131,12 +133,19 @@ fn a_degenerate_initial_covariance_is_floored_to_positive_definite() {
         range: 10.0,
         bearing: 0.3,
     };
-    let lm = Landmark::from_observation(&Pose2::new(1.0, 2.0, 0.1), &z, &r, None);
+    let lm =
+        Landmark::from_observation(&Pose2::new(1.0, 2.0, 0.1), &SensorMount::ZERO, &z, &r, None);
     assert!(lm.cov.cholesky().is_some(), "{}", lm.cov);
     let eig = lm.cov.symmetric_eigen().eigenvalues;
     assert!((eig.max() - 1e-12).abs() < 1e-20);
     assert!(eig.min() >= 0.99e-24 && eig.min() <= 1.01e-24, "{eig}");
     // A fully noiseless filter keeps an exactly zero covariance.
-    let zero = Landmark::from_observation(&Pose2::default(), &z, &Matrix2::zeros(), None);
+    let zero = Landmark::from_observation(
+        &Pose2::default(),
+        &SensorMount::ZERO,
+        &z,
+        &Matrix2::zeros(),
+        None,
+    );
     assert_eq!(zero.cov, Matrix2::zeros());
 }

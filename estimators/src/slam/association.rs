@@ -11,6 +11,7 @@ use super::config::DataAssociation;
 use super::gaussian::Chol2;
 use super::landmark_ekf::{Landmark, Linearised};
 use super::landmark_map::LandmarkMap;
+use super::sensor_mount::SensorMount;
 use nalgebra::{Matrix2, Matrix3};
 use std::collections::HashMap;
 use swarmslam_core::{Pose2, RangeBearing, Real, TrueIds};
@@ -71,7 +72,7 @@ pub struct UnknownAssociation {
     pub gate_reject: Real,
     /// `D²` above which (for all landmarks) `two_gate` creates a landmark.
     pub gate_augment: Real,
-    /// Only landmarks within this distance of the pose are candidates, metres.
+    /// Only landmarks within this distance of the sensor position are candidates, metres.
     pub search_radius: Real,
     /// One landmark per scan at most (`exclusive_da`).
     pub exclusive: bool,
@@ -90,7 +91,8 @@ pub struct AssociationScratch {
     min_d2: Vec<Real>,
 }
 
-/// Associates the observations `zs` of one scan against `map` at `pose` (§1.9).
+/// Associates the observations `zs` of one scan against `map` at `pose`, seen by a sensor at
+/// `mount` (§1.9); candidates are searched around the sensor position.
 ///
 /// `pv` is the pose covariance to add to each landmark's innovation covariance (FastSLAM 2.0:
 /// `S = H_x P_v H_xᵀ + H_m Σ H_mᵀ + R_e`); `None` for a point pose. Writes one [`Association`] per
@@ -107,6 +109,7 @@ pub struct AssociationScratch {
 pub fn associate_unknown(
     map: &LandmarkMap<Landmark>,
     pose: &Pose2,
+    mount: &SensorMount,
     pv: Option<&Matrix3<Real>>,
     zs: &[RangeBearing],
     r: &Matrix2<Real>,
@@ -121,9 +124,10 @@ pub fn associate_unknown(
     let two_gate = params.mode == DataAssociation::TwoGate;
     let pairs = &mut scratch.pairs;
     let min_d2 = &mut scratch.min_d2;
-    map.for_each_within([pose.x, pose.y], params.search_radius, |slot, lm| {
+    let sensor = mount.sensor_pose(pose);
+    map.for_each_within([sensor.x, sensor.y], params.search_radius, |slot, lm| {
         for (k, z) in zs.iter().enumerate() {
-            let lin = Linearised::new(pose, lm, z, r);
+            let lin = Linearised::new(pose, mount, lm, z, r);
             let s = match pv {
                 Some(p) => {
                     let s = lin.hx * p * lin.hx.transpose() + lin.s;

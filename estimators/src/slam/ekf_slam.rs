@@ -9,14 +9,19 @@
 //! `gate_augment`, discard in between), decided for a whole scan against the pre-update state.
 //! Updates are applied sequentially in observation order, then new landmarks are appended.
 //!
+//! Sensor mount: the observation model is `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset`
+//! ([`SensorMount`]); `H_x` and the augmentation Jacobian `G_x^g` include the mount's lever arm, and
+//! the association search radius is centred on the sensor. A zero offset is the plain model,
+//! bit for bit.
+//!
 //! Storage: `P` lives in a square buffer with a capacity that doubles when a landmark no longer
 //! fits, so steady-state steps allocate nothing.
 
 use super::association::KnownIds;
 use super::config::{DataAssociation, EkfSlamConfig};
 use super::gaussian::Chol2;
-use super::landmark_ekf::inverse_jacobian_pose;
 use super::noise::FilterNoise;
+use super::sensor_mount::SensorMount;
 use crate::{Estimator, EstimatorContext, EstimatorError};
 use nalgebra::{Matrix2, Matrix2x3, Matrix3, Vector2};
 use swarmslam_core::{
@@ -37,6 +42,8 @@ enum Assoc {
 pub struct EkfSlam {
     motion: MotionModel,
     noise: FilterNoise,
+    /// The landmark sensor's mount (`EstimatorContext::sensor_offset`).
+    mount: SensorMount,
     da: DataAssociation,
     gate_reject: Real,
     gate_augment: Real,
@@ -69,6 +76,7 @@ impl EkfSlam {
         Ok(Self {
             motion: ctx.motion,
             noise,
+            mount: SensorMount::from_context(ctx),
             da: cfg.da,
             gate_reject: cfg.gate_reject,
             gate_augment: cfg.gate_augment,
@@ -165,17 +173,18 @@ impl EkfSlam {
     /// Bailey's two-gate nearest-neighbour association of one scan.
     fn associate_gated(&mut self, zs: &[RangeBearing]) {
         let pose = self.pose2();
+        let sensor = self.mount.sensor_pose(&pose);
         let k_lm = (self.n() - 3) / 2;
         self.assoc.clear();
         for z in zs {
             let mut best = (Real::INFINITY, usize::MAX);
             for j in 0..k_lm {
                 let m = self.landmark(j);
-                if (m - pose.position()).norm() > self.search_radius {
+                if (m - sensor.position()).norm() > self.search_radius {
                     continue;
                 }
-                let (hx, hm) = range_bearing::jacobians(&pose, &m);
-                let nu = range_bearing::innovation(z, &range_bearing::observe(&pose, &m));
+                let (hx, hm) = self.mount.jacobians(&pose, &m);
+                let nu = range_bearing::innovation(z, &self.mount.observe(&pose, &m));
                 let Some(c) = Chol2::new(&self.innovation_cov(j, &hx, &hm)) else {
                     continue;
                 };
@@ -198,8 +207,8 @@ impl EkfSlam {
     fn update_one(&mut self, j: usize, z: &RangeBearing) {
         let pose = self.pose2();
         let m = self.landmark(j);
-        let (hx, hm) = range_bearing::jacobians(&pose, &m);
-        let nu = range_bearing::innovation(z, &range_bearing::observe(&pose, &m));
+        let (hx, hm) = self.mount.jacobians(&pose, &m);
+        let nu = range_bearing::innovation(z, &self.mount.observe(&pose, &m));
         let s = self.innovation_cov(j, &hx, &hm);
         let Some(chol) = Chol2::new(&s) else { return };
         let sinv = chol.inverse();
@@ -257,8 +266,8 @@ impl EkfSlam {
     /// Appends a landmark from `z` (§2.0 "Augment").
     fn augment(&mut self, z: &RangeBearing, id: Option<u32>) {
         let pose = self.pose2();
-        let (m, gz) = range_bearing::inverse(&pose, z);
-        let gxg = inverse_jacobian_pose(&pose, z);
+        let (m, gz) = self.mount.inverse(&pose, z);
+        let gxg = self.mount.inverse_jacobian_pose(&pose, z);
         let n = self.n();
         if n + 2 > self.cap {
             self.grow((2 * self.cap).max(n + 2));

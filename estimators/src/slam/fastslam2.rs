@@ -82,8 +82,13 @@ pub(crate) fn update_particle(
         f.lins.clear();
         for &(k, slot) in &f.pairs {
             if let Some(lm) = p.map.get(slot) {
-                f.lins
-                    .push(Linearised::new(&p.pose, lm, &scan.zs[k], scan.r));
+                f.lins.push(Linearised::new(
+                    &p.pose,
+                    scan.mount,
+                    lm,
+                    &scan.zs[k],
+                    scan.r,
+                ));
             }
         }
         *logw += proposal_weight(&p.pv, f, joint);
@@ -156,7 +161,7 @@ fn refine_pose(p: &Particle, scan: &Scan<'_>, pairs: &[(usize, usize)]) -> (Pose
     let mut cov = p.pv;
     for &(k, slot) in pairs {
         let Some(lm) = p.map.get(slot) else { continue };
-        let lin = Linearised::new(&x, lm, &scan.zs[k], scan.r);
+        let lin = Linearised::new(&x, scan.mount, lm, &scan.zs[k], scan.r);
         let sx = lin.hx * cov * lin.hx.transpose() + lin.s;
         let Some(chol) = Chol2::new(&(0.5 * (sx + sx.transpose()))) else {
             continue;

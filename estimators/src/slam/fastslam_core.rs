@@ -14,6 +14,7 @@ use super::config::{DataAssociation, FastSlamConfig, InitMode, JointWeight, MapE
 use super::landmark_ekf::{Landmark, update_landmark};
 use super::landmark_map::LandmarkMap;
 use super::noise::FilterNoise;
+use super::sensor_mount::SensorMount;
 use super::{fastslam1, fastslam2};
 use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
 use crate::{Diagnostics, EstimatorContext, EstimatorError, LandmarkSensorSpec};
@@ -51,6 +52,8 @@ pub(crate) struct Scan<'a> {
     pub ids: Option<&'a [u32]>,
     /// `R_e`.
     pub r: &'a Matrix2<Real>,
+    /// The landmark sensor's mount (`EstimatorContext::sensor_offset`).
+    pub mount: &'a SensorMount,
     /// Log-weight term per created landmark: `ln p0` for `ml`, 0 otherwise.
     pub create_term: Real,
 }
@@ -73,6 +76,7 @@ pub(crate) struct FastSlamCore {
     motion: MotionModel,
     noise: FilterNoise,
     sensor: LandmarkSensorSpec,
+    mount: SensorMount,
     da: DataAssociation,
     unknown: UnknownAssociation,
     prune_counters: bool,
@@ -182,6 +186,7 @@ impl FastSlamCore {
             motion: ctx.motion,
             noise,
             sensor,
+            mount: SensorMount::from_context(ctx),
             da: cfg.da,
             unknown: UnknownAssociation {
                 mode: cfg.da,
@@ -236,6 +241,7 @@ impl FastSlamCore {
             variant,
             noise,
             sensor,
+            mount,
             unknown,
             prune_counters,
             particles,
@@ -254,6 +260,7 @@ impl FastSlamCore {
             zs,
             ids,
             r,
+            mount,
             create_term: if unknown.mode == DataAssociation::Ml {
                 unknown.ln_p0
             } else {
@@ -262,7 +269,7 @@ impl FastSlamCore {
         };
         let v2 = matches!(variant, Variant::V2(_));
         for (p, out) in particles.iter().zip(assoc_all.iter_mut()) {
-            associate_particle(p, ids.is_some(), zs, r, unknown, v2, scratch, out);
+            associate_particle(p, &scan, unknown, v2, scratch, out);
         }
         hook.refine(particles, weights.normalised(), assoc_all, &scan, rng);
         let deferred = hook.replaces_resampling();
@@ -310,6 +317,7 @@ impl FastSlamCore {
                     prune(
                         p,
                         sensor,
+                        mount,
                         &scratch.assoc,
                         &scratch.touched,
                         &mut scratch.prune,
@@ -330,6 +338,7 @@ impl FastSlamCore {
             zs,
             ids,
             r: self.noise.r(),
+            mount: &self.mount,
             create_term: 0.0,
         };
         for (p, a) in self.particles.iter_mut().zip(self.assoc_all.iter()) {
@@ -339,6 +348,7 @@ impl FastSlamCore {
                 prune(
                     p,
                     &self.sensor,
+                    &self.mount,
                     a,
                     &self.scratch.touched,
                     &mut self.scratch.prune,
@@ -441,6 +451,7 @@ impl FastSlamCore {
             variant,
             noise,
             sensor,
+            mount,
             unknown,
             prune_counters,
             particles,
@@ -458,6 +469,7 @@ impl FastSlamCore {
             zs,
             ids,
             r,
+            mount,
             create_term: if unknown.mode == DataAssociation::Ml {
                 unknown.ln_p0
             } else {
@@ -468,7 +480,7 @@ impl FastSlamCore {
         let v2 = matches!(variant, Variant::V2(_));
         for (p, lw) in particles.iter_mut().zip(logw.iter_mut()) {
             let mut assoc = std::mem::take(&mut scratch.assoc);
-            associate_particle(p, ids.is_some(), zs, r, unknown, v2, scratch, &mut assoc);
+            associate_particle(p, &scan, unknown, v2, scratch, &mut assoc);
             scratch.assoc = assoc;
             scratch.touched.clear();
             match *variant {
@@ -479,6 +491,7 @@ impl FastSlamCore {
                 prune(
                     p,
                     sensor,
+                    mount,
                     &scratch.assoc,
                     &scratch.touched,
                     &mut scratch.prune,
@@ -557,18 +570,15 @@ impl FastSlamCore {
 
 /// The association set of one particle: from the shared id table (`known`) or by
 /// [`associate_unknown`] at the particle's pose.
-#[allow(clippy::too_many_arguments)]
 fn associate_particle(
     p: &Particle,
-    known: bool,
-    zs: &[RangeBearing],
-    r: &Matrix2<Real>,
+    scan: &Scan<'_>,
     unknown: &UnknownAssociation,
     v2: bool,
     scratch: &mut Scratch,
     out: &mut Vec<Association>,
 ) {
-    if known {
+    if scan.ids.is_some() {
         out.clear();
         out.extend(scratch.slots.iter().map(|s| match *s {
             None => Association::Ignore,
@@ -580,9 +590,10 @@ fn associate_particle(
         associate_unknown(
             &p.map,
             &p.pose,
+            scan.mount,
             pv,
-            zs,
-            r,
+            scan.zs,
+            scan.r,
             unknown,
             &mut scratch.assoc_buf,
             out,
@@ -600,7 +611,13 @@ pub(crate) fn prior_log_likelihood(p: &Particle, scan: &Scan<'_>, assoc: &[Assoc
                 let Some(lm) = p.map.get(slot) else {
                     return Real::NEG_INFINITY;
                 };
-                let lin = super::landmark_ekf::Linearised::new(&p.pose, lm, &scan.zs[k], scan.r);
+                let lin = super::landmark_ekf::Linearised::new(
+                    &p.pose,
+                    scan.mount,
+                    lm,
+                    &scan.zs[k],
+                    scan.r,
+                );
                 match super::gaussian::Chol2::new(&lin.s) {
                     Some(c) => logl += c.log_density(&lin.nu),
                     None => return Real::NEG_INFINITY,
@@ -630,13 +647,13 @@ pub(crate) fn apply_observations(
             Association::Update(slot) => {
                 logl += p
                     .map
-                    .update(slot, |lm| update_landmark(lm, &pose, z, scan.r))
+                    .update(slot, |lm| update_landmark(lm, &pose, scan.mount, z, scan.r))
                     .unwrap_or(Real::NEG_INFINITY);
                 touched.push(slot);
             }
             Association::Create(slot) => {
                 let id = scan.ids.map(|ids| ids[k]);
-                let lm = Landmark::from_observation(&pose, z, scan.r, id);
+                let lm = Landmark::from_observation(&pose, scan.mount, z, scan.r, id);
                 let slot = match slot {
                     Some(s) => {
                         p.map.insert(s, lm);
@@ -654,17 +671,19 @@ pub(crate) fn apply_observations(
 }
 
 /// Landmark pruning (§1.9, *Probabilistic Robotics* Table 13.2): counters of associated landmarks
-/// go up by one; those inside the sensor range and field of view of the particle's pose that were
-/// not touched go down by one and are deleted below zero. Created landmarks start at 1.
+/// go up by one; those inside the sensor range and field of view of the particle's sensor pose
+/// (`x ⊕ l`) that were not touched go down by one and are deleted below zero. Created landmarks
+/// start at 1.
 fn prune(
     p: &mut Particle,
     sensor: &LandmarkSensorSpec,
+    mount: &SensorMount,
     assoc: &[Association],
     touched: &[usize],
     buf: &mut Vec<usize>,
 ) {
     buf.clear();
-    let pose = p.pose;
+    let pose = mount.sensor_pose(&p.pose);
     let full_circle = sensor.fov >= std::f64::consts::TAU;
     p.map
         .for_each_within([pose.x, pose.y], sensor.max_range, |slot, lm| {

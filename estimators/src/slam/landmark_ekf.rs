@@ -3,6 +3,7 @@
 
 use super::gaussian::Chol2;
 use super::landmark_map::Positioned;
+use super::sensor_mount::SensorMount;
 use nalgebra::{Matrix2, Matrix2x3, Vector2};
 use swarmslam_core::{LandmarkEstimate, Point2, Pose2, RangeBearing, Real, range_bearing};
 
@@ -27,15 +28,16 @@ impl Positioned for Landmark {
 }
 
 impl Landmark {
-    /// Initialises a landmark from observation `z` at `pose` (Bailey's `add_feature`):
-    /// `m = g(x, z)`, `Σ₀ = G_z R_e G_zᵀ`. The counter starts at 1.
+    /// Initialises a landmark from observation `z` at `pose` by a sensor at `mount` (Bailey's
+    /// `add_feature`): `m = g(x ⊕ l, z)`, `Σ₀ = G_z R_e G_zᵀ`. The counter starts at 1.
     pub fn from_observation(
         pose: &Pose2,
+        mount: &SensorMount,
         z: &RangeBearing,
         r: &Matrix2<Real>,
         id: Option<u32>,
     ) -> Self {
-        let (mean, gz) = range_bearing::inverse(pose, z);
+        let (mean, gz) = mount.inverse(pose, z);
         let cov = gz * r * gz.transpose();
         Self {
             mean,
@@ -70,10 +72,16 @@ pub struct Linearised {
 }
 
 impl Linearised {
-    /// Linearises `h` at `(pose, landmark.mean)` for observation `z`.
-    pub fn new(pose: &Pose2, lm: &Landmark, z: &RangeBearing, r: &Matrix2<Real>) -> Self {
-        let zhat = range_bearing::observe(pose, &lm.mean);
-        let (hx, hm) = range_bearing::jacobians(pose, &lm.mean);
+    /// Linearises `h(x ⊕ l, m)` (sensor at `mount`) at `(pose, landmark.mean)` for observation `z`.
+    pub fn new(
+        pose: &Pose2,
+        mount: &SensorMount,
+        lm: &Landmark,
+        z: &RangeBearing,
+        r: &Matrix2<Real>,
+    ) -> Self {
+        let zhat = mount.observe(pose, &lm.mean);
+        let (hx, hm) = mount.jacobians(pose, &lm.mean);
         let s = hm * lm.cov * hm.transpose() + r;
         Self {
             nu: range_bearing::innovation(z, &zhat),
@@ -84,17 +92,19 @@ impl Linearised {
     }
 }
 
-/// EKF update of a landmark from observation `z` at `pose` (§1.8), Joseph form, symmetrised.
+/// EKF update of a landmark from observation `z` at `pose` by a sensor at `mount` (§1.8), Joseph
+/// form, symmetrised.
 ///
 /// Returns `log N(ν; 0, S)` computed from the prior, or `−∞` if `S` cannot be factored (the
 /// landmark is then left unchanged).
 pub fn update_landmark(
     lm: &mut Landmark,
     pose: &Pose2,
+    mount: &SensorMount,
     z: &RangeBearing,
     r: &Matrix2<Real>,
 ) -> Real {
-    let lin = Linearised::new(pose, lm, z, r);
+    let lin = Linearised::new(pose, mount, lm, z, r);
     let Some(chol) = Chol2::new(&lin.s) else {
         return Real::NEG_INFINITY;
     };
@@ -167,7 +177,8 @@ pub fn ensure_positive_definite(cov: Matrix2<Real>) -> Matrix2<Real> {
 
 /// `G_x^g = ∂g/∂x` of the inverse model `g(x, z) = (x + r cos(θ + b), y + r sin(θ + b))` (§2.0,
 /// EKF-SLAM augmentation): `[[1, 0, −r s], [0, 1, r c]]` with `c, s = cos, sin(θ + b)`. The
-/// companion `G_z` comes from [`range_bearing::inverse`].
+/// companion `G_z` comes from [`range_bearing::inverse`]. For a sensor mount use
+/// [`SensorMount::inverse_jacobian_pose`].
 pub fn inverse_jacobian_pose(pose: &Pose2, z: &RangeBearing) -> Matrix2x3<Real> {
     let (s, c) = (pose.theta + z.bearing).sin_cos();
     Matrix2x3::new(1.0, 0.0, -z.range * s, 0.0, 1.0, z.range * c)

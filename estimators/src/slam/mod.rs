@@ -11,6 +11,7 @@ mod gaussian;
 mod landmark_ekf;
 mod landmark_map;
 mod noise;
+mod sensor_mount;
 
 pub use association::{
     Association, AssociationScratch, KnownIds, UnknownAssociation, associate_unknown,
@@ -29,3 +30,4 @@ pub use landmark_ekf::{
 };
 pub use landmark_map::{BRANCHING, LandmarkMap, Positioned};
 pub use noise::{FilterNoise, NoiseOverrides};
+pub use sensor_mount::SensorMount;

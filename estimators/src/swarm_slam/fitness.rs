@@ -2,16 +2,18 @@
 //! landmarks associated at this step, from one particle's own map, at a candidate pose.
 
 use super::config::FitnessCov;
-use crate::slam::{Association, Chol2, Landmark, LandmarkMap, Linearised};
+use crate::slam::{Association, Chol2, Landmark, LandmarkMap, Linearised, SensorMount};
 use nalgebra::Matrix2;
 use swarmslam_core::{Pose2, RangeBearing, Real, range_bearing};
 
-/// `F(x) = Σ_{(z, j) ∈ A} [−½ νᵀ C⁻¹ ν − ½ log det(2π C)]`, `ν = z − h(x, μ_j)` (bearing
-/// wrapped), over the `Update` entries of `assoc` (created or ignored observations do not depend
+/// `F(x) = Σ_{(z, j) ∈ A} [−½ νᵀ C⁻¹ ν − ½ log det(2π C)]`, `ν = z − h(x ⊕ l, μ_j)` (bearing
+/// wrapped; `l` is the sensor `mount`), over the `Update` entries of `assoc` (created or ignored observations do not depend
 /// on the pose and are left out). `C = S_j = H_m Σ_j H_mᵀ + R_e` or `C = R_e` (`r_chol` is its
 /// factor). Returns `−∞` if a landmark is missing or `S_j` cannot be factored.
+#[allow(clippy::too_many_arguments)]
 pub fn log_likelihood(
     pose: &Pose2,
+    mount: &SensorMount,
     map: &LandmarkMap<Landmark>,
     zs: &[RangeBearing],
     assoc: &[Association],
@@ -29,14 +31,14 @@ pub fn log_likelihood(
         };
         match cov {
             FitnessCov::S => {
-                let lin = Linearised::new(pose, lm, z, r);
+                let lin = Linearised::new(pose, mount, lm, z, r);
                 match Chol2::new(&lin.s) {
                     Some(c) => f += c.log_density(&lin.nu),
                     None => return Real::NEG_INFINITY,
                 }
             }
             FitnessCov::R => {
-                let zhat = range_bearing::observe(pose, &lm.mean);
+                let zhat = mount.observe(pose, &lm.mean);
                 f += r_chol.log_density(&range_bearing::innovation(z, &zhat));
             }
         }

@@ -183,6 +183,7 @@ impl UpdateHook for SwarmRefiner {
         let mut cost = PerAgent(|i: usize, y: &[f64]| {
             -log_likelihood(
                 &boxplus(&x_ref, y),
+                scan.mount,
                 &parts[i].map,
                 scan.zs,
                 &assoc[i],

@@ -31,6 +31,8 @@ pub struct BaileyParams {
     pub max_steps: Option<usize>,
     /// Fraction of observations replaced by uniform outliers (range in [0, max_range), any bearing).
     pub outlier_fraction: Real,
+    /// The true sensor mount `(l_x, l_y, l_θ)` in the vehicle frame (§1.1); the context reports it.
+    pub sensor_offset: Pose2,
 }
 
 impl Default for BaileyParams {
@@ -51,6 +53,7 @@ impl Default for BaileyParams {
             loops: 2,
             max_steps: None,
             outlier_fraction: 0.0,
+            sensor_offset: Pose2::default(),
         }
     }
 }
@@ -79,6 +82,7 @@ impl BaileyParams {
                 sigma_r: self.sigma_r,
                 sigma_b: self.sigma_b,
             }),
+            sensor_offset: self.sensor_offset,
             id: id.to_string(),
             ..EstimatorContext::new(
                 Pose2::default(),
@@ -213,7 +217,11 @@ pub fn simulate(p: &BaileyParams, waypoints: &[Point2], landmarks: &[Point2], se
         let landmarks_obs = (step + 1).is_multiple_of(p.obs_every).then(|| {
             let mut obs = LandmarkObservations::default();
             for (id, m) in landmarks.iter().enumerate() {
-                let z = range_bearing::observe(&x, m);
+                let z = if p.sensor_offset == Pose2::default() {
+                    range_bearing::observe(&x, m)
+                } else {
+                    range_bearing::observe_mounted(&x, &p.sensor_offset, m)
+                };
                 if z.range >= p.max_range {
                     continue;
                 }
