@@ -263,7 +263,7 @@ mod tests {
             lower: 2.0,
             upper: 4.2,
             mean: Some(1e40),
-            median: Some(3.14159),
+            median: Some(3.25),
             inside: 0.875,
             above: 0.125,
             below: 0.0,
@@ -293,7 +293,7 @@ mod tests {
             "{t}"
         );
         assert!(lines[2].contains("30.0/1.5/0.0"), "{t}");
-        assert!(lines[2].contains("3.14 (88%)"), "{t}");
+        assert!(lines[2].contains("3.25 (88%)"), "{t}");
         let cells: Vec<&str> = lines[3].split_whitespace().collect();
         assert_eq!(
             cells,
