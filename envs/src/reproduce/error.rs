@@ -35,8 +35,8 @@ pub enum ReproduceError {
     Run {
         /// The protocol's label for the run.
         label: String,
-        /// The runner's error.
-        source: RunError,
+        /// The runner's error (boxed: it is large).
+        source: Box<RunError>,
     },
     /// The optimiser benchmark (P4) failed.
     #[error("optimiser benchmark: {0}")]

@@ -98,7 +98,10 @@ const TABLE2: [(&str, f64, f64); 6] = [
 
 /// P3 Table 4 (S vs S and C vs C rows): error mean, sd and #Cm for PF-100, PF-300, PSO-80 φ0 =
 /// 0.005, PSO-80 φ0 = 1.
-const TABLE4: [(&str, [(f64, f64, f64); 4]); 3] = [
+/// One row of P3 Table 4: the pairing and `(error, sd, #Cm)` of the four methods.
+type Table4Row = (&'static str, [(f64, f64, f64); 4]);
+
+const TABLE4: [Table4Row; 3] = [
     (
         "S vs S",
         [
@@ -153,9 +156,13 @@ fn condition_b(f: &mut ScenarioFile) {
 }
 
 fn kidnap_time(s: &Scenario) -> Option<f64> {
-    s.file().events.iter().find_map(|e| match e {
-        EventConfig::Kidnap { t, .. } => Some(*t),
-    })
+    s.file()
+        .events
+        .iter()
+        .map(|e| match e {
+            EventConfig::Kidnap { t, .. } => *t,
+        })
+        .next()
 }
 
 /// Runs the P3 protocol.

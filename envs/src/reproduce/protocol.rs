@@ -93,7 +93,7 @@ impl<'a> Protocol<'a> {
         let start = Instant::now();
         let result = run_scenario(&prepared, options).map_err(|source| ReproduceError::Run {
             label: label.to_owned(),
-            source,
+            source: Box::new(source),
         })?;
         let wall_s = start.elapsed().as_secs_f64();
         let summary = result.summary();
