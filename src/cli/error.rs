@@ -1,6 +1,7 @@
 //! [`CliError`]: every way a command can fail, each displayed as one line.
 
 use swarmslam_envs::output::OutputError;
+use swarmslam_envs::reproduce::ReproduceError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
 use thiserror::Error;
@@ -17,9 +18,15 @@ pub enum CliError {
     /// The outputs could not be written.
     #[error("{0}")]
     Output(#[from] OutputError),
+    /// `swarmslam reproduce` failed.
+    #[error("{0}")]
+    Reproduce(#[from] ReproduceError),
     /// `swarmslam optimize` failed (its one-line message).
     #[error("{0}")]
     Optimize(String),
+    /// `swarmslam view` failed (its one-line message).
+    #[error("{0}")]
+    View(String),
     /// Standard output could not be written.
     #[error("cannot write to standard output: {0}")]
     Stdout(std::io::Error),

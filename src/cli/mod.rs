@@ -3,9 +3,11 @@
 mod error;
 mod list;
 mod optimize;
+mod reproduce;
 mod run;
 mod table;
 mod validate;
+mod view;
 
 pub use error::CliError;
 
@@ -40,6 +42,10 @@ enum Command {
     List,
     /// Compare swarm optimisers on a benchmark function (P4, ALGORITHMS.md §2.14).
     Optimize(optimize::OptimizeArgs),
+    /// Open the interactive inspector on a scenario (one trial, step by step).
+    View(view::ViewArgs),
+    /// Run the source papers' protocols (p0 … p4, or all) and write REPORT.md.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 /// Parses the command line, runs the command, and maps every error to `error: …` and exit code 2.
@@ -54,6 +60,8 @@ pub fn main() -> ExitCode {
         Some(Command::Validate { scenario }) => validate::validate(&scenario),
         Some(Command::List) => list::list(),
         Some(Command::Optimize(args)) => optimize::run(args).map_err(CliError::Optimize),
+        Some(Command::View(args)) => view::view(args),
+        Some(Command::Reproduce(args)) => reproduce::run(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
