@@ -22,6 +22,28 @@ fi
 
 # Benchmarks are type-checked by clippy --all-targets above; run them with `cargo bench`.
 
+step "Inspector: swarmslam view --screenshot under Xvfb (the PNG must not be blank)"
+# The window needs an X server and OpenGL: Xvfb and Mesa's software GL, installed if missing.
+if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v Xvfb >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null
+    apt-get install -y -qq xvfb xauth libgl1-mesa-dri libegl1 libgl1 libx11-6 libxcursor1 \
+      libxrandr2 libxi6 libxkbcommon-x11-0 >/dev/null
+  else
+    echo "xvfb-run is missing and cannot be installed (not root / no apt-get)" >&2
+    exit 1
+  fi
+fi
+cargo build --locked --quiet -p swarmslam --bin swarmslam
+view_bin="${CARGO_TARGET_DIR:-$root/target}/debug/swarmslam"
+shot_dir=$(mktemp -d)
+LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1600x1000x24" \
+  "$view_bin" view inspector/tests/fixtures/small.toml --screenshot "$shot_dir/view.png" \
+  --frames 40 --speed 20 --size 1280x800
+python3 scripts/check_png.py "$shot_dir/view.png"
+rm -rf "$shot_dir"
+
 if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/null; then
   step "Python: venv, package, pytest"
   python3 -m venv "$root/.venv"

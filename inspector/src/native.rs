@@ -39,6 +39,10 @@ impl eframe::App for NativeApp {
         let Some((path, frames)) = &self.screenshot else {
             return;
         };
+        if self.result.lock().is_ok_and(|r| r.is_some()) {
+            // Done; the window is closing.
+            return;
+        }
         let ctx = ui.ctx().clone();
         self.frames += 1;
         if self.frames == *frames {
