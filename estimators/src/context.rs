@@ -1,5 +1,6 @@
 //! What an estimator is told about the robot and its sensors when it is built.
 
+use crate::EstimatorError;
 use crate::localisation::ReferenceDb;
 use std::sync::Arc;
 use swarmslam_core::{MotionModel, Pose2, Real, ScanLayout};
@@ -81,6 +82,20 @@ impl EstimatorContext {
             reference_db: None,
             trial_seed,
             id: String::new(),
+        }
+    }
+
+    /// For estimators without a sensor-mount model: `Ok` if `sensor_offset` is zero, else
+    /// [`EstimatorError::UnsupportedSensorOffset`] naming `kind`.
+    pub fn require_zero_sensor_offset(&self, kind: &str) -> Result<(), EstimatorError> {
+        let l = self.sensor_offset;
+        if l.x == 0.0 && l.y == 0.0 && l.theta == 0.0 {
+            Ok(())
+        } else {
+            Err(EstimatorError::UnsupportedSensorOffset {
+                estimator: self.id.clone(),
+                kind: kind.to_string(),
+            })
         }
     }
 }

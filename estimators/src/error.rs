@@ -23,4 +23,13 @@ pub enum EstimatorError {
         /// Sensor section name, e.g. `sensors.landmarks`.
         sensor: String,
     },
+    /// The estimator has no model of a sensor mount (`sensors.offset`, ALGORITHMS.md §1.1) and
+    /// refuses a non-zero one rather than run silently biased.
+    #[error("estimator `{estimator}`: sensor offset is not supported by {kind}")]
+    UnsupportedSensorOffset {
+        /// Estimator id.
+        estimator: String,
+        /// Estimator kind, e.g. `mcl`.
+        kind: String,
+    },
 }

@@ -121,3 +121,40 @@ fn swarm_fitness_peaks_at_the_true_pose_only_with_the_mount() {
         assert!(f(&pose, &SensorMount::ZERO, cov) < best - 10.0, "{cov:?}");
     }
 }
+
+#[test]
+fn scan_matchers_refuse_a_sensor_offset_instead_of_running_biased() {
+    use swarmslam_core::MotionModel;
+    use swarmslam_estimators::{EstimatorContext, EstimatorError};
+    for kind in ["mcl", "dpso_tracker", "grid_scanmatch_slam"] {
+        let cfg: EstimatorConfig = toml::from_str(&format!("kind = \"{kind}\"")).unwrap();
+        let mut ctx = EstimatorContext::new(Pose2::default(), MotionModel::Unicycle, 0.1, 1);
+        ctx.id = kind.to_string();
+        // Zero offset: the build gets past the offset check (and fails on the missing sensor).
+        let err = cfg.build(&ctx).err().expect("no lidar");
+        assert!(
+            matches!(err, EstimatorError::MissingSensor { .. }),
+            "{kind}: {err}"
+        );
+        for offset in [
+            Pose2::new(0.1, 0.0, 0.0),
+            Pose2::new(0.0, -0.2, 0.0),
+            Pose2::new(0.0, 0.0, 0.05),
+        ] {
+            ctx.sensor_offset = offset;
+            let err = cfg.build(&ctx).err().expect("offset refused");
+            assert_eq!(
+                err,
+                EstimatorError::UnsupportedSensorOffset {
+                    estimator: kind.to_string(),
+                    kind: kind.to_string(),
+                }
+            );
+            assert!(
+                err.to_string()
+                    .contains(&format!("sensor offset is not supported by {kind}")),
+                "{err}"
+            );
+        }
+    }
+}

@@ -1,5 +1,8 @@
 //! Grid-based scan-matching SLAM without odometry (`grid_scanmatch_slam`, ALGORITHMS.md §2.15,
 //! P4, D26).
+//!
+//! Sensor mount: not modelled; a non-zero `sensors.offset` is refused at build time
+//! ([`crate::EstimatorError::UnsupportedSensorOffset`]) rather than run biased.
 
 use super::{OccupancyGrid, ScanFitness};
 use crate::optim::{AnyOptimiser, Bounds, FaConfig, Optimiser, OptimiserConfig, PsoConfig, Start};
@@ -173,12 +176,15 @@ impl GridScanMatchSlam {
     /// Builds the estimator.
     ///
     /// # Errors
-    /// Invalid parameters, or [`EstimatorError::MissingSensor`] without a lidar.
+    /// Invalid parameters, [`EstimatorError::MissingSensor`] without a lidar, or
+    /// [`EstimatorError::UnsupportedSensorOffset`] for a non-zero `sensors.offset` (scan points
+    /// are projected from the robot pose: a mounted lidar would bias the map and the matching).
     pub fn new(
         config: &GridScanMatchConfig,
         ctx: &EstimatorContext,
     ) -> Result<Self, EstimatorError> {
         config.validate()?;
+        ctx.require_zero_sensor_offset("grid_scanmatch_slam")?;
         let layout = ctx
             .lidar_layout
             .as_ref()

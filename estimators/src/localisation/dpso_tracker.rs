@@ -1,6 +1,9 @@
 //! The dynamic PSO location tracker (`dpso_tracker`, ALGORITHMS.md §2.12.3, D23): one PSO
 //! iteration per scan with random-perturbation velocities, quantum individuals, self-adaptive
 //! `v0` and a recovery / restore state machine.
+//!
+//! Sensor mount: not modelled; a non-zero `sensors.offset` is refused at build time
+//! ([`crate::EstimatorError::UnsupportedSensorOffset`]) rather than run biased.
 
 use super::mcl::require_db;
 use super::{DpsoConfig, ReferenceDb, SimilarityCache};
@@ -63,9 +66,12 @@ impl DpsoTracker {
     /// `v_{i,d} ~ U(−v0 δ_d, v0 δ_d)`.
     ///
     /// # Errors
-    /// Invalid parameters, or [`EstimatorError::MissingSensor`] without a lidar or a database.
+    /// Invalid parameters, [`EstimatorError::MissingSensor`] without a lidar or a database, or
+    /// [`EstimatorError::UnsupportedSensorOffset`] for a non-zero `sensors.offset` (the
+    /// reference-scan matching has no mount model: a mounted lidar would bias it).
     pub fn new(config: &DpsoConfig, ctx: &EstimatorContext) -> Result<Self, EstimatorError> {
         config.validate()?;
+        ctx.require_zero_sensor_offset("dpso_tracker")?;
         let db = require_db(ctx)?;
         let mut rng = stream_rng(ctx.trial_seed, &ctx.id);
         let (lo, hi, delta) = (db.search_lo(), db.search_hi(), db.axis_ranges());

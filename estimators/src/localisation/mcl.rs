@@ -1,5 +1,8 @@
 //! Monte Carlo localisation (`mcl`, ALGORITHMS.md §2.11, D22): a particle filter against the
 //! reference-scan database, weighted with the same fitness and similarity cache as the PSO.
+//!
+//! Sensor mount: not modelled; a non-zero `sensors.offset` is refused at build time
+//! ([`crate::EstimatorError::UnsupportedSensorOffset`]) rather than run biased.
 
 use super::{ReferenceDb, SimilarityCache};
 use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
@@ -170,9 +173,12 @@ impl Mcl {
     /// Builds the filter: particles uniform over X, headings uniform in [−π, π).
     ///
     /// # Errors
-    /// Invalid parameters, or [`EstimatorError::MissingSensor`] without a lidar or a database.
+    /// Invalid parameters, [`EstimatorError::MissingSensor`] without a lidar or a database, or
+    /// [`EstimatorError::UnsupportedSensorOffset`] for a non-zero `sensors.offset` (the
+    /// reference-scan matching has no mount model: a mounted lidar would bias it).
     pub fn new(config: &MclConfig, ctx: &EstimatorContext) -> Result<Self, EstimatorError> {
         config.validate()?;
+        ctx.require_zero_sensor_offset("mcl")?;
         let db = require_db(ctx)?;
         let mut rng = stream_rng(ctx.trial_seed, &ctx.id);
         let n = config.n_particles;

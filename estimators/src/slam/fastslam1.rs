@@ -5,6 +5,11 @@
 //! `u_i ~ N(u, Q_e)` (Bailey's `SWITCH_PREDICT_NOISE = 1`), and at an observation step its weight
 //! gains `log N(ν; 0, S)` for every associated observation (from the prior landmark, §1.8) and
 //! `log p0` for every new landmark in `ml` mode.
+//!
+//! Sensor mount: observations are modelled as `h(x ⊕ l, m)` with `l =
+//! EstimatorContext::sensor_offset` (ALGORITHMS.md §1.1, §1.4; [`super::SensorMount`]) in
+//! association, weights, landmark updates, initialisation and pruning; a zero offset is the plain
+//! model, bit for bit.
 
 use super::config::FastSlamConfig;
 use super::fastslam_core::{FastSlamCore, Particle, Scan, Scratch, Variant, apply_observations};

@@ -14,6 +14,10 @@
 //! Decision: the pose covariance of step 2 is updated in Joseph form
 //! `P ← (I − K H_x) P (I − K H_x)ᵀ + K S_f Kᵀ` (algebraically equal to `(I − K H_x) P`, but it
 //! stays symmetric positive semi-definite under rounding).
+//!
+//! Sensor mount: `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset` ([`super::SensorMount`]);
+//! the proposal's `H_x` includes the mount's lever arm. A zero offset is the plain model, bit for
+//! bit.
 
 use super::association::Association;
 use super::config::{FastSlamConfig, JointWeight};

@@ -1,5 +1,8 @@
 //! [`SwarmFastSlam`]: the estimator behind `pso_fastslam`, `woa_fastslam`, `scso_fastslam` and
 //! `iscso_fastslam` (ALGORITHMS.md §2.7–§2.9).
+//!
+//! Sensor mount: the FastSLAM core and the swarm fitness both use `h(x ⊕ l, m)` with
+//! `l = EstimatorContext::sensor_offset` ([`crate::slam::SensorMount`]).
 
 use super::config::{SwarmBase, SwarmFastSlamConfig, SwarmVariant};
 use super::refiner::{SwarmRefiner, SwarmStepReport};
