@@ -46,6 +46,16 @@ fn cast(x: &Pose2, a: f64) -> f64 {
 
 /// Runs the estimator; returns it, the truth and the largest position error of the run.
 fn run(init: &str, seed: u64) -> (Box<dyn Estimator>, Vec<Pose2>, f64) {
+    run_mounted(init, seed, Pose2::default(), Pose2::default())
+}
+
+/// [`run`] with the lidar mounted at `mount` on the vehicle, and the estimator told `told`.
+fn run_mounted(
+    init: &str,
+    seed: u64,
+    mount: Pose2,
+    told: Pose2,
+) -> (Box<dyn Estimator>, Vec<Pose2>, f64) {
     let l = Arc::new(layout());
     let (sv, sw) = (0.02, 0.02);
     let ctx = EstimatorContext {
@@ -55,6 +65,7 @@ fn run(init: &str, seed: u64) -> (Box<dyn Estimator>, Vec<Pose2>, f64) {
             ..Default::default()
         },
         lidar_layout: Some(l.clone()),
+        sensor_offset: told,
         id: "simple_fastslam".into(),
         ..EstimatorContext::new(Pose2::default(), MotionModel::Unicycle, 0.1, seed)
     };
@@ -70,10 +81,15 @@ fn run(init: &str, seed: u64) -> (Box<dyn Estimator>, Vec<Pose2>, f64) {
         x = MotionModel::Unicycle.predict(&x, &u, 0.1);
         let e1: f64 = rng.sample(StandardNormal);
         let e2: f64 = rng.sample(StandardNormal);
+        let sensor = if mount == Pose2::default() {
+            x
+        } else {
+            x.compose(&mount)
+        };
         let lidar = step.is_multiple_of(2).then(|| {
             let ranges = (0..l.beams)
                 .map(|j| {
-                    let r = cast(&x, x.theta + l.angle(j));
+                    let r = cast(&sensor, sensor.theta + l.angle(j));
                     let n: f64 = rng.sample(StandardNormal);
                     if r < l.range_max {
                         r + 0.005 * n
@@ -175,4 +191,28 @@ fn simple_fastslam_needs_a_lidar_and_checks_its_keys() {
     assert!(
         toml::from_str::<EstimatorConfig>("kind = \"simple_fastslam\"\nda = \"known\"").is_err()
     );
+}
+
+/// A lidar mounted off the vehicle origin (ALGORITHMS.md §1.1): told the mount, the map is as good
+/// as with a centred lidar; told a zero mount, the objects are mapped metres off (the wiring of
+/// `sensor_offset` into the landmark model matters).
+#[test]
+fn simple_fastslam_composes_the_lidar_mount() {
+    let mount = Pose2::new(0.3, 0.2, 0.4);
+    let (est, _, worst) = run_mounted("exact", 3, mount, mount);
+    assert!(worst < 0.5, "largest position error {worst} m");
+    let tol = 0.045 + 0.15 + worst;
+    let lms = est.landmarks();
+    assert_eq!(lms.len(), OBJECTS.len(), "{lms:?}");
+    for l in &lms {
+        let e = nearest(Point2::new(l.mean.x, l.mean.y));
+        assert!(e < tol, "landmark at {:?}: {e} m off", l.mean);
+    }
+    let (est, _, _) = run_mounted("exact", 3, mount, Pose2::default());
+    let off = est
+        .landmarks()
+        .iter()
+        .map(|l| nearest(Point2::new(l.mean.x, l.mean.y)))
+        .fold(0.0, f64::max);
+    assert!(off > 1.0, "zero mount: worst landmark only {off} m off");
 }

@@ -1,6 +1,10 @@
 //! `simple_fastslam` (ALGORITHMS.md §2.10, P2; Montemerlo 2003): a preset of FastSLAM 1.0 with
 //! maximum-likelihood association, resampling at every update and a `uniform_box` start, fed by
 //! the point landmarks extracted from each lidar scan (§1.5.2).
+//!
+//! Sensor mount: the extracted `(r, b)` are in the lidar frame, so the FastSLAM core models them
+//! as `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset` ([`crate::slam::SensorMount`]),
+//! exactly like a mounted landmark detector; a zero offset is the plain model.
 
 use super::scan_landmarks::{ScanLandmarkConfig, ScanLandmarkExtractor};
 use crate::particle::Resampler;
