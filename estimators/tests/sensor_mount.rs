@@ -158,3 +158,42 @@ fn scan_matchers_refuse_a_sensor_offset_instead_of_running_biased() {
         }
     }
 }
+
+/// With Bailey's noise (§3.1) the mount decides whether the filters track at all. Told the mount,
+/// each filter is within 1 m (path and map) of its own accuracy on the same run with a centred
+/// sensor (measured: 0.20–1.65 m centred, 0.56–2.02 m mounted); told a zero mount, the wrong
+/// model drags the path off by tens of metres (measured 22–171 m).
+#[test]
+fn noisy_mounted_run_is_tracked_only_with_the_mount() {
+    let truth = BaileyParams {
+        loops: 1,
+        max_steps: Some(2400),
+        sensor_offset: MOUNT,
+        ..Default::default()
+    };
+    let run = simulate(&truth, &bailey_waypoints(), &bailey_landmarks(), 7);
+    let centred = BaileyParams {
+        sensor_offset: Pose2::default(),
+        ..truth
+    };
+    let centred_run = simulate(&centred, &bailey_waypoints(), &bailey_landmarks(), 7);
+    for src in [
+        "kind = \"fastslam1\"\nparticles = 20",
+        "kind = \"fastslam2\"\nparticles = 10",
+        "kind = \"ekf_slam\"",
+        "kind = \"pso_fastslam\"\nfilter = { particles = 10 }",
+    ] {
+        let (poses, lms) = run_filter(src, &centred, &centred_run);
+        let (path0, map0) = errors(&centred_run, &poses, &lms);
+        let (poses, lms) = run_filter(src, &truth, &run);
+        let (path, map) = errors(&run, &poses, &lms);
+        assert!(
+            path < path0 + 1.0 && map < map0 + 1.0,
+            "{src}: path {path} m, map {map} m (centred sensor: {path0} m, {map0} m)"
+        );
+        // The same mounted run, but the filter is told a zero mount.
+        let (poses, lms) = run_filter(src, &centred, &run);
+        let (path, _) = errors(&run, &poses, &lms);
+        assert!(path > 5.0, "{src}: zero mount path error only {path} m");
+    }
+}
