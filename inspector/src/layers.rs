@@ -100,7 +100,8 @@ mod tests {
     #[test]
     fn names_match_toggles() {
         let mut l = Layers::default();
-        assert!(!l.lidar && l.set("lidar", true) && l.lidar);
+        assert!(!l.lidar);
+        assert!(l.set("lidar", true) && l.lidar);
         assert!(l.set("world", false) && !l.world);
         assert!(l.set("landmarks", false) && !l.landmark_estimates);
         assert!(!l.set("nope", true));

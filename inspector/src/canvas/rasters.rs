@@ -92,7 +92,7 @@ fn methane_texture(ctx: &Context, session: &Session) -> Option<(TextureHandle, R
     let plume = layout.plume.as_ref()?;
     let (lo, hi) = layout.bounds;
     let (w, h) = (hi.x - lo.x, hi.y - lo.y);
-    if !(w > 0.0 && h > 0.0) {
+    if !(w.is_finite() && h.is_finite()) || w <= 0.0 || h <= 0.0 {
         return None;
     }
     let cell = w.max(h) / HEATMAP_CELLS as f64;
@@ -106,7 +106,7 @@ fn methane_texture(ctx: &Context, session: &Session) -> Option<(TextureHandle, R
         }
     }
     let max = values.iter().copied().fold(0.0, f64::max);
-    if !(max > 0.0) {
+    if max <= 0.0 {
         return None;
     }
     let scale = (1.0 + max).ln();

@@ -33,8 +33,8 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
             "Play"
         };
         if ui.button(play_label).clicked() {
-            app.playback.playing =
-                !app.playback.playing && !(session.is_live() && session.is_finished());
+            let at_end = session.is_live() && session.is_finished();
+            app.playback.playing = !(app.playback.playing || at_end);
         }
         if ui.button("Step back").clicked() {
             app.playback.playing = false;

@@ -3,10 +3,10 @@
 
 mod grid_history;
 mod playback;
-mod session;
 mod snapshot;
+mod trial_session;
 
 pub use grid_history::GridHistory;
 pub use playback::{MAX_SPEED, MIN_SPEED, Playback};
-pub use session::{HEAVY_HISTORY_STEPS, Session};
 pub use snapshot::{EstimatorFrame, Snapshot};
+pub use trial_session::{HEAVY_HISTORY_STEPS, Session};

@@ -32,7 +32,8 @@ impl Playback {
     /// The number of control steps (of `dt` seconds) due after `frame_dt` wall-clock seconds; 0
     /// when paused. Non-finite or negative inputs count as no time.
     pub fn steps_due(&mut self, frame_dt: f64, dt: f64) -> usize {
-        if !self.playing || !(dt > 0.0) || !(frame_dt > 0.0) {
+        let usable = |v: f64| v.is_finite() && v > 0.0;
+        if !self.playing || !usable(dt) || !usable(frame_dt) {
             self.carry = 0.0;
             return 0;
         }
