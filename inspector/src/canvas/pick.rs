@@ -33,7 +33,7 @@ pub enum Selection {
 }
 
 impl Selection {
-    /// The closest thing to screen position `at` within [`PICK_RADIUS`]; ties go to the robot,
+    /// The closest thing to screen position `at` within `PICK_RADIUS` (10 screen points); ties go to the robot,
     /// then true landmarks, estimated landmarks, particles. `visible(i)`: estimator i is drawn.
     pub fn pick(
         session: &Session,
