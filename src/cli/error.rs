@@ -27,9 +27,6 @@ pub enum CliError {
     /// `swarmslam view` failed (its one-line message).
     #[error("{0}")]
     View(String),
-    /// `swarmslam view` failed (its one-line message).
-    #[error("{0}")]
-    View(String),
     /// Standard output could not be written.
     #[error("cannot write to standard output: {0}")]
     Stdout(std::io::Error),

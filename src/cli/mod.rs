@@ -8,7 +8,6 @@ mod run;
 mod table;
 mod validate;
 mod view;
-mod view;
 
 pub use error::CliError;
 
@@ -45,8 +44,6 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Open the interactive inspector on a scenario (one trial, step by step).
     View(view::ViewArgs),
-    /// Open the interactive inspector on a scenario (one trial, step by step).
-    View(view::ViewArgs),
     /// Run the source papers' protocols (p0 … p4, or all) and write REPORT.md.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -63,7 +60,6 @@ pub fn main() -> ExitCode {
         Some(Command::Validate { scenario }) => validate::validate(&scenario),
         Some(Command::List) => list::list(),
         Some(Command::Optimize(args)) => optimize::run(args).map_err(CliError::Optimize),
-        Some(Command::View(args)) => view::view(args),
         Some(Command::View(args)) => view::view(args),
         Some(Command::Reproduce(args)) => reproduce::run(&args),
     };
