@@ -81,19 +81,20 @@ fn context(seed: u64) -> EstimatorContext {
     }
 }
 
-fn run(toml_cfg: &str, seed: u64, scans: usize) -> (Vec<Pose2>, Vec<f64>, u64) {
+/// Runs the case; returns the poses, position errors and each step's evaluation count.
+fn run(toml_cfg: &str, seed: u64, scans: usize) -> (Vec<Pose2>, Vec<f64>, Vec<u64>) {
     let cfg: EstimatorConfig = toml::from_str(toml_cfg).unwrap();
     let mut est = cfg.build(&context(seed)).unwrap();
     let (frames, truth) = case_t(0.02, scans);
     let mut poses = Vec::new();
     let mut err = Vec::new();
-    let mut evals = 0;
+    let mut evals = Vec::new();
     for (f, t) in frames.iter().zip(&truth) {
         est.step(f);
         let p = est.pose().pose;
         err.push((p.x - t.x).hypot(p.y - t.y));
         poses.push(p);
-        evals = evals.max(est.diagnostics().evaluations);
+        evals.push(est.diagnostics().evaluations);
     }
     (poses, err, evals)
 }
@@ -114,8 +115,9 @@ fn pso_recovers_the_translation_within_a_few_centimetres() {
         "{last:?}"
     );
     assert!(last.theta.abs() < 0.02, "heading {}", last.theta);
-    // 30 agents × (1 start + 60 iterations).
-    assert_eq!(evals, 30 * 61);
+    // Every scan that is matched costs 30 agents × (1 start + 60 iterations); the first scan
+    // only builds the map.
+    assert!(evals[1..].iter().all(|&e| e == 30 * 61), "{evals:?}");
 }
 
 #[test]

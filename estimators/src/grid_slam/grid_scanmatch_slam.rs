@@ -249,7 +249,6 @@ impl GridScanMatchSlam {
             pose: fitness_pose,
             beams: &self.beams,
         };
-        let before = self.optimiser.population().evaluations();
         let start = if self.config.seed_zero {
             let b = self.optimiser.population().bounds().clone();
             for (i, x) in self.start.chunks_exact_mut(3).enumerate() {
@@ -272,8 +271,8 @@ impl GridScanMatchSlam {
             ok = self.optimiser.iterate(&mut f, &mut self.rng).is_ok();
         }
         let pop = self.optimiser.population();
-        let after = pop.evaluations();
-        self.diagnostics.evaluations = after.saturating_sub(before);
+        // The population counts evaluations since its last `start`, i.e. this scan's match.
+        self.diagnostics.evaluations = pop.evaluations();
         if !ok {
             // Internal: the optimiser was validated at build time; keep the pose unchanged.
             return;
