@@ -28,7 +28,7 @@ const BUILT_IN_SCENARIOS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios
 pub struct ReproduceArgs {
     /// The paper: p0, p1, p2, p3, p4, or all.
     pub paper: String,
-    /// Output folder: REPORT.md, <paper>/summary.json and each run's outputs.
+    /// Output folder: `REPORT.md`, `<paper>/summary.json` and each run's outputs.
     #[arg(long, value_name = "DIR", default_value = "runs/reproduce")]
     pub out: PathBuf,
     /// Trials instead of the protocols' counts, for a quick run: N for every paper, or a comma

@@ -33,7 +33,7 @@ pub struct EstimatorSummary {
     /// Wrapped heading RMSE over the evaluation steps, degrees.
     pub heading_rmse_deg: MetricSummary,
     /// RMSE of the final map over the matched pairs, metres (by id, or by the gated Hungarian
-    /// assignment for maps without ids: [`association_for`]); present when the estimator returned
+    /// assignment for maps without ids: [`association_for`](swarmslam_estimators::metrics::association_for)); present when the estimator returned
     /// landmarks in some trial, `null` for a trial where nothing matched.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landmark_rmse_m: Option<MetricSummary>,
