@@ -26,28 +26,26 @@ def without_timing(summary):
 
 
 def assert_same(a, b):
-    """Equal summaries: exact floats, NaN == NaN in per-trial arrays."""
-    a, b = without_timing(a), without_timing(b)
-    assert a.keys() == b.keys()
-    for key in a:
-        if key == "estimators":
-            assert a[key].keys() == b[key].keys()
-            for est in a[key]:
-                assert a[key][est].keys() == b[key][est].keys()
-                for metric, fields in a[key][est].items():
-                    other = b[key][est][metric]
-                    assert fields.keys() == other.keys()
-                    for f, v in fields.items():
-                        if isinstance(v, np.ndarray):
-                            np.testing.assert_array_equal(v, other[f], err_msg=f"{est}.{metric}")
-                        else:
-                            assert v == other[f] or (v is None and other[f] is None), (
-                                est,
-                                metric,
-                                f,
-                            )
-        else:
-            assert a[key] == b[key]
+    """Equal summaries: exact floats, NaN == NaN, arrays element-wise, nested tables recursively."""
+    assert_same_node(without_timing(a), without_timing(b), "summary")
+
+
+def assert_same_node(a, b, path):
+    """Recursive equality of two summary nodes (dicts, lists, arrays, numbers), NaN equal to NaN."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), path
+        for key in a:
+            assert_same_node(a[key], b[key], f"{path}.{key}")
+    elif isinstance(a, np.ndarray):
+        np.testing.assert_array_equal(a, b, err_msg=path)
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same_node(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float) and np.isnan(a) and np.isnan(b):
+        pass
+    else:
+        assert a == b, (path, a, b)
 
 
 def test_summary_structure(small_field):
