@@ -51,9 +51,9 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   . "$root/.venv/bin/activate"
   python -m pip install --quiet --upgrade pip
   python -m pip install --quiet -r python/requirements-test.txt
-  # The release CLI, for the test comparing swarmslam.run_scenario with `swarmslam run`.
-  cargo build --release --locked --quiet -p swarmslam --bin swarmslam
-  export SWARMSLAM_BIN="${CARGO_TARGET_DIR:-$root/target}/release/swarmslam"
+  # The CLI, for the test comparing swarmslam.run_scenario with `swarmslam run`: the debug build the
+  # inspector step made (same results bit for bit; a second, release build of the CLI would cost minutes).
+  export SWARMSLAM_BIN="$view_bin"
   (cd python && maturin develop --release --locked --quiet)
   python -m pytest -q python/tests
 fi
