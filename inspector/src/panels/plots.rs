@@ -3,6 +3,7 @@
 
 use crate::app::InspectorApp;
 use crate::palette;
+use crate::session::Snapshot;
 use egui::Ui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
@@ -20,58 +21,76 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
     let ids = session.estimator_ids();
     let height = ui.available_height().max(80.0);
     let width = ui.available_width() / 2.0 - 8.0;
+    let shown: Vec<bool> = (0..ids.len())
+        .map(|i| app.layers.shows_estimator(i))
+        .collect();
+    let frame = TimePlot {
+        ids,
+        shown: &shown,
+        history,
+        every,
+        t_now,
+        width,
+        height,
+    };
     ui.horizontal(|ui| {
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            ui.label("position error, m");
-            Plot::new("position_error")
-                .height(height - 20.0)
-                .legend(Legend::default())
-                .x_axis_label("t, s")
-                .show(ui, |p| {
-                    for (i, id) in ids.iter().enumerate() {
-                        if !app.layers.shows_estimator(i) {
-                            continue;
-                        }
-                        let pts: Vec<[f64; 2]> = history
-                            .iter()
-                            .step_by(every)
-                            .map(|s| [s.t, s.estimators[i].position_error(&s.truth)])
-                            .collect();
-                        p.line(
-                            Line::new(id.clone(), PlotPoints::from(pts))
-                                .color(palette::estimator(i)),
-                        );
-                    }
-                    p.vline(VLine::new("now", t_now));
-                });
+        frame.show(ui, "position_error", "position error, m", |s, i| {
+            Some(s.estimators[i].position_error(&s.truth))
         });
+        frame.show(ui, "neff", "effective sample size Neff", |s, i| {
+            s.estimators[i].diagnostics.neff
+        });
+    });
+}
+
+/// What both time plots share: the series to draw, the decimation and the cursor.
+struct TimePlot<'a> {
+    ids: &'a [String],
+    shown: &'a [bool],
+    history: &'a [Snapshot],
+    every: usize,
+    t_now: f64,
+    width: f32,
+    height: f32,
+}
+
+impl TimePlot<'_> {
+    /// One plot over time of `value(step, estimator)` for each shown estimator (steps where it is
+    /// `None` are skipped; an estimator with no value at all gets no line), with the cursor's time.
+    fn show(
+        &self,
+        ui: &mut Ui,
+        id: &str,
+        label: &str,
+        value: impl Fn(&Snapshot, usize) -> Option<f64>,
+    ) {
         ui.vertical(|ui| {
-            ui.set_width(width);
-            ui.label("effective sample size Neff");
-            Plot::new("neff")
-                .height(height - 20.0)
+            ui.set_width(self.width);
+            ui.label(label);
+            Plot::new(id)
+                .height(self.height - 20.0)
                 .legend(Legend::default())
                 .x_axis_label("t, s")
                 .show(ui, |p| {
-                    for (i, id) in ids.iter().enumerate() {
-                        if !app.layers.shows_estimator(i) {
+                    for (i, name) in self.ids.iter().enumerate() {
+                        if !self.shown[i] {
                             continue;
                         }
-                        let pts: Vec<[f64; 2]> = history
+                        let pts: Vec<[f64; 2]> = self
+                            .history
                             .iter()
-                            .step_by(every)
-                            .filter_map(|s| s.estimators[i].diagnostics.neff.map(|n| [s.t, n]))
+                            .step_by(self.every)
+                            .filter_map(|s| value(s, i).map(|v| [s.t, v]))
                             .collect();
                         if !pts.is_empty() {
                             p.line(
-                                Line::new(id.clone(), PlotPoints::from(pts))
+                                Line::new(name.clone(), PlotPoints::from(pts))
                                     .color(palette::estimator(i)),
                             );
                         }
                     }
-                    p.vline(VLine::new("now", t_now));
+                    p.vline(VLine::new("now", self.t_now));
                 });
         });
-    });
+    }
 }
