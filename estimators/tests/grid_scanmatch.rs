@@ -142,15 +142,12 @@ fn objective_counts_beams_on_empty_cells() {
     grid.mark(1.5, 1.0, 0);
     grid.mark(1.0, 1.5, 0);
     assert_eq!(grid.occupied_count(), 2);
-    let beams = [
-        (0.5, 0.0),
-        (0.5, std::f64::consts::FRAC_PI_2),
-        (0.5, std::f64::consts::PI),
-    ];
+    let beams = [0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI]
+        .map(|phi| ScanFitness::beam_point(0.5, phi));
     let mut f = ScanFitness {
         grid: &grid,
         pose: [1.0, 1.0, 0.0],
-        beams: &beams,
+        points: &beams,
     };
     assert!((f.eval(&[0.0, 0.0, 0.0]) - 1.0 / 3.0).abs() < 1e-12);
     assert_eq!(f.eval(&[0.3, 0.3, 0.0]), 1.0);

@@ -164,7 +164,8 @@ pub struct GridScanMatchSlam {
     grid: OccupancyGrid,
     pose: Pose2,
     optimiser: AnyOptimiser,
-    beams: Vec<(f64, f64)>,
+    /// Valid beam endpoints of the current scan, robot frame (reused).
+    beams: Vec<[f64; 2]>,
     start: Vec<f64>,
     rng: SimRng,
     started: bool,
@@ -235,10 +236,11 @@ impl GridScanMatchSlam {
     }
 
     fn mark(&mut self) {
-        let (x, y, th) = (self.pose.x, self.pose.y, self.pose.theta);
-        for &(d, phi) in &self.beams {
-            let (s, c) = (th + phi).sin_cos();
-            self.grid.mark(x + d * c, y + d * s, self.config.dilate);
+        let (x, y) = (self.pose.x, self.pose.y);
+        let (s, c) = self.pose.theta.sin_cos();
+        for p in &self.beams {
+            let (px, py) = (x + c * p[0] - s * p[1], y + s * p[0] + c * p[1]);
+            self.grid.mark(px, py, self.config.dilate);
         }
     }
 
@@ -247,7 +249,7 @@ impl GridScanMatchSlam {
         let mut f = ScanFitness {
             grid: &self.grid,
             pose: fitness_pose,
-            beams: &self.beams,
+            points: &self.beams,
         };
         let start = if self.config.seed_zero {
             let b = self.optimiser.population().bounds().clone();
@@ -297,7 +299,8 @@ impl Estimator for GridScanMatchSlam {
         let (lo, hi) = (self.config.range_min, self.config.range_max);
         for (j, &d) in scan.ranges.iter().enumerate() {
             if d.is_finite() && (lo..=hi).contains(&d) {
-                self.beams.push((d, scan.layout.angle(j)));
+                self.beams
+                    .push(ScanFitness::beam_point(d, scan.layout.angle(j)));
             }
         }
         if self.started {

@@ -48,15 +48,19 @@ impl OccupancyGrid {
         &self.cells
     }
 
+    /// The cell holding `(x, y)`, if inside the grid. For a non-negative offset, truncation is
+    /// `floor` (and avoids a libm call on baseline x86-64); negative offsets are outside.
     #[inline]
     fn index(&self, x: f64, y: f64) -> Option<(usize, usize)> {
-        let i = ((x - self.origin[0]) * self.inv_cell).floor();
-        let j = ((y - self.origin[1]) * self.inv_cell).floor();
-        if i >= 0.0 && j >= 0.0 && (i as usize) < self.nx && (j as usize) < self.ny {
-            Some((i as usize, j as usize))
-        } else {
-            None
+        let u = (x - self.origin[0]) * self.inv_cell;
+        let v = (y - self.origin[1]) * self.inv_cell;
+        if u >= 0.0 && v >= 0.0 {
+            let (i, j) = (u as usize, v as usize);
+            if i < self.nx && j < self.ny {
+                return Some((i, j));
+            }
         }
+        None
     }
 
     /// `MAP` at the cell holding `(x, y)`; cells outside the grid are 0.
