@@ -6,7 +6,7 @@
 //! - `sim_step/<task>`: `Simulation::step` alone (the floor the env adds to);
 //! - `env_step/<task>`: `Env::step` + `Env::write_obs` (what one Python `step` costs in Rust);
 //! - `write_obs/pipeline_district`, `render_rgb_400/<task>`, `reset/<task>`;
-//! - `vec_env_step/pipeline_district_x16`: one batch step of 16 sub-envs on rayon's pool.
+//! - `vec_env_step/pipeline_district_x16`: one batch step of 16 sub-envs (caller + workers).
 //!
 //! Actions are seeded random, held for 20 steps (excursions that meet walls, as agents do).
 //! Run: `cargo bench -p swarmslam_envs --bench env_step`.

@@ -137,3 +137,41 @@ fn bad_batches_are_rejected_before_stepping() {
         .unwrap();
     assert!(venv.infos().iter().all(|i| i.steps == 1));
 }
+
+/// The batch a vector env of `workers + 1` threads produces over 80 steps (autoresets included).
+fn batch_trace(threads: usize) -> Vec<(Vec<f32>, Vec<f64>)> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    let n = 5;
+    let mut venv = pool
+        .install(|| VecEnv::new(TaskKind::PipelineDistrict, opts(), n))
+        .unwrap();
+    let flat = venv.obs_spec().flat_len();
+    let mut batch = vec![0.0f32; n * flat];
+    let (mut rew, mut term, mut trunc) = (vec![0.0; n], vec![false; n], vec![false; n]);
+    venv.reset(Some(7)).unwrap();
+    let mut rng = stream_rng(3, "test/threads");
+    (0..80)
+        .map(|_| {
+            let actions: Vec<[f64; 2]> = (0..n)
+                .map(|_| [rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0)])
+                .collect();
+            venv.step(&actions, &mut batch, &mut rew, &mut term, &mut trunc)
+                .unwrap();
+            (batch.clone(), rew.clone())
+        })
+        .collect()
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let one = batch_trace(1);
+    assert_eq!(one, batch_trace(2), "1 vs 2 threads");
+    assert_eq!(
+        one,
+        batch_trace(4),
+        "1 vs 4 threads (more workers than cores)"
+    );
+}

@@ -12,7 +12,7 @@
 //! | `EnvError::InvalidAction` | `InvalidAction` (a `ValueError`) |
 //! | `EnvError::NotReset` | `ResetNeeded` (a `gymnasium.error.ResetNeeded`) |
 //! | `EnvError::InvalidArgument`, `RunError::Option` | `InvalidArgument` (a `ValueError`) |
-//! | `RunError::ThreadPool` | `RunError` |
+//! | `RunError::ThreadPool`, `EnvError::Internal` | `RunError` |
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -119,6 +119,7 @@ pub fn env_err(py: Python<'_>, e: &EnvError) -> PyErr {
         EnvError::InvalidAction(_) => Kind::InvalidAction.err(py, e.to_string()),
         EnvError::NotReset => Kind::ResetNeeded.err(py, e.to_string()),
         EnvError::InvalidArgument(_) => Kind::InvalidArgument.err(py, e.to_string()),
+        EnvError::Internal(_) => Kind::Run.err(py, e.to_string()),
     }
 }
 

@@ -1,4 +1,4 @@
-//! `VecEnv`: `num_envs` native environments stepped in parallel (rayon) with the GIL released,
+//! `VecEnv`: `num_envs` native environments stepped in parallel with the GIL released,
 //! writing into batch arrays the caller preallocates (Gymnasium `NEXT_STEP` autoreset).
 
 use crate::errors::{env_err, value_err};
@@ -94,16 +94,16 @@ impl VecEnv {
             .detach(|| gym::VecEnv::new(kind, opts, num_envs))
             .map_err(|e| env_err(py, &e))?;
         let spec = envs.obs_spec();
-        let first = envs
-            .env(0)
+        let (action_meaning, dt) = envs
+            .with_env(0, |e| (e.action_meaning(), e.dt()))
             .ok_or_else(|| value_err("num_envs must be at least 1"))?;
         Ok(VecEnv {
             task: kind.name(),
             num_envs: envs.num_envs(),
             flat_len: spec.flat_len(),
             fields: spec.fields().iter().map(ObsField::from).collect(),
-            action_meaning: first.action_meaning(),
-            dt: first.dt(),
+            action_meaning,
+            dt,
             actions: vec![[0.0; 2]; envs.num_envs()],
             frame: Vec::new(),
             inner: Mutex::new(envs),
@@ -208,13 +208,15 @@ impl VecEnv {
     fn render<'py>(&mut self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyAny>> {
         let n = self.num_envs;
         let mut frame = std::mem::take(&mut self.frame);
-        let Some(env) = self.envs().env(index) else {
+        let Some((h, w)) = self
+            .envs()
+            .with_env(index, |env| env.render_rgb(&mut frame))
+        else {
             self.frame = frame;
             return Err(value_err(format!(
                 "index must be below num_envs = {n}, got {index}"
             )));
         };
-        let (h, w) = env.render_rgb(&mut frame);
         let arr = PyArray1::from_slice(py, &frame).reshape([h, w, 3])?;
         self.frame = frame;
         Ok(arr.into_any())

@@ -28,6 +28,10 @@ pub enum EnvError {
     /// parameter, a malformed override key, a wrong buffer length, zero environments, ...
     #[error("invalid argument: {0}")]
     InvalidArgument(String),
+    /// A bug: a sub-environment of a [`crate::gym::VecEnv`] panicked while stepping (the panic
+    /// is caught so that it cannot cross into Python; that sub-env must be reset).
+    #[error("internal error (please report it): {0}")]
+    Internal(String),
 }
 
 impl EnvError {

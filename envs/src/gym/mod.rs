@@ -38,6 +38,7 @@ mod overrides;
 mod raster;
 mod render;
 mod seeding;
+mod step_team;
 mod task;
 mod tasks;
 mod vec_env;

@@ -1,14 +1,9 @@
-//! [`VecEnv`]: `n` environments stepped in parallel (rayon) into preallocated batch buffers,
+//! [`VecEnv`]: `n` environments stepped in parallel (a `StepTeam`) into preallocated batch buffers,
 //! with Gymnasium 1.x's `NEXT_STEP` autoreset.
 
+use crate::gym::step_team::{Command, Slot, StepTeam};
 use crate::gym::{Env, EnvError, EnvOptions, Info, ObsSpec, TaskKind};
 use rayon::prelude::*;
-
-/// One sub-environment and whether it ended on the previous step.
-struct Slot {
-    env: Env,
-    needs_reset: bool,
-}
 
 /// A batch of identical environments stepped together.
 ///
@@ -20,6 +15,11 @@ struct Slot {
 /// `truncated` flag set, its observation the final one) is reset on step `k + 1` with
 /// `reset(None)`: that step ignores its action (which must still be a valid action) and returns
 /// the reset observation with reward 0 and both flags false.
+///
+/// **Threads.** Batches run on a `StepTeam`: the calling thread plus
+/// `rayon::current_num_threads() − 1` persistent workers (so `RAYON_NUM_THREADS` sets the
+/// count), which spin briefly between batches instead of paying a thread wake-up per step (see
+/// the module `step_team` for the measurement behind this). Results do not depend on the count.
 ///
 /// ```no_run
 /// use swarmslam_envs::gym::{EnvOptions, TaskKind, VecEnv};
@@ -33,7 +33,8 @@ struct Slot {
 /// # Ok::<(), swarmslam_envs::gym::EnvError>(())
 /// ```
 pub struct VecEnv {
-    slots: Vec<Slot>,
+    team: StepTeam,
+    spec: ObsSpec,
     flat_len: usize,
 }
 
@@ -48,40 +49,39 @@ impl VecEnv {
         }
         let slots = (0..num_envs)
             .into_par_iter()
-            .map(|i| {
-                Env::with_seed_offset(task, &opts, i as u64).map(|env| Slot {
-                    env,
-                    needs_reset: false,
-                })
-            })
+            .map(|i| Env::with_seed_offset(task, &opts, i as u64).map(Slot::new))
             .collect::<Result<Vec<_>, _>>()?;
-        let flat_len = slots[0].env.obs_spec().flat_len();
-        Ok(VecEnv { slots, flat_len })
+        let spec = slots[0].env.obs_spec().clone();
+        let flat_len = spec.flat_len();
+        let workers = rayon::current_num_threads().min(num_envs).saturating_sub(1);
+        Ok(VecEnv {
+            team: StepTeam::new(slots, workers),
+            spec,
+            flat_len,
+        })
     }
 
     /// Number of sub-environments.
     pub fn num_envs(&self) -> usize {
-        self.slots.len()
+        self.team.len()
     }
 
     /// The observation spec of one sub-environment (all share it).
     pub fn obs_spec(&self) -> &ObsSpec {
-        self.slots[0].env.obs_spec()
+        &self.spec
     }
 
     /// Resets every sub-env: sub-env `i` with `seed + i` (wrapping), or each continuing its own
     /// stream when `seed` is `None`.
     ///
     /// # Errors
-    /// As [`Env::reset`].
+    /// As [`Env::reset`] (the first failing sub-env's error).
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(), EnvError> {
-        self.slots
-            .par_iter_mut()
-            .enumerate()
-            .try_for_each(|(i, slot)| {
-                slot.needs_reset = false;
-                slot.env.reset(seed.map(|s| s.wrapping_add(i as u64)))
-            })
+        for (i, mut slot) in self.team.slots().enumerate() {
+            slot.command = Command::Reset(seed.map(|s| s.wrapping_add(i as u64)));
+        }
+        self.team.run();
+        self.first_error()
     }
 
     /// Writes every sub-env's current observation into the batch `out`
@@ -90,8 +90,8 @@ impl VecEnv {
     /// # Errors
     /// [`EnvError::InvalidArgument`] if `out` has the wrong length.
     pub fn write_obs(&self, out: &mut [f32]) -> Result<(), EnvError> {
-        self.check_len("obs", out.len(), self.slots.len() * self.flat_len)?;
-        for (slot, row) in self.slots.iter().zip(out.chunks_exact_mut(self.flat_len)) {
+        self.check_len("obs", out.len(), self.num_envs() * self.flat_len)?;
+        for (slot, row) in self.team.slots().zip(out.chunks_exact_mut(self.flat_len)) {
             slot.env.write_obs(row);
         }
         Ok(())
@@ -104,7 +104,8 @@ impl VecEnv {
     ///
     /// # Errors
     /// [`EnvError::InvalidArgument`] for a buffer of the wrong length, [`EnvError::InvalidAction`]
-    /// naming the sub-env with a bad action, [`EnvError::NotReset`] if a sub-env was never reset.
+    /// naming the sub-env with a bad action, [`EnvError::NotReset`] if a sub-env was never reset;
+    /// otherwise the first failing sub-env's error (the batch outputs are then unspecified).
     pub fn step(
         &mut self,
         actions: &[[f64; 2]],
@@ -113,13 +114,13 @@ impl VecEnv {
         terminated: &mut [bool],
         truncated: &mut [bool],
     ) -> Result<(), EnvError> {
-        let n = self.slots.len();
+        let n = self.num_envs();
         self.check_len("actions", actions.len(), n)?;
         self.check_len("obs", obs.len(), n * self.flat_len)?;
         self.check_len("rewards", rewards.len(), n)?;
         self.check_len("terminated", terminated.len(), n)?;
         self.check_len("truncated", truncated.len(), n)?;
-        for (i, (slot, a)) in self.slots.iter().zip(actions).enumerate() {
+        for (i, (slot, a)) in self.team.slots().zip(actions).enumerate() {
             if !slot.needs_reset && !slot.env.is_running() {
                 return Err(EnvError::NotReset);
             }
@@ -127,40 +128,45 @@ impl VecEnv {
                 return Err(EnvError::InvalidAction(format!("sub-env {i}: {why}")));
             }
         }
-        let flat = self.flat_len;
-        self.slots
-            .par_iter_mut()
-            .zip(actions.par_iter())
-            .zip(obs.par_chunks_mut(flat))
-            .zip(rewards.par_iter_mut())
-            .zip(terminated.par_iter_mut().zip(truncated.par_iter_mut()))
-            .try_for_each(|((((slot, a), row), r), (term, trunc))| {
-                if slot.needs_reset {
-                    slot.env.reset(None)?;
-                    slot.needs_reset = false;
-                    *r = 0.0;
-                    *term = false;
-                    *trunc = false;
-                } else {
-                    let out = slot.env.step(*a)?;
-                    *r = out.reward;
-                    *term = out.terminated;
-                    *trunc = out.truncated;
-                    slot.needs_reset = out.terminated || out.truncated;
-                }
-                slot.env.write_obs(row);
-                Ok(())
-            })
+        for (mut slot, a) in self.team.slots().zip(actions) {
+            slot.command = Command::Step(*a);
+        }
+        self.team.run();
+        self.first_error()?;
+        let rows = obs.chunks_exact_mut(self.flat_len);
+        let flags = terminated.iter_mut().zip(truncated.iter_mut());
+        for (((slot, row), r), (term, trunc)) in self.team.slots().zip(rows).zip(rewards).zip(flags)
+        {
+            row.copy_from_slice(&slot.obs);
+            *r = slot.reward;
+            *term = slot.terminated;
+            *trunc = slot.truncated;
+        }
+        Ok(())
     }
 
-    /// Sub-env `i`.
-    pub fn env(&self, i: usize) -> Option<&Env> {
-        self.slots.get(i).map(|s| &s.env)
+    /// Calls `f` with sub-env `i`; `None` if `i >= num_envs()`.
+    pub fn with_env<R>(&self, i: usize, f: impl FnOnce(&Env) -> R) -> Option<R> {
+        (i < self.num_envs()).then(|| f(&self.team.slot(i).env))
     }
 
     /// Every sub-env's [`Info`], in order.
     pub fn infos(&self) -> Vec<Info> {
-        self.slots.iter().map(|s| s.env.info()).collect()
+        self.team.slots().map(|s| s.env.info()).collect()
+    }
+
+    /// The first sub-env error of the last batch (taken out of its slot).
+    fn first_error(&self) -> Result<(), EnvError> {
+        for (i, mut slot) in self.team.slots().enumerate() {
+            match std::mem::replace(&mut slot.result, Ok(())) {
+                Ok(()) => {}
+                Err(EnvError::Internal(why)) => {
+                    return Err(EnvError::Internal(format!("sub-env {i}: {why}")));
+                }
+                Err(e) => return Err(e),
+            }
+        }
+        Ok(())
     }
 
     fn check_len(&self, what: &str, got: usize, want: usize) -> Result<(), EnvError> {
@@ -169,7 +175,7 @@ impl VecEnv {
         } else {
             Err(EnvError::argument(format!(
                 "{what}: expected {want} elements for {} sub-envs, got {got}",
-                self.slots.len()
+                self.num_envs()
             )))
         }
     }

@@ -1,6 +1,7 @@
 """The vector environment: :class:`SwarmslamVectorEnv`, over the native ``VecEnv``.
 
-All sub-environments step in Rust, in parallel (rayon), with the GIL released, writing into
+All sub-environments step in Rust, in parallel (the calling thread plus ``RAYON_NUM_THREADS - 1``
+persistent workers, default one per core), with the GIL released, writing into
 batch arrays preallocated here (envpool's design). Autoreset follows Gymnasium 1.x's default
 ``AutoresetMode.NEXT_STEP``: a sub-environment that terminates or truncates on step ``k`` is
 reset on step ``k + 1``, whose action for it is ignored; that step returns its reset observation
