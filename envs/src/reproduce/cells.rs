@@ -1,7 +1,7 @@
 //! Formatting of table cells: numbers with a fixed number of decimals, `mean ± sd`, and `n/a` for
 //! anything missing or not finite (a report never prints NaN).
 
-use super::derived::NeesStats;
+use crate::runner::NeesSummary;
 use swarmslam_core::Real;
 use swarmslam_estimators::metrics::MetricSummary;
 
@@ -61,13 +61,13 @@ pub fn percent(fraction: Real) -> String {
 }
 
 /// `inside / above (band lo–hi)` of a NEES summary.
-pub fn nees_cell(n: NeesStats) -> String {
+pub fn nees_cell(n: &NeesSummary) -> String {
     format!(
         "{} / {} (band {:.2}–{:.2})",
-        percent(n.fractions.inside),
-        percent(n.fractions.above),
-        n.band.lower,
-        n.band.upper
+        percent(n.inside),
+        percent(n.above),
+        n.lower,
+        n.upper
     )
 }
 

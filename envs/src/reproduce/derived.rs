@@ -1,59 +1,16 @@
 //! Numbers the reports need beyond [`crate::runner::RunSummary`], computed from the trial records:
-//! NEES against its χ² band, map counts, key-landmark errors, per-step error profiles, kidnap
+//! map counts, key-landmark errors, per-step error profiles, kidnap
 //! recovery, and paired comparisons of two estimators on the same trials (D1).
 
 use crate::runner::RunResult;
 use swarmslam_core::Real;
 use swarmslam_estimators::metrics::{
-    BandFractions, MapScore, MetricSummary, NeesBand, SeenLandmark, association_for,
-    average_over_trials, mean_and_sample_std, pose_nees, score_map,
+    MapScore, MetricSummary, SeenLandmark, association_for, mean_and_sample_std, score_map,
 };
-
-/// Confidence of the two-sided NEES band (ALGORITHMS.md §1.10).
-pub const NEES_CONFIDENCE: Real = 0.95;
 
 /// The index of estimator `id` in `result`.
 pub fn index_of(result: &RunResult, id: &str) -> Option<usize> {
     result.estimator_ids.iter().position(|e| e == id)
-}
-
-/// The pose NEES of one estimator over a run.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NeesStats {
-    /// The 95 % band of the trial-averaged NEES for the run's number of trials.
-    pub band: NeesBand,
-    /// Where the trial-averaged series lies relative to the band.
-    pub fractions: BandFractions,
-    /// Mean of the finite values of the trial-averaged series.
-    pub mean: Option<Real>,
-}
-
-/// Pose NEES (3 dof) of estimator `i` averaged over trials per evaluation step, against its band.
-///
-/// Estimators without a covariance (all zero) get the regularised value, which is huge: they
-/// show as "above" the band, which is what an estimator claiming certainty is.
-pub fn nees(result: &RunResult, i: usize) -> NeesStats {
-    let per_trial: Vec<Vec<Real>> = result
-        .trials
-        .iter()
-        .map(|t| {
-            t.eval_truth
-                .iter()
-                .zip(&t.estimators[i].eval)
-                .map(|(truth, est)| pose_nees(truth, est).value)
-                .collect()
-        })
-        .collect();
-    let avg = average_over_trials(&per_trial);
-    let band = NeesBand::new(3, result.trials.len().max(1), NEES_CONFIDENCE);
-    let fractions = band.classify(&avg);
-    let finite: Vec<Real> = avg.iter().copied().filter(|v| v.is_finite()).collect();
-    let mean = (!finite.is_empty()).then(|| finite.iter().sum::<Real>() / finite.len() as Real);
-    NeesStats {
-        band,
-        fractions,
-        mean,
-    }
 }
 
 /// Mean over trials of the final map's counts: `(estimated, matched, missed, spurious)`, with
@@ -366,10 +323,10 @@ mod tests {
         let e = key_landmark_errors(&r, 1, 0);
         assert_relative_eq!(e[0].unwrap(), 0.1, epsilon = 1e-12);
         assert_relative_eq!(duplicates(&r, 1, &r.trials[0].seen_landmarks, 0.5), 0.0);
-        let n = nees(&r, 1);
-        assert!(n.band.lower < 1.0 && n.band.upper > 1.0);
+        let n = crate::runner::NeesSummary::of(&r, 1).unwrap();
+        assert!(n.lower < 1.0 && n.upper > 1.0);
         // Error (1, 0, 0) with unit covariance: NEES 1 at every step.
-        assert_relative_eq!(n.mean.unwrap(), 1.0, epsilon = 1e-12);
-        assert_relative_eq!(n.fractions.inside, 1.0, epsilon = 1e-12);
+        assert_relative_eq!(n.median.unwrap(), 1.0, epsilon = 1e-12);
+        assert_relative_eq!(n.inside, 1.0, epsilon = 1e-12);
     }
 }

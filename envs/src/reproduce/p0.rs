@@ -2,11 +2,12 @@
 //! (`fastslam2`, D19) on `bailey_example.toml`, N = 100, 50 trials.
 
 use super::cells::{nees_cell, num, over_trials, percent, pooled, val};
-use super::derived::{index_of, map_counts, nees, run_time_s};
+use super::derived::{index_of, map_counts, run_time_s};
 use super::protocol::{Protocol, estimator};
 use super::section::{PaperReport, Section, Table};
 use super::verdicts::{chain, check, combine, less};
 use super::{Measured, ReproduceError};
+use crate::runner::NeesSummary;
 
 /// P0's Monte Carlo trials (§3.1).
 pub const TRIALS: u32 = 50;
@@ -70,7 +71,7 @@ fn accuracy(m: &Measured) -> Section {
     let mut s = Section::new("Accuracy and consistency (P0 Fig. 5 has plots only, no numbers)");
     let mut t = Table::new(
         "Pooled RMSE over all trials and observation steps; mean ± sd of the per-trial RMSE; \
-         average pose NEES (3 dof) against its 95 % χ² band",
+         average pose NEES (3 dof) over trials at each step, its median over the steps, and the steps inside / above its 95 % χ² band",
         &[
             "estimator",
             "P0 name",
@@ -79,15 +80,15 @@ fn accuracy(m: &Measured) -> Section {
             "heading RMSE (°)",
             "landmark RMSE (m)",
             "map matched / missed / spurious",
-            "mean NEES",
+            "median NEES",
             "NEES steps inside / above band",
         ],
     );
     let mut above = [0.0; 3];
     for (k, (id, name, _)) in METHODS.iter().enumerate() {
         let e = m.summary.estimator(id);
-        let st = index_of(&m.result, id).map(|i| nees(&m.result, i));
-        above[k] = st.map_or(f64::NAN, |n| n.fractions.above);
+        let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
+        above[k] = st.as_ref().map_or(f64::NAN, |n| n.above);
         t.push(vec![
             (*id).to_owned(),
             (*name).to_owned(),
@@ -102,8 +103,8 @@ fn accuracy(m: &Measured) -> Section {
                     format!("{matched:.1} / {missed:.1} / {spurious:.1}")
                 },
             ),
-            num(st.and_then(|n| n.mean), 2),
-            st.map_or_else(|| "n/a".to_owned(), nees_cell),
+            num(st.as_ref().and_then(|n| n.median), 2),
+            st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
         ]);
     }
     s.table(t);

@@ -4,12 +4,13 @@
 
 use super::cells::{mean_sd, nees_cell, num, over_trials, percent, pooled, val};
 use super::derived::{
-    fraction_above, index_of, key_landmark_errors, mean_std, nees, pooled_position_errors, quantile,
+    fraction_above, index_of, key_landmark_errors, mean_std, pooled_position_errors, quantile,
 };
 use super::protocol::{Protocol, estimator};
 use super::section::{Outcome, PaperReport, Section, Table, Verdict};
 use super::verdicts::{chain, combine, less};
 use super::{Measured, ReproduceError};
+use crate::runner::NeesSummary;
 use crate::scenario::Scenario;
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
@@ -499,20 +500,25 @@ fn sc_landmark(s: &Scenario, id: u32) -> String {
 fn consistency(c: &Measured, nc: &[Measured]) -> Section {
     let mut s = Section::new("Consistency (NEES; reported, not an acceptance criterion)");
     let mut t = Table::new(
-        "Average pose NEES (3 dof) per step over runs against its 95 % χ² band",
-        &["run", "estimator", "mean NEES", "steps inside / above band"],
+        "Average pose NEES (3 dof) per step over runs: its median over the steps, and the steps inside / above its 95 % χ² band",
+        &[
+            "run",
+            "estimator",
+            "median NEES",
+            "steps inside / above band",
+        ],
     );
     let mut parts = Vec::new();
     for m in std::iter::once(c).chain(nc) {
         let mut above = Vec::new();
         for (id, _) in &METHODS {
-            let st = index_of(&m.result, id).map(|i| nees(&m.result, i));
-            above.push(st.map_or(f64::NAN, |n| n.fractions.above));
+            let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
+            above.push(st.as_ref().map_or(f64::NAN, |n| n.above));
             t.push(vec![
                 m.label.clone(),
                 (*id).to_owned(),
-                num(st.and_then(|n| n.mean), 2),
-                st.map_or_else(|| "n/a".to_owned(), nees_cell),
+                num(st.as_ref().and_then(|n| n.median), 2),
+                st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
             ]);
         }
         let holds = above[1..].iter().all(|a| *a > above[0]);

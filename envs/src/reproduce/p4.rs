@@ -54,6 +54,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
             BENCHMARK_SEED,
         )?);
     }
+    let (pso_sweep, fa_sweep) = super::p4_sweep::run(runs)?;
     let s = p.load("scan_matching.toml")?;
     let matchers = |s: &Scenario| -> Result<Vec<EstimatorConfig>, ReproduceError> {
         ["pso", "fa"]
@@ -103,7 +104,9 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         "Benchmarks: sphere, Matyas (a = 0.26, D25), Schaffer N.2 and Michalewicz on [0, 10]² \
          (D25), d = 2, m = {AGENTS} agents, K = {ITERATIONS} iterations, {runs} runs per optimiser \
          (§2.14: {BENCHMARK_RUNS}{}), PSO w = 0.729, c1 = c2 = 1.4955, FA β0 = 0.2, γ = 6.5, α = \
-         U(0,1), timed one run at a time on one thread. Scan matching: `scan_matching.toml` (room \
+         U(0,1), timed one run at a time on one thread; parameter sweeps on the sphere over the §2.14 \
+         grids (PSO 27 settings of (w, c1, c2), FA 24 of (β0, γ, α)) with the same runs and \
+         seeds. Scan matching: `scan_matching.toml` (room \
          10 × 8 m with four boxes, 360-beam lidar, σ = 0.02 m, 10 Hz, 2 cm grid, no odometry), \
          case TR as shipped and case T by override (start (2, 4, 0), 3 m along +x at 0.2 m/s), \
          PSO and FA with m = {AGENTS}, K = {ITERATIONS}, {} trial{} per case (§3.5: {TRIALS}{}); \
@@ -126,8 +129,16 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         sw.trials,
         if sw.trials == 1 { "" } else { "s" },
     );
-    let extra = serde_json::json!({ "benchmarks": rows.iter().flatten().collect::<Vec<_>>() });
-    let sections = vec![benchmarks(&rows), scan_matching(&t, &tr), sweeps(&sw)];
+    let extra = serde_json::json!({
+        "benchmarks": rows.iter().flatten().collect::<Vec<_>>(),
+        "parameter_sweeps": { "pso": &pso_sweep, "fa": &fa_sweep },
+    });
+    let sections = vec![
+        benchmarks(&rows),
+        super::p4_sweep::section(&pso_sweep, &fa_sweep),
+        scan_matching(&t, &tr),
+        sweeps(&sw),
+    ];
     Ok(PaperReport {
         paper: p.paper,
         protocol,
@@ -250,11 +261,6 @@ fn benchmarks(rows: &[Vec<ComparisonRow>]) -> Section {
         ),
         None => not_measured("On Michalewicz, FA ≤ PSO", "the benchmark did not run"),
     });
-    verdicts.push(not_measured(
-        "In the parameter sweeps, P4's chosen settings are at or near the best of each grid on \
-         the sphere",
-        "the PSO (w, c1, c2) and FA (β0, γ, α) sweeps are not part of this report",
-    ));
     s.verdicts(verdicts);
     s
 }

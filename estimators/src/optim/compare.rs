@@ -77,24 +77,49 @@ pub fn compare_on(
     runs: usize,
     seed: u64,
 ) -> Result<Vec<ComparisonRow>, OptimError> {
+    let configs = algorithms
+        .iter()
+        .map(|name| Ok((*name, OptimiserConfig::by_name(name)?)))
+        .collect::<Result<Vec<_>, OptimError>>()?;
+    compare_configs(benchmark, &configs, population, iterations, runs, seed)
+}
+
+/// As [`compare_on`], for optimisers with given parameters (a parameter sweep): each
+/// `(label, config)` gives one row whose `algorithm` is `label`.
+///
+/// Run `r` of every configuration of one algorithm draws from the same stream,
+/// `stream_rng(seed + r, name)` with `name` the algorithm's name (`"pso"`, `"fa"`, ...): the
+/// configurations are compared on common random numbers, as the estimators of a trial are (D1),
+/// and a configuration equal to the defaults reproduces [`compare_on`]'s row exactly.
+///
+/// # Errors
+/// As [`compare`]; [`OptimError::InvalidParameter`] for an invalid configuration.
+pub fn compare_configs(
+    benchmark: &Benchmark,
+    configs: &[(&str, OptimiserConfig)],
+    population: usize,
+    iterations: usize,
+    runs: usize,
+    seed: u64,
+) -> Result<Vec<ComparisonRow>, OptimError> {
     if runs == 0 {
         return Err(OptimError::param("runs", "needs at least one run"));
     }
-    if algorithms.is_empty() {
+    if configs.is_empty() {
         return Err(OptimError::param(
             "algorithms",
             format!("name at least one of: {}", ALGORITHMS.join(", ")),
         ));
     }
-    // Validate every name and build every optimiser before running anything.
-    let mut optimisers = algorithms
+    // Build every optimiser before running anything.
+    let mut optimisers = configs
         .iter()
-        .map(|name| OptimiserConfig::by_name(name)?.build(population, benchmark.bounds().clone()))
-        .collect::<Result<Vec<_>, _>>()?;
+        .map(|(label, c)| Ok((*label, c.build(population, benchmark.bounds().clone())?)))
+        .collect::<Result<Vec<_>, OptimError>>()?;
     let mut rows = Vec::with_capacity(optimisers.len());
     let mut finals = vec![0.0; runs];
     let mut times = vec![0.0; runs];
-    for optimiser in &mut optimisers {
+    for (label, optimiser) in &mut optimisers {
         let mut evaluations = 0u64;
         for run in 0..runs {
             let mut rng = stream_rng(trial_seed(seed, run as u64), optimiser.name());
@@ -111,7 +136,7 @@ pub fn compare_on(
         sorted.sort_by(f64::total_cmp);
         rows.push(ComparisonRow {
             function: benchmark.name().to_owned(),
-            algorithm: optimiser.name().to_owned(),
+            algorithm: (*label).to_owned(),
             population,
             iterations,
             runs,

@@ -87,7 +87,7 @@ mod woa;
 pub use any_optimiser::{ALGORITHMS, AnyOptimiser, OptimiserConfig};
 pub use benchmarks::{BENCHMARKS, Benchmark, BenchmarkFunction, KnownOptimum};
 pub use bounds::Bounds;
-pub use compare::{ComparisonRow, compare, compare_on, render_table};
+pub use compare::{ComparisonRow, compare, compare_configs, compare_on, render_table};
 pub use error::OptimError;
 pub use fa::{Fa, FaAlpha, FaConfig, FaEvalPolicy};
 pub use fitness::{AgentFitness, Fitness, PerAgent};
