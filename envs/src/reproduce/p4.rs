@@ -21,15 +21,15 @@ pub const AGENTS: usize = 100;
 pub const ITERATIONS: usize = 500;
 /// Trials per scan-matching configuration (§3.5, D).
 pub const TRIALS: u32 = 10;
-/// Trials of each sweep configuration (reduced from 10 to keep the protocol within the time
-/// budget of a shared 2-core machine; stated in the report).
-pub const SWEEP_TRIALS: u32 = 2;
+/// Trials of each sweep configuration (§3.5, D: 10).
+pub const SWEEP_TRIALS: u32 = 10;
 /// Base seed of the benchmark runs (run r uses seed + r).
 pub const BENCHMARK_SEED: u64 = 1;
-/// Iteration sweep at 40 agents (§3.5 grid, subset).
-pub const SWEEP_ITERATIONS: [usize; 4] = [5, 20, 100, 500];
-/// Agent sweep at 500 iterations (§3.5 grid, subset).
-pub const SWEEP_AGENTS: [usize; 3] = [5, 20, 100];
+/// Iteration sweep at 40 agents (§3.5 grid).
+pub const SWEEP_ITERATIONS: [usize; 7] = [5, 10, 20, 50, 100, 200, 500];
+/// Agent sweep at 500 iterations (§3.5 grid; m = 40, K = 500 is shared with the iteration sweep
+/// and run once).
+pub const SWEEP_AGENTS: [usize; 7] = [5, 10, 20, 40, 60, 80, 100];
 
 /// The functions of P4 Table I with P4's execution time per run (s): PSO, FA.
 const TABLE1: [(&str, f64, f64); 4] = [
@@ -74,32 +74,17 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let t = p.run("case T", &s, matchers(&s)?, TRIALS, case_t)?;
     let mut sweep = Vec::new();
     for o in ["pso", "fa"] {
-        for k in SWEEP_ITERATIONS {
+        for (m, k) in sweep_configs() {
             sweep.push(estimator(
                 &s,
-                &format!("{o}_m40_k{k}"),
+                &format!("{o}_m{m}_k{k}"),
                 &format!(
-                    "kind = \"grid_scanmatch_slam\"\noptimizer = \"{o}\"\nagents = 40\niterations = {k}"
-                ),
-            )?);
-        }
-        for m in SWEEP_AGENTS {
-            sweep.push(estimator(
-                &s,
-                &format!("{o}_m{m}_k500"),
-                &format!(
-                    "kind = \"grid_scanmatch_slam\"\noptimizer = \"{o}\"\nagents = {m}\niterations = 500"
+                    "kind = \"grid_scanmatch_slam\"\noptimizer = \"{o}\"\nagents = {m}\niterations = {k}"
                 ),
             )?);
         }
     }
-    let sw = p.run(
-        "case T sweeps",
-        &s,
-        sweep,
-        SWEEP_TRIALS.min(p.trials(SWEEP_TRIALS)),
-        case_t,
-    )?;
+    let sw = p.run("case T sweeps", &s, sweep, p.trials(SWEEP_TRIALS), case_t)?;
     let protocol = format!(
         "Benchmarks: sphere, Matyas (a = 0.26, D25), Schaffer N.2 and Michalewicz on [0, 10]² \
          (D25), d = 2, m = {AGENTS} agents, K = {ITERATIONS} iterations, {runs} runs per optimiser \
@@ -110,10 +95,9 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          10 × 8 m with four boxes, 360-beam lidar, σ = 0.02 m, 10 Hz, 2 cm grid, no odometry), \
          case TR as shipped and case T by override (start (2, 4, 0), 3 m along +x at 0.2 m/s), \
          PSO and FA with m = {AGENTS}, K = {ITERATIONS}, {} trial{} per case (§3.5: {TRIALS}{}); \
-         sweeps on case T with {} trial{} per configuration (reduced from {TRIALS}: each of the \
-         14 configurations matches every scan with up to 50 000 evaluations) over iterations \
-         {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at 500 iterations (a subset \
-         of the §3.5 grids).",
+         sweeps on case T with {} trial{} per configuration (§3.5: {SWEEP_TRIALS}{}) over the \
+         §3.5 grids: iterations {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at \
+         500 iterations ({} distinct configurations per optimiser).",
         if p.trials_overridden() {
             ", reduced by --trials"
         } else {
@@ -128,6 +112,12 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         },
         sw.trials,
         if sw.trials == 1 { "" } else { "s" },
+        if p.trials_overridden() {
+            ", reduced by --trials"
+        } else {
+            ""
+        },
+        sweep_configs().len(),
     );
     let extra = serde_json::json!({
         "benchmarks": rows.iter().flatten().collect::<Vec<_>>(),
@@ -147,6 +137,17 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         extra,
         wall_s: 0.0,
     })
+}
+
+/// The distinct `(agents, iterations)` of both sweeps, iteration sweep first.
+fn sweep_configs() -> Vec<(usize, usize)> {
+    let mut c: Vec<(usize, usize)> = SWEEP_ITERATIONS.iter().map(|k| (40, *k)).collect();
+    for m in SWEEP_AGENTS {
+        if !c.contains(&(m, 500)) {
+            c.push((m, 500));
+        }
+    }
+    c
 }
 
 /// Case T (§3.5): from (2, 4, 0) straight along +x for 3 m at 0.2 m/s.
@@ -399,11 +400,10 @@ fn sweeps(sw: &Measured) -> Section {
     let mut parts = Vec::new();
     for o in ["pso", "fa"] {
         let mut series = Vec::new();
-        let configs: Vec<(usize, usize)> = SWEEP_ITERATIONS
+        let configs = SWEEP_ITERATIONS
             .iter()
             .map(|k| (40, *k))
-            .chain(SWEEP_AGENTS.iter().map(|m| (*m, 500)))
-            .collect();
+            .chain(SWEEP_AGENTS.iter().map(|m| (*m, 500)));
         for (m, k) in configs {
             let id = format!("{o}_m{m}_k{k}");
             let e = sw.summary.estimator(&id);
