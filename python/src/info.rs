@@ -4,7 +4,8 @@
 //! without an estimator), `position_error` (m or `None`), `heading_error` (rad or `None`),
 //! `collisions`, `collisions_step`, `steps`, `t` (s), `episode_seed`, `success`,
 //! `episode_return`. The vector env returns one array per key, with Gymnasium's `_key` boolean
-//! mask beside it (false where a sub-env has no value; missing values are NaN).
+//! mask beside it (false where a sub-env has no value; missing values are NaN; the masks are
+//! read-only and shared between steps).
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::intern;
@@ -37,47 +38,118 @@ pub fn info_dict<'py>(py: Python<'py>, info: &Info) -> PyResult<Bound<'py, PyDic
     Ok(d)
 }
 
-/// Gymnasium's batched info dict of `infos` (sub-env order).
-pub fn batched_info_dict<'py>(py: Python<'py>, infos: &[Info]) -> PyResult<Bound<'py, PyDict>> {
+/// The `_key` masks of the batched infos, kept between steps: every mask is a read-only array
+/// (so that one object can be handed out on every step), rebuilt only when its pattern changes
+/// (in practice never: whether a sub-env has an estimate is fixed by its configuration).
+#[derive(Default)]
+pub struct InfoMasks {
+    all: Option<(Vec<bool>, Py<PyArray1<bool>>)>,
+    optional: [Option<(Vec<bool>, Py<PyArray1<bool>>)>; 3],
+}
+
+/// A read-only mask array for `pattern`, reusing `cache` when the pattern is unchanged.
+fn cached_mask<'py>(
+    py: Python<'py>,
+    cache: &mut Option<(Vec<bool>, Py<PyArray1<bool>>)>,
+    pattern: impl Iterator<Item = bool>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let pattern: Vec<bool> = pattern.collect();
+    if let Some((p, arr)) = cache
+        && *p == pattern
+    {
+        return Ok(arr.bind(py).clone().into_any());
+    }
+    let arr = PyArray1::from_slice(py, &pattern);
+    arr.getattr(intern!(py, "flags"))?
+        .setattr(intern!(py, "writeable"), false)?;
+    *cache = Some((pattern, arr.clone().unbind()));
+    Ok(arr.into_any())
+}
+
+/// Gymnasium's batched info dict of `infos` (sub-env order): one fresh array per key and a
+/// read-only `_key` mask beside it (see [`InfoMasks`]).
+pub fn batched_info_dict<'py>(
+    py: Python<'py>,
+    infos: &[Info],
+    masks: &mut InfoMasks,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let all = vec![true; infos.len()];
-    let put = |key: &str, value: Bound<'py, PyAny>, mask: Vec<bool>| -> PyResult<()> {
-        d.set_item(key, value)?;
-        d.set_item(format!("_{key}"), PyArray1::from_vec(py, mask))
-    };
-    let optional = |get: fn(&Info) -> Option<f64>| {
-        let values = PyArray1::from_iter(py, infos.iter().map(|i| get(i).unwrap_or(f64::NAN)));
-        (
-            values.into_any(),
-            infos.iter().map(|i| get(i).is_some()).collect(),
-        )
-    };
-    put(
-        "true_pose",
+    let all = cached_mask(py, &mut masks.all, infos.iter().map(|_| true))?;
+    let floats = |get: &dyn Fn(&Info) -> f64| PyArray1::from_iter(py, infos.iter().map(get));
+    let ints = |get: fn(&Info) -> i64| PyArray1::from_iter(py, infos.iter().map(get));
+    d.set_item(
+        intern!(py, "true_pose"),
         poses(py, infos, |i| Some(i.true_pose))?,
-        all.clone(),
     )?;
-    let estimate_mask = infos.iter().map(|i| i.estimate.is_some()).collect();
-    put("estimate", poses(py, infos, |i| i.estimate)?, estimate_mask)?;
-    let (values, mask) = optional(|i| i.position_error);
-    put("position_error", values, mask)?;
-    let (values, mask) = optional(|i| i.heading_error);
-    put("heading_error", values, mask)?;
-    let ints = |get: fn(&Info) -> i64| PyArray1::from_iter(py, infos.iter().map(get)).into_any();
-    put("collisions", ints(|i| i64::from(i.collisions)), all.clone())?;
-    put(
-        "collisions_step",
-        ints(|i| i64::from(i.collisions_step)),
-        all.clone(),
+    d.set_item(intern!(py, "_true_pose"), &all)?;
+    let [m_est, m_pos, m_head] = &mut masks.optional;
+    d.set_item(intern!(py, "estimate"), poses(py, infos, |i| i.estimate)?)?;
+    d.set_item(
+        intern!(py, "_estimate"),
+        cached_mask(py, m_est, infos.iter().map(|i| i.estimate.is_some()))?,
     )?;
-    put("steps", ints(|i| i64::from(i.steps)), all.clone())?;
-    let floats = |get: fn(&Info) -> f64| PyArray1::from_iter(py, infos.iter().map(get)).into_any();
-    put("t", floats(|i| i.t), all.clone())?;
-    put("episode_return", floats(|i| i.episode_return), all.clone())?;
-    let seeds = PyArray1::from_iter(py, infos.iter().map(|i| i.episode_seed));
-    put("episode_seed", seeds.into_any(), all.clone())?;
-    let success = PyArray1::from_iter(py, infos.iter().map(|i| i.success));
-    put("success", success.into_any(), all)?;
+    let optional = [
+        (
+            intern!(py, "position_error"),
+            intern!(py, "_position_error"),
+            m_pos,
+            (|i: &Info| i.position_error) as fn(&Info) -> Option<f64>,
+        ),
+        (
+            intern!(py, "heading_error"),
+            intern!(py, "_heading_error"),
+            m_head,
+            |i: &Info| i.heading_error,
+        ),
+    ];
+    for (key, mask_key, cache, get) in optional {
+        d.set_item(key, floats(&|i| get(i).unwrap_or(f64::NAN)))?;
+        d.set_item(
+            mask_key,
+            cached_mask(py, cache, infos.iter().map(|i| get(i).is_some()))?,
+        )?;
+    }
+    let keyed = [
+        (
+            intern!(py, "collisions"),
+            intern!(py, "_collisions"),
+            ints(|i| i64::from(i.collisions)).into_any(),
+        ),
+        (
+            intern!(py, "collisions_step"),
+            intern!(py, "_collisions_step"),
+            ints(|i| i64::from(i.collisions_step)).into_any(),
+        ),
+        (
+            intern!(py, "steps"),
+            intern!(py, "_steps"),
+            ints(|i| i64::from(i.steps)).into_any(),
+        ),
+        (
+            intern!(py, "t"),
+            intern!(py, "_t"),
+            floats(&|i| i.t).into_any(),
+        ),
+        (
+            intern!(py, "episode_return"),
+            intern!(py, "_episode_return"),
+            floats(&|i| i.episode_return).into_any(),
+        ),
+        (
+            intern!(py, "episode_seed"),
+            intern!(py, "_episode_seed"),
+            PyArray1::from_iter(py, infos.iter().map(|i| i.episode_seed)).into_any(),
+        ),
+        (
+            intern!(py, "success"),
+            intern!(py, "_success"),
+            PyArray1::from_iter(py, infos.iter().map(|i| i.success)).into_any(),
+        ),
+    ];
+    for (key, mask_key, value) in keyed {
+        d.set_item(key, value)?;
+        d.set_item(mask_key, &all)?;
+    }
     Ok(d)
 }
 

@@ -2,7 +2,7 @@
 //! writing into batch arrays the caller preallocates (Gymnasium `NEXT_STEP` autoreset).
 
 use crate::errors::{env_err, value_err};
-use crate::info::batched_info_dict;
+use crate::info::{InfoMasks, batched_info_dict};
 use crate::options::{env_options, task_kind};
 use crate::tasks::ObsField;
 use numpy::{
@@ -30,6 +30,8 @@ pub struct VecEnv {
     /// The actions of the current step, copied out of the NumPy array (reused).
     actions: Vec<[f64; 2]>,
     frame: Vec<u8>,
+    /// The `_key` masks of the batched infos, reused between steps.
+    masks: InfoMasks,
 }
 
 impl VecEnv {
@@ -106,6 +108,7 @@ impl VecEnv {
             dt,
             actions: vec![[0.0; 2]; envs.num_envs()],
             frame: Vec::new(),
+            masks: InfoMasks::default(),
             inner: Mutex::new(envs),
         })
     }
@@ -201,7 +204,7 @@ impl VecEnv {
     /// Batched infos (Gymnasium's vector form: one array per key plus its `_key` mask).
     fn infos<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let infos = self.envs().infos();
-        batched_info_dict(py, &infos)
+        batched_info_dict(py, &infos, &mut self.masks)
     }
 
     /// Sub-env `index`'s current frame as a new `(height, width, 3)` uint8 array.

@@ -103,3 +103,17 @@ def test_returned_arrays_are_fresh_unless_copy_is_false():
     p2, *_ = fast.step(np.zeros((2, 2)))
     assert p1 is p2
     np.testing.assert_array_equal(p2, o2)
+
+
+def test_info_values_are_fresh_and_masks_read_only():
+    envs = swarmslam.SwarmslamVectorEnv("LandmarkField-v0", 3)
+    _, first = envs.reset(seed=0)
+    _, _, _, _, second = envs.step(np.zeros((3, 2)))
+    assert set(first) == set(second)
+    for key, value in second.items():
+        if key.startswith("_"):
+            assert value.dtype == np.bool_ and not value.flags.writeable, key
+            assert value.all(), key
+        else:
+            assert value.shape[0] == 3 and not np.shares_memory(value, first[key]), key
+    assert (second["steps"] == 1).all()

@@ -159,7 +159,8 @@ class SwarmslamVectorEnv(VectorEnv):
                 sub-environment being autoreset this step is ignored (but still checked).
 
         Returns:
-            ``(observations, rewards, terminations, truncations, infos)``, batched.
+            ``(observations, rewards, terminations, truncations, infos)``, batched. Every info
+            key holds a fresh array; its ``_key`` mask is a read-only array shared between steps.
 
         Raises:
             TypeError, ValueError, swarmslam.InvalidAction, swarmslam.ResetNeeded: as for
