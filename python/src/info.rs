@@ -43,14 +43,17 @@ pub fn info_dict<'py>(py: Python<'py>, info: &Info) -> PyResult<Bound<'py, PyDic
 /// (in practice never: whether a sub-env has an estimate is fixed by its configuration).
 #[derive(Default)]
 pub struct InfoMasks {
-    all: Option<(Vec<bool>, Py<PyArray1<bool>>)>,
-    optional: [Option<(Vec<bool>, Py<PyArray1<bool>>)>; 3],
+    all: MaskCache,
+    optional: [MaskCache; 3],
 }
+
+/// A mask pattern and its read-only array.
+type MaskCache = Option<(Vec<bool>, Py<PyArray1<bool>>)>;
 
 /// A read-only mask array for `pattern`, reusing `cache` when the pattern is unchanged.
 fn cached_mask<'py>(
     py: Python<'py>,
-    cache: &mut Option<(Vec<bool>, Py<PyArray1<bool>>)>,
+    cache: &mut MaskCache,
     pattern: impl Iterator<Item = bool>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let pattern: Vec<bool> = pattern.collect();
