@@ -5,7 +5,7 @@
 //! the 2-core VMs this project runs on, handing each batch to rayon's pool cost about 90 µs:
 //! waking a sleeping worker, then waking the caller blocked on the result (measured: 16 envs on a
 //! 1-thread pool took 31.5 µs per env-step against 25.8 µs stepping the same envs in a plain
-//! loop). Here
+//! loop, one run of a throwaway probe while a low-priority job used both cores). Here
 //!
 //! * the calling thread works too, claiming sub-envs one at a time from a shared ticket
 //!   counter, so a worker that is asleep or descheduled only means the caller steps more of

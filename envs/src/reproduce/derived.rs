@@ -2,11 +2,9 @@
 //! map counts, key-landmark errors, per-step error profiles, kidnap
 //! recovery, and paired comparisons of two estimators on the same trials (D1).
 
-use crate::runner::RunResult;
+use crate::runner::{RunResult, final_map_scores};
 use swarmslam_core::Real;
-use swarmslam_estimators::metrics::{
-    MapScore, MetricSummary, SeenLandmark, association_for, mean_and_sample_std, score_map,
-};
+use swarmslam_estimators::metrics::{MetricSummary, SeenLandmark, mean_and_sample_std};
 
 /// The index of estimator `id` in `result`.
 pub fn index_of(result: &RunResult, id: &str) -> Option<usize> {
@@ -18,11 +16,9 @@ pub fn index_of(result: &RunResult, id: &str) -> Option<usize> {
 pub fn map_counts(result: &RunResult, i: usize) -> [Real; 4] {
     let m = result.trials.len().max(1) as Real;
     let mut sums = [0.0; 4];
-    for t in &result.trials {
-        let map = &t.estimators[i].landmarks;
-        let association = association_for(map, result.d_gate);
-        let score = score_map(&t.seen_landmarks, map, association.as_ref());
-        sums[0] += map.len() as Real;
+    let scores = final_map_scores(result, i, None);
+    for (t, score) in result.trials.iter().zip(&scores) {
+        sums[0] += t.estimators[i].landmarks.len() as Real;
         sums[1] += score.matched() as Real;
         sums[2] += score.missed as Real;
         sums[3] += score.spurious as Real;
@@ -41,20 +37,6 @@ pub fn world_landmarks(result: &RunResult) -> Vec<SeenLandmark> {
         .map(|l| SeenLandmark {
             id: l.id,
             position: l.position,
-        })
-        .collect()
-}
-
-/// The final map of estimator `i` in each trial scored against `truth` (same for every trial)
-/// with the metrics' association (by id, or gated Hungarian with the run's `d_gate`).
-pub fn map_scores(result: &RunResult, i: usize, truth: &[SeenLandmark]) -> Vec<MapScore> {
-    result
-        .trials
-        .iter()
-        .map(|t| {
-            let map = &t.estimators[i].landmarks;
-            let association = association_for(map, result.d_gate);
-            score_map(truth, map, association.as_ref())
         })
         .collect()
 }

@@ -50,11 +50,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          PSO-FastSLAM is `pso_fastslam` on the FastSLAM 1.0 base with the §2.8 parameters.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
     );
     let sections = vec![accuracy(&m), runtime(&m)];
     Ok(PaperReport {

@@ -114,11 +114,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          non-circular configurations use the same seeds, so they see the same data too.",
         c.trials,
         if c.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
         FILTER_Q.0,
         FILTER_Q.1
     );

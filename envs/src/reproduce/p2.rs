@@ -3,11 +3,12 @@
 //! `pioneer_line.toml`, 20 trials.
 
 use super::cells::{num, over_trials, pooled, val};
-use super::derived::{duplicates, index_of, map_scores, world_landmarks};
+use super::derived::{duplicates, index_of, world_landmarks};
 use super::protocol::{Protocol, estimator};
 use super::section::{PaperReport, Section, Table};
 use super::verdicts::{check, less, not_measured};
 use super::{Measured, ReproduceError};
+use crate::runner::final_map_scores;
 use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
 
 /// Trials of the P2 protocol (§3.3, D: P2 gives none).
@@ -61,11 +62,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          the path.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
     );
     let sections = vec![map_section(&m)];
     Ok(PaperReport {
@@ -106,7 +103,7 @@ fn map_section(m: &Measured) -> Section {
         let Some(i) = index_of(&m.result, id) else {
             continue;
         };
-        let scores = map_scores(&m.result, i, &truth);
+        let scores = final_map_scores(&m.result, i, Some(&truth));
         let n = scores.len().max(1) as f64;
         let mean = |f: &dyn Fn(&swarmslam_estimators::metrics::MapScore) -> usize| {
             scores.iter().map(|s| f(s) as f64).sum::<f64>() / n

@@ -194,11 +194,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          error over a run's scans; its \"error variance\" is the variance of that mean over runs.",
         a.trials,
         if a.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
         CONDITION_B_LIDAR.0,
         CONDITION_B_LIDAR.1,
         t_kidnap.map_or_else(|| MISSING.to_owned(), |t| format!("{t}")),

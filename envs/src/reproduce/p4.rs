@@ -98,25 +98,13 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          sweeps on case T with {} trial{} per configuration (§3.5: {SWEEP_TRIALS}{}) over the \
          §3.5 grids: iterations {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at \
          500 iterations ({} distinct configurations per optimiser).",
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
         tr.trials,
         if tr.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
         sw.trials,
         if sw.trials == 1 { "" } else { "s" },
-        if p.trials_overridden() {
-            ", reduced by --trials"
-        } else {
-            ""
-        },
+        p.reduction_note(),
         sweep_configs().len(),
     );
     let extra = serde_json::json!({

@@ -58,6 +58,16 @@ impl<'a> Protocol<'a> {
         self.options.trials.for_paper(self.paper).is_some()
     }
 
+    /// `", reduced by --trials"` when the trial counts were overridden, else empty: the clause the
+    /// protocol paragraphs append to every count they state.
+    pub fn reduction_note(&self) -> &'static str {
+        if self.trials_overridden() {
+            ", reduced by --trials"
+        } else {
+            ""
+        }
+    }
+
     /// Runs `scenario` with `edit` applied to its file, the estimator list replaced by
     /// `estimators` and `protocol_trials` trials (or the override), keeping only the evaluation
     /// steps of every trial and the per-control-step tracks of trial 0 (for `report.svg`).

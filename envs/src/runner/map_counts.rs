@@ -2,18 +2,29 @@
 
 use super::RunResult;
 use serde::Serialize;
-use swarmslam_estimators::metrics::{MapScore, MetricSummary, association_for, score_map};
+use swarmslam_estimators::metrics::{
+    MapScore, MetricSummary, SeenLandmark, association_for, score_map,
+};
 
-/// The final map of estimator `i` in each trial, scored against that trial's seen landmarks with
-/// the metrics' association (by id, or the gated Hungarian assignment with the run's `d_gate`).
-pub fn final_map_scores(result: &RunResult, i: usize) -> Vec<MapScore> {
+/// The final map of estimator `i` in each trial, scored with the metrics' association (by id, or
+/// the gated Hungarian assignment with the run's `d_gate`) against `truth`, or against that
+/// trial's seen landmarks when `truth` is `None`.
+pub fn final_map_scores(
+    result: &RunResult,
+    i: usize,
+    truth: Option<&[SeenLandmark]>,
+) -> Vec<MapScore> {
     result
         .trials
         .iter()
         .map(|t| {
             let map = &t.estimators[i].landmarks;
             let association = association_for(map, result.d_gate);
-            score_map(&t.seen_landmarks, map, association.as_ref())
+            score_map(
+                truth.unwrap_or(&t.seen_landmarks),
+                map,
+                association.as_ref(),
+            )
         })
         .collect()
 }

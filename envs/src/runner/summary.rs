@@ -113,7 +113,7 @@ impl EstimatorSummary {
             .trials
             .iter()
             .any(|t| !t.estimators[i].landmarks.is_empty());
-        let scores = has_map.then(|| final_map_scores(result, i));
+        let scores = has_map.then(|| final_map_scores(result, i, None));
         let landmark_rmse_m = scores.as_ref().map(|scores| {
             let per_trial: Vec<SquaredErrorSum> = scores.iter().map(|s| s.squared_error).collect();
             MetricSummary::from_squared_errors(&per_trial)
