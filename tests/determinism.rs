@@ -1,4 +1,4 @@
-//! Determinism of whole runs (STYLE.md §3.8): the same seed gives byte-identical outputs, and the
+//! Determinism of whole runs: the same seed gives byte-identical outputs, and the
 //! number of worker threads changes nothing. Timings are the only values allowed to differ.
 
 use std::path::{Path, PathBuf};

@@ -51,7 +51,7 @@ fn the_shipped_scenarios_carry_their_table_values() {
     assert_eq!(bailey.trials(), 50);
     assert_eq!(bailey.file().timing.dt_controls, 0.025);
     let lm = bailey.file().sensors.landmarks.as_ref().unwrap();
-    // Observations every 0.2 s = 8 control steps (ALGORITHMS.md §1.3.1).
+    // Observations every 0.2 s = 8 control steps (docs/models.md#bicycle-model).
     assert_eq!((lm.dt / bailey.file().timing.dt_controls).round(), 8.0);
     // Data-file paths are resolved against the scenario's folder.
     match &bailey.file().world {

@@ -4,7 +4,7 @@ use crate::{Control, LandmarkObservations, LidarScan, Real};
 
 /// Everything the sensors produced during one control step: the only input an estimator gets.
 ///
-/// The ground truth is never in here (ALGORITHMS.md §4, "separation of truth").
+/// The ground truth is never in here (docs/estimators.md#numerics-truth-separation-and-timing, "separation of truth").
 #[derive(Clone, Debug, Default)]
 pub struct SensorFrame {
     /// Control-step index, starting at 0.

@@ -3,13 +3,13 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// The scalar type used everywhere (ALGORITHMS.md §4: f64 throughout).
+/// The scalar type used everywhere (docs/estimators.md#numerics-truth-separation-and-timing: f64 throughout).
 pub type Real = f64;
 
 /// A 2-D point or vector in the world frame, metres.
 pub type Point2 = nalgebra::Vector2<Real>;
 
-/// Wraps an angle to [−π, π): `a − 2π·floor((a + π)/(2π))` (ALGORITHMS.md §1.1).
+/// Wraps an angle to [−π, π): `a − 2π·floor((a + π)/(2π))` (docs/models.md#frames-poses-and-angles).
 ///
 /// Non-finite input is returned unchanged (NaN stays NaN), so callers can detect it.
 #[inline]
@@ -22,7 +22,7 @@ pub fn wrap_angle(a: Real) -> Real {
     if w >= PI { w - 2.0 * PI } else { w }
 }
 
-/// Weighted circular mean `atan2(Σ w sin θ, Σ w cos θ)` of angles (ALGORITHMS.md §1.1).
+/// Weighted circular mean `atan2(Σ w sin θ, Σ w cos θ)` of angles (docs/models.md#frames-poses-and-angles).
 pub fn circular_mean(angles: impl IntoIterator<Item = (Real, Real)>) -> Real {
     let (s, c) = angles.into_iter().fold((0.0, 0.0), |(s, c), (w, a)| {
         (s + w * a.sin(), c + w * a.cos())
@@ -95,7 +95,7 @@ impl Pose2 {
         Point2::new(c * dx + s * dy, -s * dx + c * dy)
     }
 
-    /// The world-frame offset difference `self ⊟ other` = (Δx, Δy, wrap(Δθ)) (ALGORITHMS.md §1.1).
+    /// The world-frame offset difference `self ⊟ other` = (Δx, Δy, wrap(Δθ)) (docs/models.md#frames-poses-and-angles).
     #[inline]
     pub fn diff(&self, other: &Pose2) -> [Real; 3] {
         [

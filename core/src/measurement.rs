@@ -45,7 +45,7 @@ impl TrueIds {
 /// The landmark observations of one observation step.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LandmarkObservations {
-    /// Observations, ordered by increasing true id (Bailey's order; §1.4).
+    /// Observations, ordered by increasing true id (Bailey's order; docs/models.md#landmark-detector).
     pub z: Vec<RangeBearing>,
     /// The true ids of `z`, same length and order.
     pub ids: TrueIds,

@@ -1,4 +1,4 @@
-//! Filter-form motion models with their Jacobians (ALGORITHMS.md §1.3.1, §1.3.2).
+//! Filter-form motion models with their Jacobians (docs/models.md#bicycle-model, docs/models.md#unicycle-and-differential-drive).
 //!
 //! The same formulas drive the simulator's `truth = "kinematic"` mode, so a kinematic-truth run with
 //! zero noise and an estimator using this model agree exactly.

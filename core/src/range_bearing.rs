@@ -1,4 +1,4 @@
-//! The range–bearing landmark observation model, its Jacobians and inverse (ALGORITHMS.md §1.4).
+//! The range–bearing landmark observation model, its Jacobians and inverse (docs/models.md#landmark-detector).
 
 use crate::{Point2, Pose2, RangeBearing, Real, wrap_angle};
 use nalgebra::{Matrix2, Matrix2x3};
@@ -47,7 +47,7 @@ pub fn innovation(z: &RangeBearing, predicted: &RangeBearing) -> nalgebra::Vecto
 }
 
 /// `h(x ⊕ l, m)`: the observation of a sensor mounted at `mount = (l_x, l_y, l_θ)` in the robot
-/// frame of `pose` (ALGORITHMS.md §1.1, §1.4). A zero mount gives [`observe`].
+/// frame of `pose` (docs/models.md#frames-poses-and-angles, docs/models.md#landmark-detector). A zero mount gives [`observe`].
 #[inline]
 pub fn observe_mounted(pose: &Pose2, mount: &Pose2, landmark: &Point2) -> RangeBearing {
     observe(&pose.compose(mount), landmark)

@@ -1,4 +1,4 @@
-//! Seeding: the one place that turns `(seed, stream)` into an RNG (ALGORITHMS.md §1.2).
+//! Seeding: the one place that turns `(seed, stream)` into an RNG (docs/models.md#seeding-and-monte-carlo-trials).
 //!
 //! ChaCha8 is platform-independent and bit-reproducible, so the same scenario and seed give the
 //! same draws on every machine and whatever the thread count.

@@ -3,7 +3,7 @@
 //! `fastslam1` at N = 100 (target ≤ 0.3 s on one core).
 //!
 //! The swarm-refined variants (`pso_fastslam`, `woa_fastslam`, `scso_fastslam`,
-//! `iscso_fastslam`, §2.7–§2.9) are timed the same way at N = 20, 100 and 300 (group
+//! `iscso_fastslam`, docs/estimators.md#swarm-refined-fastslam) are timed the same way at N = 20, 100 and 300 (group
 //! `swarm_slam_per_step`). The lidar estimators (`mcl`, `dpso_tracker`, `grid_scanmatch_slam`)
 //! cannot run on the landmark-only Bailey example; they are timed in `benches/localisation.rs`.
 //!

@@ -1,5 +1,5 @@
 //! The persistent landmark tree: an update after cloning (what every particle does after
-//! resampling) costs O(log M), not O(M) (ALGORITHMS.md §1.6), and a whole `fastslam1` step
+//! resampling) costs O(log M), not O(M) (docs/estimators.md#particle-weights-and-resampling), and a whole `fastslam1` step
 //! (N = 100, known association, 20 observations) with M = 100, 1 000 and 10 000 landmarks in
 //! every particle's map (group `fastslam1_step_with_map`).
 //!
@@ -90,7 +90,7 @@ fn frame_of(points: &[Point2], ids: impl Iterator<Item = usize>, dt: f64) -> Sen
 
 /// A standing vehicle (Bailey noise, so the particles still diffuse and resample) in a square
 /// grid of M landmarks within 28 m: the first frame maps all of them, then each timed frame
-/// observes 20 of them (a different 20 each time, ids in increasing order as §1.4 specifies).
+/// observes 20 of them (a different 20 each time, ids in increasing order as docs/models.md#landmark-detector specifies).
 fn filter_step(c: &mut Criterion) {
     let p = BaileyParams::default();
     let mut g = c.benchmark_group("fastslam1_step_with_map");

@@ -27,29 +27,29 @@ pub struct EstimatorConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum EstimatorKind {
-    /// Odometry integration, no observations (§2.0).
+    /// Odometry integration, no observations (docs/estimators.md#baselines).
     DeadReckoning(DeadReckoningConfig),
-    /// FastSLAM 1.0 (§2.1): Rao-Blackwellised particle filter, motion-model proposal.
+    /// FastSLAM 1.0 (docs/estimators.md#fastslam1): Rao-Blackwellised particle filter, motion-model proposal.
     Fastslam1(FastSlamConfig),
-    /// FastSLAM 2.0 (§2.2): improved proposal from the current observations.
+    /// FastSLAM 2.0 (docs/estimators.md#fastslam2): improved proposal from the current observations.
     Fastslam2(FastSlamConfig),
-    /// EKF-SLAM baseline (§2.0), known or gated association.
+    /// EKF-SLAM baseline (docs/estimators.md#ekf-slam), known or gated association.
     EkfSlam(EkfSlamConfig),
-    /// Monte Carlo localisation against the reference-scan database (§2.11, P3 baseline).
+    /// Monte Carlo localisation against the reference-scan database (docs/estimators.md#mcl, P3 baseline).
     Mcl(MclConfig),
-    /// Dynamic PSO location tracker against the reference-scan database (§2.12, P3).
+    /// Dynamic PSO location tracker against the reference-scan database (docs/estimators.md#dpso_tracker, P3).
     DpsoTracker(DpsoConfig),
-    /// Grid-based scan-matching SLAM without odometry, PSO or FA matcher (§2.15, P4).
+    /// Grid-based scan-matching SLAM without odometry, PSO or FA matcher (docs/estimators.md#grid_scanmatch_slam, P4).
     GridScanmatchSlam(GridScanMatchConfig),
-    /// PSO-FastSLAM (§2.7, §2.8, P0).
+    /// PSO-FastSLAM (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#pso_fastslam, P0).
     PsoFastslam(SwarmFastSlamConfig),
-    /// WOA-FastSLAM (§2.7, §2.9, P1).
+    /// WOA-FastSLAM (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1).
     WoaFastslam(SwarmFastSlamConfig),
-    /// SCSO-FastSLAM (§2.7, §2.9, P1).
+    /// SCSO-FastSLAM (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1).
     ScsoFastslam(SwarmFastSlamConfig),
-    /// ISCSO-FastSLAM (§2.7, §2.9, P1): ISCSO swarm step and LWPO instead of resampling.
+    /// ISCSO-FastSLAM (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1): ISCSO swarm step and LWPO instead of resampling.
     IscsoFastslam(SwarmFastSlamConfig),
-    /// Simple feature-based FastSLAM (§2.10, P2): FastSLAM 1.0 preset on lidar-extracted landmarks.
+    /// Simple feature-based FastSLAM (docs/estimators.md#simple_fastslam, P2): FastSLAM 1.0 preset on lidar-extracted landmarks.
     SimpleFastslam(SimpleFastSlamConfig),
 }
 

@@ -50,14 +50,14 @@ pub struct EstimatorContext {
     /// The lidar's beam layout, if the scenario has one.
     pub lidar_layout: Option<Arc<ScanLayout>>,
     /// The sensor mount `(l_x, l_y, l_θ)` (metres, radians) in the robot frame (`sensors.offset`,
-    /// ALGORITHMS.md §1.1): the lidar and the landmark detector measure from `x ⊕ sensor_offset`.
+    /// docs/models.md#frames-poses-and-angles): the lidar and the landmark detector measure from `x ⊕ sensor_offset`.
     /// Zero (the default) puts them at the robot's reference point; landmark models compose a
     /// non-zero one with `swarmslam_core::range_bearing::{observe,jacobians,inverse}_mounted`.
     pub sensor_offset: Pose2,
     /// The P3 reference-scan database (scans of a training round at their true poses: the prior
-    /// map of `mcl` and `dpso_tracker`, §2.12.1), if the runner recorded one.
+    /// map of `mcl` and `dpso_tracker`, docs/estimators.md#reference-scans-and-similarity), if the runner recorded one.
     pub reference_db: Option<Arc<ReferenceDb>>,
-    /// The trial seed `s_m`; an estimator seeds its own stream from `(s_m, id)` (§1.2).
+    /// The trial seed `s_m`; an estimator seeds its own stream from `(s_m, id)` (docs/models.md#seeding-and-monte-carlo-trials).
     pub trial_seed: u64,
     /// The estimator's id in the scenario (its RNG stream name and output file name).
     pub id: String,

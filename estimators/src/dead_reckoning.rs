@@ -1,4 +1,4 @@
-//! Dead reckoning (`dead_reckoning`, ALGORITHMS.md §2.0): integrate the noisy controls, ignore observations.
+//! Dead reckoning (`dead_reckoning`, docs/estimators.md#dead-reckoning): integrate the noisy controls, ignore observations.
 
 use crate::{Estimator, EstimatorContext};
 use nalgebra::Matrix3;

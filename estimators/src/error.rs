@@ -23,7 +23,7 @@ pub enum EstimatorError {
         /// Sensor section name, e.g. `sensors.landmarks`.
         sensor: String,
     },
-    /// The estimator has no model of a sensor mount (`sensors.offset`, ALGORITHMS.md §1.1) and
+    /// The estimator has no model of a sensor mount (`sensors.offset`, docs/models.md#frames-poses-and-angles) and
     /// refuses a non-zero one rather than run silently biased.
     #[error("estimator `{estimator}`: sensor offset is not supported by {kind}")]
     UnsupportedSensorOffset {

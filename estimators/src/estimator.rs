@@ -10,7 +10,7 @@ pub struct Diagnostics {
     pub neff: Option<f64>,
     /// Fitness / similarity evaluations performed in the last step (swarm methods, P3).
     pub evaluations: u64,
-    /// How often the weights have collapsed and been reset to uniform (§1.6), cumulative.
+    /// How often the weights have collapsed and been reset to uniform (docs/estimators.md#particle-weights-and-resampling), cumulative.
     pub weight_collapse_events: u64,
 }
 
@@ -19,10 +19,10 @@ pub trait Estimator: Send {
     /// Consumes one control step's controls and measurements.
     fn step(&mut self, frame: &SensorFrame);
 
-    /// The current pose estimate (§1.7: after the update, before resampling, on observation steps).
+    /// The current pose estimate (docs/estimators.md#what-a-particle-filter-reports: after the update, before resampling, on observation steps).
     fn pose(&self) -> PoseEstimate;
 
-    /// The current map, if the estimator builds one (§1.7: the highest-weight particle's).
+    /// The current map, if the estimator builds one (docs/estimators.md#what-a-particle-filter-reports: the highest-weight particle's).
     fn landmarks(&self) -> Vec<LandmarkEstimate> {
         Vec::new()
     }

@@ -1,4 +1,4 @@
-//! `dpso_tracker` (ALGORITHMS.md §2.12) on a synthetic loop with a reference database: tracking,
+//! `dpso_tracker` (docs/estimators.md#dpso_tracker) on a synthetic loop with a reference database: tracking,
 //! kidnap recovery, evaluation counting, determinism.
 
 mod mcl_support;
@@ -118,7 +118,7 @@ fn dpso_recovers_after_a_kidnap_in_most_runs() {
             scans,
             Some(10 * (k + 1) - 5),
         );
-        // Recovery time (§2.12.4): steps until the error is below 5 m for 5 consecutive steps.
+        // Recovery time (docs/estimators.md#kidnap-recovery): steps until the error is below 5 m for 5 consecutive steps.
         let after = &tr.err[k..];
         let jumped = after[0] > 10.0;
 

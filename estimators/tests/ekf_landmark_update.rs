@@ -1,4 +1,4 @@
-//! The landmark EKF of §1.8 against the closed-form (information-form) Kalman update of the
+//! The landmark EKF of docs/estimators.md#landmark-ekf against the closed-form (information-form) Kalman update of the
 //! linearised problem, and its log-likelihood against the Gaussian density.
 
 use nalgebra::Matrix2;
@@ -125,7 +125,7 @@ fn an_ill_conditioned_update_stays_positive_definite_and_accurate() {
 }
 
 /// A filter `R_e` with a zero entry gives a rank-1 initial covariance; it is floored to a
-/// positive definite one with condition number `1e12` (§1.8 numerical safeguard).
+/// positive definite one with condition number `1e12` (docs/estimators.md#landmark-ekf numerical safeguard).
 #[test]
 fn a_degenerate_initial_covariance_is_floored_to_positive_definite() {
     let r = Matrix2::new(1e-12, 0.0, 0.0, 0.0);

@@ -1,5 +1,5 @@
-//! Consistency of FastSLAM 2.0 with N = 100 on the Bailey-example loop (ALGORITHMS.md §4): the
-//! average pose NEES over Monte Carlo trials against the 95 % χ² band of §1.10.
+//! Consistency of FastSLAM 2.0 with N = 100 on the Bailey-example loop (docs/estimators.md#numerics-truth-separation-and-timing): the
+//! average pose NEES over Monte Carlo trials against the 95 % χ² band of docs/estimators.md#metrics.
 //!
 //! Measured on these runs (20 trials, 95 % band [2.02, 4.16]), fraction of observation steps with
 //! the trial-averaged NEES inside the band:
@@ -16,7 +16,7 @@
 //! EKF-SLAM on the same data stays consistent over the whole loop. That is the degeneracy that
 //! Bailey, Nieto & Nebot ("Consistency of the FastSLAM algorithm", ICRA 2006) showed for FastSLAM
 //! in general: resampling makes the particles' path histories coalesce, so in the long term the
-//! filter is optimistic whatever N. §4's expectation that N = 100 stays "mostly inside" over the
+//! filter is optimistic whatever N. docs/estimators.md#numerics-truth-separation-and-timing's expectation that N = 100 stays "mostly inside" over the
 //! whole P0 run is therefore not met; the tests below check the short-term consistency that
 //! FastSLAM 2.0 does have, and that it improves with N.
 //!

@@ -1,4 +1,4 @@
-//! FastSLAM 1.0 / 2.0 and EKF-SLAM on synthetic Bailey-style runs (ALGORITHMS.md §2.0–§2.2, §4).
+//! FastSLAM 1.0 / 2.0 and EKF-SLAM on synthetic Bailey-style runs (docs/estimators.md#fastslam, docs/estimators.md#numerics-truth-separation-and-timing).
 
 mod fastslam_support;
 
@@ -133,7 +133,7 @@ fn known_association_tracks_the_bailey_loop_and_reports_ids_and_particles() {
 fn unknown_association_on_a_well_separated_map_creates_no_spurious_landmarks() {
     // Up to the loop closure (3000 steps = 75 s, 24 of the 35 landmarks, each tracked over tens of
     // scans). Closing the loop is a different matter: there the particle filters' overconfidence
-    // (§2.1 "FastSLAM degenerates over time") makes ML association start duplicates.
+    // (docs/estimators.md#fastslam1 "FastSLAM degenerates over time") makes ML association start duplicates.
     let p = BaileyParams {
         loops: 1,
         max_steps: Some(3000),
@@ -159,7 +159,7 @@ fn unknown_association_on_a_well_separated_map_creates_no_spurious_landmarks() {
         );
         let s = score_map_unknown_ids(&truth, &lms, 3.0);
         assert_eq!((s.matched(), s.missed), (truth.len(), 0), "{src}");
-        // With p0 = 0.001 and S ≈ R the ML gate is D² ≤ 22.6 (§1.9), so a correct pairing fails
+        // With p0 = 0.001 and S ≈ R the ML gate is D² ≤ 22.6 (docs/estimators.md#data-association), so a correct pairing fails
         // with probability e^{−11.3} ≈ 1.2e-5 per observation: about 3 % per run of ~2 300
         // observations. This seed has one such event (a 5σ range error at step 1831), which
         // duplicates a landmark in `ml` mode; anything beyond that would be an association bug.

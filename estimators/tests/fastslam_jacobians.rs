@@ -1,5 +1,5 @@
 //! The Jacobians the SLAM filters use, against central finite differences, including the bearing
-//! wrap near ±π (ALGORITHMS.md §1.4, §2.0, §4).
+//! wrap near ±π (docs/models.md#landmark-detector, docs/estimators.md#baselines, docs/estimators.md#numerics-truth-separation-and-timing).
 
 use nalgebra::{Matrix2, Matrix2x3};
 use swarmslam_core::{Point2, Pose2, RangeBearing, range_bearing, wrap_angle};

@@ -1,4 +1,4 @@
-//! The persistent landmark tree against a plain `Vec<Option<_>>` model (ALGORITHMS.md §1.6).
+//! The persistent landmark tree against a plain `Vec<Option<_>>` model (docs/estimators.md#particle-weights-and-resampling).
 
 mod proptest_seed;
 

@@ -1,4 +1,4 @@
-//! `grid_scanmatch_slam` (ALGORITHMS.md §2.15, §3.5) on the synthetic P4 room: case T
+//! `grid_scanmatch_slam` (docs/estimators.md#grid_scanmatch_slam, docs/protocols.md#p4) on the synthetic P4 room: case T
 //! (3 m translation), PSO and FA, determinism, objective and configuration checks.
 
 mod mcl_support;
@@ -10,7 +10,7 @@ use swarmslam_estimators::grid_slam::{OccupancyGrid, ScanFitness};
 use swarmslam_estimators::optim::Fitness;
 use swarmslam_estimators::{EstimatorConfig, EstimatorContext, EstimatorError};
 
-/// The P4 room (§3.5): 10 m × 8 m walls and four boxes.
+/// The P4 room (docs/protocols.md#p4): 10 m × 8 m walls and four boxes.
 fn room() -> World {
     let mut w = World::default();
     w.add_box(0.0, 0.0, 10.0, 8.0);

@@ -1,4 +1,4 @@
-//! Scan similarity and reference database (ALGORITHMS.md §2.12.1, §4).
+//! Scan similarity and reference database (docs/estimators.md#reference-scans-and-similarity, docs/estimators.md#numerics-truth-separation-and-timing).
 
 mod mcl_support;
 

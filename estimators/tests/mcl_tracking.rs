@@ -1,4 +1,4 @@
-//! `mcl` (ALGORITHMS.md §2.11) on a synthetic loop with a reference database.
+//! `mcl` (docs/estimators.md#mcl) on a synthetic loop with a reference database.
 
 mod mcl_support;
 
@@ -65,7 +65,7 @@ fn mcl_random_walk_tracks_the_loop_after_global_localisation() {
     // With `motion = "odometry"` the filter on this synthetic loop often locks onto a cloud
     // moving backwards (N = 300, seeds 1–5: in 3 of 5 runs every particle has the reversed
     // heading by the 11th scan and the error then grows to 50–80 m). Not a coding error but the
-    // §2.11 design (D22, D23): the weight ignores the heading, the global start leaves only a
+    // docs/estimators.md#mcl design (D22, D23): the weight ignores the heading, the global start leaves only a
     // handful of distinct particles near the truth after the first resampling, and their copies
     // share their headings (the odometry noise never re-diversifies them), so nothing can
     // correct a wrong heading once the right one has died out. The tracking bound is therefore
@@ -133,7 +133,7 @@ fn kidnap_run(augmented: bool, seed: u64) -> (f64, usize) {
     (tail.iter().sum::<f64>() / 30.0, injected)
 }
 
-/// Augmented MCL (*Probabilistic Robotics* Table 8.3, §2.11's optional `augmented`) against the
+/// Augmented MCL (*Probabilistic Robotics* Table 8.3, docs/estimators.md#mcl's optional `augmented`) against the
 /// plain filter, odometry motion, N = 300, after a kidnap at scan 60 (5 seeds, 150 scans).
 /// Measured mean error over the last 30 scans: plain 25.3, 22.3, 35.3, 23.3, 43.7 m (mean 30);
 /// augmented 0.1, 2.6, 1.4, 27.7, 11.2 m (mean 8.6). Random injection also re-seeds the headings,

@@ -1,4 +1,4 @@
-//! NEES with its χ² band, the Hungarian assignment and the gated landmark association (§1.10).
+//! NEES with its χ² band, the Hungarian assignment and the gated landmark association (docs/estimators.md#metrics).
 
 use nalgebra::{Matrix2, Matrix3};
 mod proptest_seed;

@@ -55,7 +55,7 @@ fn documented_minima_evaluate_to_their_values_inside_the_domain() {
 
 #[test]
 fn published_values_are_reproduced() {
-    // ALGORITHMS.md §2.14: Michalewicz ≈ −1.9880 at (8.009, 1.571) on [0, 10]² and ≈ −1.8013 at
+    // docs/estimators.md#benchmark-functions: Michalewicz ≈ −1.9880 at (8.009, 1.571) on [0, 10]² and ≈ −1.8013 at
     // (2.203, 1.571) on [0, π]²; Matyas with 0.26 at (1, 1) is 0.04; Schaffer N.2 at (0, 1).
     let mut m = Benchmark::by_name("michalewicz", 2).unwrap();
     assert!((m.value(&[8.009, 1.571]) + 1.9880).abs() < 1e-4);

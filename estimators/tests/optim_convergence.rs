@@ -1,4 +1,4 @@
-//! Accuracy, evaluation counts and determinism of the optimisers (ALGORITHMS.md §4 unit checks).
+//! Accuracy, evaluation counts and determinism of the optimisers (docs/estimators.md#numerics-truth-separation-and-timing unit checks).
 
 use swarmslam_core::stream_rng;
 use swarmslam_estimators::optim::{
@@ -21,7 +21,7 @@ fn p4_box() -> Bounds {
     Bounds::uniform(2, -5.12, 5.12).unwrap()
 }
 
-/// §4: on the 2-D sphere with 30 agents and 500 iterations PSO, WOA, SCSO and ISCSO reach
+/// docs/estimators.md#numerics-truth-separation-and-timing: on the 2-D sphere with 30 agents and 500 iterations PSO, WOA, SCSO and ISCSO reach
 /// f < 1e-6 and FA (non-decaying α) f < 1e-2 — for every one of several seeds.
 #[test]
 fn every_optimiser_reaches_the_section_4_sphere_thresholds() {
@@ -38,7 +38,7 @@ fn every_optimiser_reaches_the_section_4_sphere_thresholds() {
     }
 }
 
-/// FA stalls (§4: about 1e-5 to 1e-3) while PSO goes far below: P4's asymmetry, without tuning
+/// FA stalls (docs/estimators.md#numerics-truth-separation-and-timing: about 1e-5 to 1e-3) while PSO goes far below: P4's asymmetry, without tuning
 /// towards any number — only the ordering is asserted.
 #[test]
 fn pso_beats_fa_on_the_sphere() {
@@ -55,7 +55,7 @@ fn pso_beats_fa_on_the_sphere() {
 }
 
 /// The origin-biased algorithms still make real progress on a shifted sphere, where their bias
-/// does not help (§2.5): from an average start value of about 17 to below 1e-2.
+/// does not help (docs/estimators.md#scso): from an average start value of about 17 to below 1e-2.
 #[test]
 fn optimisers_converge_on_a_shifted_sphere() {
     let shifted = Benchmark::by_name("sphere", 2)
@@ -246,7 +246,7 @@ fn pso_target_stops_early() {
 }
 
 /// Starting from given positions draws no random numbers, clamps into the box, and keeps the
-/// start as the personal best unless improved (the §2.7 write-back guarantee).
+/// start as the personal best unless improved (the docs/estimators.md#swarm-refined-fastslam write-back guarantee).
 #[test]
 fn start_from_positions_clamps_and_seeds_the_personal_bests() {
     let bounds = Bounds::symmetric(&[1.0, 1.0]).unwrap();

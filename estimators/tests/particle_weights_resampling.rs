@@ -1,4 +1,4 @@
-//! Particle weights, N_eff and the resamplers (ALGORITHMS.md §1.6, §4 unit checks).
+//! Particle weights, N_eff and the resamplers (docs/estimators.md#particle-weights-and-resampling, docs/estimators.md#numerics-truth-separation-and-timing unit checks).
 
 mod proptest_seed;
 

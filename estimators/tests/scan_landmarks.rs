@@ -1,4 +1,4 @@
-//! Point-landmark extraction from synthetic lidar scans (ALGORITHMS.md §1.5.2).
+//! Point-landmark extraction from synthetic lidar scans (docs/models.md#point-landmark-extraction).
 
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;

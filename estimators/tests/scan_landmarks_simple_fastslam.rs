@@ -1,5 +1,5 @@
-//! `simple_fastslam` (ALGORITHMS.md §2.10) end to end on a synthetic straight-line lidar run
-//! past circular objects (the P2 set-up, §3.3, with our own ray casting).
+//! `simple_fastslam` (docs/estimators.md#simple_fastslam) end to end on a synthetic straight-line lidar run
+//! past circular objects (the P2 set-up, docs/protocols.md#p2, with our own ray casting).
 
 use rand::Rng;
 use rand_distr::StandardNormal;
@@ -156,7 +156,7 @@ fn simple_fastslam_maps_every_object_once_from_an_exact_start() {
 }
 
 /// `uniform_box` start (P2's scattered particles): still one landmark per object, no duplicates;
-/// the map keeps the surviving particle's start offset (≤ 0.5 m per axis, §2.10).
+/// the map keeps the surviving particle's start offset (≤ 0.5 m per axis, docs/estimators.md#simple_fastslam).
 #[test]
 fn simple_fastslam_from_a_scattered_start_has_no_duplicates() {
     let (est, _, _) = run("uniform_box", 5);
@@ -193,7 +193,7 @@ fn simple_fastslam_needs_a_lidar_and_checks_its_keys() {
     );
 }
 
-/// A lidar mounted off the vehicle origin (ALGORITHMS.md §1.1): told the mount, the map is as good
+/// A lidar mounted off the vehicle origin (docs/models.md#frames-poses-and-angles): told the mount, the map is as good
 /// as with a centred lidar; told a zero mount, the objects are mapped metres off (the wiring of
 /// `sensor_offset` into the landmark model matters).
 #[test]

@@ -1,4 +1,4 @@
-//! The sensor mount `sensors.offset` (ALGORITHMS.md §1.1, §1.4) in the landmark estimators: with
+//! The sensor mount `sensors.offset` (docs/models.md#frames-poses-and-angles, docs/models.md#landmark-detector) in the landmark estimators: with
 //! the true mount a noiseless run is reproduced exactly; told a zero mount instead, the map is
 //! biased (the wiring matters).
 
@@ -159,7 +159,7 @@ fn scan_matchers_refuse_a_sensor_offset_instead_of_running_biased() {
     }
 }
 
-/// With Bailey's noise (§3.1) the mount decides whether the filters track at all. Told the mount,
+/// With Bailey's noise (docs/protocols.md#p0) the mount decides whether the filters track at all. Told the mount,
 /// each filter is within 1 m (path and map) of its own accuracy on the same run with a centred
 /// sensor (measured: 0.20–1.65 m centred, 0.56–2.02 m mounted); told a zero mount, the wrong
 /// model drags the path off by tens of metres (measured 22–171 m).

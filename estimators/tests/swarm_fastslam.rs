@@ -1,5 +1,5 @@
 //! Swarm-refined FastSLAM (`pso_fastslam`, `woa_fastslam`, `scso_fastslam`, `iscso_fastslam`;
-//! ALGORITHMS.md §2.7–§2.9) on synthetic Bailey-style runs.
+//! docs/estimators.md#swarm-refined-fastslam) on synthetic Bailey-style runs.
 
 mod fastslam_support;
 
@@ -88,7 +88,7 @@ fn every_variant_stays_finite_normalised_and_is_deterministic() {
     }
 }
 
-/// §2.7 decision 6: each particle's written-back personal best is never worse than its start.
+/// docs/estimators.md#swarm-refined-fastslam decision 6: each particle's written-back personal best is never worse than its start.
 #[test]
 fn pbest_write_back_never_worsens_an_individual() {
     let (p, run) = short_run(400, 8);
@@ -179,7 +179,7 @@ fn evaluation_counts_match_the_documented_formula() {
     }
 }
 
-/// PSO's early stop (§2.8) never runs more than T iterations and never costs more evaluations.
+/// PSO's early stop (docs/estimators.md#pso_fastslam) never runs more than T iterations and never costs more evaluations.
 #[test]
 fn pso_early_stop_bounds_iterations_and_evaluations() {
     let (p, run) = short_run(240, 6);

@@ -1,4 +1,4 @@
-//! Low-weight particle optimisation (ALGORITHMS.md §2.9) on hand-made particle sets.
+//! Low-weight particle optimisation (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam) on hand-made particle sets.
 
 use swarmslam_core::{Pose2, stream_rng, wrap_angle};
 use swarmslam_estimators::particle::effective_sample_size;

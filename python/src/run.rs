@@ -113,7 +113,7 @@ pub fn run_scenario<'py>(
 
 /// Runs trial `trial` of a scenario alone and returns its record (a dict of NumPy arrays).
 ///
-/// Trial m of a run with base seed s uses seed `s + m` (ALGORITHMS.md §1.2) and depends on
+/// Trial m of a run with base seed s uses seed `s + m` (docs/models.md#seeding-and-monte-carlo-trials) and depends on
 /// nothing else, so this is the same record `run_scenario` produces for that trial: it runs a
 /// one-trial run with base seed `s + m` and renumbers the trial. Trial 0 keeps its
 /// control-step tracks, as in `run_scenario`.

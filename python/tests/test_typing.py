@@ -1,4 +1,4 @@
-"""The type stubs of the native module match it (mypy.stubtest, STYLE.md §3.9)."""
+"""The type stubs of the native module match it (mypy.stubtest)."""
 
 from __future__ import annotations
 

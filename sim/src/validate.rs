@@ -27,7 +27,7 @@ pub const MAX_LIST: usize = 100_000;
 pub const MAX_LOOPS: u32 = 10_000;
 /// Largest expected number of false landmark detections per observation step.
 pub const MAX_FALSE_RATE: f64 = 1_000.0;
-/// Largest sphere diameter, metres (ALGORITHMS.md §1.3.4: D ≤ 0.2 m).
+/// Largest sphere diameter, metres (docs/models.md#sphere-in-oil: D ≤ 0.2 m).
 pub const MAX_SPHERE_DIAMETER: f64 = 0.2;
 /// Largest magnitude of each sensor mount offset coordinate `sensors.offset.position`, metres
 /// (a mount on the robot, not a remote sensor).

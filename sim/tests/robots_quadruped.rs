@@ -1,4 +1,4 @@
-//! The trotting quadruped: odometry drift on a turn against the §1.3.3 slip model, and the feet's
+//! The trotting quadruped: odometry drift on a turn against the docs/models.md#quadruped slip model, and the feet's
 //! friction limit.
 
 use swarmslam_core::MotionModel;
@@ -50,7 +50,7 @@ fn quantile(v: &mut [f64], q: f64) -> f64 {
     v[((v.len() - 1) as f64 * q).round() as usize]
 }
 
-/// The band: the §1.3.3 kinematic truth (its table defaults) driven by the same command sequence
+/// The band: the docs/models.md#quadruped kinematic truth (its table defaults) driven by the same command sequence
 /// over 200 seeds gives the reference distribution of the final drift (odometry noise
 /// σ_v = σ_ω = 0.05 included in both); its 5–95 % range was 0.09–0.62 m, median 0.32 m. The
 /// physics quadruped (foot forces limited by μN, per-stride foot-placement error, same sway and
@@ -105,7 +105,7 @@ fn quadruped_without_noise_drifts_only_by_its_start_up_slip() {
     assert!((1..=30).contains(&slips), "{slips} slipping physics steps");
 }
 
-/// The reduced model's truth after each step of a turn, against the §1.3.2 midpoint unicycle of
+/// The reduced model's truth after each step of a turn, against the docs/models.md#unicycle-and-differential-drive midpoint unicycle of
 /// the applied commands from the previous truth: returns the largest position and heading
 /// deviation over steps `from..`, and the odometry errors `(v_o − v_c, ω_o − ω_c)` of every step.
 fn unicycle_deviation(s: &mut Simulation, from: u64) -> (f64, f64, Vec<(f64, f64)>) {
@@ -129,7 +129,7 @@ fn unicycle_deviation(s: &mut Simulation, from: u64) -> (f64, f64, Vec<(f64, f64
     (dp, dth, odo)
 }
 
-/// `enabled = false` (§1.3.3: "reduces this model to §1.3.2 with the odometry noise above").
+/// `enabled = false` (docs/models.md#quadruped: "reduces this model to docs/models.md#unicycle-and-differential-drive with the odometry noise above").
 /// Kinematic truth: every step is exactly the midpoint unicycle of the command, while the full
 /// model (same seed) departs from it by its slip. Physics truth: once the start-up is over
 /// (t ≥ 1 s), each 0.1 s step follows the unicycle within 0.5 mm and 0.001° (measured 0.09 mm,

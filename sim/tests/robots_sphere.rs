@@ -1,4 +1,4 @@
-//! The oil-immersed sphere: steady speed loss against §1.3.4, and confinement in the tank under
+//! The oil-immersed sphere: steady speed loss against docs/models.md#sphere-in-oil, and confinement in the tank under
 //! random commands.
 
 use rand::Rng;
@@ -28,7 +28,7 @@ fn tank_sim(truth: &str, current_sigma: f64, max_time: f64) -> Simulation {
     Simulation::new(&cfg, 4).unwrap()
 }
 
-/// §1.3.4's steady speed: the root of `k_q v² + v/τ_v = u/τ_v`.
+/// docs/models.md#sphere-in-oil's steady speed: the root of `k_q v² + v/τ_v = u/τ_v`.
 fn steady_speed(kq: f64, tau: f64, u: f64) -> f64 {
     (-1.0 / tau + (1.0 / (tau * tau) + 4.0 * kq * u / tau).sqrt()) / (2.0 * kq)
 }
@@ -49,10 +49,10 @@ fn cruise_speed(truth: &str, current_sigma: f64) -> (f64, f64) {
 }
 
 /// Band asserted for the steady speed at `u_v = 0.2 m/s` in the default oil: 0.15–0.19 m/s
-/// around §1.3.4's "about 0.17 m/s, a 14 % loss" (drag-free it would be 0.20 m/s); the band
+/// around docs/models.md#sphere-in-oil's "about 0.17 m/s, a 14 % loss" (drag-free it would be 0.20 m/s); the band
 /// leaves room for the oil current (σ_c = 0.01 m/s, τ_c = 10 s), which the kinematic truth adds
 /// in full to the motion. Without the current both forms must come within 2 % of the exact fixed
-/// point of §1.3.4's speed equation for the default sphere and oil (≈ 0.1745 m/s).
+/// point of docs/models.md#sphere-in-oil's speed equation for the default sphere and oil (≈ 0.1745 m/s).
 #[test]
 fn sphere_loses_about_fourteen_percent_of_its_speed_to_oil_drag() {
     for truth in ["physics", "kinematic"] {

@@ -1,4 +1,4 @@
-//! Routes of unicycle-type robots: the §1.3.2 (D4) waypoint controller on the P1 non-circular
+//! Routes of unicycle-type robots: the docs/models.md#unicycle-and-differential-drive (D4) waypoint controller on the P1 non-circular
 //! route, the generated comb loop and a lawnmower sweep, and the constant-command circle.
 
 use swarmslam_core::Point2;

@@ -1,5 +1,5 @@
 //! `sensors.offset`: the sensors measure from the robot pose composed with the mount offset
-//! (ALGORITHMS.md §1.1, §1.4), while the truth stays the robot pose.
+//! (docs/models.md#frames-poses-and-angles, docs/models.md#landmark-detector), while the truth stays the robot pose.
 
 use std::f64::consts::PI;
 use swarmslam_core::{Control, Pose2, wrap_angle};

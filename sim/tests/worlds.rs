@@ -39,7 +39,7 @@ fn tank_route_rectangle_is_free_for_the_sphere() {
     assert_eq!(count(&layout, ObstacleKind::Equipment, "tap-changer"), 1);
     assert_eq!(layout.landmarks.len(), 28);
     assert!(layout.oil.is_some_and(|o| o.density == 880.0));
-    // The windings sit inside the §3.6 route rectangle [0.5, 3.5] × [0.5, 2.0].
+    // The windings sit inside the docs/models.md#transformer-tank route rectangle [0.5, 3.5] × [0.5, 2.0].
     for o in layout
         .obstacles
         .iter()

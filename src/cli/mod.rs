@@ -40,7 +40,7 @@ enum Command {
     },
     /// List the worlds, robots, sensors and estimators a scenario can use.
     List,
-    /// Compare swarm optimisers on a benchmark function (P4, ALGORITHMS.md §2.14).
+    /// Compare swarm optimisers on a benchmark function (P4, docs/estimators.md#benchmark-functions).
     Optimize(optimize::OptimizeArgs),
     /// Open the interactive inspector on a scenario (one trial, step by step).
     View(view::ViewArgs),

@@ -1,4 +1,4 @@
-//! `swarmslam optimize`: the P4 benchmark comparison (ALGORITHMS.md §2.14, §3.5) — several
+//! `swarmslam optimize`: the P4 benchmark comparison (docs/estimators.md#benchmark-functions, docs/protocols.md#p4) — several
 //! optimisers on one benchmark function, many seeded runs, printed as a table (or JSON).
 //!
 //! ```text

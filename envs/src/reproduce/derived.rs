@@ -42,7 +42,7 @@ pub fn world_landmarks(result: &RunResult) -> Vec<SeenLandmark> {
 }
 
 /// Mean over trials of the number of landmarks of `truth` that have two or more estimates of
-/// estimator `i` within `radius` metres (P2's duplicate criterion, §2.10: 0.5 m).
+/// estimator `i` within `radius` metres (P2's duplicate criterion, docs/estimators.md#simple_fastslam: 0.5 m).
 pub fn duplicates(result: &RunResult, i: usize, truth: &[SeenLandmark], radius: Real) -> Real {
     let m = result.trials.len().max(1) as Real;
     let total: usize = result
@@ -110,7 +110,7 @@ pub fn fraction_above(values: &[Real], threshold: Real) -> Real {
     values.iter().filter(|v| **v > threshold).count() as Real / values.len() as Real
 }
 
-/// Mean position error over the evaluation steps of each trial (P3's error metric, §2.12.4).
+/// Mean position error over the evaluation steps of each trial (P3's error metric, docs/protocols.md#p3).
 pub fn mean_error_per_trial(result: &RunResult, i: usize) -> Vec<Real> {
     result
         .trials
@@ -140,7 +140,7 @@ pub struct Recovery {
     pub seconds: Option<Real>,
 }
 
-/// Recovery of estimator `i` after a kidnap at `t_kidnap` (§2.12.4: error below `threshold`
+/// Recovery of estimator `i` after a kidnap at `t_kidnap` (docs/estimators.md#kidnap-recovery: error below `threshold`
 /// metres for `consecutive` evaluation steps), per trial; `None` for a trial without evaluation
 /// steps after the kidnap.
 pub fn recovery(

@@ -1,13 +1,13 @@
-//! Reproductions of the five source papers (issue 3 §4): each paper's protocol (ALGORITHMS.md §3)
+//! Reproductions of the five source papers (issue 3 §4): each paper's protocol (docs/protocols.md)
 //! run on the shipped scenario files, our numbers beside the paper's, and whether our result
-//! shows the qualitative expectation ALGORITHMS.md states.
+//! shows the qualitative expectation docs/protocols.md states.
 //!
 //! [`reproduce`] runs one paper and returns a [`PaperReport`]; [`write_reproduction`] writes
 //! `REPORT.md` ([`render_report`]), each paper's `summary.json` and every run's own outputs.
 //! A protocol loads a shipped scenario with [`crate::scenario::Scenario::load`], overrides its
 //! estimator list (and, where the protocol needs it, a few keys), and runs it with
 //! [`crate::runner::run_scenario`]. Nothing here is tuned toward a paper's number: the estimators
-//! run with the parameters ALGORITHMS.md gives, and a disagreement is reported as such.
+//! run with the parameters docs/protocols.md gives, and a disagreement is reported as such.
 
 mod cells;
 mod derived;

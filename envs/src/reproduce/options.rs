@@ -10,7 +10,7 @@ use std::sync::Arc;
 /// worker thread; a run's first call has `done = 0` (so a progress bar can show the new label).
 pub type ReproduceProgress = Arc<dyn Fn(&str, usize, usize) + Send + Sync>;
 
-/// Trial counts instead of the protocols' own (ALGORITHMS.md §3), for quick runs or for papers
+/// Trial counts instead of the protocols' own (docs/protocols.md), for quick runs or for papers
 /// too slow for the machine at hand. The report states every count it used.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct TrialCounts {

@@ -1,4 +1,4 @@
-//! P0 (ALGORITHMS.md §2.8, §3.1): PSO-FastSLAM against "PF SLAM" (`fastslam1`) and "FastSLAM"
+//! P0 (docs/estimators.md#pso_fastslam, docs/protocols.md#p0): PSO-FastSLAM against "PF SLAM" (`fastslam1`) and "FastSLAM"
 //! (`fastslam2`, D19) on `bailey_example.toml`, N = 100, 50 trials.
 
 use super::cells::{nees_cell, num, over_trials, percent, pooled, val};
@@ -9,9 +9,9 @@ use super::verdicts::{chain, check, combine, less};
 use super::{Measured, ReproduceError};
 use crate::runner::NeesSummary;
 
-/// P0's Monte Carlo trials (§3.1).
+/// P0's Monte Carlo trials (docs/protocols.md#p0).
 pub const TRIALS: u32 = 50;
-/// P0's particle number (§3.1).
+/// P0's particle number (docs/protocols.md#p0).
 pub const PARTICLES: usize = 100;
 
 /// The three estimators, their P0 names, and P0 Table II's mean running time.
@@ -47,7 +47,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          association), {} trial{} (P0: {TRIALS}{}), N = {PARTICLES} particles for all three \
          filters, every filter on the same controls and measurements in each trial (D1). \
          P0's \"PF SLAM\" is run as `fastslam1` and its \"FastSLAM\" as `fastslam2` (D19); \
-         PSO-FastSLAM is `pso_fastslam` on the FastSLAM 1.0 base with the §2.8 parameters.",
+         PSO-FastSLAM is `pso_fastslam` on the FastSLAM 1.0 base with the docs/estimators.md#pso_fastslam parameters.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
         p.reduction_note(),
@@ -184,7 +184,7 @@ fn runtime(m: &Measured) -> Section {
         })
         .collect();
     let mut t = Table::new(
-        "Time inside the estimator only (§4), single-threaded per trial; ratios to fastslam2. \
+        "Time inside the estimator only (docs/estimators.md#numerics-truth-separation-and-timing), single-threaded per trial; ratios to fastslam2. \
          P0's units are not stated",
         &[
             "estimator",

@@ -1,4 +1,4 @@
-//! P1 (ALGORITHMS.md §2.9, §3.2): ISCSO-FastSLAM against FastSLAM (`fastslam1`), WOA- and
+//! P1 (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, docs/protocols.md#p1): ISCSO-FastSLAM against FastSLAM (`fastslam1`), WOA- and
 //! SCSO-FastSLAM on `pipeline_circular.toml` (N = 20) and `pipeline_noncircular.toml`
 //! (N = 10, 50, 100), 20 runs each.
 
@@ -16,13 +16,13 @@ use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
 use swarmslam_sim::config::WorldConfig;
 
-/// P1's runs per algorithm (§3.2).
+/// P1's runs per algorithm (docs/protocols.md#p1).
 pub const TRIALS: u32 = 20;
 /// Particles on the circular route (P1 Table 1).
 pub const CIRCULAR_N: usize = 20;
 /// Particle numbers on the non-circular route (P1 Table 2).
 pub const NONCIRCULAR_N: [usize; 3] = [10, 50, 100];
-/// Filter Q of §3.2 (D): σ_v (m/s) and σ_ω (rad/s).
+/// Filter Q of docs/protocols.md#p1 (D): σ_v (m/s) and σ_ω (rad/s).
 pub const FILTER_Q: (f64, f64) = (0.10, 0.08);
 
 /// The four estimators, in P1's table order, with P1's names.
@@ -65,7 +65,7 @@ const TABLE3: [(&str, [f64; 3]); 3] = [
     ("valve well #3", [1.58, 1.24, 1.18]),
 ];
 
-/// The four P1 estimators with `n` particles and the §3.2 filter Q.
+/// The four P1 estimators with `n` particles and the docs/protocols.md#p1 filter Q.
 fn estimators(s: &Scenario, n: usize) -> Result<Vec<EstimatorConfig>, ReproduceError> {
     let (qv, qw) = FILTER_Q;
     METHODS
@@ -108,7 +108,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         "`pipeline_circular.toml` with N = {CIRCULAR_N} and `pipeline_noncircular.toml` with \
          N = 10, 50 and 100 (quadruped, range-bearing landmarks, σ_r = 0.5 m, σ_b = 5°, known \
          association), {} run{} per configuration (P1: {TRIALS}{}). Every variant is on the \
-         FastSLAM 1.0 base with filter Q σ_v = {} m/s, σ_ω = {} rad/s (§3.2, D), T = 10 swarm \
+         FastSLAM 1.0 base with filter Q σ_v = {} m/s, σ_ω = {} rad/s (docs/protocols.md#p1, D), T = 10 swarm \
          iterations, fitness covariance R (D20); only ISCSO-FastSLAM replaces resampling by LWPO. \
          The four estimators of a configuration see the same data in each run (D1), and the three \
          non-circular configurations use the same seeds, so they see the same data too.",
@@ -247,7 +247,7 @@ fn noncircular(nc: &[Measured]) -> Section {
     let mut s = Section::new("Non-circular route, N = 10, 50, 100 (P1 Table 2)");
     s.text(
         "P1's N = 10 rows are identical to its Table 1 (circular), probably a copy error in P1; \
-         ALGORITHMS.md treats them as unreliable.",
+         docs/protocols.md treats them as unreliable.",
     );
     for (k, m) in nc.iter().enumerate() {
         s.table(accuracy_table(
@@ -411,7 +411,7 @@ fn key_landmarks(c: &Measured, circ: &Scenario, nc: &[Measured], non: &Scenario)
     s.text(
         "P1 Table 3 is a real 60 m × 100 m site measured against RTK-GNSS; the testbed only \
          simulates. Its analogue is the final error of three designated key landmarks per route \
-         (§3.2). The absolute values are not comparable (different site, sensor and scale); only \
+         (docs/protocols.md#p1). The absolute values are not comparable (different site, sensor and scale); only \
          the ordering between the methods is.",
     );
     let mut paper = Table::new(

@@ -1,4 +1,4 @@
-//! P2 (ALGORITHMS.md §2.10, §3.3): simple feature-based FastSLAM (`simple_fastslam`, N = 20,
+//! P2 (docs/estimators.md#simple_fastslam, docs/protocols.md#p2): simple feature-based FastSLAM (`simple_fastslam`, N = 20,
 //! ML association with p0 = 0.001, landmarks extracted from a 520-beam scan) on
 //! `pioneer_line.toml`, 20 trials.
 
@@ -11,15 +11,15 @@ use super::{Measured, ReproduceError};
 use crate::runner::final_map_scores;
 use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
 
-/// Trials of the P2 protocol (§3.3, D: P2 gives none).
+/// Trials of the P2 protocol (docs/protocols.md#p2, D: P2 gives none).
 pub const TRIALS: u32 = 20;
 /// P2's particle number.
 pub const PARTICLES: usize = 20;
-/// Filter Q of §3.3 (D): σ_v (m/s), σ_ω (rad/s).
+/// Filter Q of docs/protocols.md#p2 (D): σ_v (m/s), σ_ω (rad/s).
 pub const FILTER_Q: (f64, f64) = (0.01, 0.02);
-/// P2's duplicate radius (§2.10): two estimates within this distance of one object, metres.
+/// P2's duplicate radius (docs/estimators.md#simple_fastslam): two estimates within this distance of one object, metres.
 pub const DUPLICATE_RADIUS: f64 = 0.5;
-/// "Of the order of the extraction noise" (§2.10), metres.
+/// "Of the order of the extraction noise" (docs/estimators.md#simple_fastslam), metres.
 pub const LANDMARK_RMSE_TARGET: f64 = 0.1;
 
 /// The estimators: the P2 preset, its `exact` initialisation variant, and dead reckoning.
@@ -46,7 +46,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         )?,
         estimator(&s, IDS[2], "kind = \"dead_reckoning\"")?,
     ];
-    // The map is scored with P2's 1 m gate (§2.10).
+    // The map is scored with P2's 1 m gate (docs/estimators.md#simple_fastslam).
     let m = p.run("pioneer line", &s, estimators, TRIALS, |f| {
         f.evaluation.d_gate = 1.0;
     })?;
@@ -55,7 +55,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          objects whose centres are the landmarks), {} trial{} ({TRIALS} by D{}). `simple_fastslam` \
          is the P2 preset: N = {PARTICLES}, ML association with p0 = 0.001, resampling at every \
          scan, `uniform_box(0.5 m)` initialisation (D21), filter Q σ_v = {qv} m/s, σ_ω = {qw} \
-         rad/s (§3.3). `simple_fastslam_exact` is the `init = \"exact\"` variant; dead reckoning \
+         rad/s (docs/protocols.md#p2). `simple_fastslam_exact` is the `init = \"exact\"` variant; dead reckoning \
          is the reference. Maps are scored against all eight world objects with the gated \
          Hungarian assignment (d_gate = 1 m): the scenario carries no landmark detector, so the \
          runner's \"seen\" list is empty, and all eight objects lie within the laser's range of \

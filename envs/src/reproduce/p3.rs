@@ -1,4 +1,4 @@
-//! P3 (ALGORITHMS.md §2.11, §2.12, §3.4): the dynamic PSO tracker (`dpso_tracker`) against Monte
+//! P3 (docs/estimators.md#mcl, docs/estimators.md#dpso_tracker, docs/protocols.md#p3): the dynamic PSO tracker (`dpso_tracker`) against Monte
 //! Carlo localisation (`mcl`) on `district_kidnap.toml`: swarm size, φ0, recovery and the PF
 //! baselines without the kidnap in conditions A and B, then the kidnap itself.
 
@@ -13,13 +13,13 @@ use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
 use swarmslam_sim::config::{EventConfig, WeatherCondition, WorldConfig};
 
-/// Rounds per condition (§3.4: 3 per condition; the shipped scenario's trials).
+/// Rounds per condition (docs/protocols.md#p3: 3 per condition; the shipped scenario's trials).
 pub const TRIALS: u32 = 3;
-/// Recovery criterion of §2.12.4: error below this many metres …
+/// Recovery criterion of docs/estimators.md#kidnap-recovery: error below this many metres …
 pub const RECOVERY_THRESHOLD_M: f64 = 5.0;
 /// … for this many consecutive scans.
 pub const RECOVERY_CONSECUTIVE: usize = 5;
-/// Condition B's lidar noise σ_0 (m) and dropout probability (§3.4).
+/// Condition B's lidar noise σ_0 (m) and dropout probability (docs/protocols.md#p3).
 pub const CONDITION_B_LIDAR: (f64, f64) = (0.06, 0.05);
 
 /// One estimator of the protocol: id, TOML snippet, and the P3 column it corresponds to.
@@ -73,7 +73,7 @@ const METHODS: [Method; 9] = [
     Method {
         id: "pf100_randomwalk",
         snippet: "kind = \"mcl\"\nn_particles = 100\nmotion = \"random_walk\"",
-        paper: "PF-100 without odometry (§2.12.6)",
+        paper: "PF-100 without odometry (docs/protocols.md#p3)",
     },
 ];
 
@@ -189,7 +189,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          trial (the route without its events, in the same condition, with independent noise) as \
          the reference database, so condition A corresponds to P3's \"S vs S\" pairing and B to \
          \"C vs C\"; \"S vs C\" (train in A, test in B) is not run. Each estimator starts from \
-         global initialisation once per trial, not at every 10th start index of §2.12.4, so a \
+         global initialisation once per trial, not at every 10th start index of docs/protocols.md#p3, so a \
          trial's mean error includes one global localisation. P3's error is the mean position \
          error over a run's scans; its \"error variance\" is the variance of that mean over runs.",
         a.trials,
@@ -578,7 +578,7 @@ fn kidnap(k: &Measured, t_kidnap: Option<f64>) -> Section {
     let mut t = Table::new(
         format!(
             "Kidnap at t = {tk} s; recovery = error below {RECOVERY_THRESHOLD_M} m for \
-             {RECOVERY_CONSECUTIVE} consecutive scans (§2.12.4), counted in scans from the kidnap"
+             {RECOVERY_CONSECUTIVE} consecutive scans (docs/estimators.md#kidnap-recovery), counted in scans from the kidnap"
         ),
         &[
             "estimator",
@@ -680,7 +680,7 @@ fn not_reproduced() -> Section {
         not_measured(
             "Virtual speed: adaptive v0 keeps the error roughly flat for speed factors ¼ to 4; \
              fixed v0 fails at 3–4×",
-            "needs scans presented repeatedly or decimated (§2.12.4), which the runner does not \
+            "needs scans presented repeatedly or decimated (docs/protocols.md#p3), which the runner does not \
              do; the shipped scenario runs at 1×",
         ),
         not_measured(

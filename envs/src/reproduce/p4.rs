@@ -1,4 +1,4 @@
-//! P4 (ALGORITHMS.md §2.13–§2.15, §3.5): the firefly algorithm against PSO — the benchmark table
+//! P4 (docs/protocols.md#p4): the firefly algorithm against PSO — the benchmark table
 //! (P4 Table I shape) and grid scan-matching SLAM on `scan_matching.toml` (case TR as shipped,
 //! case T by override), with iteration and agent sweeps.
 
@@ -13,21 +13,21 @@ use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::optim::{Benchmark, ComparisonRow, compare_on, render_table};
 use swarmslam_sim::config::{RouteConfig, ScriptSegment};
 
-/// Benchmark runs per optimiser and function (§2.14, D25).
+/// Benchmark runs per optimiser and function (docs/protocols.md#p4, D25).
 pub const BENCHMARK_RUNS: u32 = 30;
-/// Agents and iterations of the benchmarks and of the scan matcher (§3.5).
+/// Agents and iterations of the benchmarks and of the scan matcher (docs/protocols.md#p4).
 pub const AGENTS: usize = 100;
-/// Iterations K (§3.5).
+/// Iterations K (docs/protocols.md#p4).
 pub const ITERATIONS: usize = 500;
-/// Trials per scan-matching configuration (§3.5, D).
+/// Trials per scan-matching configuration (docs/protocols.md#p4, D).
 pub const TRIALS: u32 = 10;
-/// Trials of each sweep configuration (§3.5, D: 10).
+/// Trials of each sweep configuration (docs/protocols.md#p4, D: 10).
 pub const SWEEP_TRIALS: u32 = 10;
 /// Base seed of the benchmark runs (run r uses seed + r).
 pub const BENCHMARK_SEED: u64 = 1;
-/// Iteration sweep at 40 agents (§3.5 grid).
+/// Iteration sweep at 40 agents (docs/protocols.md#p4 grid).
 pub const SWEEP_ITERATIONS: [usize; 7] = [5, 10, 20, 50, 100, 200, 500];
-/// Agent sweep at 500 iterations (§3.5 grid; m = 40, K = 500 is shared with the iteration sweep
+/// Agent sweep at 500 iterations (docs/protocols.md#p4 grid; m = 40, K = 500 is shared with the iteration sweep
 /// and run once).
 pub const SWEEP_AGENTS: [usize; 7] = [5, 10, 20, 40, 60, 80, 100];
 
@@ -88,15 +88,15 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let protocol = format!(
         "Benchmarks: sphere, Matyas (a = 0.26, D25), Schaffer N.2 and Michalewicz on [0, 10]² \
          (D25), d = 2, m = {AGENTS} agents, K = {ITERATIONS} iterations, {runs} runs per optimiser \
-         (§2.14: {BENCHMARK_RUNS}{}), PSO w = 0.729, c1 = c2 = 1.4955, FA β0 = 0.2, γ = 6.5, α = \
-         U(0,1), timed one run at a time on one thread; parameter sweeps on the sphere over the §2.14 \
+         (docs/protocols.md#p4: {BENCHMARK_RUNS}{}), PSO w = 0.729, c1 = c2 = 1.4955, FA β0 = 0.2, γ = 6.5, α = \
+         U(0,1), timed one run at a time on one thread; parameter sweeps on the sphere over the docs/protocols.md#p4 \
          grids (PSO 27 settings of (w, c1, c2), FA 24 of (β0, γ, α)) with the same runs and \
          seeds. Scan matching: `scan_matching.toml` (room \
          10 × 8 m with four boxes, 360-beam lidar, σ = 0.02 m, 10 Hz, 2 cm grid, no odometry), \
          case TR as shipped and case T by override (start (2, 4, 0), 3 m along +x at 0.2 m/s), \
-         PSO and FA with m = {AGENTS}, K = {ITERATIONS}, {} trial{} per case (§3.5: {TRIALS}{}); \
-         sweeps on case T with {} trial{} per configuration (§3.5: {SWEEP_TRIALS}{}) over the \
-         §3.5 grids: iterations {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at \
+         PSO and FA with m = {AGENTS}, K = {ITERATIONS}, {} trial{} per case (docs/protocols.md#p4: {TRIALS}{}); \
+         sweeps on case T with {} trial{} per configuration (docs/protocols.md#p4: {SWEEP_TRIALS}{}) over the \
+         docs/protocols.md#p4 grids: iterations {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at \
          500 iterations ({} distinct configurations per optimiser).",
         p.reduction_note(),
         tr.trials,
@@ -138,7 +138,7 @@ fn sweep_configs() -> Vec<(usize, usize)> {
     c
 }
 
-/// Case T (§3.5): from (2, 4, 0) straight along +x for 3 m at 0.2 m/s.
+/// Case T (docs/protocols.md#p4): from (2, 4, 0) straight along +x for 3 m at 0.2 m/s.
 fn case_t(f: &mut ScenarioFile) {
     f.start.position = [2.0, 4.0];
     f.start.heading_deg = 0.0;

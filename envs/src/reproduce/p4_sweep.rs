@@ -1,4 +1,4 @@
-//! P4's parameter sweeps on the sphere (ALGORITHMS.md §2.14): PSO over `(w, c1, c2)` and FA over
+//! P4's parameter sweeps on the sphere (docs/protocols.md#p4): PSO over `(w, c1, c2)` and FA over
 //! `(β0, γ, α)`, each configuration run like the Table I benchmarks, ranked by its median final
 //! value, with the check that P4's chosen setting is at or near the best of its grid.
 
@@ -10,17 +10,17 @@ use swarmslam_estimators::optim::{
     Benchmark, ComparisonRow, FaAlpha, FaConfig, OptimiserConfig, PsoConfig, compare_configs,
 };
 
-/// PSO grid (§2.14): w, c1, c2.
+/// PSO grid (docs/protocols.md#p4): w, c1, c2.
 pub const PSO_W: [f64; 3] = [0.6, 0.7, 0.729];
-/// PSO c1 values (§2.14).
+/// PSO c1 values (docs/protocols.md#p4).
 pub const PSO_C1: [f64; 3] = [0.8, 2.8, 1.4955];
-/// PSO c2 values (§2.14).
+/// PSO c2 values (docs/protocols.md#p4).
 pub const PSO_C2: [f64; 3] = [0.8, 1.3, 1.4955];
-/// FA β0 values (§2.14).
+/// FA β0 values (docs/protocols.md#p4).
 pub const FA_BETA0: [f64; 2] = [0.2, 1.0];
-/// FA γ values (§2.14).
+/// FA γ values (docs/protocols.md#p4).
 pub const FA_GAMMA: [f64; 6] = [0.8, 1.0, 2.5, 4.5, 6.5, 7.0];
-/// FA α values (§2.14): 0.2 and `U(0,1)`.
+/// FA α values (docs/protocols.md#p4): 0.2 and `U(0,1)`.
 pub const FA_ALPHA: [FaAlpha; 2] = [FaAlpha::Fixed(0.2), FaAlpha::Uniform];
 
 /// The label P4's chosen PSO setting gets.
@@ -128,7 +128,7 @@ fn judge(rows: &[ComparisonRow], label: &str, name: &str) -> (Outcome, String) {
 
 /// The sweep section: one table per optimiser sorted by median, and the verdict.
 pub(crate) fn section(pso: &[ComparisonRow], fa: &[ComparisonRow]) -> Section {
-    let mut s = Section::new("Parameter sweeps on the sphere (P4 §2.14 grids)");
+    let mut s = Section::new("Parameter sweeps on the sphere (P4's grids)");
     for (name, rows, p4_label) in [("PSO", pso, PSO_P4), ("FA", fa, FA_P4)] {
         let runs = rows.first().map_or(0, |r| r.runs);
         let mut t = Table::new(
@@ -172,7 +172,7 @@ pub(crate) fn section(pso: &[ComparisonRow], fa: &[ComparisonRow]) -> Section {
     s
 }
 
-/// The §2.14 expectation on both grids.
+/// The docs/protocols.md#p4 expectation on both grids.
 fn verdict(pso: &[ComparisonRow], fa: &[ComparisonRow]) -> Verdict {
     combine(
         "In the parameter sweeps, P4's chosen settings are at or near the best of each grid on \

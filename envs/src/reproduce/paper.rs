@@ -1,4 +1,4 @@
-//! [`Paper`]: the five source papers of ALGORITHMS.md §0.1 and the command-line names of them.
+//! [`Paper`]: the five source papers of docs/protocols.md#the-five-papers and the command-line names of them.
 
 use super::ReproduceError;
 use std::fmt;
@@ -6,18 +6,18 @@ use std::fmt;
 /// One of the five source papers whose protocol `swarmslam reproduce` runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Paper {
-    /// P0: PSO-FastSLAM against "PF SLAM" and FastSLAM in Bailey's simulator (§2.8, §3.1).
+    /// P0: PSO-FastSLAM against "PF SLAM" and FastSLAM in Bailey's simulator (docs/estimators.md#pso_fastslam, docs/protocols.md#p0).
     P0,
     /// P1: ISCSO-FastSLAM against FastSLAM, WOA- and SCSO-FastSLAM, circular and non-circular
-    /// routes (§2.9, §3.2).
+    /// routes (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, docs/protocols.md#p1).
     P1,
-    /// P2: simple feature-based FastSLAM on laser-extracted landmarks (§2.10, §3.3).
+    /// P2: simple feature-based FastSLAM on laser-extracted landmarks (docs/estimators.md#simple_fastslam, docs/protocols.md#p2).
     P2,
     /// P3: dynamic PSO location tracker against Monte Carlo localisation, with a kidnap
-    /// (§2.11, §2.12, §3.4).
+    /// (docs/estimators.md#mcl, docs/estimators.md#dpso_tracker, docs/protocols.md#p3).
     P3,
     /// P4: firefly algorithm against PSO on benchmarks and in grid scan-matching SLAM
-    /// (§2.13–§2.15, §3.5).
+    /// (docs/protocols.md#p4).
     P4,
 }
 
@@ -41,7 +41,7 @@ impl Paper {
         self as usize
     }
 
-    /// A one-line title of the paper as ALGORITHMS.md §0.1 identifies it.
+    /// A one-line title of the paper as docs/protocols.md#the-five-papers identifies it.
     pub fn title(self) -> &'static str {
         match self {
             Paper::P0 => "PSO-FastSLAM vs PF SLAM vs FastSLAM in Bailey's simulator",

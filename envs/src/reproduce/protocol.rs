@@ -129,7 +129,7 @@ impl<'a> Protocol<'a> {
 /// **Decision:** a protocol starts from the shipped scenario's own entry of a kind, so that
 /// `swarmslam run` on the file and `swarmslam reproduce` use the same filter settings (noise,
 /// gates, swarm box); the snippet then sets what the paper's protocol fixes (population, the
-/// variant's switches, the §3 filter noise), key by key, nested tables merged.
+/// variant's switches, the docs/protocols.md filter noise), key by key, nested tables merged.
 ///
 /// # Errors
 /// [`ReproduceError::Estimator`] if the merged entry is not a valid estimator entry.

@@ -28,9 +28,9 @@ pub fn render_report(header: &ReportHeader, papers: &[PaperReport]) -> String {
     let total: f64 = papers.iter().map(|p| p.wall_s).sum();
     let _ = writeln!(s, "- **Wall-clock time:** {total:.0} s in total\n");
     s.push_str(
-        "Each section runs a paper's protocol (ALGORITHMS.md §3) on the shipped scenario files, \
+        "Each section runs a paper's protocol (docs/protocols.md) on the shipped scenario files, \
          puts our measured numbers beside the paper's, and checks the qualitative expectation \
-         ALGORITHMS.md states. Outcomes: **yes** (the result shows it), **partly** (part of it, or \
+         docs/protocols.md states. Outcomes: **yes** (the result shows it), **partly** (part of it, or \
          only within the trial-to-trial noise), **no** (it does not), **not measured**. Orderings \
          are judged on the pooled value and on the per-trial paired differences (all estimators of \
          a trial see the same data, D1): a difference counts as clear when its mean is more than \
@@ -97,7 +97,7 @@ fn render_table(s: &mut String, t: &Table) {
 
 fn render_verdicts(s: &mut String, verdicts: &[Verdict]) {
     let mut t = Table::new(
-        "Expectations (ALGORITHMS.md) and whether our result shows them",
+        "Expectations (docs/protocols.md) and whether our result shows them",
         &["expectation", "shown?", "why we think so"],
     );
     for v in verdicts {

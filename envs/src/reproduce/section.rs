@@ -3,7 +3,7 @@
 
 use super::{Measured, Paper};
 
-/// Whether a measured result shows a qualitative expectation of ALGORITHMS.md.
+/// Whether a measured result shows a qualitative expectation of docs/protocols.md.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Outcome {
     /// The result shows it.
@@ -31,7 +31,7 @@ impl Outcome {
 /// One expectation, the outcome, and why.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
-    /// The expectation, as ALGORITHMS.md states it (shortened).
+    /// The expectation, as docs/protocols.md states it (shortened).
     pub expectation: String,
     /// Whether our result shows it.
     pub outcome: Outcome,

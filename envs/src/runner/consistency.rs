@@ -1,12 +1,12 @@
-//! [`NeesSummary`]: the pose NEES of an estimator over a run against its χ² band (ALGORITHMS.md
-//! §1.10; Bar-Shalom, Li & Kirubarajan 2001).
+//! [`NeesSummary`]: the pose NEES of an estimator over a run against its χ² band (docs/protocols.md
+//! docs/estimators.md#metrics; Bar-Shalom, Li & Kirubarajan 2001).
 
 use super::RunResult;
 use serde::Serialize;
 use swarmslam_core::Real;
 use swarmslam_estimators::metrics::{NeesBand, average_over_trials, pose_nees};
 
-/// Confidence of the two-sided band of the trial-averaged NEES (§1.10: 95 %).
+/// Confidence of the two-sided band of the trial-averaged NEES (docs/estimators.md#metrics: 95 %).
 pub const NEES_CONFIDENCE: Real = 0.95;
 /// Degrees of freedom of the pose NEES `(x, y, θ)`.
 pub const NEES_DOF: usize = 3;
@@ -38,7 +38,7 @@ pub struct NeesSummary {
     /// Steps left out of the fractions because `ε̄_k` is not a number.
     pub nan_steps: usize,
     /// How many (trial, step) covariances were not positive definite and needed the
-    /// regularisation `diag(1e-6, 1e-6, 1e-8)` (§1.10).
+    /// regularisation `diag(1e-6, 1e-6, 1e-8)` (docs/estimators.md#metrics).
     pub regularised: usize,
     /// Per trial, the mean NEES over its evaluation steps (`None` without a finite value).
     pub per_trial: Vec<Option<Real>>,

@@ -10,7 +10,7 @@ use swarmslam_sim::Simulation;
 /// noise (the default filter Q), the landmark detector's geometry and noise, the lidar layout and
 /// the sensor mount offset.
 ///
-/// Nothing of the truth beyond the initial pose goes in (ALGORITHMS.md §4).
+/// Nothing of the truth beyond the initial pose goes in (docs/estimators.md#numerics-truth-separation-and-timing).
 pub fn estimator_context(sim: &Simulation, trial_seed: u64, id: &str) -> EstimatorContext {
     let odo = sim.odometry_noise();
     EstimatorContext {

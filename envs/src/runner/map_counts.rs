@@ -1,4 +1,4 @@
-//! [`MapCounts`]: matched, missed and spurious landmarks of the final maps (ALGORITHMS.md §1.10).
+//! [`MapCounts`]: matched, missed and spurious landmarks of the final maps (docs/estimators.md#metrics).
 
 use super::RunResult;
 use serde::Serialize;

@@ -30,7 +30,7 @@ pub struct EstimatorTrack {
 pub struct TrialRecord {
     /// Trial index m.
     pub trial: u32,
-    /// Its seed s_m = base seed + m (ALGORITHMS.md §1.2).
+    /// Its seed s_m = base seed + m (docs/models.md#seeding-and-monte-carlo-trials).
     pub seed: u64,
     /// Times of the evaluation steps, seconds (end of the control step).
     pub eval_t: Vec<Real>,

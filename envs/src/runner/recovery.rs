@@ -1,4 +1,4 @@
-//! Recovery after a kidnap (ALGORITHMS.md §1.10, §2.12.4): how long an estimator needs until its
+//! Recovery after a kidnap (docs/estimators.md#metrics, docs/estimators.md#kidnap-recovery): how long an estimator needs until its
 //! position error is back below a threshold for good.
 
 use super::{RunResult, TrialRecord};
@@ -6,9 +6,9 @@ use serde::Serialize;
 use swarmslam_core::Real;
 use swarmslam_estimators::metrics::mean_and_sample_std;
 
-/// Error threshold of recovery, metres (§2.12.4: "below 5 m").
+/// Error threshold of recovery, metres (docs/estimators.md#kidnap-recovery: "below 5 m").
 pub const RECOVERY_THRESHOLD_M: Real = 5.0;
-/// Consecutive evaluation steps the error must stay below the threshold (§2.12.4: 5).
+/// Consecutive evaluation steps the error must stay below the threshold (docs/protocols.md#p3: 5).
 pub const RECOVERY_STEPS: usize = 5;
 
 /// What one estimator did after one kidnap of one trial.

@@ -41,7 +41,7 @@ impl RunResult {
         }
     }
 
-    /// The metric summary of the run (ALGORITHMS.md §1.10).
+    /// The metric summary of the run (docs/estimators.md#metrics).
     pub fn summary(&self) -> RunSummary {
         RunSummary::of(self)
     }

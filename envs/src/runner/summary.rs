@@ -25,7 +25,7 @@ pub struct RunSummary {
     pub estimators: Vec<(String, EstimatorSummary)>,
 }
 
-/// The metrics of one estimator over the trials of a run (ALGORITHMS.md §1.10).
+/// The metrics of one estimator over the trials of a run (docs/estimators.md#metrics).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct EstimatorSummary {
     /// Position RMSE over the evaluation steps, metres.
@@ -37,7 +37,7 @@ pub struct EstimatorSummary {
     /// landmarks in some trial, `null` for a trial where nothing matched.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landmark_rmse_m: Option<MetricSummary>,
-    /// Matched, missed and spurious landmarks of the final map (ALGORITHMS.md §1.10), with the same
+    /// Matched, missed and spurious landmarks of the final map (docs/estimators.md#metrics), with the same
     /// association as `landmark_rmse_m`; present when `landmark_rmse_m` is.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub map_counts: Option<MapCounts>,
@@ -45,11 +45,11 @@ pub struct EstimatorSummary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub nees: Option<NeesSummary>,
     /// Fitness / similarity evaluations per evaluation (observation) step, P3's "similarity
-    /// evaluations per step" (§1.10): per trial the evaluations of the whole trial over its
+    /// evaluations per step" (docs/estimators.md#metrics): per trial the evaluations of the whole trial over its
     /// evaluation steps, pooled over all trials; present when the estimator counts evaluations.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evals_per_step: Option<MetricSummary>,
-    /// Recovery after the scenario's kidnaps (§2.12.4); present when the run has kidnaps.
+    /// Recovery after the scenario's kidnaps (docs/estimators.md#kidnap-recovery); present when the run has kidnaps.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub recovery_s: Option<RecoverySummary>,
     /// Wall-clock time inside the estimator's `step`, microseconds per control step. The pooled

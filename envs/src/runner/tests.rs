@@ -1,5 +1,5 @@
 //! Tests of the runner on real simulations: frame sharing (D1), evaluation steps (D12), seeds
-//! (§1.2), overrides and errors.
+//! (docs/models.md#seeding-and-monte-carlo-trials), overrides and errors.
 
 use super::{ControlTracks, RunError, RunOptions, run_scenario};
 use crate::scenario::Scenario;
@@ -73,7 +73,7 @@ fn every_estimator_sees_the_same_frames_and_its_own_stream() {
         assert_eq!(t.estimators[0].control, t.estimators[2].control);
     }
     // Removing the other estimators changes nothing for fastslam1: its stream is (s_m, id) and
-    // the world stream does not depend on who listens (§1.2).
+    // the world stream does not depend on who listens (docs/models.md#seeding-and-monte-carlo-trials).
     let alone = scenario(&format!(
         "{LANDMARKS}\n[[estimators]]\nkind = \"fastslam1\"\nparticles = 10"
     ));

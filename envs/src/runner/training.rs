@@ -1,8 +1,8 @@
-//! The P3 training round (ALGORITHMS.md §2.12.1, §2.12.4, §3.4): the reference-scan database of
+//! The P3 training round (docs/estimators.md#reference-scans-and-similarity, docs/protocols.md#p3): the reference-scan database of
 //! `mcl` and `dpso_tracker`, recorded along the training route.
 //!
-//! **Decisions** (§3.4 leaves the mechanics to the testbed):
-//! - *One training round per trial.* §2.12.4: "a run pairs a training round, which builds the
+//! **Decisions** (docs/protocols.md#p3 leaves the mechanics to the testbed):
+//! - *One training round per trial.* docs/protocols.md#p3: "a run pairs a training round, which builds the
 //!   database, with a different test round"; a P3 run is one of our trials, so every trial records
 //!   its own database and the spread over trials includes the database's. The database is a pure
 //!   function of the trial seed, so a trial still depends on its seed only.
@@ -10,8 +10,8 @@
 //!   database is the undisturbed route), same world, robot, speed and lidar (same condition and
 //!   noise), driven by a simulation seeded [`training_seed`]`(s_m)`, a seed drawn from the trial's
 //!   own stream [`TRAINING_STREAM`]. Its odometry, lidar noise and dropouts are therefore
-//!   independent of the test round's ("different noise seeds", §3.4).
-//! - *Reference poses are the true poses* (`ref_pose_noise = 0`, §3.4): at every scan step the
+//!   independent of the test round's ("different noise seeds", docs/protocols.md#p3).
+//! - *Reference poses are the true poses* (`ref_pose_noise = 0`, docs/protocols.md#p3): at every scan step the
 //!   database stores the simulation's ground truth ([`swarmslam_sim::Simulation::truth`], the pose
 //!   the metrics compare estimates with) and the scan's ranges.
 //! - The round ends where the test round's would (route complete or the time limit, with the
@@ -27,7 +27,7 @@ use swarmslam_estimators::{EstimatorConfig, EstimatorKind};
 use swarmslam_sim::Simulation;
 use swarmslam_sim::config::SimConfig;
 
-/// Name of the stream (ALGORITHMS.md §1.2) the training round's simulation seed is drawn from.
+/// Name of the stream (docs/models.md#seeding-and-monte-carlo-trials) the training round's simulation seed is drawn from.
 pub const TRAINING_STREAM: &str = "training_round";
 
 /// True if some estimator of the list localises against the reference-scan database

@@ -42,7 +42,7 @@ impl TrialPlan<'_> {
 /// its world layout (for drawing).
 ///
 /// Single-threaded: the estimators are stepped one after the other on the simulation's frame,
-/// and only their `step` calls are timed (ALGORITHMS.md §4, "Timing").
+/// and only their `step` calls are timed (docs/estimators.md#numerics-truth-separation-and-timing, "Timing").
 pub(crate) fn run_trial(
     plan: &TrialPlan<'_>,
     trial: u32,
@@ -148,7 +148,7 @@ pub(crate) fn run_trial(
 /// pose now: within `[range_min, range_max]` and inside the beams' angular span (half a beam
 /// spacing beyond the first and last beam).
 ///
-/// **Decision** (§1.10 defines "seen at least once" for the landmark detector): for scenarios
+/// **Decision** (docs/estimators.md#metrics defines "seen at least once" for the landmark detector): for scenarios
 /// whose landmarks are observed only through the lidar (P2's object centres), a landmark counts as
 /// seen when it was inside the scanned region at some scan. Occlusion is not checked: a landmark
 /// hidden behind another object all the time counts as seen, so it shows as missed if the

@@ -174,7 +174,7 @@ impl Scenario {
         self.file.trials
     }
 
-    /// Base seed: trial `m` uses `seed + m` (ALGORITHMS.md §1.2).
+    /// Base seed: trial `m` uses `seed + m` (docs/models.md#seeding-and-monte-carlo-trials).
     pub fn seed(&self) -> u64 {
         self.file.seed
     }

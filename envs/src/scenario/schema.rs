@@ -24,7 +24,7 @@ pub struct ScenarioFile {
     /// One-line description shown by `swarmslam list`.
     #[serde(default)]
     pub description: String,
-    /// Base seed; trial m uses `seed + m` (ALGORITHMS.md §1.2). Default 1.
+    /// Base seed; trial m uses `seed + m` (docs/models.md#seeding-and-monte-carlo-trials). Default 1.
     #[serde(default = "default_seed")]
     pub seed: u64,
     /// Number of Monte Carlo trials (default 1).
@@ -60,7 +60,7 @@ pub struct ScenarioFile {
     pub evaluation: EvaluationConfig,
 }
 
-/// `[evaluation]`: how the metrics are computed (ALGORITHMS.md §1.10).
+/// `[evaluation]`: how the metrics are computed (docs/estimators.md#metrics).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct EvaluationConfig {

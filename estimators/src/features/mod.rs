@@ -1,5 +1,5 @@
-//! Feature extraction from raw sensor data: point landmarks from a lidar scan (ALGORITHMS.md
-//! §1.5.2), and `simple_fastslam` (§2.10), the FastSLAM 1.0 preset that runs on them.
+//! Feature extraction from raw sensor data: point landmarks from a lidar scan (docs/protocols.md
+//! docs/models.md#point-landmark-extraction), and `simple_fastslam` (docs/estimators.md#simple_fastslam), the FastSLAM 1.0 preset that runs on them.
 
 mod scan_landmarks;
 mod simple_fastslam;

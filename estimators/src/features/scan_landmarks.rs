@@ -1,10 +1,10 @@
-//! Point-landmark extraction from a lidar scan (ALGORITHMS.md §1.5.2, D9): breakpoint
+//! Point-landmark extraction from a lidar scan (docs/models.md#point-landmark-extraction, D9): breakpoint
 //! segmentation, size filter, centroid with the circle correction, range–bearing output.
 //!
 //! **Accuracy (derived, noiseless scan of a circle of radius `ρ` at distance `D`, beam spacing
 //! `Δφ`).** Beams uniform in sensor angle hit the visible arc with a density `∝ cos ψ` in the arc
 //! angle `ψ`, so the hit centroid lies `π ρ / 4 ≈ 0.785 ρ` in front of the centre (for `D ≫ ρ`),
-//! not `2ρ/π`. The §1.5.2 correction adds `w/π ≈ 2ρ/π ≈ 0.637 ρ`, so a bias of about
+//! not `2ρ/π`. The docs/models.md#point-landmark-extraction correction adds `w/π ≈ 2ρ/π ≈ 0.637 ρ`, so a bias of about
 //! `(π/4 − 2/π) ρ ≈ 0.149 ρ` towards the sensor remains; the extent `w` underestimates `2ρ` by
 //! at most about `2 D Δφ` (the edge beams), which shortens the correction by at most `D Δφ`.
 //! The recovered centre is therefore within `0.15 ρ + D Δφ` of the true centre (tested). For the
@@ -81,7 +81,7 @@ struct Cluster {
     last: [Real; 2],
 }
 
-/// The §1.5.2 extractor. Allocation-free per scan (it writes into the caller's buffer).
+/// The docs/models.md#point-landmark-extraction extractor. Allocation-free per scan (it writes into the caller's buffer).
 ///
 /// Segmentation runs over the beams in order; for a full-circle scan (`beams · Δφ ≥ 2π − Δφ/2`)
 /// it starts after the first break, so that an object straddling beam 0 is one cluster.
@@ -169,7 +169,7 @@ impl ScanLandmarkExtractor {
         self.flush(&c, out);
     }
 
-    /// Emits a cluster if it passes the size filter (§1.5.2 steps 3–5).
+    /// Emits a cluster if it passes the size filter (docs/models.md#point-landmark-extraction steps 3–5).
     fn flush(&self, c: &Cluster, out: &mut Vec<RangeBearing>) {
         if c.n < self.cfg.n_min.max(1) {
             return;

@@ -1,6 +1,6 @@
-//! `simple_fastslam` (ALGORITHMS.md §2.10, P2; Montemerlo 2003): a preset of FastSLAM 1.0 with
+//! `simple_fastslam` (docs/estimators.md#simple_fastslam, P2; Montemerlo 2003): a preset of FastSLAM 1.0 with
 //! maximum-likelihood association, resampling at every update and a `uniform_box` start, fed by
-//! the point landmarks extracted from each lidar scan (§1.5.2).
+//! the point landmarks extracted from each lidar scan (docs/models.md#point-landmark-extraction).
 //!
 //! Sensor mount: the extracted `(r, b)` are in the lidar frame, so the FastSLAM core models them
 //! as `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset` ([`crate::slam::SensorMount`]),
@@ -51,7 +51,7 @@ pub struct SimpleFastSlamConfig {
     pub q_sigma_w: Option<Real>,
     /// Association considers landmarks within `range_max + ml_range_margin` metres (default 3).
     pub ml_range_margin: Real,
-    /// The extractor (§1.5.2).
+    /// The extractor (docs/models.md#point-landmark-extraction).
     pub scan: ScanLandmarkConfig,
 }
 

@@ -1,4 +1,4 @@
-//! Grid-based scan-matching SLAM without odometry (`grid_scanmatch_slam`, ALGORITHMS.md §2.15,
+//! Grid-based scan-matching SLAM without odometry (`grid_scanmatch_slam`, docs/estimators.md#grid_scanmatch_slam,
 //! P4, D26).
 //!
 //! Sensor mount: not modelled; a non-zero `sensors.offset` is refused at build time
@@ -15,14 +15,14 @@ use swarmslam_core::{Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum GridOptimizer {
-    /// Particle swarm optimisation (§2.3).
+    /// Particle swarm optimisation (docs/estimators.md#pso).
     #[default]
     Pso,
-    /// Firefly algorithm (§2.13).
+    /// Firefly algorithm (docs/estimators.md#fa).
     Fa,
 }
 
-/// `kind = "grid_scanmatch_slam"` parameters (§2.15; defaults P4's and D26).
+/// `kind = "grid_scanmatch_slam"` parameters (docs/estimators.md#grid_scanmatch_slam; defaults P4's and D26).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GridScanMatchConfig {

@@ -1,4 +1,4 @@
-//! Grid-based scan-matching SLAM without odometry (P4, ALGORITHMS.md §2.15): the binary
+//! Grid-based scan-matching SLAM without odometry (P4, docs/estimators.md#grid_scanmatch_slam): the binary
 //! occupancy grid, the scan-matching objective and the estimator.
 
 mod grid_scanmatch_slam;

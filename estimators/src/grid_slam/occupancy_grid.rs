@@ -1,7 +1,7 @@
-//! A dense binary occupancy grid `MAP(c) ∈ {0, 1}` (ALGORITHMS.md §2.15).
+//! A dense binary occupancy grid `MAP(c) ∈ {0, 1}` (docs/estimators.md#grid_scanmatch_slam).
 
 /// Binary grid over `[x_min, x_max) × [y_min, y_max)` with square cells, stored as one byte per
-/// cell. Cell `(i, j)` covers `[x_min + i c_s, x_min + (i+1) c_s) × …`; §2.15 indexes cells with
+/// cell. Cell `(i, j)` covers `[x_min + i c_s, x_min + (i+1) c_s) × …`; docs/estimators.md#grid_scanmatch_slam indexes cells with
 /// `floor(x / c_s)`, which is this with the origin at `(x_min, y_min)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OccupancyGrid {

@@ -1,4 +1,4 @@
-//! The scan-matching objective `f(z) = (N_valid − N_fit(z)) / N_valid` (ALGORITHMS.md §2.15).
+//! The scan-matching objective `f(z) = (N_valid − N_fit(z)) / N_valid` (docs/estimators.md#grid_scanmatch_slam).
 
 use super::OccupancyGrid;
 use crate::optim::Fitness;

@@ -1,9 +1,9 @@
-//! Parameters of the dynamic PSO location tracker (`dpso_tracker`, ALGORITHMS.md §2.12.2, D23).
+//! Parameters of the dynamic PSO location tracker (`dpso_tracker`, docs/estimators.md#dpso_tracker, D23).
 
 use crate::EstimatorError;
 use serde::{Deserialize, Serialize};
 
-/// `kind = "dpso_tracker"` parameters. Defaults are P3's and the D23 decisions of §2.12.2.
+/// `kind = "dpso_tracker"` parameters. Defaults are P3's and the D23 decisions of docs/estimators.md#dpso_tracker.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DpsoConfig {
@@ -24,7 +24,7 @@ pub struct DpsoConfig {
     /// Speed-limit factor of fast individuals. Default: 3.
     pub fast_factor: f64,
     /// Self-adaptive `v0 = clamp(2 v̄_sw, v0_min, v0_max)` in normal mode; `false` keeps
-    /// `v0 = v0_init` (the fixed-v0 comparison of §2.12.4). Default: true.
+    /// `v0 = v0_init` (the fixed-v0 comparison of docs/protocols.md#p3). Default: true.
     pub adaptive_v0: bool,
     /// Initial `v0` (fraction of the axis range per iteration); `None` = `2 v_nom dt_scan /
     /// mean(δ)`. Default: none.

@@ -1,4 +1,4 @@
-//! The dynamic PSO location tracker (`dpso_tracker`, ALGORITHMS.md §2.12.3, D23): one PSO
+//! The dynamic PSO location tracker (`dpso_tracker`, docs/estimators.md#dpso_tracker, D23): one PSO
 //! iteration per scan with random-perturbation velocities, quantum individuals, self-adaptive
 //! `v0` and a recovery / restore state machine.
 //!
@@ -14,7 +14,7 @@ use rand_distr::{Distribution, StandardNormal};
 use std::sync::Arc;
 use swarmslam_core::{Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_angle};
 
-/// The mode of the recovery state machine (§2.12.3 step 3).
+/// The mode of the recovery state machine (docs/estimators.md#dpso_tracker step 3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TrackerMode {
     /// Nominal parameters, self-adaptive v0.
@@ -28,7 +28,7 @@ pub enum TrackerMode {
 /// The `dpso_tracker` estimator: searches position only; the heading comes from the best
 /// individual's reference and the similarity's rotation, `θ̂ = wrap(θ_k + ψ*)`.
 ///
-/// **Decisions** beyond §2.12: before the first scan the estimate is the centre of X with heading
+/// **Decisions** beyond docs/estimators.md#dpso_tracker: before the first scan the estimate is the centre of X with heading
 /// 0; between scans the last estimate is held (the tracker uses no odometry); the reported
 /// covariance is the sample covariance of the non-quantum individuals' positions (θ variance 0,
 /// as the heading is not a swarm dimension). Scans whose length differs from the database's are

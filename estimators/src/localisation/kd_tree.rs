@@ -3,7 +3,7 @@
 /// A balanced 2-D k-d tree stored implicitly (median split, alternating axes, x first).
 ///
 /// [`KdTree2::nearest`] returns the nearest point with ties broken towards the lowest index
-/// (ALGORITHMS.md §2.12.1), in O(log R) expected time and without allocating.
+/// (docs/estimators.md#reference-scans-and-similarity), in O(log R) expected time and without allocating.
 #[derive(Clone, Debug)]
 pub struct KdTree2 {
     /// Points in tree order: the median of every sub-range sits at its middle.

@@ -1,4 +1,4 @@
-//! Monte Carlo localisation (`mcl`, ALGORITHMS.md §2.11, D22): a particle filter against the
+//! Monte Carlo localisation (`mcl`, docs/estimators.md#mcl, D22): a particle filter against the
 //! reference-scan database, weighted with the same fitness and similarity cache as the PSO.
 //!
 //! Sensor mount: not modelled; a non-zero `sensors.offset` is refused at build time
@@ -16,7 +16,7 @@ use swarmslam_core::{
     Control, MotionModel, Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_angle,
 };
 
-/// The weight floor added to the fitness: `w_i = f_M + 1e-6` (§2.11).
+/// The weight floor added to the fitness: `w_i = f_M + 1e-6` (docs/estimators.md#mcl).
 pub const MCL_WEIGHT_FLOOR: f64 = 1e-6;
 
 /// How `mcl` moves its particles between scans.
@@ -33,7 +33,7 @@ pub enum MclMotion {
     RandomWalk,
 }
 
-/// `kind = "mcl"` parameters (§2.11).
+/// `kind = "mcl"` parameters (docs/estimators.md#mcl).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MclConfig {
@@ -49,7 +49,7 @@ pub struct MclConfig {
     pub resampler: Resampler,
     /// Augmented MCL (*Probabilistic Robotics* Table 8.3): after resampling, each particle is
     /// replaced with probability `max(0, 1 − w_fast / w_slow)` by a pose drawn like the global
-    /// initialisation (uniform over X, heading uniform). Default: false (§2.11).
+    /// initialisation (uniform over X, heading uniform). Default: false (docs/estimators.md#mcl).
     pub augmented: bool,
     /// Rate of the long-term average `w_slow` of the mean weight (augmented only). Default: 0.001.
     pub alpha_slow: f64,
@@ -142,11 +142,11 @@ pub(crate) fn require_db(ctx: &EstimatorContext) -> Result<Arc<ReferenceDb>, Est
     Ok(db)
 }
 
-/// Monte Carlo localisation with global initialisation over the search area X (§2.11).
+/// Monte Carlo localisation with global initialisation over the search area X (docs/estimators.md#mcl).
 ///
 /// Per control step every particle is propagated with that step's odometry and fresh noise; at a
 /// scan each particle is weighted with `f_M(x_i, t) + 1e-6` (cached similarity, so the weight does
-/// not depend on `θ_i`), the estimate is the weighted mean before resampling (§1.7), and the set is
+/// not depend on `θ_i`), the estimate is the weighted mean before resampling (docs/estimators.md#what-a-particle-filter-reports), and the set is
 /// resampled. Scans whose length differs from the database's are ignored (no update).
 #[derive(Clone, Debug)]
 pub struct Mcl {

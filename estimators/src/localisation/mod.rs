@@ -1,4 +1,4 @@
-//! Localisation against a prior map (P3, ALGORITHMS.md §2.11–§2.12): the reference-scan database,
+//! Localisation against a prior map (P3, docs/estimators.md#localisation-against-reference-scans): the reference-scan database,
 //! its scan similarity with rotation search and per-step cache, Monte Carlo localisation (`mcl`)
 //! and the dynamic PSO location tracker (`dpso_tracker`).
 

@@ -1,4 +1,4 @@
-//! The reference-scan database of P3 (ALGORITHMS.md §2.12.1, D23): the scans of a training round
+//! The reference-scan database of P3 (docs/estimators.md#reference-scans-and-similarity, D23): the scans of a training round
 //! at their true poses. This is the prior map the localisers are given, not truth leakage.
 
 use super::{KdTree2, ScanMatcher, Similarity, SimilarityParams};
@@ -7,9 +7,9 @@ use rand::Rng;
 use std::sync::Arc;
 use swarmslam_core::{Pose2, ScanLayout, stream_rng};
 
-/// Margin `g` of the search area around the reference positions, metres (§2.12.1).
+/// Margin `g` of the search area around the reference positions, metres (docs/estimators.md#reference-scans-and-similarity).
 pub const SEARCH_MARGIN: f64 = 5.0;
-/// `m_bad` when too few far-apart reference pairs exist (§2.12.1).
+/// `m_bad` when too few far-apart reference pairs exist (docs/estimators.md#reference-scans-and-similarity).
 pub const M_BAD_FALLBACK: f64 = 0.15;
 /// Minimum distance between the two references of an `m_bad` calibration pair, metres.
 pub const M_BAD_MIN_DISTANCE: f64 = 20.0;
@@ -49,7 +49,7 @@ impl ReferenceDb {
     /// Builds the database: checks it, builds the k-d tree, the search area
     /// `X = [min x − g, max x + g] × [min y − g, max y + g]` (g = 5 m) and calibrates `m_bad`.
     ///
-    /// **`m_bad = auto`** (§2.12.1): the 95th percentile (nearest rank) of `m` over reference pairs
+    /// **`m_bad = auto`** (docs/estimators.md#reference-scans-and-similarity): the 95th percentile (nearest rank) of `m` over reference pairs
     /// at least 20 m apart, clamped to [0.05, 0.5]. **Decision:** if there are at most 2000 such
     /// pairs all are used, otherwise 2000 pairs are drawn from the fixed stream
     /// `stream_rng(0, "reference_db_m_bad")`, so a database is a pure function of its scans. With

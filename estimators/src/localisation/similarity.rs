@@ -1,4 +1,4 @@
-//! The scan similarity `m(S, s)` of ALGORITHMS.md §2.12.1 (D23): beam agreement with a rotation
+//! The scan similarity `m(S, s)` of docs/estimators.md#reference-scans-and-similarity (D23): beam agreement with a rotation
 //! search over beam shifts.
 
 use serde::{Deserialize, Serialize};

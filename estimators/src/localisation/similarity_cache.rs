@@ -1,4 +1,4 @@
-//! The per-step similarity cache and evaluation counter (§2.12.1).
+//! The per-step similarity cache and evaluation counter (docs/estimators.md#reference-scans-and-similarity).
 
 use super::{ReferenceDb, Similarity};
 

@@ -1,5 +1,5 @@
 //! χ² quantiles through an exact inverse of the regularised lower incomplete gamma function, for
-//! the NEES consistency band of §1.10.
+//! the NEES consistency band of docs/estimators.md#metrics.
 //!
 //! `P(a, x)` is evaluated by its power series for `x < a + 1` and by Lentz's continued fraction
 //! for the complement otherwise (Numerical Recipes §6.2), with `ln Γ` from the Lanczos

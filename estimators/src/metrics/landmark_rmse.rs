@@ -1,4 +1,4 @@
-//! Landmark association without ids for the landmark RMSE and map counts (§1.10, D12): the
+//! Landmark association without ids for the landmark RMSE and map counts (docs/estimators.md#metrics, D12): the
 //! Hungarian assignment on the Euclidean distance matrix, with gate `d_gate`.
 
 use super::hungarian::hungarian;

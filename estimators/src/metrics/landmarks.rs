@@ -1,4 +1,4 @@
-//! Landmark-map error after association (ALGORITHMS.md §1.10, "Landmark RMSE after association").
+//! Landmark-map error after association (docs/estimators.md#metrics, "Landmark RMSE after association").
 //!
 //! The score of a final map pairs the true landmarks seen at least once with the estimated ones,
 //! then reports `Σ ‖m̂ − m‖²` over the pairs and the map counts (matched, missed, spurious). How the
@@ -60,7 +60,7 @@ impl LandmarkAssociation for AssociateById {
     }
 }
 
-/// The association the metrics use for a map (§1.10): by id when every estimate carries one
+/// The association the metrics use for a map (docs/estimators.md#metrics): by id when every estimate carries one
 /// (known data association), else the gated Hungarian assignment with gate `d_gate` metres.
 pub fn association_for(
     estimates: &[LandmarkEstimate],

@@ -1,4 +1,4 @@
-//! Evaluation metrics (ALGORITHMS.md §1.10): pose errors, RMSEs, Monte Carlo summaries, map scores.
+//! Evaluation metrics (docs/estimators.md#metrics): pose errors, RMSEs, Monte Carlo summaries, map scores.
 //!
 //! These functions see the truth, so only the harness calls them, never an estimator.
 

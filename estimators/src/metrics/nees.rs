@@ -1,11 +1,11 @@
-//! Normalised estimation error squared (NEES, §1.10; Bar-Shalom, Li & Kirubarajan 2001) and its
+//! Normalised estimation error squared (NEES, docs/estimators.md#metrics; Bar-Shalom, Li & Kirubarajan 2001) and its
 //! χ² consistency band.
 
 use super::chi_square::chi_square_quantile;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use swarmslam_core::{Pose2, PoseEstimate, Real};
 
-/// Added to a pose covariance that is not positive definite (m², m², rad²), §1.10.
+/// Added to a pose covariance that is not positive definite (m², m², rad²), docs/estimators.md#metrics.
 pub const POSE_REGULARISATION: [Real; 3] = [1e-6, 1e-6, 1e-8];
 
 /// One NEES value.
@@ -74,7 +74,7 @@ pub struct NeesBand {
 
 impl NeesBand {
     /// The band for state dimension `dof` (3 pose, 2 position), `trials ≥ 1` and a confidence
-    /// in (0, 1) (0.95 in §1.10). NaN bounds for invalid arguments.
+    /// in (0, 1) (0.95 in docs/estimators.md#metrics). NaN bounds for invalid arguments.
     pub fn new(dof: usize, trials: usize, confidence: Real) -> Self {
         let m = trials as Real;
         let k = (dof * trials) as Real;

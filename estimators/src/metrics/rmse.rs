@@ -1,9 +1,9 @@
-//! Pose errors and root-mean-square errors (ALGORITHMS.md §1.10).
+//! Pose errors and root-mean-square errors (docs/estimators.md#metrics).
 //!
 //! The per-trial RMSE is `RMSE^m = sqrt((1/n_eval) Σ_k e_{k,m}²)` and the pooled RMSE is
 //! `sqrt(Σ_m Σ_k e_{k,m}² / Σ_m n_m)`. Trials may differ in length (a route can end earlier in
 //! one trial than in another), so the pooled value weighs every evaluation step equally rather
-//! than every trial; with equal lengths this is exactly the §1.10 formula.
+//! than every trial; with equal lengths this is exactly the docs/estimators.md#metrics formula.
 
 use swarmslam_core::{Pose2, Real, wrap_angle};
 

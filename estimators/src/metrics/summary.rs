@@ -4,7 +4,7 @@ use super::SquaredErrorSum;
 use serde::{Deserialize, Serialize};
 use swarmslam_core::Real;
 
-/// A metric summarised over the trials of a run (ALGORITHMS.md §1.2, §1.10).
+/// A metric summarised over the trials of a run (docs/models.md#seeding-and-monte-carlo-trials, docs/estimators.md#metrics).
 ///
 /// Every value is finite or `None` (`null` in JSON):
 /// - a trial with no samples (no evaluation step, no matched landmark) has `per_trial = None` and is

@@ -24,15 +24,15 @@ pub const ALGORITHMS: [&str; 5] = ["pso", "woa", "scso", "iscso", "fa"];
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum OptimiserConfig {
-    /// Particle swarm optimisation (§2.3).
+    /// Particle swarm optimisation (docs/estimators.md#pso).
     Pso(PsoConfig),
-    /// Whale optimisation algorithm (§2.4).
+    /// Whale optimisation algorithm (docs/estimators.md#woa).
     Woa(WoaConfig),
-    /// Sand cat swarm optimisation (§2.5).
+    /// Sand cat swarm optimisation (docs/estimators.md#scso).
     Scso(ScsoConfig),
-    /// Improved SCSO (§2.6).
+    /// Improved SCSO (docs/estimators.md#iscso).
     Iscso(IscsoConfig),
-    /// Firefly algorithm (§2.13).
+    /// Firefly algorithm (docs/estimators.md#fa).
     Fa(FaConfig),
 }
 

@@ -43,7 +43,7 @@ impl Bounds {
         Self::new(vec![lo; dim], vec![hi; dim])
     }
 
-    /// The symmetric box `Π_d [−b_d, b_d]` (the swarm-FastSLAM search box B of ALGORITHMS.md §2.7).
+    /// The symmetric box `Π_d [−b_d, b_d]` (the swarm-FastSLAM search box B of docs/estimators.md#swarm-refined-fastslam).
     ///
     /// # Errors
     /// As [`Bounds::new`] (so every half-width must be finite and positive).

@@ -42,12 +42,12 @@ pub struct ComparisonRow {
 }
 
 /// Runs each of `algorithms` (default parameters, [`OptimiserConfig::by_name`]) `runs` times on
-/// the 2-D benchmark `function` (the P4 protocol, §2.14: d = 2), with `population` agents and
+/// the 2-D benchmark `function` (the P4 protocol, docs/estimators.md#benchmark-functions: d = 2), with `population` agents and
 /// `iterations` iterations per run.
 ///
 /// Run `r` of algorithm `a` draws from `stream_rng(seed + r, a)` ([`trial_seed`]), so results are
 /// reproducible and independent of the other algorithms. The runs execute sequentially on the
-/// calling thread and each run is timed on its own with [`Instant`] (§4: timings are compared
+/// calling thread and each run is timed on its own with [`Instant`] (docs/estimators.md#numerics-truth-separation-and-timing: timings are compared
 /// as ratios within one process, single-threaded); only the time varies between calls.
 ///
 /// # Errors
@@ -155,7 +155,7 @@ pub fn compare_configs(
 }
 
 /// A plain-text table of `rows`, one line per algorithm: the final-value statistics, then P4
-/// Table I's execution time per run and its ratio to the first row's (`rel time`; §4 checks
+/// Table I's execution time per run and its ratio to the first row's (`rel time`; docs/estimators.md#numerics-truth-separation-and-timing checks
 /// runtime claims as ratios within one process).
 ///
 /// ```

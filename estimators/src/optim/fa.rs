@@ -1,4 +1,4 @@
-//! Firefly algorithm (`fa`, ALGORITHMS.md §2.13; Yang 2008/2009, parameters of P4).
+//! Firefly algorithm (`fa`, docs/estimators.md#fa; Yang 2008/2009, parameters of P4).
 
 use super::param_check::{non_negative, positive};
 use super::population::buffer;
@@ -90,7 +90,7 @@ impl FaConfig {
     }
 }
 
-/// The firefly algorithm (ALGORITHMS.md §2.13, D24). Per iteration:
+/// The firefly algorithm (docs/estimators.md#fa, D24). Per iteration:
 ///
 /// ```text
 /// x^old = x; c^old = costs                      (attractors are frozen for the generation)

@@ -1,5 +1,5 @@
 //! The objective traits: [`Fitness`] (one cost function for the whole swarm) and [`AgentFitness`]
-//! (a cost function per individual, as in the swarm-FastSLAM framework of ALGORITHMS.md §2.7).
+//! (a cost function per individual, as in the swarm-FastSLAM framework of docs/estimators.md#swarm-refined-fastslam).
 //!
 //! Every optimiser minimises. Costs are `f64`; a NaN cost is treated as `+∞` (worse than every
 //! other value) so that it can never become a best and sorting stays total.
@@ -32,7 +32,7 @@ impl<F: FnMut(&[f64]) -> f64> Fitness for F {
 /// A cost function that may depend on which individual holds the position: `J_i(x)`.
 ///
 /// In swarm-FastSLAM each individual carries one particle and is scored against that particle's
-/// own map (ALGORITHMS.md §2.7, decision 9), so the same position has a different cost for
+/// own map (docs/estimators.md#swarm-refined-fastslam, decision 9), so the same position has a different cost for
 /// different individuals. Every [`Fitness`] is an `AgentFitness` that ignores the index.
 ///
 /// When [`AgentFitness::is_per_agent`] is true the optimisers never copy a cost from one

@@ -1,8 +1,8 @@
-//! Improved sand cat swarm optimisation (`iscso`, ALGORITHMS.md §2.6; P1): SCSO plus a Cauchy
+//! Improved sand cat swarm optimisation (`iscso`, docs/estimators.md#iscso; P1): SCSO plus a Cauchy
 //! mutation of the best and an adaptive elitism parameter `S_t`.
 //!
 //! P1's third addition, low-weight particle optimisation, acts on the particle filter and lives
-//! with ISCSO-FastSLAM (§2.9), not here.
+//! with ISCSO-FastSLAM (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam), not here.
 
 use super::param_check::non_negative;
 use super::population::buffer;
@@ -73,11 +73,11 @@ impl IscsoConfig {
     }
 }
 
-/// ISCSO (ALGORITHMS.md §2.6, D17). Iteration `t = 1..T` (1-based here; the SCSO move uses
+/// ISCSO (docs/estimators.md#iscso, D17). Iteration `t = 1..T` (1-based here; the SCSO move uses
 /// `r_G = S_M (1 − (t−1)/T)`):
 ///
 /// 1. `prev` ← the population and its costs, sorted by cost (ties by index).
-/// 2. SCSO move of every agent (§2.5), clamp, evaluate all (agent 0 first).
+/// 2. SCSO move of every agent (docs/estimators.md#scso), clamp, evaluate all (agent 0 first).
 /// 3. Cauchy mutation of the best: `X_new,d = X_b,d (1 + scale · tan(π(U_d − ½)))`, clamp,
 ///    evaluated for the carrier `i_b` ([`Population::best_agent`]). If it beats `f(X_b)`, the
 ///    carrier takes `X_new` as its position (D17), so that swarm-FastSLAM can write it back.
@@ -85,7 +85,7 @@ impl IscsoConfig {
 ///    new population (k = 0..S_t−1, ties by index) takes the position of the k-th best entry of
 ///    `prev`.
 ///
-/// **Costs of copied positions** (§2.7 decision 9). For a shared objective
+/// **Costs of copied positions** (docs/estimators.md#swarm-refined-fastslam decision 9). For a shared objective
 /// ([`AgentFitness::is_per_agent`] false) the elite's cost is copied with its position. For a
 /// per-individual objective the position is re-evaluated for the receiver.
 ///

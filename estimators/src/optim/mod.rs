@@ -1,8 +1,8 @@
 //! # Swarm optimisers
 //!
 //! Population-based minimisers over a box ([`Bounds`]), driven one generation at a time through
-//! the [`Optimiser`] trait: [`Pso`] (§2.3), [`Woa`] (§2.4), [`Scso`] (§2.5), [`Iscso`] (§2.6) and
-//! [`Fa`] (§2.13) of ALGORITHMS.md, plus the P4 benchmark functions ([`Benchmark`], §2.14) and
+//! the [`Optimiser`] trait: [`Pso`] (docs/estimators.md#pso), [`Woa`] (docs/estimators.md#woa), [`Scso`] (docs/estimators.md#scso), [`Iscso`] (docs/estimators.md#iscso) and
+//! [`Fa`] (docs/estimators.md#fa) of docs/protocols.md, plus the P4 benchmark functions ([`Benchmark`], docs/estimators.md#benchmark-functions) and
 //! the P4 Table I comparison ([`compare`], [`render_table`]).
 //!
 //! * **Objective.** [`Fitness`] (one cost function, any closure `FnMut(&[f64]) -> f64`) or
@@ -19,7 +19,7 @@
 //!
 //! ## Step-wise use (inspector, swarm-FastSLAM)
 //!
-//! The swarm-FastSLAM framework (§2.7) keeps one optimiser per filter, and at every observation
+//! The swarm-FastSLAM framework (docs/estimators.md#swarm-refined-fastslam) keeps one optimiser per filter, and at every observation
 //! step: sets the adaptive box `B`, starts the swarm at the predicted particles' offsets `y_i^0`,
 //! iterates T = 10 times on a per-particle cost, and writes the personal bests back.
 //!
@@ -39,7 +39,7 @@
 //!         (0..3).map(|d| (y[d] - t[d]).powi(2)).sum() // −log-likelihood up to a constant
 //!     }
 //!     fn is_per_agent(&self) -> bool {
-//!         true // copied positions are re-evaluated for the receiver (§2.7 decision 9)
+//!         true // copied positions are re-evaluated for the receiver (docs/estimators.md#swarm-refined-fastslam decision 9)
 //!     }
 //! }
 //!

@@ -17,7 +17,7 @@ pub const MAX_POPULATION_VALUES: usize = 10_000_000;
 /// * **Cost** `costs()[i]`: the cost of individual `i`'s current position, from its last
 ///   evaluation (or copied with the position; see [`crate::optim::Iscso`]).
 /// * **Personal best** `personal_best(i)`: the best position individual `i` has held, including
-///   its start. The swarm-FastSLAM framework writes these back into the particles (§2.7,
+///   its start. The swarm-FastSLAM framework writes these back into the particles (docs/estimators.md#swarm-refined-fastslam,
 ///   decision 6): no individual ever ends worse than it started.
 /// * **Best** `best_position()` / `best_cost()`: the best (individual, position) pair evaluated so
 ///   far, `best_agent()` being the individual whose evaluation produced it (the "carrier" `i_b`

@@ -1,4 +1,4 @@
-//! Particle swarm optimisation (`pso`, ALGORITHMS.md §2.3; Kennedy & Eberhart 1995, inertia
+//! Particle swarm optimisation (`pso`, docs/estimators.md#pso; Kennedy & Eberhart 1995, inertia
 //! weight of Shi & Eberhart 1998, defaults of P4 / Eberhart & Shi 2000).
 
 use super::param_check::{finite, non_negative, positive};
@@ -47,7 +47,7 @@ pub struct PsoConfig {
     /// Social coefficient c2 (towards the global best). Default: 1.4955 (P4).
     pub c2: f64,
     /// Velocity clamp as a fraction of the box width: `v_max,d = v_max_frac·(ub_d − lb_d)`.
-    /// Default: 0.2 (**Decision** D14). PSO-FastSLAM (§2.8) clamps at the box half-width, i.e.
+    /// Default: 0.2 (**Decision** D14). PSO-FastSLAM (docs/estimators.md#pso_fastslam) clamps at the box half-width, i.e.
     /// `v_max_frac = 0.5` on its symmetric box.
     pub v_max_frac: f64,
     /// Inertia schedule. Default: constant.
@@ -97,7 +97,7 @@ impl PsoConfig {
     }
 }
 
-/// Global-best PSO with inertia weight, synchronous update (ALGORITHMS.md §2.3).
+/// Global-best PSO with inertia weight, synchronous update (docs/estimators.md#pso).
 ///
 /// Per iteration, for each particle `i` and dimension `d` with fresh `r1, r2 ~ U(0,1)`
 /// (drawn in that order, particle-major):
@@ -114,9 +114,9 @@ impl PsoConfig {
 /// **Evaluations:** n at the start, n per iteration, so `n (K + 1)` for K iterations (fewer if
 /// `f_target` stops the run early).
 ///
-/// **Angles.** §2.3 wraps the differences `p − x` and `g − x` of an angle dimension. This
+/// **Angles.** docs/estimators.md#pso wraps the differences `p − x` and `g − x` of an angle dimension. This
 /// implementation does not wrap: in swarm-FastSLAM the heading offset lives in a box of at most
-/// ±0.35 rad (§2.7), so every difference is far below π and wrapping would be the identity.
+/// ±0.35 rad (docs/estimators.md#swarm-refined-fastslam), so every difference is far below π and wrapping would be the identity.
 #[derive(Clone, Debug)]
 pub struct Pso {
     config: PsoConfig,

@@ -1,4 +1,4 @@
-//! Sand cat swarm optimisation (`scso`, ALGORITHMS.md §2.5; Seyyedabbasi & Kiani 2022 and their
+//! Sand cat swarm optimisation (`scso`, docs/estimators.md#scso; Seyyedabbasi & Kiani 2022 and their
 //! reference code).
 
 use super::param_check::positive;
@@ -50,7 +50,7 @@ impl ScsoConfig {
     }
 }
 
-/// Sand cat swarm optimisation, synchronous update (ALGORITHMS.md §2.5, D16).
+/// Sand cat swarm optimisation, synchronous update (docs/estimators.md#scso, D16).
 ///
 /// Iteration `t = 0..T−1` uses `r_G = S_M (1 − t/T)`. Each agent draws `r = r_G U` and
 /// `R = 2 r_G U − r_G`; then for every dimension, with `θ ~ U(0, 2π)` (uniform angle, D16) and
@@ -67,7 +67,7 @@ impl ScsoConfig {
 ///
 /// **Evaluations:** n at the start, n per iteration: `n (K + 1)`.
 ///
-/// **Origin bias.** Both moves scale with the distance to the origin (§2.5): on benchmarks with
+/// **Origin bias.** Both moves scale with the distance to the origin (docs/estimators.md#scso): on benchmarks with
 /// the optimum at 0 convergence is extremely fast; compare on shifted functions as well.
 #[derive(Clone, Debug)]
 pub struct Scso {

@@ -1,4 +1,4 @@
-//! Whale optimisation algorithm (`woa`, ALGORITHMS.md §2.4; Mirjalili & Lewis 2016 and their
+//! Whale optimisation algorithm (`woa`, docs/estimators.md#woa; Mirjalili & Lewis 2016 and their
 //! reference code).
 
 use super::param_check::finite;
@@ -48,7 +48,7 @@ impl WoaConfig {
     }
 }
 
-/// The whale optimisation algorithm, synchronous update (ALGORITHMS.md §2.4, D15).
+/// The whale optimisation algorithm, synchronous update (docs/estimators.md#woa, D15).
 ///
 /// Iteration `t = 0..T−1` uses `a = 2 − 2t/T`. For each agent `i`, with `r1, r2, p ~ U(0,1)` and
 /// `l` (drawn in that order), `A = 2 a r1 − a` and `C = 2 r2` (scalars per agent, as in the
@@ -65,8 +65,8 @@ impl WoaConfig {
 ///
 /// **Evaluations:** n at the start, n per iteration: `n (K + 1)`.
 ///
-/// **Origin bias.** `C X*` and `C X_r` depend on where the origin is (§2.4, §2.5): benchmark on
-/// shifted functions too, and run it in an offset frame inside filters (§2.7).
+/// **Origin bias.** `C X*` and `C X_r` depend on where the origin is (docs/estimators.md#woa, docs/estimators.md#scso): benchmark on
+/// shifted functions too, and run it in an offset frame inside filters (docs/estimators.md#swarm-refined-fastslam).
 #[derive(Clone, Debug)]
 pub struct Woa {
     config: WoaConfig,

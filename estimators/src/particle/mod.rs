@@ -1,4 +1,4 @@
-//! Particle-filter building blocks shared by every particle estimator (ALGORITHMS.md §1.6, §1.7):
+//! Particle-filter building blocks shared by every particle estimator (docs/estimators.md#particle-weights-and-resampling, docs/estimators.md#what-a-particle-filter-reports):
 //! log-domain weights with `N_eff`, the resamplers, and the weighted pose statistics that a particle
 //! filter reports.
 

@@ -1,4 +1,4 @@
-//! Weighted pose mean and covariance of a particle set (§1.1, §1.7).
+//! Weighted pose mean and covariance of a particle set (docs/models.md#frames-poses-and-angles, docs/estimators.md#what-a-particle-filter-reports).
 
 use nalgebra::{Matrix3, Vector3};
 use swarmslam_core::{Pose2, Real, wrap_angle};
@@ -16,7 +16,7 @@ pub struct PoseMoments {
 ///
 /// `P_i` is a per-particle pose covariance (FastSLAM 2.0's predicted `P_v,i`; zero for particles that
 /// are point hypotheses), so the result is the covariance of the Gaussian mixture. With every
-/// `P_i = 0` it is the weighted sample covariance of §1.1. Weights are used as given.
+/// `P_i = 0` it is the weighted sample covariance of docs/models.md#frames-poses-and-angles. Weights are used as given.
 pub fn weighted_pose_moments<'a>(
     particles: impl Iterator<Item = (&'a Pose2, Option<&'a Matrix3<Real>>)> + Clone,
     weights: &[Real],

@@ -1,4 +1,4 @@
-//! Resampling schemes (§1.6): systematic (low-variance, the default) and stratified.
+//! Resampling schemes (docs/estimators.md#particle-weights-and-resampling): systematic (low-variance, the default) and stratified.
 
 use rand::Rng;
 use serde::{Deserialize, Serialize};

@@ -1,4 +1,4 @@
-//! Log-domain particle weights, log-sum-exp normalisation, `N_eff` and weight collapse (§1.6).
+//! Log-domain particle weights, log-sum-exp normalisation, `N_eff` and weight collapse (docs/estimators.md#particle-weights-and-resampling).
 
 use swarmslam_core::Real;
 
@@ -105,7 +105,7 @@ impl LogWeights {
     ///
     /// NaN log weights count as `−∞` (the particle is dropped). If every weight is `−∞`/NaN the set
     /// has collapsed: the weights are reset to uniform and [`Self::collapse_events`] goes up by one
-    /// (§1.6). If some log weights are `+∞` (a degenerate density), they share the weight equally.
+    /// (docs/estimators.md#particle-weights-and-resampling). If some log weights are `+∞` (a degenerate density), they share the weight equally.
     pub fn normalise(&mut self) -> Real {
         for l in &mut self.log {
             if l.is_nan() {

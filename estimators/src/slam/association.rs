@@ -1,4 +1,4 @@
-//! Data association (§1.9): the known-id slot table and the unknown-association rules `ml`
+//! Data association (docs/estimators.md#data-association): the known-id slot table and the unknown-association rules `ml`
 //! (maximum likelihood with new-landmark threshold `p0`) and `two_gate` (nearest neighbour with
 //! two Mahalanobis gates).
 //!
@@ -92,7 +92,7 @@ pub struct AssociationScratch {
 }
 
 /// Associates the observations `zs` of one scan against `map` at `pose`, seen by a sensor at
-/// `mount` (§1.9); candidates are searched around the sensor position.
+/// `mount` (docs/estimators.md#data-association); candidates are searched around the sensor position.
 ///
 /// `pv` is the pose covariance to add to each landmark's innovation covariance (FastSLAM 2.0:
 /// `S = H_x P_v H_xᵀ + H_m Σ H_mᵀ + R_e`); `None` for a point pose. Writes one [`Association`] per

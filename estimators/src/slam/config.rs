@@ -1,4 +1,4 @@
-//! Scenario parameters of `fastslam1`, `fastslam2` (§2.1, §2.2) and `ekf_slam` (§2.0).
+//! Scenario parameters of `fastslam1`, `fastslam2` (docs/estimators.md#fastslam1, docs/estimators.md#fastslam2) and `ekf_slam` (docs/estimators.md#ekf-slam).
 //!
 //! Every key is optional. TOML example:
 //!
@@ -19,7 +19,7 @@ use crate::particle::Resampler;
 use serde::{Deserialize, Serialize};
 use swarmslam_core::Real;
 
-/// Data association (`da`, §1.9).
+/// Data association (`da`, docs/estimators.md#data-association).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum DataAssociation {
@@ -62,7 +62,7 @@ pub enum InitMode {
     UniformBox,
 }
 
-/// Which map is reported (`map_estimate`, §1.7).
+/// Which map is reported (`map_estimate`, docs/estimators.md#what-a-particle-filter-reports).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MapEstimate {
@@ -89,7 +89,7 @@ pub enum JointWeight {
 /// `kind = "fastslam1"` and `kind = "fastslam2"`.
 ///
 /// Filter `Q` and `R` default to the scenario's control noise and landmark sensor; `q_sigma_*`
-/// and `r_sigma_*` override them. Defaults follow Bailey's FastSLAM simulators (§2.1, §3.1).
+/// and `r_sigma_*` override them. Defaults follow Bailey's FastSLAM simulators (docs/estimators.md#fastslam1, docs/protocols.md#p0).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FastSlamConfig {
@@ -124,7 +124,7 @@ pub struct FastSlamConfig {
     /// Forbid two observations of one scan from updating the same landmark; pairs are taken in
     /// decreasing likelihood order (default false, D11).
     pub exclusive_da: bool,
-    /// Delete landmarks whose existence counter drops below 0 (default false, §1.9).
+    /// Delete landmarks whose existence counter drops below 0 (default false, docs/estimators.md#data-association).
     pub prune_counters: bool,
     /// Unknown association considers only landmarks within `max_range + ml_range_margin` metres of
     /// the particle (default 3.0, D11).
@@ -260,7 +260,7 @@ impl FastSlamConfig {
     }
 }
 
-/// `kind = "ekf_slam"` (§2.0).
+/// `kind = "ekf_slam"` (docs/estimators.md#ekf-slam).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EkfSlamConfig {

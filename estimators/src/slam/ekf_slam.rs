@@ -1,4 +1,4 @@
-//! EKF-SLAM (`ekf_slam`, ALGORITHMS.md §2.0; Bailey's `ekfslam_sim`; *Probabilistic Robotics*
+//! EKF-SLAM (`ekf_slam`, docs/estimators.md#ekf-slam; Bailey's `ekfslam_sim`; *Probabilistic Robotics*
 //! Table 10.1): the joint Gaussian over the pose and every landmark.
 //!
 //! State `μ = (x, y, θ, m_1x, m_1y, …, m_Kx, m_Ky)` with covariance `P` ((3 + 2K)²), anchored at
@@ -203,7 +203,7 @@ impl EkfSlam {
         }
     }
 
-    /// Sequential EKF update with landmark `j` (§2.0), Joseph form in O(n²).
+    /// Sequential EKF update with landmark `j` (docs/estimators.md#ekf-slam), Joseph form in O(n²).
     fn update_one(&mut self, j: usize, z: &RangeBearing) {
         let pose = self.pose2();
         let m = self.landmark(j);
@@ -263,7 +263,7 @@ impl EkfSlam {
         }
     }
 
-    /// Appends a landmark from `z` (§2.0 "Augment").
+    /// Appends a landmark from `z` (docs/estimators.md#ekf-slam "Augment").
     fn augment(&mut self, z: &RangeBearing, id: Option<u32>) {
         let pose = self.pose2();
         let (m, gz) = self.mount.inverse(&pose, z);

@@ -1,13 +1,13 @@
-//! FastSLAM 1.0 (`fastslam1`, ALGORITHMS.md §2.1; Montemerlo et al. 2002; *Probabilistic
+//! FastSLAM 1.0 (`fastslam1`, docs/estimators.md#fastslam1; Montemerlo et al. 2002; *Probabilistic
 //! Robotics* Tables 13.1/13.2; Bailey's `fastslam1_sim`).
 //!
 //! The proposal is the motion model: every particle drives with its own perturbed control
 //! `u_i ~ N(u, Q_e)` (Bailey's `SWITCH_PREDICT_NOISE = 1`), and at an observation step its weight
-//! gains `log N(ν; 0, S)` for every associated observation (from the prior landmark, §1.8) and
+//! gains `log N(ν; 0, S)` for every associated observation (from the prior landmark, docs/estimators.md#landmark-ekf) and
 //! `log p0` for every new landmark in `ml` mode.
 //!
 //! Sensor mount: observations are modelled as `h(x ⊕ l, m)` with `l =
-//! EstimatorContext::sensor_offset` (ALGORITHMS.md §1.1, §1.4; [`super::SensorMount`]) in
+//! EstimatorContext::sensor_offset` (docs/models.md#frames-poses-and-angles, docs/models.md#landmark-detector; [`super::SensorMount`]) in
 //! association, weights, landmark updates, initialisation and pruning; a zero offset is the plain
 //! model, bit for bit.
 

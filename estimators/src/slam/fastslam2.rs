@@ -1,4 +1,4 @@
-//! FastSLAM 2.0 (`fastslam2`, ALGORITHMS.md §2.2 and D13; Montemerlo et al. 2003;
+//! FastSLAM 2.0 (`fastslam2`, docs/estimators.md#fastslam2 and D13; Montemerlo et al. 2003;
 //! *Probabilistic Robotics* Table 13.3; Bailey's `fastslam2_sim`).
 //!
 //! Each particle propagates its mean with the measured control and accumulates the predicted
@@ -66,7 +66,7 @@ pub(crate) struct Fs2Scratch {
     y: Vec<Real>,
 }
 
-/// The FastSLAM 2.0 observation update of one particle (§2.2).
+/// The FastSLAM 2.0 observation update of one particle (docs/estimators.md#fastslam2).
 pub(crate) fn update_particle(
     p: &mut Particle,
     logw: &mut Real,
@@ -186,7 +186,7 @@ fn refine_pose(p: &Particle, scan: &Scan<'_>, pairs: &[(usize, usize)]) -> (Pose
 /// (c) Draws `x ~ N(mean, cov)` through a Cholesky factor.
 ///
 /// Decision: when `cov` is singular or numerically indefinite (e.g. zero control noise), the draw
-/// uses its eigen-decomposition with negative eigenvalues clamped to zero instead of §2.2's
+/// uses its eigen-decomposition with negative eigenvalues clamped to zero instead of docs/estimators.md#fastslam2's
 /// `1e-12·I` jitter: that samples a positive semi-definite covariance exactly (no spread along
 /// its null space), so a noiseless filter stays exact.
 fn sample_pose(mean: &Pose2, cov: &Matrix3<Real>, rng: &mut SimRng) -> Pose2 {

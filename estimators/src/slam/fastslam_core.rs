@@ -1,5 +1,5 @@
 //! The particle machinery shared by `fastslam1` and `fastslam2`: particles with shared maps,
-//! prediction, data association, weights, reporting (§1.7) and resampling (§1.6).
+//! prediction, data association, weights, reporting (docs/estimators.md#what-a-particle-filter-reports) and resampling (docs/estimators.md#particle-weights-and-resampling).
 //!
 //! Allocation: every per-scan buffer (associations, candidate pairs, FastSLAM 2.0's stacked
 //! innovation) lives in one [`Scratch`] reused for all particles, and resampling writes into a
@@ -100,11 +100,11 @@ pub(crate) struct FastSlamCore {
     assoc_all: Vec<Vec<Association>>,
 }
 
-/// A step inserted into the FastSLAM cycle by the swarm-refined variants (§2.7, §2.9): it moves
+/// A step inserted into the FastSLAM cycle by the swarm-refined variants (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam): it moves
 /// the predicted poses after data association and before weighting, and may replace resampling.
 pub(crate) trait UpdateHook: Send {
     /// Moves particle poses. `prev_weights` are the normalised weights of the previous step,
-    /// `assoc[i]` is particle `i`'s association set, fixed for this scan (§2.7 decision 3).
+    /// `assoc[i]` is particle `i`'s association set, fixed for this scan (docs/estimators.md#swarm-refined-fastslam decision 3).
     fn refine(
         &mut self,
         particles: &mut [Particle],
@@ -115,7 +115,7 @@ pub(crate) trait UpdateHook: Send {
     );
 
     /// If true, resampling is replaced by [`UpdateHook::replace_resampling`] and the order of
-    /// §2.9 (ISCSO-FastSLAM) is used: weights from the prior maps, report, replacement, then the
+    /// docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam (ISCSO-FastSLAM) is used: weights from the prior maps, report, replacement, then the
     /// EKF updates at the final poses.
     fn replaces_resampling(&self) -> bool {
         false
@@ -274,7 +274,7 @@ impl FastSlamCore {
         hook.refine(particles, weights.normalised(), assoc_all, &scan, rng);
         let deferred = hook.replaces_resampling();
         if deferred {
-            // §2.9 order: weights from the prior maps at the moved poses.
+            // docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam order: weights from the prior maps at the moved poses.
             for ((p, a), lw) in particles
                 .iter()
                 .zip(assoc_all.iter())
@@ -332,7 +332,7 @@ impl FastSlamCore {
     }
 
     /// EKF updates and creations of every particle with the stored association sets; the
-    /// likelihoods are discarded (the weights were computed before, §2.9).
+    /// likelihoods are discarded (the weights were computed before, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam).
     fn apply_all(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
         let scan = Scan {
             zs,
@@ -421,7 +421,7 @@ impl FastSlamCore {
         }
     }
 
-    /// Prediction (§2.1, §2.2): optional per-particle control perturbation `u_i ~ N(u, Q_e)`;
+    /// Prediction (docs/estimators.md#fastslam1, docs/estimators.md#fastslam2): optional per-particle control perturbation `u_i ~ N(u, Q_e)`;
     /// FastSLAM 2.0 also propagates `P_v ← G_x P_v G_xᵀ + G_u Q_e G_uᵀ` at the pre-step mean.
     fn predict(&mut self, u: &Control, dt: Real) {
         let (sv, sw) = self.noise.control_sigmas(u);
@@ -500,7 +500,7 @@ impl FastSlamCore {
         }
     }
 
-    /// Caches the weighted mean and covariance (§1.7).
+    /// Caches the weighted mean and covariance (docs/estimators.md#what-a-particle-filter-reports).
     fn report(&mut self) {
         let v2 = matches!(self.variant, Variant::V2(_));
         let m = weighted_pose_moments(
@@ -515,7 +515,7 @@ impl FastSlamCore {
         };
     }
 
-    /// Resamples (§1.6): copies particle roots only, then resets the weights to uniform.
+    /// Resamples (docs/estimators.md#particle-weights-and-resampling): copies particle roots only, then resets the weights to uniform.
     fn resample(&mut self) {
         self.resampler.resample(
             self.weights.normalised(),
@@ -539,7 +539,7 @@ impl FastSlamCore {
         self.estimate
     }
 
-    /// The reported map (§1.7).
+    /// The reported map (docs/estimators.md#what-a-particle-filter-reports).
     pub fn landmarks(&self) -> Vec<LandmarkEstimate> {
         match self.map_estimate {
             MapEstimate::MaxWeight => self.best_map.iter().map(|(_, l)| l.estimate()).collect(),
@@ -602,7 +602,7 @@ fn associate_particle(
 }
 
 /// FastSLAM 1.0's weight term of one scan from the prior landmarks, without touching the map:
-/// `Σ log N(ν; 0, S)` over updates plus `create_term` per creation (§2.1, §2.9).
+/// `Σ log N(ν; 0, S)` over updates plus `create_term` per creation (docs/estimators.md#fastslam1, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam).
 pub(crate) fn prior_log_likelihood(p: &Particle, scan: &Scan<'_>, assoc: &[Association]) -> Real {
     let mut logl = 0.0;
     for (k, a) in assoc.iter().enumerate() {
@@ -631,7 +631,7 @@ pub(crate) fn prior_log_likelihood(p: &Particle, scan: &Scan<'_>, assoc: &[Assoc
 }
 
 /// Applies the updates and creations of one scan to a particle's map, in observation order.
-/// Returns the sum of the update log-likelihoods (§1.8) plus `create_term` per created landmark;
+/// Returns the sum of the update log-likelihoods (docs/estimators.md#landmark-ekf) plus `create_term` per created landmark;
 /// records every touched slot.
 pub(crate) fn apply_observations(
     p: &mut Particle,
@@ -670,7 +670,7 @@ pub(crate) fn apply_observations(
     logl
 }
 
-/// Landmark pruning (§1.9, *Probabilistic Robotics* Table 13.2): counters of associated landmarks
+/// Landmark pruning (docs/estimators.md#data-association, *Probabilistic Robotics* Table 13.2): counters of associated landmarks
 /// go up by one; those inside the sensor range and field of view of the particle's sensor pose
 /// (`x ⊕ l`) that were not touched go down by one and are deleted below zero. Created landmarks
 /// start at 1.

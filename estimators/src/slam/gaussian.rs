@@ -1,4 +1,4 @@
-//! Gaussian log-densities through Cholesky factors (§1.1), for 2×2 and stacked innovations.
+//! Gaussian log-densities through Cholesky factors (docs/models.md#frames-poses-and-angles), for 2×2 and stacked innovations.
 //!
 //! Nothing here forms an explicit inverse of an ill-conditioned matrix or `exp()` of a product of
 //! densities. A covariance that is not numerically positive definite is regularised with

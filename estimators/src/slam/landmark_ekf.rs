@@ -1,5 +1,5 @@
-//! The 2-D landmark EKF inside a particle (§1.8) and landmark initialisation by the inverse
-//! observation model (§1.4).
+//! The 2-D landmark EKF inside a particle (docs/estimators.md#landmark-ekf) and landmark initialisation by the inverse
+//! observation model (docs/models.md#landmark-detector).
 
 use super::gaussian::Chol2;
 use super::landmark_map::Positioned;
@@ -16,7 +16,7 @@ pub struct Landmark {
     pub cov: Matrix2<Real>,
     /// The true id, in known data association only.
     pub id: Option<u32>,
-    /// The existence counter of §1.9's optional pruning (+1 when associated, −1 when visible but
+    /// The existence counter of docs/estimators.md#data-association's optional pruning (+1 when associated, −1 when visible but
     /// not associated; deleted below 0).
     pub counter: i32,
 }
@@ -92,7 +92,7 @@ impl Linearised {
     }
 }
 
-/// EKF update of a landmark from observation `z` at `pose` by a sensor at `mount` (§1.8), Joseph
+/// EKF update of a landmark from observation `z` at `pose` by a sensor at `mount` (docs/estimators.md#landmark-ekf), Joseph
 /// form, symmetrised.
 ///
 /// Returns `log N(ν; 0, S)` computed from the prior, or `−∞` if `S` cannot be factored (the
@@ -114,7 +114,7 @@ pub fn update_landmark(
 
 /// Applies the EKF update for a linearisation whose `S` has been factored.
 ///
-/// `K = Σ H_mᵀ S⁻¹`, `μ ← μ + K ν`, `Σ ← (I − K H_m) Σ (I − K H_m)ᵀ + K R_e Kᵀ` (§1.8).
+/// `K = Σ H_mᵀ S⁻¹`, `μ ← μ + K ν`, `Σ ← (I − K H_m) Σ (I − K H_m)ᵀ + K R_e Kᵀ` (docs/estimators.md#landmark-ekf).
 ///
 /// Decision (numerical safeguard): the Joseph form is exact for any gain, but it cancels
 /// catastrophically when `‖K H_m‖ ≫ 1`, which happens when both the prior `Σ` and `R_e` are
@@ -175,7 +175,7 @@ pub fn ensure_positive_definite(cov: Matrix2<Real>) -> Matrix2<Real> {
     0.5 * (out + out.transpose())
 }
 
-/// `G_x^g = ∂g/∂x` of the inverse model `g(x, z) = (x + r cos(θ + b), y + r sin(θ + b))` (§2.0,
+/// `G_x^g = ∂g/∂x` of the inverse model `g(x, z) = (x + r cos(θ + b), y + r sin(θ + b))` (docs/estimators.md#baselines,
 /// EKF-SLAM augmentation): `[[1, 0, −r s], [0, 1, r c]]` with `c, s = cos, sin(θ + b)`. The
 /// companion `G_z` comes from [`range_bearing::inverse`]. For a sensor mount use
 /// [`SensorMount::inverse_jacobian_pose`].

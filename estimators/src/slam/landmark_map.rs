@@ -1,4 +1,4 @@
-//! A persistent (copy-on-write) balanced tree of landmarks, shared between particles (§1.6).
+//! A persistent (copy-on-write) balanced tree of landmarks, shared between particles (docs/estimators.md#particle-weights-and-resampling).
 //!
 //! Montemerlo et al. (AAAI 2002; thesis 2003) keep each particle's map as a balanced tree whose
 //! nodes are shared between particles: a particle holds only a root, resampling copies roots, and
@@ -15,7 +15,7 @@
 //!
 //! Every node also stores the axis-aligned bounding box of the positions below it, so
 //! [`LandmarkMap::for_each_within`] visits only the subtrees that can hold landmarks within a given
-//! radius (the range pre-filter of §1.9's `ml` association). Slots are allocated in the order
+//! radius (the range pre-filter of docs/estimators.md#data-association's `ml` association). Slots are allocated in the order
 //! landmarks are first seen, which is spatially coherent along a trajectory, so these boxes stay
 //! tight. Removing a slot leaves a hole (`None`); slots are never renumbered.
 //!

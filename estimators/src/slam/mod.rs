@@ -1,5 +1,5 @@
 //! Landmark SLAM: FastSLAM 1.0 and 2.0 over a persistent shared landmark tree, and the EKF-SLAM
-//! baseline (ALGORITHMS.md §1.8, §1.9, §2.0–§2.2).
+//! baseline (docs/estimators.md#landmark-ekf, docs/estimators.md#data-association, docs/estimators.md#fastslam).
 
 mod association;
 mod config;

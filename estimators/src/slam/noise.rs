@@ -1,4 +1,4 @@
-//! The filter noise `Q_e`, `R_e` of the landmark SLAM filters (§1.3.1 noise convention).
+//! The filter noise `Q_e`, `R_e` of the landmark SLAM filters (docs/models.md#bicycle-model noise convention).
 
 use crate::{ControlNoise, EstimatorContext, EstimatorError};
 use nalgebra::Matrix2;

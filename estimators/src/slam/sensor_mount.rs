@@ -1,4 +1,4 @@
-//! The sensor mount of the landmark models (ALGORITHMS.md §1.1, §1.4): `h(x ⊕ l, m)`, its
+//! The sensor mount of the landmark models (docs/models.md#frames-poses-and-angles, docs/models.md#landmark-detector): `h(x ⊕ l, m)`, its
 //! Jacobians and inverse, with the mount `l = (l_x, l_y, l_θ)` of `EstimatorContext::sensor_offset`.
 
 use crate::EstimatorContext;
@@ -7,7 +7,7 @@ use swarmslam_core::{Point2, Pose2, RangeBearing, Real, range_bearing};
 
 /// Where the landmark sensor sits in the robot frame, as used by every landmark estimator.
 ///
-/// Decision: a zero mount (the default, every landmark scenario of §1.4) is stored as `None` and
+/// Decision: a zero mount (the default, every landmark scenario of docs/models.md#landmark-detector) is stored as `None` and
 /// calls the plain [`range_bearing::observe`] / [`range_bearing::jacobians`] /
 /// [`range_bearing::inverse`] directly, so results with a zero offset are bit-identical to the
 /// unmounted model (composing with a zero pose would re-wrap the heading, which can move a

@@ -1,5 +1,5 @@
 //! Scenario parameters of `pso_fastslam`, `woa_fastslam`, `scso_fastslam` and `iscso_fastslam`
-//! (ALGORITHMS.md §2.7–§2.9).
+//! (docs/estimators.md#swarm-refined-fastslam).
 //!
 //! The entry has sub-tables, so that every key is checked (serde cannot reject unknown keys of a
 //! flattened struct): `filter` holds the base filter's keys ([`FastSlamConfig`], same names as
@@ -18,8 +18,8 @@
 //! **Defaults inside a given table.** A table that is present takes its own struct's defaults
 //! for the keys it omits: a `filter` table starts from `FastSlamConfig::default()` (100
 //! particles; the P1 scenarios set `particles = 20` explicitly), a `pso` table from
-//! `PsoConfig::default()` (`v_max_frac = 0.2`, so write `v_max_frac = 0.5` to keep §2.8's clamp
-//! at the box half-width). Without a `pso` table PSO-FastSLAM uses §2.8's values, including
+//! `PsoConfig::default()` (`v_max_frac = 0.2`, so write `v_max_frac = 0.5` to keep docs/estimators.md#pso_fastslam's clamp
+//! at the box half-width). Without a `pso` table PSO-FastSLAM uses docs/estimators.md#pso_fastslam's values, including
 //! `v_max_frac = 0.5`.
 
 use crate::EstimatorError;
@@ -31,13 +31,13 @@ use swarmslam_core::Real;
 /// Which swarm-refined FastSLAM.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SwarmVariant {
-    /// `pso_fastslam` (§2.8, P0).
+    /// `pso_fastslam` (docs/estimators.md#pso_fastslam, P0).
     Pso,
-    /// `woa_fastslam` (§2.9, P1).
+    /// `woa_fastslam` (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1).
     Woa,
-    /// `scso_fastslam` (§2.9, P1).
+    /// `scso_fastslam` (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1).
     Scso,
-    /// `iscso_fastslam` (§2.9, P1): ISCSO and LWPO instead of resampling.
+    /// `iscso_fastslam` (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam, P1): ISCSO and LWPO instead of resampling.
     Iscso,
 }
 
@@ -63,7 +63,7 @@ impl SwarmVariant {
     }
 }
 
-/// The covariance `C` of the fitness (`swarm.fitness_cov`, §2.7 decision 2).
+/// The covariance `C` of the fitness (`swarm.fitness_cov`, docs/estimators.md#swarm-refined-fastslam decision 2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FitnessCov {
     /// `C = S = H_m Σ H_mᵀ + R_e` (P0 default).
@@ -78,14 +78,14 @@ pub enum FitnessCov {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SwarmBase {
-    /// FastSLAM 1.0 (default for all four, §2.8, §2.9).
+    /// FastSLAM 1.0 (default for all four, docs/estimators.md#pso_fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam).
     #[default]
     Fastslam1,
     /// FastSLAM 2.0 (ablation).
     Fastslam2,
 }
 
-/// The `swarm` table: the framework of §2.7.
+/// The `swarm` table: the framework of docs/estimators.md#swarm-refined-fastslam.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SwarmParams {
@@ -101,12 +101,12 @@ pub struct SwarmParams {
     pub b_min: [Real; 3],
     /// Upper clamp of the box half-widths `(x m, y m, θ rad)` (default `(2, 2, 0.35)`).
     pub b_max: [Real; 3],
-    /// Write each individual's personal best back to its particle (default true, §2.7 decision
+    /// Write each individual's personal best back to its particle (default true, docs/estimators.md#swarm-refined-fastslam decision
     /// 6); false writes the final swarm position (ablation).
     pub pbest_write_back: bool,
     /// Stop the swarm early when the best log-likelihood improves by less than
     /// `early_stop_tol` for `early_stop_patience` consecutive iterations. Default: on for
-    /// `pso_fastslam` (§2.8), off for the P1 variants.
+    /// `pso_fastslam` (docs/estimators.md#pso_fastslam), off for the P1 variants.
     pub early_stop: Option<bool>,
     /// Early-stop tolerance in log-likelihood (default 1e-3).
     pub early_stop_tol: Real,
@@ -131,7 +131,7 @@ impl Default for SwarmParams {
     }
 }
 
-/// The `lwpo` table (`iscso_fastslam` only, §2.9).
+/// The `lwpo` table (`iscso_fastslam` only, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LwpoConfig {
@@ -148,7 +148,7 @@ pub struct SwarmFastSlamConfig {
     pub filter: FastSlamConfig,
     /// The framework's keys.
     pub swarm: SwarmParams,
-    /// PSO parameters (`pso_fastslam` only); default §2.8's (`v_max_frac = 0.5`).
+    /// PSO parameters (`pso_fastslam` only); default docs/estimators.md#pso_fastslam's (`v_max_frac = 0.5`).
     pub pso: Option<PsoConfig>,
     /// WOA parameters (`woa_fastslam` only).
     pub woa: Option<WoaConfig>,

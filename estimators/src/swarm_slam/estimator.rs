@@ -1,5 +1,5 @@
 //! [`SwarmFastSlam`]: the estimator behind `pso_fastslam`, `woa_fastslam`, `scso_fastslam` and
-//! `iscso_fastslam` (ALGORITHMS.md §2.7–§2.9).
+//! `iscso_fastslam` (docs/estimators.md#swarm-refined-fastslam).
 //!
 //! Sensor mount: the FastSLAM core and the swarm fitness both use `h(x ⊕ l, m)` with
 //! `l = EstimatorContext::sensor_offset` ([`crate::slam::SensorMount`]).
@@ -12,8 +12,8 @@ use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
 
 /// A swarm-refined FastSLAM filter: the FastSLAM core (prediction, association, weights, maps,
-/// resampling) with the swarm step of §2.7 between association and weighting, and for
-/// `iscso_fastslam` LWPO instead of resampling (§2.9).
+/// resampling) with the swarm step of docs/estimators.md#swarm-refined-fastslam between association and weighting, and for
+/// `iscso_fastslam` LWPO instead of resampling (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam).
 ///
 /// [`Diagnostics::evaluations`] is the number of fitness evaluations of the last observation
 /// step: `N (T + 1)` for PSO (without early stop), WOA and SCSO; `N (T + 1) + Σ_t (1 + S_t)`

@@ -1,4 +1,4 @@
-//! The swarm-FastSLAM fitness (ALGORITHMS.md §2.7 decision 2): the log-likelihood of the
+//! The swarm-FastSLAM fitness (docs/estimators.md#swarm-refined-fastslam decision 2): the log-likelihood of the
 //! landmarks associated at this step, from one particle's own map, at a candidate pose.
 
 use super::config::FitnessCov;

@@ -1,4 +1,4 @@
-//! Low-weight particle optimisation (LWPO, ALGORITHMS.md §2.9; P1): ISCSO-FastSLAM's
+//! Low-weight particle optimisation (LWPO, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam; P1): ISCSO-FastSLAM's
 //! replacement for resampling.
 
 use rand::Rng;

@@ -1,4 +1,4 @@
-//! Swarm-refined FastSLAM (ALGORITHMS.md §2.7–§2.9): `pso_fastslam` (P0), `woa_fastslam`,
+//! Swarm-refined FastSLAM (docs/estimators.md#swarm-refined-fastslam): `pso_fastslam` (P0), `woa_fastslam`,
 //! `scso_fastslam` and `iscso_fastslam` (P1) on one framework, the FastSLAM core with a swarm
 //! step between data association and weighting.
 

@@ -1,6 +1,6 @@
-//! The swarm step of swarm-refined FastSLAM (ALGORITHMS.md §2.7): offset frame around the
+//! The swarm step of swarm-refined FastSLAM (docs/estimators.md#swarm-refined-fastslam): offset frame around the
 //! weighted mean, adaptive box, one individual per particle scored on its own map, personal-best
-//! write-back; plus LWPO for ISCSO-FastSLAM (§2.9). Plugged into the FastSLAM core as its
+//! write-back; plus LWPO for ISCSO-FastSLAM (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam). Plugged into the FastSLAM core as its
 //! update hook.
 
 use super::config::{FitnessCov, LwpoConfig, SwarmFastSlamConfig, SwarmVariant};
@@ -110,7 +110,7 @@ impl SwarmRefiner {
         &self.report
     }
 
-    /// Offset frame and box (§2.7 decisions 4, 5): `x_ref`, `y_i^0 = x_i ⊟ x_ref` and
+    /// Offset frame and box (docs/estimators.md#swarm-refined-fastslam decisions 4, 5): `x_ref`, `y_i^0 = x_i ⊟ x_ref` and
     /// `b_d = clamp(max(k_b σ_d, max_i |y_i,d^0|), b_min,d, b_max,d)`.
     fn frame(&mut self, particles: &[Particle], prev_weights: &[Real]) -> (Pose2, [Real; 3]) {
         let m = weighted_pose_moments(particles.iter().map(|p| (&p.pose, None)), prev_weights);
@@ -145,7 +145,7 @@ fn invalid(field: &str, e: impl std::fmt::Display) -> EstimatorError {
     }
 }
 
-/// `x_ref ⊞ y` (§1.1).
+/// `x_ref ⊞ y` (docs/models.md#frames-poses-and-angles).
 fn boxplus(x: &Pose2, y: &[f64]) -> Pose2 {
     Pose2::new(x.x + y[0], x.y + y[1], wrap_angle(x.theta + y[2]))
 }

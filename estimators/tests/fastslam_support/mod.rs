@@ -1,4 +1,4 @@
-//! Synthetic Bailey-style runs for the SLAM tests and benches (ALGORITHMS.md §1.3.1, §1.4, §3.1),
+//! Synthetic Bailey-style runs for the SLAM tests and benches (docs/models.md#bicycle-model, docs/models.md#landmark-detector, docs/protocols.md#p0),
 //! generated here with the filter-form models and our own seeded noise (no simulator dependency).
 
 #![allow(dead_code)]
@@ -11,7 +11,7 @@ use swarmslam_core::{
 };
 use swarmslam_estimators::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
 
-/// Bailey's example parameters (§3.1).
+/// Bailey's example parameters (docs/protocols.md#p0).
 #[derive(Clone, Copy, Debug)]
 pub struct BaileyParams {
     pub speed: Real,
@@ -31,7 +31,7 @@ pub struct BaileyParams {
     pub max_steps: Option<usize>,
     /// Fraction of observations replaced by uniform outliers (range in [0, max_range), any bearing).
     pub outlier_fraction: Real,
-    /// The true sensor mount `(l_x, l_y, l_θ)` in the vehicle frame (§1.1); the context reports it.
+    /// The true sensor mount `(l_x, l_y, l_θ)` in the vehicle frame (docs/models.md#frames-poses-and-angles); the context reports it.
     pub sensor_offset: Pose2,
 }
 
@@ -96,7 +96,7 @@ impl BaileyParams {
     }
 }
 
-/// The §3.1 loop: waypoints.
+/// The docs/protocols.md#p0 loop: waypoints.
 pub fn bailey_waypoints() -> Vec<Point2> {
     [
         (0.0, 0.0),
@@ -121,7 +121,7 @@ pub fn bailey_waypoints() -> Vec<Point2> {
     .collect()
 }
 
-/// The §3.1 loop: 35 landmarks, 6–20 m from the path.
+/// The docs/protocols.md#p0 loop: 35 landmarks, 6–20 m from the path.
 pub fn bailey_landmarks() -> Vec<Point2> {
     [
         (0.1, 12.1),

@@ -88,7 +88,7 @@ impl World {
     }
 }
 
-/// 360 beams at 1°, `[0.1, 30)` m (the P3 lidar, §3.4).
+/// 360 beams at 1°, `[0.1, 30)` m (the P3 lidar, docs/protocols.md#p3).
 pub fn lidar_360() -> Arc<ScanLayout> {
     Arc::new(ScanLayout {
         angle_min: -std::f64::consts::PI,

@@ -1,7 +1,7 @@
 """Spaces, observation layout and argument checks shared by the single and the vector env.
 
 The bounds come from the native observation spec (``Env.obs_fields``), so they exist in one
-place, the Rust ``ObsSpec`` (STYLE.md §3.9). The flat observation is the fields concatenated in
+place, the Rust ``ObsSpec``. The flat observation is the fields concatenated in
 spec order; the ``Dict`` space keeps that order (``sort_keys`` is not applied to a sequence), so
 ``gymnasium.spaces.flatten(dict_space, obs)`` equals the ``flatten=True`` observation.
 """

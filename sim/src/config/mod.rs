@@ -39,7 +39,7 @@ use serde::{Deserialize, Serialize};
 pub struct SimConfig {
     /// Physics rate, control step and time limit.
     pub timing: TimingConfig,
-    /// Truth source: `"physics"` (default) or `"kinematic"` (ALGORITHMS.md §0.3).
+    /// Truth source: `"physics"` (default) or `"kinematic"` (docs/models.md#truth-modes).
     pub truth: TruthMode,
     /// The robot's start pose.
     pub start: StartConfig,

@@ -1,13 +1,13 @@
 use serde::{Deserialize, Serialize};
 
-/// Where the ground truth comes from (ALGORITHMS.md §0.3).
+/// Where the ground truth comes from (docs/models.md#truth-modes).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TruthMode {
     /// The robot is a Rapier dynamic body moved by its actuators' forces (default).
     #[default]
     Physics,
-    /// The truth form of the §1.3 kinematic model replaces the physics (exact Bailey reproductions).
+    /// The truth form of the docs/models.md#motion-models kinematic model replaces the physics (exact Bailey reproductions).
     Kinematic,
 }
 
@@ -35,7 +35,7 @@ pub enum RobotConfig {
     Quadruped(QuadrupedConfig),
 }
 
-/// `robot.kind = "bicycle"` (ALGORITHMS.md §1.3.1, Table I of §3.1).
+/// `robot.kind = "bicycle"` (docs/models.md#bicycle-model, Table I of docs/protocols.md#p0).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BicycleConfig {
@@ -100,7 +100,7 @@ pub struct DiffDriveConfig {
     pub friction: Option<f64>,
 }
 
-/// `robot.kind = "sphere"` (ALGORITHMS.md §1.3.4).
+/// `robot.kind = "sphere"` (docs/models.md#sphere-in-oil).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SphereConfig {
@@ -131,7 +131,7 @@ impl Default for SphereConfig {
     }
 }
 
-/// `robot.kind = "quadruped"` (ALGORITHMS.md §1.3.3).
+/// `robot.kind = "quadruped"` (docs/models.md#quadruped).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct QuadrupedConfig {
@@ -151,8 +151,8 @@ pub struct QuadrupedConfig {
     pub yaw_wobble_deg: f64,
     /// Standard deviation of the per-stride foot-placement error, as a fraction of the stride (default 0.05).
     pub stride_noise: f64,
-    /// The gait effects (default true). `false` reduces the quadruped to the §1.3.2 unicycle
-    /// (ALGORITHMS.md §1.3.3): no foot-placement error, no slip model (kinematic truth), no body
+    /// The gait effects (default true). `false` reduces the quadruped to the docs/models.md#unicycle-and-differential-drive unicycle
+    /// (docs/models.md#quadruped): no foot-placement error, no slip model (kinematic truth), no body
     /// sway or yaw wobble; the odometry noise stays that of `[sensors.odometry]`.
     pub enabled: bool,
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RouteConfig {
-    /// A waypoint list, followed with Bailey's `compute_steering` (bicycle) or the §1.3.2 controller.
+    /// A waypoint list, followed with Bailey's `compute_steering` (bicycle) or the docs/models.md#unicycle-and-differential-drive controller.
     Waypoints {
         /// Waypoints `[[x, y], …]`, metres.
         #[serde(default)]
@@ -92,7 +92,7 @@ pub struct ScriptSegment {
     pub w: f64,
 }
 
-/// Gains of the §1.3.2 waypoint controller (D4).
+/// Gains of the docs/models.md#unicycle-and-differential-drive waypoint controller (D4).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ControllerConfig {

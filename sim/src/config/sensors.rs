@@ -17,7 +17,7 @@ pub struct SensorsConfig {
     pub offset: SensorOffsetConfig,
 }
 
-/// `[sensors.offset]`: the sensor mount offset `(l_x, l_y, l_θ)` of ALGORITHMS.md §1.1, in the
+/// `[sensors.offset]`: the sensor mount offset `(l_x, l_y, l_θ)` of docs/models.md#frames-poses-and-angles, in the
 /// robot frame of its reference point (the front axle for the bicycle, the body centre otherwise).
 ///
 /// The lidar, the landmark detector and the methane sensor all measure from the *sensor pose*
@@ -50,7 +50,7 @@ impl SensorOffsetConfig {
 }
 
 /// Odometry noise: `(v_o, w_o) = (v, w) + N(0, diag(σ_v², σ_w²))` with
-/// `σ_v = sigma_v + k_v |v|` and `σ_w = sigma_w + k_w |w| + k_wv |v|` (ALGORITHMS.md §1.3.2).
+/// `σ_v = sigma_v + k_v |v|` and `σ_w = sigma_w + k_w |w| + k_wv |v|` (docs/models.md#unicycle-and-differential-drive).
 /// `w` is the steering angle (rad) for the bicycle and the yaw rate (rad/s) otherwise.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -92,7 +92,7 @@ pub enum LidarPreset {
     Pioneer520,
 }
 
-/// `[sensors.lidar]` (ALGORITHMS.md §1.5.1). Every field but `preset` is optional and overrides it.
+/// `[sensors.lidar]` (docs/models.md#lidar). Every field but `preset` is optional and overrides it.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LidarConfig {
@@ -118,7 +118,7 @@ pub struct LidarConfig {
     pub dt: Option<f64>,
 }
 
-/// `[sensors.landmarks]` (ALGORITHMS.md §1.4).
+/// `[sensors.landmarks]` (docs/models.md#landmark-detector).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LandmarkSensorConfig {

@@ -11,7 +11,7 @@ pub enum WorldConfig {
     PipelineDistrict(DistrictConfig),
     /// Open ground with point landmarks (Bailey-style), optional objects and walls.
     LandmarkField(FieldConfig),
-    /// A closed loop round a building with trees, lamp posts and parked cars (P3, ALGORITHMS.md §3.4).
+    /// A closed loop round a building with trees, lamp posts and parked cars (P3, docs/models.md#building-loop).
     BuildingLoop(BuildingLoopConfig),
 }
 
@@ -52,7 +52,7 @@ impl Default for TankConfig {
     }
 }
 
-/// `[world.oil]`: transformer oil properties used by the sphere's drag (ALGORITHMS.md §1.3.4).
+/// `[world.oil]`: transformer oil properties used by the sphere's drag (docs/models.md#sphere-in-oil).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct OilConfig {
@@ -220,7 +220,7 @@ pub enum ObstacleConfig {
     },
 }
 
-/// P3's two weather conditions, mapped to lidar noise and world changes (ALGORITHMS.md §3.4).
+/// P3's two weather conditions, mapped to lidar noise and world changes (docs/models.md#building-loop).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum WeatherCondition {

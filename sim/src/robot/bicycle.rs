@@ -1,4 +1,4 @@
-//! `bicycle`: Tim Bailey's car-like vehicle (ALGORITHMS.md §1.3.1), as a rigid body on tyres.
+//! `bicycle`: Tim Bailey's car-like vehicle (docs/models.md#bicycle-model), as a rigid body on tyres.
 //!
 //! **Reference point.** Bailey's pose is the front axle (the velocity points along the steered
 //! wheel), so [`Bicycle`]'s reference pose — the ground truth and the sensor pose — is the front

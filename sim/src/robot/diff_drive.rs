@@ -1,4 +1,4 @@
-//! `diff_drive`: two driven wheels on a round body (Pioneer 3-DX, Roomba), ALGORITHMS.md §1.3.2.
+//! `diff_drive`: two driven wheels on a round body (Pioneer 3-DX, Roomba), docs/models.md#unicycle-and-differential-drive.
 //!
 //! **Presets** (fields left unset in `[robot]` come from them):
 //!
@@ -28,7 +28,7 @@
 //! control step, as `v = (v_R + v_L)/2`, `ω = (v_R − v_L)/b`: what the wheels did, not what the body
 //! did (a spinning wheel against a wall reads as motion).
 //!
-//! **Kinematic truth** is the §1.3.2 midpoint unicycle with the limited command; the encoders then
+//! **Kinematic truth** is the docs/models.md#unicycle-and-differential-drive midpoint unicycle with the limited command; the encoders then
 //! report that command.
 
 use super::checks::{non_negative, positive};

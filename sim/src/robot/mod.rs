@@ -1,9 +1,9 @@
 //! Robots: a Rapier dynamic body moved only by the forces its actuators apply (physics truth), or
-//! the truth form of its ALGORITHMS.md §1.3 model (`truth = "kinematic"`).
+//! the truth form of its docs/models.md#motion-models model (`truth = "kinematic"`).
 //!
 //! [`Robot`] owns the body and steps it through one control step; [`Drive`] holds the four robot
-//! models, one file each: [`Bicycle`] (§1.3.1), [`DiffDrive`] (§1.3.2), [`Sphere`] (§1.3.4) and
-//! [`Quadruped`] (§1.3.3). Ground contact is modelled by each robot (the world is a plan view
+//! models, one file each: [`Bicycle`] (docs/models.md#bicycle-model), [`DiffDrive`] (docs/models.md#unicycle-and-differential-drive), [`Sphere`] (docs/models.md#sphere-in-oil) and
+//! [`Quadruped`] (docs/models.md#quadruped). Ground contact is modelled by each robot (the world is a plan view
 //! without gravity): see `ground.rs`.
 
 mod bicycle;

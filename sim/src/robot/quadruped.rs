@@ -1,4 +1,4 @@
-//! `quadruped`: a trotting base driven through its feet (ALGORITHMS.md §1.3.3, D5).
+//! `quadruped`: a trotting base driven through its feet (docs/models.md#quadruped, D5).
 //!
 //! **Physics truth.** The base is a box `body[0] × body[1]` of mass `m`; the four feet sit under
 //! its corners. The trot alternates the diagonal pairs {front-left, rear-right} and {front-right,
@@ -17,16 +17,16 @@
 //! `N(0, σ_f²/(2ℓ²))`, spread over the stance as a constant velocity and yaw-rate error of the
 //! target `v*, ω*`. Draws come from the world RNG, three per stride.
 //!
-//! *Gait oscillation.* The rigid base does not sway; as in §1.3.3 the gait's lateral sway
+//! *Gait oscillation.* The rigid base does not sway; as in docs/models.md#quadruped the gait's lateral sway
 //! `e_y = A_y sin φ_g` and yaw wobble `e_ψ = A_ψ sin(φ_g + π/2)`, `φ_g = 2π f_g t`, are added to the
 //! body pose to give the sensor pose, which is the ground truth (D5).
 //!
-//! **Kinematic truth** is the full §1.3.3 slip model with its table defaults ([`TrotSlip`]), per
+//! **Kinematic truth** is the full docs/models.md#quadruped slip model with its table defaults ([`TrotSlip`]), per
 //! control step, plus the same sway and wobble.
 //!
 //! **Odometry** reports the commanded strides, i.e. the commanded `(v_c, ω_c)`.
 //!
-//! **`enabled = false`** reduces the model to the §1.3.2 unicycle (as §1.3.3 says): the
+//! **`enabled = false`** reduces the model to the docs/models.md#unicycle-and-differential-drive unicycle (as docs/models.md#quadruped says): the
 //! kinematic truth is the noiseless midpoint unicycle, and the physical base is pushed to the
 //! commanded `(v_c, ω_c)` with no foot-placement error; neither form sways or wobbles, and no
 //! random draws are made. The physical feet keep their friction limit `μN`, because that is the
@@ -48,7 +48,7 @@ use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng, wrap_angle};
 /// Yaw-rate command limit, rad/s (above the D4 controller's default ω_max = 1 rad/s).
 const MAX_YAW_RATE: f64 = 2.0;
 
-/// The §1.3.3 kinematic slip model's parameters (its table defaults, D5).
+/// The docs/models.md#quadruped kinematic slip model's parameters (its table defaults, D5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrotSlip {
     /// Mean forward under-travel μ_s (the slip factor is `N(1 − μ_s, σ_s²)`).
@@ -102,7 +102,7 @@ pub struct Quadruped {
     pub stride_noise: f64,
     /// The kinematic-truth slip model.
     pub slip: TrotSlip,
-    /// Gait effects on (`robot.enabled`); off reduces the model to the §1.3.2 unicycle.
+    /// Gait effects on (`robot.enabled`); off reduces the model to the docs/models.md#unicycle-and-differential-drive unicycle.
     pub enabled: bool,
     /// Index of the current stance phase (physics truth).
     phase: Option<u64>,
@@ -172,7 +172,7 @@ impl Quadruped {
     }
 
     /// The sensor (ground-truth) pose of a base at `body` at time `t`: body pose plus gait sway
-    /// and yaw wobble (§1.3.3); with the gait effects off, the body pose.
+    /// and yaw wobble (docs/models.md#quadruped); with the gait effects off, the body pose.
     pub fn sensor_pose(&self, body: &Pose2, t: f64) -> Pose2 {
         if !self.enabled {
             return *body;
@@ -242,8 +242,8 @@ impl Quadruped {
         (f1 + f2, cross(r, f1 - f2))
     }
 
-    /// One control step of the §1.3.3 kinematic truth (base pose, before sway and wobble); with
-    /// the gait effects off, of the noiseless §1.3.2 unicycle.
+    /// One control step of the docs/models.md#quadruped kinematic truth (base pose, before sway and wobble); with
+    /// the gait effects off, of the noiseless docs/models.md#unicycle-and-differential-drive unicycle.
     pub(crate) fn kinematic_step(
         &self,
         pose: &Pose2,

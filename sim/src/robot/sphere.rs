@@ -1,5 +1,5 @@
-//! `sphere`: a pendulum-driven sphere rolling on the floor of an oil-filled tank (ALGORITHMS.md
-//! §1.3.4, D6).
+//! `sphere`: a pendulum-driven sphere rolling on the floor of an oil-filled tank (docs/protocols.md
+//! docs/models.md#sphere-in-oil, D6).
 //!
 //! **Physics truth.** The Rapier body is a disc of the sphere's diameter and mass `m`. Rolling
 //! (inertia factor 7/5) and the oil's added mass (½ρV) make the sphere respond like a mass
@@ -12,22 +12,22 @@
 //! - *oil drag*: quadratic, `F_q = −½ ρ C_d A (v − d)|v − d|` relative to the oil current `d`;
 //! - *yaw*: the drive turns the sphere toward the yaw-rate set-point with lag τ_ω,
 //!   `T = I (u_ω − ω) / τ_ω`;
-//! - *oil current*: `d` is the 2-D Gauss–Markov drift of §1.3.4 (`τ_c`, `σ_c` of the world's oil),
+//! - *oil current*: `d` is the 2-D Gauss–Markov drift of docs/models.md#sphere-in-oil (`τ_c`, `σ_c` of the world's oil),
 //!   advanced every physics step. Because the current acts through the drag and the drive loop
 //!   resists it, the sphere drifts much less than the full current (about `½ρC_dA|v| / (m_eff/τ_v)`
 //!   of it at cruise, ≈ 15 % with the defaults).
 //!
 //! The time constants are floored at one physics step (a deadbeat loop at worst) so the explicit
-//! update never overshoots. Buoyancy is not modelled: §1.3.4 takes the floor contact as given
+//! update never overshoots. Buoyancy is not modelled: docs/models.md#sphere-in-oil takes the floor contact as given
 //! (with its defaults the sphere is lighter than the oil it displaces, ρV ≈ 3.7 kg > 2 kg, so a real
 //! one must be ballasted or held down), and the floor's friction limit `μ m g` lies above the
 //! drive-force limit for any plausible μ, so `max_drive_force` is the only traction limit.
 //!
 //! **Steady speed.** Both forms settle where `m_eff (u_v − v)/τ_v = ½ρC_dA v²`: for the defaults
 //! (D = 0.2 m, m = 2 kg, ρ = 880 kg/m³, C_d = 0.47, τ_v = 0.6 s) and `u_v = 0.2 m/s`, v ≈ 0.174 m/s,
-//! §1.3.4's "about 0.17 m/s, a 14 % loss".
+//! docs/models.md#sphere-in-oil's "about 0.17 m/s, a 14 % loss".
 //!
-//! **Kinematic truth** is §1.3.4 verbatim at the control step. Without oil in the world
+//! **Kinematic truth** is docs/models.md#sphere-in-oil verbatim at the control step. Without oil in the world
 //! (`layout.oil = None`) the sphere rolls dry: no drag, no added mass, no current.
 //!
 //! **Odometry** reports the commanded set-points (Bailey's "controls, not odometry").
@@ -132,7 +132,7 @@ impl Sphere {
         MotionModel::Unicycle
     }
 
-    /// §1.3.4's `k_q = ½ρC_dA / m_eff`, 1/m.
+    /// docs/models.md#sphere-in-oil's `k_q = ½ρC_dA / m_eff`, 1/m.
     pub fn drag_per_mass(&self) -> f64 {
         self.drag / self.effective_mass
     }
@@ -186,7 +186,7 @@ impl Sphere {
         ((drive + drag) * (self.mass / self.effective_mass), torque)
     }
 
-    /// One control step of the kinematic truth, §1.3.4 verbatim (position from the old v, ω, d;
+    /// One control step of the kinematic truth, docs/models.md#sphere-in-oil verbatim (position from the old v, ω, d;
     /// the lags floored at one step as in the physics).
     pub(crate) fn kinematic_step(
         &mut self,

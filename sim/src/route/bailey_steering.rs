@@ -1,4 +1,4 @@
-//! Bailey's `compute_steering` (ALGORITHMS.md §1.3.1), the bicycle's waypoint controller.
+//! Bailey's `compute_steering` (docs/models.md#bicycle-model), the bicycle's waypoint controller.
 
 use swarmslam_core::{Control, Point2, Pose2, wrap_angle};
 
@@ -19,7 +19,7 @@ pub struct BaileySteering {
 }
 
 impl BaileySteering {
-    /// Steps 2–3 of §1.3.1: `ΔG = wrap(atan2(w_y − y, w_x − x) − θ − G)`, `|ΔG| ≤ RATEG·Δt`,
+    /// Steps 2–3 of docs/models.md#bicycle-model: `ΔG = wrap(atan2(w_y − y, w_x − x) − θ − G)`, `|ΔG| ≤ RATEG·Δt`,
     /// `G ← G + ΔG`, `|G| ≤ MAXG`; returns `(V, G)`.
     pub fn steer_toward(&mut self, pose: &Pose2, wp: &Point2) -> Control {
         let mut delta = wrap_angle((wp.y - pose.y).atan2(wp.x - pose.x) - pose.theta - self.steer);

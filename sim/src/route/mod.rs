@@ -2,7 +2,7 @@
 //!
 //! A [`Route`] turns the true pose into the next command in the robot's native units:
 //! waypoint lists ([`WaypointRoute`], followed with Bailey's `compute_steering` for the bicycle and
-//! the §1.3.2 controller (D4) otherwise), generated waypoint lists (a [`generated_loop`] with
+//! the docs/models.md#unicycle-and-differential-drive controller (D4) otherwise), generated waypoint lists (a [`generated_loop`] with
 //! narrow passages and a [`lawnmower`] sweep), a circle of constant commands, open-loop script
 //! segments, or commands from outside. The route says when it is complete, which ends the episode.
 

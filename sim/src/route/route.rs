@@ -38,7 +38,7 @@ impl Route {
     /// Builds `[route]` for `drive` with control step `dt`.
     ///
     /// Waypoints of `file` are appended to `points`. The bicycle follows waypoints with Bailey's
-    /// `compute_steering` at its nominal speed (its steering limits); other robots with the §1.3.2
+    /// `compute_steering` at its nominal speed (its steering limits); other robots with the docs/models.md#unicycle-and-differential-drive
     /// controller at their nominal speed. A bicycle's circle of radius r (about its front axle)
     /// steers `G = ±asin(WB / r)`, which needs `r ≥ WB / sin(G_max)`.
     ///

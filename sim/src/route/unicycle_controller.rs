@@ -1,4 +1,4 @@
-//! The §1.3.2 waypoint controller for unicycle-type robots (D4).
+//! The docs/models.md#unicycle-and-differential-drive waypoint controller for unicycle-type robots (D4).
 
 use swarmslam_core::{Control, Point2, Pose2, wrap_angle};
 

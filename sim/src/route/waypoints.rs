@@ -1,4 +1,4 @@
-//! [`WaypointRoute`]: a waypoint list followed in loops, with the switching rule of §1.3.1.
+//! [`WaypointRoute`]: a waypoint list followed in loops, with the switching rule of docs/models.md#bicycle-model.
 
 use super::{BaileySteering, UnicycleController};
 use swarmslam_core::{Control, Point2, Pose2};
@@ -8,7 +8,7 @@ use swarmslam_core::{Control, Point2, Pose2};
 pub enum Steering {
     /// Bailey's `compute_steering` (bicycle).
     Bailey(BaileySteering),
-    /// The §1.3.2 controller (D4, unicycle-type robots).
+    /// The docs/models.md#unicycle-and-differential-drive controller (D4, unicycle-type robots).
     Unicycle(UnicycleController),
 }
 

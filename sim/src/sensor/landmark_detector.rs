@@ -1,4 +1,4 @@
-//! [`LandmarkDetector`]: the range–bearing point-feature sensor (ALGORITHMS.md §1.4).
+//! [`LandmarkDetector`]: the range–bearing point-feature sensor (docs/models.md#landmark-detector).
 
 use super::lidar_spec::check_period;
 use crate::config::LandmarkSensorConfig;

@@ -1,4 +1,4 @@
-//! [`Lidar`]: a 2-D ray-casting scanner (ALGORITHMS.md §1.5.1).
+//! [`Lidar`]: a 2-D ray-casting scanner (docs/models.md#lidar).
 //!
 //! Two ways to get the true (noiseless) ranges of a scan, which agree to 1e-4 m:
 //!
@@ -242,7 +242,7 @@ impl Lidar {
         }
     }
 
-    /// Applies the §1.5.1 noise model to true ranges `r*` (metres, `+∞` = no hit), writing one
+    /// Applies the docs/models.md#lidar noise model to true ranges `r*` (metres, `+∞` = no hit), writing one
     /// reading per beam into `out` (cleared first, its allocation reused). Per beam, in order:
     /// with probability `p_drop` no return; otherwise `r = r* + N(0, (σ₀ + σ₁ r*)²)`; with
     /// probability `p_rand` `r` is replaced by `U(r_min, min(r*, r_max))` (when that interval is

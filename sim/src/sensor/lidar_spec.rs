@@ -11,7 +11,7 @@ pub const MAX_BEAMS: usize = 100_000;
 
 /// A resolved lidar: preset values with the explicit fields of the config on top, checked.
 ///
-/// Beam layout (ALGORITHMS.md §1.5.1): with a 360° field of view the beams close the circle,
+/// Beam layout (docs/models.md#lidar): with a 360° field of view the beams close the circle,
 /// `B·Δφ = 2π`, starting at `φ_min = −π` (so for even `B` beam `B/2` points straight ahead);
 /// otherwise `Δφ = FOV/(B − 1)` and the fan is centred on the heading, `φ_min = −FOV/2`. A single
 /// beam with FOV < 360° points straight ahead.
@@ -44,7 +44,7 @@ pub struct LidarSpec {
 fn preset_values(p: LidarPreset) -> (usize, f64, f64, f64, f64, f64) {
     match p {
         LidarPreset::Generic360 => (360, 360.0, 0.1, 10.0, 0.01, 0.1),
-        // 40 Hz scans processed at 10 Hz (ALGORITHMS.md §3.5).
+        // 40 Hz scans processed at 10 Hz (docs/protocols.md#p4).
         LidarPreset::Utm30lx => (1081, 270.0, 0.03, 30.0, 0.01, 0.1),
         LidarPreset::Pioneer520 => (520, 180.0, 0.05, 10.0, 0.01, 0.1),
     }

@@ -1,4 +1,4 @@
-//! Odometry: what the actuators report, plus noise (ALGORITHMS.md §1.3.1–§1.3.2).
+//! Odometry: what the actuators report, plus noise (docs/models.md#odometry).
 
 use crate::SimError;
 use crate::config::OdometryConfig;
@@ -8,7 +8,7 @@ use rand_distr::StandardNormal;
 use swarmslam_core::{Control, SimRng};
 
 /// Adds `N(0, diag(σ_v², σ_w²))` to a reported control, with `σ_v = sigma_v + k_v |v|` and
-/// `σ_w = sigma_w + k_w |w| + k_wv |v|` evaluated at the reported control (§1.3.2).
+/// `σ_w = sigma_w + k_w |w| + k_wv |v|` evaluated at the reported control (docs/models.md#unicycle-and-differential-drive).
 ///
 /// `w` is the steering angle for the bicycle (Bailey's convention: the estimators get the commanded
 /// `(V, G)` plus `N(0, Q)`) and the yaw rate otherwise. One draw of `v` then one of `w` per step.

@@ -236,7 +236,7 @@ impl Simulation {
     }
 
     /// The sensor mount offset `(l_x, l_y, l_θ)` (metres, radians) in the robot frame
-    /// (`sensors.offset`, ALGORITHMS.md §1.1). Estimators compose it into their observation
+    /// (`sensors.offset`, docs/models.md#frames-poses-and-angles). Estimators compose it into their observation
     /// models: `h(x ⊕ offset, m)`.
     pub fn sensor_offset(&self) -> Pose2 {
         self.offset

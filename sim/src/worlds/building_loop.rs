@@ -1,9 +1,9 @@
-//! The P3 world (ALGORITHMS.md §3.4): a closed loop round a building, with trees, lamp posts and
+//! The P3 world (docs/models.md#building-loop): a closed loop round a building, with trees, lamp posts and
 //! parked cars placed from `layout_seed`.
 //!
 //! - **Route** ([`LoopRoute`]): the rectangle `[0, 80] × [0, 50]` m with corners rounded to
 //!   r = 4 m, counter-clockwise, 253.1 m long. Arc length `s = 0` at (4, 0), the start of the
-//!   south straight (the §3.4 start pose (0, 0, 0) lies on its extension).
+//!   south straight (the docs/models.md#building-loop start pose (0, 0, 0) lies on its extension).
 //! - **Building:** the solid rectangle (8, 8)–(72, 42).
 //! - **Outer structures:** wall segments on the rectangle (−20, −20)–(100, 70) with a 10 m gap
 //!   in the middle of each side.
@@ -21,7 +21,7 @@
 //! one on each straight track 3 m outside the route, and 2 moving cars (4.5 × 1.8 m, 5 m/s) on
 //! the south and north tracks; tracks run the full side of the 86 × 56 m offset rectangle,
 //! counter-clockwise, each mover at a uniform start offset, restarting at the track's start.
-//! As §3.4 places them, the moving cars' lane overlaps the parked cars and lamp posts; movers are
+//! As docs/models.md#building-loop places them, the moving cars' lane overlaps the parked cars and lamp posts; movers are
 //! kinematic and pass through them (the lidar sees the union).
 //!
 //! Landmarks: the tree centres, then the lamp-post centres (so ids differ between conditions).
@@ -47,7 +47,7 @@ pub struct LoopRoute {
 }
 
 impl LoopRoute {
-    /// The §3.4 loop: `[0, 80] × [0, 50]` m, corners r = 4 m.
+    /// The docs/models.md#building-loop loop: `[0, 80] × [0, 50]` m, corners r = 4 m.
     pub fn p3() -> Self {
         Self {
             min: Point2::new(0.0, 0.0),

@@ -1,4 +1,4 @@
-//! The inside of an oil-filled power-transformer tank, seen from above (ALGORITHMS.md §3.6).
+//! The inside of an oil-filled power-transformer tank, seen from above (docs/models.md#transformer-tank).
 //!
 //! The floor spans `[0, L] × [0, W]` (default 4 × 2.5 m). Geometry, with `r` the winding radius
 //! (default 0.3 m) and every other length fixed in metres:
@@ -14,14 +14,14 @@
 //!   wall bolts on the rectangle 0.25 m inside the walls, 1 m apart along each side and centred on
 //!   it (12 by default); 4 winding-support feet at `(L/2 ± p, W/2 ± (r + 0.15))`; 4 clamping bolts
 //!   round each winding at 45°, 135°, 225°, 315° on radius `r + 0.05`. Default total 28.
-//!   §3.6 asks for 16 features "0.5 m inside the walls, 1 m apart"; the rectangle 0.5 m inside
-//!   the walls is the §3.6 route itself (3.0 × 1.5 m centred), and 16 features 1 m apart do not
+//!   docs/models.md#transformer-tank asks for 16 features "0.5 m inside the walls, 1 m apart"; the rectangle 0.5 m inside
+//!   the walls is the docs/models.md#transformer-tank route itself (3.0 × 1.5 m centred), and 16 features 1 m apart do not
 //!   fit on its 9 m perimeter, so the wall features sit half-way between the wall and the route
 //!   and the winding supports and bolts complete the set.
 //! - **Inspection points:** one 0.2 m in front of each winding on the `y < W/2` side, and one
 //!   0.2 m in front of the tap-changer.
 //!
-//! The §3.6 route rectangle `[0.5, L − 0.5] × [0.5, W − 0.5]` stays free: with the defaults a
+//! The docs/models.md#transformer-tank route rectangle `[0.5, L − 0.5] × [0.5, W − 0.5]` stays free: with the defaults a
 //! 0.2 m sphere on it keeps at least 0.16 m from every obstacle (the clamps; the windings and the
 //! tap-changer are 0.2 m or more away).
 

@@ -8,7 +8,7 @@ pub struct ErrorBand {
     /// Times of the evaluation steps, seconds (from the longest trial).
     pub t: Vec<f64>,
     /// With one trial, its error; with several, `RMSE_pos(k) = sqrt(mean_m e²_{k,m})` over the
-    /// trials that reached step k (the RMSE-over-time curve of ALGORITHMS.md §1.10), metres.
+    /// trials that reached step k (the RMSE-over-time curve of docs/estimators.md#metrics), metres.
     pub centre: Vec<f64>,
     /// Smallest error over the trials at step k, metres.
     pub min: Vec<f64>,

@@ -54,7 +54,7 @@ pub struct KnownOptimum {
 ///
 /// The Michalewicz optimum is only documented for d = 2 ([`Benchmark::optimum`] is `None`
 /// otherwise). With a shift `o` ([`Benchmark::with_shift`]) the problem is `f(x − o)` on the same
-/// domain, with minimiser `x* + o`; use it to test the origin-biased WOA/SCSO/ISCSO (§2.5).
+/// domain, with minimiser `x* + o`; use it to test the origin-biased WOA/SCSO/ISCSO (docs/estimators.md#scso).
 ///
 /// ```
 /// use swarmslam_estimators::optim::{Benchmark, Fitness};

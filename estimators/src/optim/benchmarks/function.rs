@@ -1,4 +1,4 @@
-//! [`BenchmarkFunction`]: the closed-form test functions (ALGORITHMS.md §2.14 and the usual
+//! [`BenchmarkFunction`]: the closed-form test functions (docs/estimators.md#benchmark-functions and the usual
 //! companions from Jamil & Yang 2013).
 
 use std::f64::consts::{E, PI, TAU};

@@ -1,4 +1,4 @@
-//! Benchmark functions for the optimisers (ALGORITHMS.md §2.14, P4): each with its domain, known
+//! Benchmark functions for the optimisers (docs/estimators.md#benchmark-functions, P4): each with its domain, known
 //! minimum and minimiser, looked up by name with [`Benchmark::by_name`].
 
 mod benchmark;
