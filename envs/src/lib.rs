@@ -5,6 +5,8 @@
 
 pub mod gym;
 pub mod output;
-pub mod reproduce;
 pub mod runner;
 pub mod scenario;
+pub mod trial_setup;
+
+pub use trial_setup::TrialSetup;

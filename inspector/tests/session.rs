@@ -81,3 +81,47 @@ fn swarm_and_grid_are_recorded_per_step() {
     assert_eq!(session.current(), &at3);
     assert!(session.recent_scan().is_some());
 }
+
+/// `district_kidnap.toml` runs `mcl` and `dpso_tracker`, which localise against the reference-scan
+/// database of the trial's training round: the session gets it from the same trial assembly as
+/// `swarmslam run`, opens the shipped file and steps past the first scans.
+#[test]
+fn the_kidnap_scenario_opens_and_steps() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/district_kidnap.toml"
+    );
+    let s = Scenario::load(path).unwrap();
+    let ids: Vec<&str> = s.estimators().iter().map(|e| e.id()).collect();
+    assert!(
+        ids.contains(&"mcl") && ids.contains(&"dpso_tracker"),
+        "{ids:?}"
+    );
+    let mut session = Session::new(s).unwrap_or_else(|e| panic!("{e}"));
+    // The lidar scans at 1 Hz: 25 control steps of 0.1 s hold two scans after t = 0.
+    for _ in 0..25 {
+        assert!(session.step());
+    }
+    let last = session.current();
+    assert_eq!(last.step, 25);
+    for (id, e) in session.estimator_ids().iter().zip(&last.estimators) {
+        let p = e.pose.pose;
+        assert!(
+            p.x.is_finite() && p.y.is_finite() && p.theta.is_finite(),
+            "{id}: {p:?}"
+        );
+    }
+    let mcl = ids_index(&session, "mcl");
+    assert!(
+        !last.estimators[mcl].particles.is_empty(),
+        "mcl shows its particles"
+    );
+}
+
+fn ids_index(session: &Session, id: &str) -> usize {
+    session
+        .estimator_ids()
+        .iter()
+        .position(|e| e == id)
+        .unwrap()
+}

@@ -1,9 +1,9 @@
 //! [`CliError`]: every way a command can fail, each displayed as one line.
 
 use swarmslam_envs::output::OutputError;
-use swarmslam_envs::reproduce::ReproduceError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
+use swarmslam_reproduce::ReproduceError;
 use thiserror::Error;
 
 /// Why a command failed.

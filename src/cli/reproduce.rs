@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Arc;
 use std::time::{SystemTime, UNIX_EPOCH};
-use swarmslam_envs::reproduce::{
+use swarmslam_reproduce::{
     Block, Outcome, Paper, PaperReport, ReportHeader, ReproduceOptions, TrialCounts, reproduce,
     write_reproduction,
 };

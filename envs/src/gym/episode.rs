@@ -4,7 +4,7 @@ use crate::gym::initial::InitialSensors;
 use crate::gym::task::TaskParams;
 use crate::gym::tasks::{StepContext, TaskSetup, TaskState, TaskStep};
 use crate::gym::{EnvError, TaskKind};
-use crate::runner::estimator_context;
+use crate::trial_setup::{SetupError, TrialSetup};
 use std::sync::OnceLock;
 use swarmslam_core::{Control, Point2, Pose2, PoseEstimate};
 use swarmslam_estimators::{Estimator, EstimatorConfig};
@@ -94,14 +94,14 @@ impl Episode {
         seed: u64,
         initial: Option<&mut InitialSensors>,
     ) -> Result<Self, EnvError> {
-        let sim = Simulation::new(cfg.sim, seed)?;
-        let estimator = match cfg.estimator {
-            Some(e) => {
-                let ctx = estimator_context(&sim, seed, e.id());
-                Some(e.build(&ctx)?)
-            }
-            None => None,
-        };
+        let configs = cfg.estimator.map_or(&[][..], std::slice::from_ref);
+        let TrialSetup {
+            sim, estimators, ..
+        } = TrialSetup::new(cfg.sim, configs, seed).map_err(|e| match e {
+            SetupError::Simulation(e) => EnvError::Sim(e),
+            SetupError::Estimator { source, .. } => EnvError::Estimator(source),
+        })?;
+        let estimator = estimators.into_iter().next();
         let estimate = estimator.as_ref().map(|e| e.pose());
         let task = TaskState::new(
             cfg.kind,

@@ -2,8 +2,9 @@
 //! known-association FastSLAM, keys that do not apply, NEES, evaluations per step, the P3 training
 //! round and kidnap recovery.
 
-use super::{RunOptions, run_scenario, training_config, training_seed};
+use super::{RunOptions, run_scenario};
 use crate::scenario::Scenario;
+use crate::trial_setup::{record_reference_db, training_config, training_seed};
 use swarmslam_sim::Simulation;
 
 /// A kinematic-truth bicycle in a landmark field with two landmarks in sensor range and one far
@@ -203,9 +204,7 @@ fn the_training_round_is_the_route_without_events_on_its_own_stream() {
     assert!(training.events.is_empty());
     let trial_seed = swarmslam_core::trial_seed(s.seed(), 0);
     assert_ne!(training_seed(trial_seed), trial_seed);
-    let db = super::record_reference_db(&cfg, trial_seed, 0)
-        .unwrap()
-        .unwrap();
+    let db = record_reference_db(&cfg, trial_seed).unwrap().unwrap();
     // 12 s with a scan every 0.5 s; poses and scans are those of the training simulation.
     assert_eq!(db.len(), 24);
     let mut sim = Simulation::new(&training, training_seed(trial_seed)).unwrap();
@@ -232,11 +231,7 @@ fn the_training_round_is_the_route_without_events_on_its_own_stream() {
     assert_ne!(test.frame().lidar.as_ref().unwrap().ranges, db.scan(0));
     // A scenario without lidar needs no database.
     let no_lidar = field("[[estimators]]\nkind = \"dead_reckoning\"").sim_config();
-    assert!(
-        super::record_reference_db(&no_lidar, 1, 0)
-            .unwrap()
-            .is_none()
-    );
+    assert!(record_reference_db(&no_lidar, 1).unwrap().is_none());
 }
 
 #[test]

@@ -5,7 +5,6 @@
 //! files it can produce are written by [`crate::output`].
 
 mod consistency;
-mod context;
 mod error;
 mod map_counts;
 #[cfg(test)]
@@ -20,21 +19,17 @@ mod summary;
 pub(crate) mod synthetic;
 #[cfg(test)]
 mod tests;
-mod training;
 mod trial;
 
 pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSummary};
-pub use context::estimator_context;
 pub use error::RunError;
 pub use map_counts::{MapCounts, final_map_scores};
 pub use options::{ControlTracks, ProgressFn, RunOptions};
 pub use record::{EstimatorTrack, TrialRecord};
 pub use recovery::{
-    KidnapRecovery, RECOVERY_STEPS, RECOVERY_THRESHOLD_M, RecoverySummary, kidnap_recoveries,
+    KidnapRecovery, RECOVERY_STEPS, RECOVERY_THRESHOLD_M, RecoverySummary, first_eval_from,
+    kidnap_recoveries,
 };
 pub use result::RunResult;
 pub use run::run_scenario;
 pub use summary::{EstimatorSummary, RunSummary};
-pub use training::{
-    TRAINING_STREAM, needs_reference_db, record_reference_db, training_config, training_seed,
-};

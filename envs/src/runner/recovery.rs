@@ -36,11 +36,7 @@ pub struct KidnapRecovery {
 /// If `estimator` is not an index into [`TrialRecord::estimators`].
 pub fn kidnap_recoveries(trial: &TrialRecord, estimator: usize) -> Vec<KidnapRecovery> {
     let errors: Vec<Real> = trial.position_errors(estimator).collect();
-    // Half a control step of slack: evaluation stamps and kidnap times are sums of Δt.
-    let first_at = |t: Real| {
-        let slack = 0.5 * trial.dt_controls.max(1e-9);
-        trial.eval_t.iter().position(|&s| s >= t - slack)
-    };
+    let first_at = |t: Real| first_eval_from(trial, t);
     let mut out = Vec::new();
     for (k, &t_kidnap) in trial.kidnap_t.iter().enumerate() {
         let Some(start) = first_at(t_kidnap) else {
@@ -79,6 +75,17 @@ pub fn kidnap_recoveries(trial: &TrialRecord, estimator: usize) -> Vec<KidnapRec
         });
     }
     out
+}
+
+/// Index of the first evaluation step of `trial` at or after time `t` (a kidnap's effect time,
+/// [`TrialRecord::kidnap_t`]), with half a control step of slack since evaluation stamps and
+/// kidnap times are both sums of Δt; `None` if the trial has no evaluation step after `t`.
+///
+/// This is *the* "first step after the kidnap" of every kidnap metric (the run's `recovery_s`
+/// and the reproduction report's P3 tables).
+pub fn first_eval_from(trial: &TrialRecord, t: Real) -> Option<usize> {
+    let slack = 0.5 * trial.dt_controls.max(1e-9);
+    trial.eval_t.iter().position(|&s| s >= t - slack)
 }
 
 /// Kidnap recovery of one estimator over a run (`recovery_s` in `summary.json`).

@@ -1,12 +1,11 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
-use super::training::{needs_reference_db, record_reference_db};
-use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord, estimator_context};
-use std::sync::Arc;
+use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord};
+use crate::trial_setup::{SetupError, TrialSetup};
 use std::time::{Duration, Instant};
 use swarmslam_core::{ScanLayout, TrueIds, trial_seed, wrap_angle};
+use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::SeenLandmark;
-use swarmslam_estimators::{Estimator, EstimatorConfig};
 use swarmslam_sim::config::{EventConfig, SimConfig};
 use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
@@ -48,9 +47,14 @@ pub(crate) fn run_trial(
     trial: u32,
 ) -> Result<(TrialRecord, Option<WorldLayout>), RunError> {
     let seed = trial_seed(plan.seed, u64::from(trial));
-    let mut sim =
-        Simulation::new(plan.sim, seed).map_err(|source| RunError::Simulation { trial, source })?;
-    let mut estimators = build_estimators(plan, &sim, seed, trial)?;
+    let TrialSetup {
+        mut sim,
+        mut estimators,
+        ..
+    } = TrialSetup::new(plan.sim, plan.estimators, seed).map_err(|e| match e {
+        SetupError::Simulation(source) => RunError::Simulation { trial, source },
+        SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
+    })?;
     let keep_control = plan.keeps_control_track(trial);
     let eval_every_step = !plan.has_observation_sensor();
     let n_landmarks = sim.world().layout.landmarks.len();
@@ -202,32 +206,4 @@ fn kidnap_times(sim: &SimConfig, dt: f64) -> Vec<f64> {
         .collect();
     times.sort_by(f64::total_cmp);
     times
-}
-
-/// Builds every estimator with the context [`estimator_context`] fills from the simulation (the
-/// same for all of them but the id, which names each one's RNG stream), plus the trial's
-/// reference-scan database when a localiser needs one (recorded once, shared by all of them).
-fn build_estimators(
-    plan: &TrialPlan<'_>,
-    sim: &Simulation,
-    seed: u64,
-    trial: u32,
-) -> Result<Vec<Box<dyn Estimator>>, RunError> {
-    let reference_db = if needs_reference_db(plan.estimators) {
-        record_reference_db(plan.sim, seed, trial)?.map(Arc::new)
-    } else {
-        None
-    };
-    plan.estimators
-        .iter()
-        .map(|cfg| {
-            let mut ctx = estimator_context(sim, seed, cfg.id());
-            ctx.reference_db = reference_db.clone();
-            cfg.build(&ctx).map_err(|source| RunError::Estimator {
-                trial,
-                id: cfg.id().to_owned(),
-                source,
-            })
-        })
-        .collect()
 }

@@ -4,9 +4,9 @@ use super::{EstimatorFrame, GridHistory, Snapshot};
 use crate::InspectorError;
 use std::sync::Arc;
 use std::time::Instant;
-use swarmslam_core::{Pose2, ScanLayout, TrueIds, trial_seed};
-use swarmslam_envs::runner::estimator_context;
+use swarmslam_core::{Pose2, ScanLayout, TrueIds};
 use swarmslam_envs::scenario::Scenario;
+use swarmslam_envs::trial_setup::{SetupError, TrialSetup};
 use swarmslam_estimators::Estimator;
 use swarmslam_sim::debug_draw::{DebugShape, draw_world};
 use swarmslam_sim::{Simulation, WorldLayout};
@@ -36,24 +36,18 @@ pub struct Session {
 }
 
 impl Session {
-    /// Builds the simulation and the estimators of trial 0 and records the initial state.
+    /// Builds trial 0 with [`TrialSetup`] (simulation, estimators and what they need, e.g. the
+    /// reference-scan database of `mcl`) and records the initial state.
     ///
     /// # Errors
     /// [`InspectorError::Simulation`] or [`InspectorError::Estimator`].
     pub fn new(scenario: Scenario) -> Result<Self, InspectorError> {
-        let seed = trial_seed(scenario.seed(), 0);
-        let sim = Simulation::new(&scenario.sim_config(), seed)?;
-        let estimators = scenario
-            .estimators()
-            .iter()
-            .map(|cfg| {
-                cfg.build(&estimator_context(&sim, seed, cfg.id()))
-                    .map_err(|source| InspectorError::Estimator {
-                        id: cfg.id().to_owned(),
-                        source,
-                    })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let TrialSetup {
+            sim, estimators, ..
+        } = TrialSetup::for_trial(&scenario, 0).map_err(|e| match e {
+            SetupError::Simulation(e) => InspectorError::Simulation(e),
+            SetupError::Estimator { id, source } => InspectorError::Estimator { id, source },
+        })?;
         let ids = scenario
             .estimators()
             .iter()

@@ -2,10 +2,11 @@
 //! `(β0, γ, α)`, each configuration run like the Table I benchmarks, ranked by its median final
 //! value, with the check that P4's chosen setting is at or near the best of its grid.
 
-use super::cells::{sci, val};
-use super::section::{Outcome, Section, Table, Verdict};
+use super::ReproduceError;
+use super::p4_firefly_scan_matching as p4;
+use super::report_model::{Outcome, Section, Table, Verdict};
+use super::table_cells::{sci, val};
 use super::verdicts::combine;
-use super::{ReproduceError, p4};
 use swarmslam_estimators::optim::{
     Benchmark, ComparisonRow, FaAlpha, FaConfig, OptimiserConfig, PsoConfig, compare_configs,
 };
@@ -199,7 +200,7 @@ mod tests {
         let tables = section(&pso, &fa)
             .blocks
             .iter()
-            .filter(|b| matches!(b, super::super::section::Block::Table(_)))
+            .filter(|b| matches!(b, super::super::report_model::Block::Table(_)))
             .count();
         assert_eq!(tables, 2);
     }

@@ -1,10 +1,10 @@
 //! [`ReproduceOptions`] and [`TrialCounts`]: what a caller may change about a reproduction.
 
 use super::{Paper, ReproduceError};
-use crate::scenario::MAX_TRIALS;
 use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
+use swarmslam_envs::scenario::MAX_TRIALS;
 
 /// Called with `(run label, trials done, trials in the run)` after each trial of each run, from a
 /// worker thread; a run's first call has `done = 0` (so a progress bar can show the new label).
@@ -78,7 +78,7 @@ pub struct ReproduceOptions {
     /// Time limit of every trial instead of the scenarios' `timing.max_time`, seconds (a
     /// shortened run for tests; the report says so).
     pub max_time: Option<f64>,
-    /// Worker threads of each run (see [`crate::runner::RunOptions::threads`]); results do not
+    /// Worker threads of each run (see [`swarmslam_envs::runner::RunOptions::threads`]); results do not
     /// depend on it.
     pub threads: Option<usize>,
     /// Progress callback.

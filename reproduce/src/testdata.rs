@@ -1,8 +1,8 @@
 //! A hand-made [`RunResult`] with known errors, for the unit tests of the derived metrics.
 
-use crate::runner::{EstimatorTrack, RunResult, TrialRecord};
 use nalgebra::{Matrix2, Matrix3};
 use swarmslam_core::{LandmarkEstimate, Point2, Pose2, PoseEstimate};
+use swarmslam_envs::runner::{EstimatorTrack, RunResult, TrialRecord};
 use swarmslam_estimators::metrics::SeenLandmark;
 use swarmslam_sim::WorldLayout;
 

@@ -1,39 +1,41 @@
-//! Reproductions of the five source papers (issue 3 §4): each paper's protocol (ALGORITHMS.md §3)
+//! # swarmslam_reproduce — the five source papers' protocols, for `swarmslam reproduce`
+//!
+//! Reproductions of the five source papers: each paper's protocol (ALGORITHMS.md §3)
 //! run on the shipped scenario files, our numbers beside the paper's, and whether our result
 //! shows the qualitative expectation ALGORITHMS.md states.
 //!
 //! [`reproduce`] runs one paper and returns a [`PaperReport`]; [`write_reproduction`] writes
 //! `REPORT.md` ([`render_report`]), each paper's `summary.json` and every run's own outputs.
-//! A protocol loads a shipped scenario with [`crate::scenario::Scenario::load`], overrides its
+//! A protocol loads a shipped scenario with [`swarmslam_envs::scenario::Scenario::load`], overrides its
 //! estimator list (and, where the protocol needs it, a few keys), and runs it with
-//! [`crate::runner::run_scenario`]. Nothing here is tuned toward a paper's number: the estimators
+//! [`swarmslam_envs::runner::run_scenario`]. Nothing here is tuned toward a paper's number: the estimators
 //! run with the parameters ALGORITHMS.md gives, and a disagreement is reported as such.
 
-mod cells;
-mod derived;
 mod error;
+mod markdown;
 mod options;
-mod p0;
-mod p1;
-mod p2;
-mod p3;
-mod p4;
-mod p4_sweep;
+mod p0_pso_fastslam;
+mod p1_quadruped_swarm_fastslam;
+mod p2_laser_feature_fastslam;
+mod p3_kidnap_tracking;
+mod p4_firefly_scan_matching;
+mod p4_parameter_sweeps;
 mod paper;
 mod protocol;
-mod report;
-mod section;
+mod report_model;
+mod run_statistics;
+mod table_cells;
 #[cfg(test)]
 mod testdata;
 mod verdicts;
 mod write;
 
 pub use error::ReproduceError;
+pub use markdown::{ReportHeader, render_report};
 pub use options::{ReproduceOptions, ReproduceProgress, TrialCounts};
 pub use paper::Paper;
 pub use protocol::Measured;
-pub use report::{ReportHeader, render_report};
-pub use section::{Block, Outcome, PaperReport, Section, Table, Verdict};
+pub use report_model::{Block, Outcome, PaperReport, Section, Table, Verdict};
 pub use write::{paper_summary_json, run_dir_name, write_reproduction};
 
 use std::time::Instant;
@@ -46,11 +48,11 @@ pub fn reproduce(paper: Paper, options: &ReproduceOptions) -> Result<PaperReport
     let start = Instant::now();
     let protocol = protocol::Protocol::new(paper, options);
     let mut report = match paper {
-        Paper::P0 => p0::run(&protocol)?,
-        Paper::P1 => p1::run(&protocol)?,
-        Paper::P2 => p2::run(&protocol)?,
-        Paper::P3 => p3::run(&protocol)?,
-        Paper::P4 => p4::run(&protocol)?,
+        Paper::P0 => p0_pso_fastslam::run(&protocol)?,
+        Paper::P1 => p1_quadruped_swarm_fastslam::run(&protocol)?,
+        Paper::P2 => p2_laser_feature_fastslam::run(&protocol)?,
+        Paper::P3 => p3_kidnap_tracking::run(&protocol)?,
+        Paper::P4 => p4_firefly_scan_matching::run(&protocol)?,
     };
     if let Some(t) = options.max_time {
         report.protocol.push_str(&format!(

@@ -1,7 +1,7 @@
 //! [`render_report`]: the Markdown of `REPORT.md` — a header (command, date, commit, machine),
 //! then per paper its protocol, sections, tables and verdicts.
 
-use super::section::{Block, PaperReport, Table, Verdict};
+use super::report_model::{Block, PaperReport, Table, Verdict};
 use std::fmt::Write as _;
 
 /// What the top of the report states about how it was made.
@@ -113,7 +113,7 @@ fn render_verdicts(s: &mut String, verdicts: &[Verdict]) {
 #[cfg(test)]
 mod tests {
     use super::super::Paper;
-    use super::super::section::{Outcome, Section};
+    use super::super::report_model::{Outcome, Section};
     use super::*;
 
     #[test]

@@ -1,8 +1,8 @@
 //! Formatting of table cells: numbers with a fixed number of decimals, `mean ± sd`, and `n/a` for
 //! anything missing or not finite (a report never prints NaN).
 
-use crate::runner::NeesSummary;
 use swarmslam_core::Real;
+use swarmslam_envs::runner::NeesSummary;
 use swarmslam_estimators::metrics::MetricSummary;
 
 /// What a missing or non-finite value prints as.

@@ -1,6 +1,6 @@
 //! [`estimator_context`]: what an estimator is told about the robot and its sensors, filled from
-//! the simulation. One function, used by the trial runner and by the Gym environments, so an
-//! estimator in a Gym episode is built exactly as in a trial.
+//! the simulation. Called only by [`super::TrialSetup`], so an estimator is built exactly alike in
+//! a run, a Gym episode and the inspector.
 
 use swarmslam_estimators::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
 use swarmslam_sim::Simulation;

@@ -2,23 +2,20 @@
 //! Carlo localisation (`mcl`) on `district_kidnap.toml`: swarm size, φ0, recovery and the PF
 //! baselines without the kidnap in conditions A and B, then the kidnap itself.
 
-use super::cells::{MISSING, mean_sd, num, pooled, val};
-use super::derived::{Paired, index_of, mean_error_per_trial, mean_std, recovery};
 use super::protocol::{Protocol, estimator};
-use super::section::{Outcome, PaperReport, Section, Table, Verdict};
+use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
+use super::run_statistics::{Paired, index_of, mean_error_per_trial, mean_std, recovery};
+use super::table_cells::{MISSING, mean_sd, num, pooled, val};
 use super::verdicts::{check, combine, less, not_measured};
 use super::{Measured, ReproduceError};
-use crate::scenario::{Scenario, ScenarioFile};
+use swarmslam_envs::runner::{RECOVERY_STEPS, RECOVERY_THRESHOLD_M};
+use swarmslam_envs::scenario::{Scenario, ScenarioFile};
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
 use swarmslam_sim::config::{EventConfig, WeatherCondition, WorldConfig};
 
 /// Rounds per condition (§3.4: 3 per condition; the shipped scenario's trials).
 pub const TRIALS: u32 = 3;
-/// Recovery criterion of §2.12.4: error below this many metres …
-pub const RECOVERY_THRESHOLD_M: f64 = 5.0;
-/// … for this many consecutive scans.
-pub const RECOVERY_CONSECUTIVE: usize = 5;
 /// Condition B's lidar noise σ_0 (m) and dropout probability (§3.4).
 pub const CONDITION_B_LIDAR: (f64, f64) = (0.06, 0.05);
 
@@ -578,7 +575,7 @@ fn kidnap(k: &Measured, t_kidnap: Option<f64>) -> Section {
     let mut t = Table::new(
         format!(
             "Kidnap at t = {tk} s; recovery = error below {RECOVERY_THRESHOLD_M} m for \
-             {RECOVERY_CONSECUTIVE} consecutive scans (§2.12.4), counted in scans from the kidnap"
+             {RECOVERY_STEPS} consecutive scans (§2.12.4), counted in scans from the kidnap"
         ),
         &[
             "estimator",
@@ -596,16 +593,16 @@ fn kidnap(k: &Measured, t_kidnap: Option<f64>) -> Section {
         let Some(i) = index_of(&k.result, id) else {
             continue;
         };
-        let r = recovery(&k.result, i, tk, RECOVERY_THRESHOLD_M, RECOVERY_CONSECUTIVE);
+        let r = recovery(&k.result, i);
         let n = r.len();
         let got: Vec<_> = r.iter().flatten().collect();
         let before: Vec<f64> = got.iter().map(|x| x.before_m).collect();
-        let jump: Vec<f64> = got.iter().map(|x| x.jump_m).collect();
+        let jump: Vec<f64> = got.iter().map(|x| x.kidnap.jump_m).collect();
         let steps: Vec<f64> = got
             .iter()
-            .filter_map(|x| x.steps.map(|v| v as f64))
+            .filter_map(|x| x.kidnap.steps.map(|v| v as f64))
             .collect();
-        let secs: Vec<f64> = got.iter().filter_map(|x| x.seconds).collect();
+        let secs: Vec<f64> = got.iter().filter_map(|x| x.kidnap.recovery_s).collect();
         let (bm, bs) = mean_std(&before);
         let (jm, js) = mean_std(&jump);
         let (sm, ss) = mean_std(&steps);

@@ -2,13 +2,13 @@
 //! ML association with p0 = 0.001, landmarks extracted from a 520-beam scan) on
 //! `pioneer_line.toml`, 20 trials.
 
-use super::cells::{num, over_trials, pooled, val};
-use super::derived::{duplicates, index_of, world_landmarks};
 use super::protocol::{Protocol, estimator};
-use super::section::{PaperReport, Section, Table};
+use super::report_model::{PaperReport, Section, Table};
+use super::run_statistics::{duplicates, index_of, world_landmarks};
+use super::table_cells::{num, over_trials, pooled, val};
 use super::verdicts::{check, less, not_measured};
 use super::{Measured, ReproduceError};
-use crate::runner::final_map_scores;
+use swarmslam_envs::runner::final_map_scores;
 use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
 
 /// Trials of the P2 protocol (§3.3, D: P2 gives none).

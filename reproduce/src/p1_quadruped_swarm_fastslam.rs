@@ -2,16 +2,16 @@
 //! SCSO-FastSLAM on `pipeline_circular.toml` (N = 20) and `pipeline_noncircular.toml`
 //! (N = 10, 50, 100), 20 runs each.
 
-use super::cells::{mean_sd, nees_cell, num, over_trials, percent, pooled, val};
-use super::derived::{
+use super::protocol::{Protocol, estimator};
+use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
+use super::run_statistics::{
     fraction_above, index_of, key_landmark_errors, mean_std, pooled_position_errors, quantile,
 };
-use super::protocol::{Protocol, estimator};
-use super::section::{Outcome, PaperReport, Section, Table, Verdict};
+use super::table_cells::{mean_sd, nees_cell, num, over_trials, percent, pooled, val};
 use super::verdicts::{chain, combine, less};
 use super::{Measured, ReproduceError};
-use crate::runner::NeesSummary;
-use crate::scenario::Scenario;
+use swarmslam_envs::runner::NeesSummary;
+use swarmslam_envs::scenario::Scenario;
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
 use swarmslam_sim::config::WorldConfig;

@@ -1,9 +1,11 @@
-//! Numbers the reports need beyond [`crate::runner::RunSummary`], computed from the trial records:
+//! Numbers the reports need beyond [`swarmslam_envs::runner::RunSummary`], computed from the trial records:
 //! map counts, key-landmark errors, per-step error profiles, kidnap
 //! recovery, and paired comparisons of two estimators on the same trials (D1).
 
-use crate::runner::{RunResult, final_map_scores};
 use swarmslam_core::Real;
+use swarmslam_envs::runner::{
+    KidnapRecovery, RunResult, final_map_scores, first_eval_from, kidnap_recoveries,
+};
 use swarmslam_estimators::metrics::{MetricSummary, SeenLandmark, mean_and_sample_std};
 
 /// The index of estimator `id` in `result`.
@@ -126,62 +128,34 @@ pub fn mean_error_per_trial(result: &RunResult, i: usize) -> Vec<Real> {
         .collect()
 }
 
-/// What happened after a kidnap at `t_kidnap` seconds in one trial.
+/// What happened after the first kidnap of one trial.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Recovery {
     /// Mean error over the evaluation steps before the kidnap, metres.
     pub before_m: Real,
-    /// Error at the first evaluation step after the kidnap, metres.
-    pub jump_m: Real,
-    /// Evaluation steps from the kidnap until the error is below the threshold for the required
-    /// number of consecutive steps (counted to the first of them); `None` if it never is.
-    pub steps: Option<usize>,
-    /// The same in seconds (from the kidnap to the first of those steps).
-    pub seconds: Option<Real>,
+    /// The kidnap as the run scores it ([`kidnap_recoveries`]: error jump, steps and seconds
+    /// to recovery).
+    pub kidnap: KidnapRecovery,
 }
 
-/// Recovery of estimator `i` after a kidnap at `t_kidnap` (§2.12.4: error below `threshold`
-/// metres for `consecutive` evaluation steps), per trial; `None` for a trial without evaluation
-/// steps after the kidnap.
-pub fn recovery(
-    result: &RunResult,
-    i: usize,
-    t_kidnap: Real,
-    threshold: Real,
-    consecutive: usize,
-) -> Vec<Option<Recovery>> {
+/// Recovery of estimator `i` after the first kidnap of each trial, scored by the run's own
+/// [`kidnap_recoveries`] (the rule behind `recovery_s` in `summary.json`, so the report and the
+/// summary cannot disagree), with the mean error before the kidnap; `None` for a trial without
+/// a kidnap or without evaluation steps after it.
+pub fn recovery(result: &RunResult, i: usize) -> Vec<Option<Recovery>> {
     result
         .trials
         .iter()
         .map(|t| {
-            let errors: Vec<Real> = t.position_errors(i).collect();
-            let first_after = t.eval_t.iter().position(|&s| s > t_kidnap)?;
-            let before: Vec<Real> = errors[..first_after].to_vec();
+            let kidnap = kidnap_recoveries(t, i).into_iter().next()?;
+            let start = first_eval_from(t, kidnap.t_kidnap)?;
+            let before: Vec<Real> = t.position_errors(i).take(start).collect();
             let before_m = if before.is_empty() {
                 Real::NAN
             } else {
                 before.iter().sum::<Real>() / before.len() as Real
             };
-            let after = &errors[first_after..];
-            let mut run = 0usize;
-            let mut found = None;
-            for (k, e) in after.iter().enumerate() {
-                if *e < threshold {
-                    run += 1;
-                    if run >= consecutive.max(1) {
-                        found = Some(k + 1 - run);
-                        break;
-                    }
-                } else {
-                    run = 0;
-                }
-            }
-            Some(Recovery {
-                before_m,
-                jump_m: *after.first()?,
-                steps: found,
-                seconds: found.map(|k| t.eval_t[first_after + k] - t_kidnap),
-            })
+            Some(Recovery { before_m, kidnap })
         })
         .collect()
 }
@@ -260,17 +234,20 @@ mod tests {
     use approx::assert_relative_eq;
 
     #[test]
-    fn recovery_counts_steps_to_the_first_of_the_consecutive_good_ones() {
-        // Errors of estimator 0: 1, 1, 20, 9, 2, 2, 2 at t = 1…7; kidnap at 2.5.
-        let r = two_trial_result();
-        let rec = recovery(&r, 0, 2.5, 5.0, 3);
+    fn recovery_is_the_runs_own_with_the_error_before() {
+        // Errors of estimator 0: 1, 1, 20, 9, 2, 2, 2 (trial 0) and 1, 1, 20, 9, 9, 9, 9 (trial 1)
+        // at t = 1…7; a kidnap taking effect at t = 3 in trial 0 only.
+        let mut r = two_trial_result();
+        r.trials[0].kidnap_t = vec![3.0];
+        r.trials[0].dt_controls = 0.1;
+        let rec = recovery(&r, 0);
         let first = rec[0].unwrap();
         assert_relative_eq!(first.before_m, 1.0, epsilon = 1e-12);
-        assert_relative_eq!(first.jump_m, 20.0, epsilon = 1e-12);
-        assert_eq!(first.steps, Some(2));
-        assert_relative_eq!(first.seconds.unwrap(), 2.5, epsilon = 1e-12);
-        // Trial 1 never gets below 5 m for 3 steps.
-        assert_eq!(rec[1].unwrap().steps, None);
+        assert_eq!(first.kidnap, kidnap_recoveries(&r.trials[0], 0)[0]);
+        assert_relative_eq!(first.kidnap.jump_m, 20.0, epsilon = 1e-12);
+        // Three good steps at the end: fewer than the five the run requires.
+        assert_eq!(first.kidnap.steps, None);
+        assert!(rec[1].is_none(), "no kidnap in trial 1");
     }
 
     #[test]
@@ -305,7 +282,7 @@ mod tests {
         let e = key_landmark_errors(&r, 1, 0);
         assert_relative_eq!(e[0].unwrap(), 0.1, epsilon = 1e-12);
         assert_relative_eq!(duplicates(&r, 1, &r.trials[0].seen_landmarks, 0.5), 0.0);
-        let n = crate::runner::NeesSummary::of(&r, 1).unwrap();
+        let n = swarmslam_envs::runner::NeesSummary::of(&r, 1).unwrap();
         assert!(n.lower < 1.0 && n.upper > 1.0);
         // Error (1, 0, 0) with unit covariance: NEES 1 at every step.
         assert_relative_eq!(n.median.unwrap(), 1.0, epsilon = 1e-12);

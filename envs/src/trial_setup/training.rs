@@ -19,7 +19,7 @@
 //!
 //! The training round is not timed: building a prior map is not part of the estimators' cost.
 
-use super::RunError;
+use super::SetupError;
 use rand::Rng;
 use swarmslam_core::{Pose2, stream_rng};
 use swarmslam_estimators::localisation::ReferenceDb;
@@ -58,22 +58,19 @@ pub fn training_config(sim: &SimConfig) -> SimConfig {
 /// database, or `None` if the scenario has no lidar (the localisers then report the missing
 /// sensor themselves).
 ///
-/// `trial` only labels errors.
-///
 /// # Errors
-/// [`RunError::Simulation`] if the training simulation cannot be built, [`RunError::Estimator`]
-/// with id `reference_db` if the round produced no usable scan.
+/// [`SetupError::Simulation`] if the training simulation cannot be built,
+/// [`SetupError::Estimator`] with id `reference_db` if the round produced no usable scan.
 pub fn record_reference_db(
     sim: &SimConfig,
     trial_seed: u64,
-    trial: u32,
-) -> Result<Option<ReferenceDb>, RunError> {
+) -> Result<Option<ReferenceDb>, SetupError> {
     if sim.sensors.lidar.is_none() {
         return Ok(None);
     }
     let cfg = training_config(sim);
-    let mut training = Simulation::new(&cfg, training_seed(trial_seed))
-        .map_err(|source| RunError::Simulation { trial, source })?;
+    let mut training =
+        Simulation::new(&cfg, training_seed(trial_seed)).map_err(SetupError::Simulation)?;
     let Some(layout) = training.lidar_layout() else {
         return Ok(None);
     };
@@ -86,8 +83,7 @@ pub fn record_reference_db(
     }
     ReferenceDb::new(layout, entries)
         .map(Some)
-        .map_err(|source| RunError::Estimator {
-            trial,
+        .map_err(|source| SetupError::Estimator {
             id: "reference_db".to_owned(),
             source,
         })

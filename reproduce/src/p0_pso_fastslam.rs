@@ -1,13 +1,13 @@
 //! P0 (ALGORITHMS.md §2.8, §3.1): PSO-FastSLAM against "PF SLAM" (`fastslam1`) and "FastSLAM"
 //! (`fastslam2`, D19) on `bailey_example.toml`, N = 100, 50 trials.
 
-use super::cells::{nees_cell, num, over_trials, percent, pooled, val};
-use super::derived::{index_of, map_counts, run_time_s};
 use super::protocol::{Protocol, estimator};
-use super::section::{PaperReport, Section, Table};
+use super::report_model::{PaperReport, Section, Table};
+use super::run_statistics::{index_of, map_counts, run_time_s};
+use super::table_cells::{nees_cell, num, over_trials, percent, pooled, val};
 use super::verdicts::{chain, check, combine, less};
 use super::{Measured, ReproduceError};
-use crate::runner::NeesSummary;
+use swarmslam_envs::runner::NeesSummary;
 
 /// P0's Monte Carlo trials (§3.1).
 pub const TRIALS: u32 = 50;

@@ -2,13 +2,13 @@
 //! (P4 Table I shape) and grid scan-matching SLAM on `scan_matching.toml` (case TR as shipped,
 //! case T by override), with iteration and agent sweeps.
 
-use super::cells::{num, over_trials, pooled, sci, val};
-use super::derived::{index_of, mean_std};
 use super::protocol::{Protocol, estimator};
-use super::section::{Outcome, PaperReport, Section, Table, Verdict};
+use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
+use super::run_statistics::{index_of, mean_std};
+use super::table_cells::{num, over_trials, pooled, sci, val};
 use super::verdicts::{check, combine, less, not_measured};
 use super::{Measured, ReproduceError};
-use crate::scenario::{Scenario, ScenarioFile};
+use swarmslam_envs::scenario::{Scenario, ScenarioFile};
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::optim::{Benchmark, ComparisonRow, compare_on, render_table};
 use swarmslam_sim::config::{RouteConfig, ScriptSegment};
@@ -54,7 +54,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
             BENCHMARK_SEED,
         )?);
     }
-    let (pso_sweep, fa_sweep) = super::p4_sweep::run(runs)?;
+    let (pso_sweep, fa_sweep) = super::p4_parameter_sweeps::run(runs)?;
     let s = p.load("scan_matching.toml")?;
     let matchers = |s: &Scenario| -> Result<Vec<EstimatorConfig>, ReproduceError> {
         ["pso", "fa"]
@@ -113,7 +113,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     });
     let sections = vec![
         benchmarks(&rows),
-        super::p4_sweep::section(&pso_sweep, &fa_sweep),
+        super::p4_parameter_sweeps::section(&pso_sweep, &fa_sweep),
         scan_matching(&t, &tr),
         sweeps(&sw),
     ];
@@ -303,7 +303,7 @@ fn scan_matching(t: &Measured, tr: &Measured) -> Section {
                 id.trim_start_matches("grid_").to_owned(),
                 pooled(e.map(|e| &e.position_rmse_m), 4),
                 over_trials(e.map(|e| &e.position_rmse_m), 4),
-                super::cells::mean_sd(fm, fs, 4),
+                super::table_cells::mean_sd(fm, fs, 4),
                 pooled(e.map(|e| &e.heading_rmse_deg), 3),
                 pooled(e.and_then(|e| e.evals_per_step.as_ref()), 0),
                 num(ms_per_scan(m, id), 2),

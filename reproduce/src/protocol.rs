@@ -2,10 +2,10 @@
 //! protocol's estimator entries — and runs them with [`run_scenario`].
 
 use super::{Paper, ReproduceError, ReproduceOptions};
-use crate::runner::{ControlTracks, RunOptions, RunResult, RunSummary, run_scenario};
-use crate::scenario::{Scenario, ScenarioFile};
 use std::sync::Arc;
 use std::time::Instant;
+use swarmslam_envs::runner::{ControlTracks, RunOptions, RunResult, RunSummary, run_scenario};
+use swarmslam_envs::scenario::{Scenario, ScenarioFile};
 use swarmslam_estimators::EstimatorConfig;
 
 /// One finished run of a protocol: what was run and everything it produced.
@@ -96,7 +96,7 @@ impl<'a> Protocol<'a> {
             control_tracks: ControlTracks::FirstTrial,
             progress: progress.map(|p| {
                 Arc::new(move |done: usize, total: usize| p(&run_label, done, total))
-                    as crate::runner::ProgressFn
+                    as swarmslam_envs::runner::ProgressFn
             }),
             ..RunOptions::default()
         };

@@ -1,13 +1,13 @@
 //! [`write_reproduction`]: `REPORT.md`, each paper's `summary.json`, and each run's own outputs
-//! (the files of [`crate::output::write_outputs`]) under the output folder.
+//! (the files of [`swarmslam_envs::output::write_outputs`]) under the output folder.
 
 use super::{PaperReport, ReportHeader, render_report};
-use crate::output::{OutputError, write_outputs};
 use std::path::{Path, PathBuf};
+use swarmslam_envs::output::{OutputError, write_outputs};
 
 /// The raw numbers of one paper as pretty-printed JSON with a final newline: the protocol text,
 /// every run (label, scenario file, trials, wall time, the estimator entries as run, and the
-/// run's [`crate::runner::RunSummary`]) and the paper's extra numbers.
+/// run's [`swarmslam_envs::runner::RunSummary`]) and the paper's extra numbers.
 pub fn paper_summary_json(report: &PaperReport) -> String {
     let runs: Vec<serde_json::Value> = report
         .runs

@@ -2,9 +2,9 @@
 //! standard errors), only within the noise, or not at all — and chains and combinations of such
 //! judgements.
 
-use super::cells::val;
-use super::derived::Paired;
-use super::section::{Outcome, Verdict};
+use super::report_model::{Outcome, Verdict};
+use super::run_statistics::Paired;
+use super::table_cells::val;
 use swarmslam_estimators::metrics::MetricSummary;
 
 /// The judgement of `a < b` on one metric, with its one-line reason.

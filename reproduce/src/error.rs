@@ -1,7 +1,7 @@
 //! [`ReproduceError`]: every way a reproduction can fail, each displayed as one line.
 
-use crate::runner::RunError;
-use crate::scenario::ScenarioError;
+use swarmslam_envs::runner::RunError;
+use swarmslam_envs::scenario::ScenarioError;
 use swarmslam_estimators::optim::OptimError;
 use thiserror::Error;
 

@@ -1,0 +1,18 @@
+//! [`TrialSetup`]: the one place where a trial's simulation, its estimators and everything those
+//! estimators need (the reference-scan database of the P3 localisers) are built.
+//!
+//! The trial runner ([`crate::runner`]), the Gym core ([`crate::gym`]) and the inspector all build
+//! their trials here, so an estimator that runs in `swarmslam run` also runs, built identically,
+//! in a Gym episode and in `swarmslam view`.
+
+mod context;
+mod error;
+mod setup;
+mod training;
+
+pub use context::estimator_context;
+pub use error::SetupError;
+pub use setup::TrialSetup;
+pub use training::{
+    TRAINING_STREAM, needs_reference_db, record_reference_db, training_config, training_seed,
+};
