@@ -100,7 +100,12 @@ fn no_tracked_file_refers_to_a_path_outside_the_repository() {
         for (i, line) in text.lines().enumerate() {
             for p in &patterns {
                 if line.contains(p.as_str()) {
-                    hits.push(format!("{}:{}: `{p}`: {}", path.display(), i + 1, line.trim()));
+                    hits.push(format!(
+                        "{}:{}: `{p}`: {}",
+                        path.display(),
+                        i + 1,
+                        line.trim()
+                    ));
                 }
             }
         }
@@ -175,8 +180,7 @@ fn every_reference_into_the_docs_names_an_existing_heading() {
                     let before = &line[..at];
                     let target = if before.ends_with("docs/") {
                         Some(format!("docs/{page}.md"))
-                    } else if path.extension().is_some_and(|e| e == "md") && before.ends_with('(')
-                    {
+                    } else if path.extension().is_some_and(|e| e == "md") && before.ends_with('(') {
                         Some(dir.join(format!("{page}.md")).display().to_string())
                     } else {
                         None
@@ -200,7 +204,11 @@ fn every_reference_into_the_docs_names_an_existing_heading() {
             }
         }
     }
-    assert!(bad.is_empty(), "broken references into the docs:\n{}", bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "broken references into the docs:\n{}",
+        bad.join("\n")
+    );
 }
 
 #[test]
