@@ -61,10 +61,8 @@ fn walk(root: &Path, rel: &Path, out: &mut Vec<PathBuf>) {
         let name = entry.file_name();
         let path = rel.join(&name);
         match entry.file_type() {
-            Ok(t) if t.is_dir() => {
-                if !matches!(name.to_str(), Some("target" | ".venv" | ".git")) {
-                    walk(root, &path, out);
-                }
+            Ok(t) if t.is_dir() && !matches!(name.to_str(), Some("target" | ".venv" | ".git")) => {
+                walk(root, &path, out);
             }
             Ok(t) if t.is_file() => out.push(path),
             _ => {}
