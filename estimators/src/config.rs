@@ -1,9 +1,11 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
-use crate::features::{SimpleFastSlam, SimpleFastSlamConfig};
 use crate::grid_slam::{GridScanMatchConfig, GridScanMatchSlam};
 use crate::localisation::{DpsoConfig, DpsoTracker, Mcl, MclConfig};
-use crate::slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
+use crate::slam::{
+    EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig, SimpleFastSlam,
+    SimpleFastSlamConfig,
+};
 use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
 use serde::{Deserialize, Serialize};

@@ -35,4 +35,7 @@ pub use context::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
 pub use dead_reckoning::DeadReckoning;
 pub use error::EstimatorError;
 pub use estimator::{Diagnostics, Estimator};
-pub use slam::{EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig};
+pub use slam::{
+    EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig, SimpleFastSlam,
+    SimpleFastSlamConfig,
+};

@@ -1,8 +1,6 @@
 //! Feature extraction from raw sensor data: point landmarks from a lidar scan (ALGORITHMS.md
-//! §1.5.2), and `simple_fastslam` (§2.10), the FastSLAM 1.0 preset that runs on them.
+//! §1.5.2), which `simple_fastslam` ([`crate::slam::SimpleFastSlam`]) maps.
 
 mod scan_landmarks;
-mod simple_fastslam;
 
 pub use scan_landmarks::{ScanLandmarkConfig, ScanLandmarkExtractor};
-pub use simple_fastslam::{SimpleFastSlam, SimpleFastSlamConfig};

@@ -203,7 +203,7 @@ impl Mcl {
             w_fast: 0.0,
             injected: 0,
         };
-        mcl.estimate_equal_weights();
+        mcl.estimate_from_weights();
         Ok(mcl)
     }
 
@@ -216,17 +216,6 @@ impl Mcl {
     /// with `augmented = false`).
     pub fn injected(&self) -> usize {
         self.injected
-    }
-
-    fn estimate_equal_weights(&mut self) {
-        let m = weighted_pose_moments(
-            self.particles.iter().map(|p| (p, None)),
-            self.weights.normalised(),
-        );
-        self.estimate = PoseEstimate {
-            pose: m.mean,
-            cov: m.cov,
-        };
     }
 
     fn propagate(&mut self, u: &Control, dt: f64) {
@@ -318,6 +307,7 @@ impl Mcl {
         }
     }
 
+    /// Caches the weighted mean and covariance of the particles.
     fn estimate_from_weights(&mut self) {
         let m = weighted_pose_moments(
             self.particles.iter().map(|p| (p, None)),
@@ -352,7 +342,7 @@ impl Estimator for Mcl {
             Some(scan) if scan.ranges.len() == self.db.layout().beams => self.update(&scan.ranges),
             _ => {
                 if self.config.motion == MclMotion::Odometry {
-                    self.estimate_equal_weights();
+                    self.estimate_from_weights();
                 }
             }
         }

@@ -1,8 +1,9 @@
 //! Firefly algorithm (`fa`, ALGORITHMS.md §2.13; Yang 2008/2009, parameters of P4).
 
+use super::optimiser::UpdateRule;
 use super::param_check::{non_negative, positive};
 use super::population::buffer;
-use super::{AgentFitness, Bounds, OptimError, Optimiser, Population, Start};
+use super::{AgentFitness, Bounds, OptimError, Population};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use swarmslam_core::SimRng;
@@ -165,39 +166,24 @@ impl Fa {
     }
 }
 
-impl Optimiser for Fa {
-    fn name(&self) -> &'static str {
-        "fa"
-    }
+impl UpdateRule for Fa {
+    const NAME: &'static str = "fa";
 
-    fn population(&self) -> &Population {
+    fn population_state(&self) -> &Population {
         &self.pop
     }
 
-    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
-        self.pop.set_bounds(lo, hi)
+    fn population_state_mut(&mut self) -> &mut Population {
+        &mut self.pop
     }
 
-    fn start<F: AgentFitness + ?Sized>(
-        &mut self,
-        start: Start<'_>,
-        iterations: usize,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.begin(start, iterations, fitness, rng)?;
+    fn restart(&mut self) {
         for (d, s) in self.steps.iter_mut().enumerate() {
             *s = self.config.step_frac * self.pop.bounds.width(d);
         }
-        Ok(())
     }
 
-    fn iterate<F: AgentFitness + ?Sized>(
-        &mut self,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.check_can_iterate()?;
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng) {
         let cfg = &self.config;
         let per_move = cfg.eval_policy == FaEvalPolicy::PerMove;
         let decay = cfg
@@ -237,11 +223,7 @@ impl Optimiser for Fa {
             }
         }
         if !per_move {
-            for i in 0..n {
-                pop.evaluate(i, fitness);
-            }
+            pop.evaluate_all(fitness);
         }
-        pop.end_iteration();
-        Ok(())
     }
 }

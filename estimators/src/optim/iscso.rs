@@ -4,12 +4,11 @@
 //! P1's third addition, low-weight particle optimisation, acts on the particle filter and lives
 //! with ISCSO-FastSLAM (§2.9), not here.
 
+use super::optimiser::UpdateRule;
 use super::param_check::non_negative;
 use super::population::buffer;
 use super::scso::scso_move;
-use super::{
-    AgentFitness, Bounds, OptimError, Optimiser, Population, ScsoConfig, SearchPartner, Start,
-};
+use super::{AgentFitness, Bounds, OptimError, Population, ScsoConfig, SearchPartner};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -194,35 +193,18 @@ impl Iscso {
     }
 }
 
-impl Optimiser for Iscso {
-    fn name(&self) -> &'static str {
-        "iscso"
-    }
+impl UpdateRule for Iscso {
+    const NAME: &'static str = "iscso";
 
-    fn population(&self) -> &Population {
+    fn population_state(&self) -> &Population {
         &self.pop
     }
 
-    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
-        self.pop.set_bounds(lo, hi)
+    fn population_state_mut(&mut self) -> &mut Population {
+        &mut self.pop
     }
 
-    fn start<F: AgentFitness + ?Sized>(
-        &mut self,
-        start: Start<'_>,
-        iterations: usize,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.begin(start, iterations, fitness, rng)
-    }
-
-    fn iterate<F: AgentFitness + ?Sized>(
-        &mut self,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.check_can_iterate()?;
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng) {
         let t = self.pop.iteration + 1;
         // 1. The previous generation, sorted by cost.
         self.previous.copy_from_slice(&self.pop.positions);
@@ -235,13 +217,9 @@ impl Optimiser for Iscso {
             .sort_unstable_by(|&a, &b| pc[a].total_cmp(&pc[b]).then(a.cmp(&b)));
         // 2. SCSO move (r_G uses t − 1 = pop.iteration) and evaluation.
         scso_move(&self.scso, &mut self.pop, &self.previous, rng);
-        for i in 0..self.pop.size {
-            self.pop.evaluate(i, fitness);
-        }
+        self.pop.evaluate_all(fitness);
         // 3. Cauchy mutation; 4. elitism.
         self.mutate_best(fitness, rng);
         self.elitism(t, fitness);
-        self.pop.end_iteration();
-        Ok(())
     }
 }

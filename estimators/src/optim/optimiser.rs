@@ -1,4 +1,5 @@
-//! The step-wise [`Optimiser`] interface every algorithm implements, and [`Start`].
+//! The step-wise [`Optimiser`] interface, [`Start`], and `UpdateRule`: the part that differs
+//! between algorithms, over which [`Optimiser`] is implemented once.
 
 use super::{AgentFitness, OptimError, Population};
 use swarmslam_core::SimRng;
@@ -22,6 +23,9 @@ pub enum Start<'a> {
 /// object can be started again, on new bounds ([`Optimiser::set_bounds`]) and a new objective,
 /// without allocating: swarm-FastSLAM keeps one optimiser per filter and restarts it at every
 /// observation step.
+///
+/// The five algorithms share one implementation of this life cycle and define only their update
+/// rule; [`crate::optim::AnyOptimiser`] dispatches to them.
 ///
 /// **Randomness.** Every draw comes from the `&mut SimRng` passed to `start`/`iterate`, in a fixed
 /// order, so the same seed, objective and call sequence give bit-identical results.
@@ -116,5 +120,82 @@ pub trait Optimiser {
             self.iterate(fitness, rng)?;
         }
         Ok(self.population().best_cost())
+    }
+}
+
+/// What an algorithm defines: its identifier, access to its [`Population`], the reset of its own
+/// state at a start, and one generation's update rule. [`Optimiser`] is implemented once for
+/// every `UpdateRule`, so the life cycle (bounds, start, the iteration checks, the stopping rule)
+/// is the same for all.
+pub(super) trait UpdateRule {
+    /// The algorithm's identifier ([`Optimiser::name`]).
+    const NAME: &'static str;
+
+    /// The swarm state.
+    fn population_state(&self) -> &Population;
+
+    /// The swarm state, mutable.
+    fn population_state_mut(&mut self) -> &mut Population;
+
+    /// Resets the algorithm's own state (velocities, step sizes) after [`Optimiser::start`] has
+    /// placed and evaluated the individuals.
+    fn restart(&mut self) {}
+
+    /// An algorithm's own stopping rule besides the horizon (PSO's `f_target`).
+    fn stopped_early(&self) -> bool {
+        false
+    }
+
+    /// One generation of a started run below its horizon: moves every individual, clamps it into
+    /// the box and evaluates it. The iteration is then closed by the caller. Allocates nothing.
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng);
+}
+
+impl<T: UpdateRule> Optimiser for T {
+    fn name(&self) -> &'static str {
+        T::NAME
+    }
+
+    fn population(&self) -> &Population {
+        self.population_state()
+    }
+
+    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
+        self.population_state_mut().set_bounds(lo, hi)
+    }
+
+    fn start<F: AgentFitness + ?Sized>(
+        &mut self,
+        start: Start<'_>,
+        iterations: usize,
+        fitness: &mut F,
+        rng: &mut SimRng,
+    ) -> Result<(), OptimError> {
+        self.population_state_mut()
+            .begin(start, iterations, fitness, rng)?;
+        self.restart();
+        Ok(())
+    }
+
+    fn iterate<F: AgentFitness + ?Sized>(
+        &mut self,
+        fitness: &mut F,
+        rng: &mut SimRng,
+    ) -> Result<(), OptimError> {
+        let pop = self.population_state();
+        pop.check_can_iterate()?;
+        if self.stopped_early() {
+            return Err(OptimError::Finished {
+                iterations: pop.horizon,
+            });
+        }
+        self.generation(fitness, rng);
+        self.population_state_mut().end_iteration();
+        Ok(())
+    }
+
+    fn is_finished(&self) -> bool {
+        let p = self.population_state();
+        p.started && (p.iteration >= p.horizon || self.stopped_early())
     }
 }

@@ -279,6 +279,13 @@ impl Population {
         c
     }
 
+    /// Evaluates every individual at its current position, agent 0 first ([`Self::evaluate`]).
+    pub(super) fn evaluate_all<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F) {
+        for i in 0..self.size {
+            self.evaluate(i, fitness);
+        }
+    }
+
     /// Evaluates a candidate `x` (not yet held by anyone) for individual `i`, counting the call.
     #[inline]
     pub(super) fn evaluate_candidate<F: AgentFitness + ?Sized>(

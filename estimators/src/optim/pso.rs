@@ -1,9 +1,10 @@
 //! Particle swarm optimisation (`pso`, ALGORITHMS.md §2.3; Kennedy & Eberhart 1995, inertia
 //! weight of Shi & Eberhart 1998, defaults of P4 / Eberhart & Shi 2000).
 
+use super::optimiser::UpdateRule;
 use super::param_check::{finite, non_negative, positive};
 use super::population::buffer;
-use super::{AgentFitness, Bounds, OptimError, Optimiser, Population, Start};
+use super::{AgentFitness, Bounds, OptimError, Population};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use swarmslam_core::SimRng;
@@ -170,45 +171,29 @@ impl Pso {
     }
 }
 
-impl Optimiser for Pso {
-    fn name(&self) -> &'static str {
-        "pso"
-    }
+impl UpdateRule for Pso {
+    const NAME: &'static str = "pso";
 
-    fn population(&self) -> &Population {
+    fn population_state(&self) -> &Population {
         &self.pop
     }
 
-    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
-        self.pop.set_bounds(lo, hi)
+    fn population_state_mut(&mut self) -> &mut Population {
+        &mut self.pop
     }
 
-    fn start<F: AgentFitness + ?Sized>(
-        &mut self,
-        start: Start<'_>,
-        iterations: usize,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.begin(start, iterations, fitness, rng)?;
+    fn restart(&mut self) {
         self.velocities.fill(0.0);
         for (d, v) in self.v_max.iter_mut().enumerate() {
             *v = self.config.v_max_frac * self.pop.bounds.width(d);
         }
-        Ok(())
     }
 
-    fn iterate<F: AgentFitness + ?Sized>(
-        &mut self,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.check_can_iterate()?;
-        if self.target_met() {
-            return Err(OptimError::Finished {
-                iterations: self.pop.horizon,
-            });
-        }
+    fn stopped_early(&self) -> bool {
+        self.target_met()
+    }
+
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng) {
         let w = self.inertia(self.pop.iteration);
         let (c1, c2) = (self.config.c1, self.config.c2);
         let zero_velocity = self.config.boundary == PsoBoundary::ClampZeroVelocity;
@@ -237,14 +222,6 @@ impl Optimiser for Pso {
             }
             *x = clamped;
         }
-        for i in 0..pop.size {
-            pop.evaluate(i, fitness);
-        }
-        pop.end_iteration();
-        Ok(())
-    }
-
-    fn is_finished(&self) -> bool {
-        self.pop.started && (self.pop.iteration >= self.pop.horizon || self.target_met())
+        pop.evaluate_all(fitness);
     }
 }

@@ -1,9 +1,10 @@
 //! Sand cat swarm optimisation (`scso`, ALGORITHMS.md §2.5; Seyyedabbasi & Kiani 2022 and their
 //! reference code).
 
+use super::optimiser::UpdateRule;
 use super::param_check::positive;
 use super::population::buffer;
-use super::{AgentFitness, Bounds, OptimError, Optimiser, Population, Start};
+use super::{AgentFitness, Bounds, OptimError, Population};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -97,42 +98,21 @@ impl Scso {
     }
 }
 
-impl Optimiser for Scso {
-    fn name(&self) -> &'static str {
-        "scso"
-    }
+impl UpdateRule for Scso {
+    const NAME: &'static str = "scso";
 
-    fn population(&self) -> &Population {
+    fn population_state(&self) -> &Population {
         &self.pop
     }
 
-    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
-        self.pop.set_bounds(lo, hi)
+    fn population_state_mut(&mut self) -> &mut Population {
+        &mut self.pop
     }
 
-    fn start<F: AgentFitness + ?Sized>(
-        &mut self,
-        start: Start<'_>,
-        iterations: usize,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.begin(start, iterations, fitness, rng)
-    }
-
-    fn iterate<F: AgentFitness + ?Sized>(
-        &mut self,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.check_can_iterate()?;
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng) {
         self.previous.copy_from_slice(&self.pop.positions);
         scso_move(&self.config, &mut self.pop, &self.previous, rng);
-        for i in 0..self.pop.size {
-            self.pop.evaluate(i, fitness);
-        }
-        self.pop.end_iteration();
-        Ok(())
+        self.pop.evaluate_all(fitness);
     }
 }
 

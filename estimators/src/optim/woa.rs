@@ -1,9 +1,10 @@
 //! Whale optimisation algorithm (`woa`, ALGORITHMS.md §2.4; Mirjalili & Lewis 2016 and their
 //! reference code).
 
+use super::optimiser::UpdateRule;
 use super::param_check::finite;
 use super::population::buffer;
-use super::{AgentFitness, Bounds, OptimError, Optimiser, Population, Start};
+use super::{AgentFitness, Bounds, OptimError, Population};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -95,35 +96,18 @@ impl Woa {
     }
 }
 
-impl Optimiser for Woa {
-    fn name(&self) -> &'static str {
-        "woa"
-    }
+impl UpdateRule for Woa {
+    const NAME: &'static str = "woa";
 
-    fn population(&self) -> &Population {
+    fn population_state(&self) -> &Population {
         &self.pop
     }
 
-    fn set_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), OptimError> {
-        self.pop.set_bounds(lo, hi)
+    fn population_state_mut(&mut self) -> &mut Population {
+        &mut self.pop
     }
 
-    fn start<F: AgentFitness + ?Sized>(
-        &mut self,
-        start: Start<'_>,
-        iterations: usize,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.begin(start, iterations, fitness, rng)
-    }
-
-    fn iterate<F: AgentFitness + ?Sized>(
-        &mut self,
-        fitness: &mut F,
-        rng: &mut SimRng,
-    ) -> Result<(), OptimError> {
-        self.pop.check_can_iterate()?;
+    fn generation<F: AgentFitness + ?Sized>(&mut self, fitness: &mut F, rng: &mut SimRng) {
         let pop = &mut self.pop;
         let frac = pop.iteration as f64 / pop.horizon as f64;
         let a = 2.0 - 2.0 * frac;
@@ -159,10 +143,6 @@ impl Optimiser for Woa {
             }
             pop.bounds.clamp(x);
         }
-        for i in 0..n {
-            pop.evaluate(i, fitness);
-        }
-        pop.end_iteration();
-        Ok(())
+        pop.evaluate_all(fitness);
     }
 }

@@ -10,11 +10,14 @@
 //! EstimatorContext::sensor_offset` (ALGORITHMS.md §1.1, §1.4; [`super::SensorMount`]) in
 //! association, weights, landmark updates, initialisation and pruning; a zero offset is the plain
 //! model, bit for bit.
+//!
+//! The filter cycle is `fastslam_core`'s, the per-particle update `fastslam_update`'s.
 
 use super::config::FastSlamConfig;
-use super::fastslam_core::{FastSlamCore, Particle, Scan, Scratch, Variant, apply_observations};
+use super::fastslam_core::FastSlamCore;
+use super::fastslam_update::Variant;
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
-use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, Real, SensorFrame};
+use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
 
 /// The FastSLAM 1.0 estimator. Build it with [`FastSlam1::new`] or through
 /// [`crate::EstimatorConfig`] with `kind = "fastslam1"`.
@@ -33,12 +36,6 @@ impl FastSlam1 {
             core: FastSlamCore::new(cfg, ctx, Variant::V1)?,
         })
     }
-}
-
-/// The FastSLAM 1.0 observation update of one particle: sequential EKF updates with the prior
-/// log-likelihoods added to the weight, and new landmarks from the inverse model.
-pub(crate) fn update_particle(p: &mut Particle, logw: &mut Real, scan: &Scan<'_>, s: &mut Scratch) {
-    *logw += apply_observations(p, scan, &s.assoc, &mut s.touched);
 }
 
 impl Estimator for FastSlam1 {

@@ -1,21 +1,25 @@
-//! The particle machinery shared by `fastslam1` and `fastslam2`: particles with shared maps,
-//! prediction, data association, weights, reporting (§1.7) and resampling (§1.6).
+//! The FastSLAM filter cycle shared by `fastslam1`, `fastslam2`, `simple_fastslam` and the
+//! swarm-refined variants: particles with shared maps, prediction, one observation step
+//! (association, an optional [`UpdateHook`], weights, map updates), reporting (§1.7) and
+//! resampling (§1.6). The per-particle updates of FastSLAM 1.0 and 2.0 are in `fastslam_update`.
 //!
-//! Allocation: every per-scan buffer (associations, candidate pairs, FastSLAM 2.0's stacked
-//! innovation) lives in one [`Scratch`] reused for all particles, and resampling writes into a
+//! Allocation: every per-scan buffer (association sets, candidate pairs, FastSLAM 2.0's stacked
+//! innovation) lives in buffers reused for all particles and scans, and resampling writes into a
 //! second particle vector that is swapped in, so steady-state steps allocate nothing except the
 //! landmark-tree nodes that a write must copy because another particle still shares them
 //! (`O(log M)` small nodes per updated landmark; unshared nodes are mutated in place).
 
-use super::association::{
-    Association, AssociationScratch, KnownIds, UnknownAssociation, associate_unknown,
+use super::association::{Association, AssociationScratch, KnownIds, UnknownAssociation};
+use super::config::{DataAssociation, FastSlamConfig, InitMode, MapEstimate};
+use super::fastslam_hook::UpdateHook;
+use super::fastslam_particle::{
+    Particle, Scan, apply_observations, associate_particle, prior_log_likelihood, prune,
 };
-use super::config::{DataAssociation, FastSlamConfig, InitMode, JointWeight, MapEstimate};
-use super::landmark_ekf::{Landmark, update_landmark};
+use super::fastslam_update::{UpdateScratch, Variant};
+use super::landmark_ekf::Landmark;
 use super::landmark_map::LandmarkMap;
 use super::noise::FilterNoise;
 use super::sensor_mount::SensorMount;
-use super::{fastslam1, fastslam2};
 use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
 use crate::{Diagnostics, EstimatorContext, EstimatorError, LandmarkSensorSpec};
 use nalgebra::{Matrix2, Matrix3, Vector2};
@@ -23,51 +27,17 @@ use rand::Rng;
 use rand_distr::StandardNormal;
 use swarmslam_core::{
     Control, LandmarkEstimate, MotionModel, Pose2, PoseEstimate, RangeBearing, Real, SensorFrame,
-    SimRng, stream_rng, wrap_angle,
+    SimRng, stream_rng,
 };
-
-/// Which FastSLAM.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Variant {
-    /// FastSLAM 1.0: motion-model proposal.
-    V1,
-    /// FastSLAM 2.0: improved proposal.
-    V2(JointWeight),
-}
-
-/// One particle: the latest pose of its sampled path, FastSLAM 2.0's predicted pose covariance
-/// `P_v` (zero right after sampling, always zero in FastSLAM 1.0) and its shared map.
-#[derive(Clone, Debug)]
-pub(crate) struct Particle {
-    pub pose: Pose2,
-    pub pv: Matrix3<Real>,
-    pub map: LandmarkMap<Landmark>,
-}
-
-/// What the per-particle update of one scan needs besides the particle.
-pub(crate) struct Scan<'a> {
-    /// The observations.
-    pub zs: &'a [RangeBearing],
-    /// Their true ids, in known association only.
-    pub ids: Option<&'a [u32]>,
-    /// `R_e`.
-    pub r: &'a Matrix2<Real>,
-    /// The landmark sensor's mount (`EstimatorContext::sensor_offset`).
-    pub mount: &'a SensorMount,
-    /// Log-weight term per created landmark: `ln p0` for `ml`, 0 otherwise.
-    pub create_term: Real,
-}
 
 /// Buffers reused for every particle and scan.
 #[derive(Clone, Debug, Default)]
-pub(crate) struct Scratch {
-    pub slots: Vec<Option<usize>>,
-    pub assoc: Vec<Association>,
-    pub assoc_buf: AssociationScratch,
-    /// Slots updated or created in this scan for the current particle.
-    pub touched: Vec<usize>,
-    pub prune: Vec<usize>,
-    pub fs2: fastslam2::Fs2Scratch,
+struct Scratch {
+    /// Known association: the slot of every observation's id.
+    slots: Vec<Option<usize>>,
+    assoc_buf: AssociationScratch,
+    prune: Vec<usize>,
+    update: UpdateScratch,
 }
 
 /// The shared state of a FastSLAM filter.
@@ -75,11 +45,11 @@ pub(crate) struct FastSlamCore {
     variant: Variant,
     motion: MotionModel,
     noise: FilterNoise,
-    sensor: LandmarkSensorSpec,
     mount: SensorMount,
     da: DataAssociation,
     unknown: UnknownAssociation,
-    prune_counters: bool,
+    /// The sensor whose range and field of view landmark pruning uses (§1.9), if it is on.
+    pruning: Option<LandmarkSensorSpec>,
     map_estimate: MapEstimate,
     predict_noise: bool,
     threshold: Option<Real>,
@@ -91,54 +61,13 @@ pub(crate) struct FastSlamCore {
     rng: SimRng,
     known: KnownIds,
     scratch: Scratch,
+    /// Per-particle association sets of the current scan.
+    assoc: Vec<Vec<Association>>,
     estimate: PoseEstimate,
     best_map: LandmarkMap<Landmark>,
     snapshot: Vec<(Real, LandmarkMap<Landmark>)>,
     neff: Real,
     hook: Option<Box<dyn UpdateHook>>,
-    /// Per-particle association sets of the current scan (hooked filters only).
-    assoc_all: Vec<Vec<Association>>,
-}
-
-/// A step inserted into the FastSLAM cycle by the swarm-refined variants (§2.7, §2.9): it moves
-/// the predicted poses after data association and before weighting, and may replace resampling.
-pub(crate) trait UpdateHook: Send {
-    /// Moves particle poses. `prev_weights` are the normalised weights of the previous step,
-    /// `assoc[i]` is particle `i`'s association set, fixed for this scan (§2.7 decision 3).
-    fn refine(
-        &mut self,
-        particles: &mut [Particle],
-        prev_weights: &[Real],
-        assoc: &[Vec<Association>],
-        scan: &Scan<'_>,
-        rng: &mut SimRng,
-    );
-
-    /// If true, resampling is replaced by [`UpdateHook::replace_resampling`] and the order of
-    /// §2.9 (ISCSO-FastSLAM) is used: weights from the prior maps, report, replacement, then the
-    /// EKF updates at the final poses.
-    fn replaces_resampling(&self) -> bool {
-        false
-    }
-
-    /// The replacement of resampling (LWPO), called when `N_eff < N_th` with the normalised
-    /// weights, before the map updates; a particle that takes another's map must also take its
-    /// association set in `assoc`. The core then resets the weights to uniform.
-    fn replace_resampling(
-        &mut self,
-        _particles: &mut [Particle],
-        _assoc: &mut [Vec<Association>],
-        _weights: &[Real],
-        _neff: Real,
-        _rng: &mut SimRng,
-    ) {
-    }
-
-    /// Objective evaluations of the last observation step.
-    fn evaluations(&self) -> u64;
-
-    /// For downcasting to the concrete hook (its reports).
-    fn as_any(&self) -> &dyn std::any::Any;
 }
 
 impl FastSlamCore {
@@ -148,7 +77,7 @@ impl FastSlamCore {
         ctx: &EstimatorContext,
         variant: Variant,
     ) -> Result<Self, EstimatorError> {
-        cfg.validate(matches!(variant, Variant::V2(_)))?;
+        cfg.validate(variant.is_v2())?;
         let noise = FilterNoise::resolve(ctx, &cfg.noise_overrides(), &ctx.id)?;
         let sensor = ctx
             .landmark_sensor
@@ -185,7 +114,6 @@ impl FastSlamCore {
             variant,
             motion: ctx.motion,
             noise,
-            sensor,
             mount: SensorMount::from_context(ctx),
             da: cfg.da,
             unknown: UnknownAssociation {
@@ -196,7 +124,7 @@ impl FastSlamCore {
                 search_radius: sensor.max_range + cfg.ml_range_margin,
                 exclusive: cfg.exclusive_da,
             },
-            prune_counters: cfg.prune_counters,
+            pruning: cfg.prune_counters.then_some(sensor),
             map_estimate: cfg.map_estimate,
             predict_noise: cfg.predict_noise.unwrap_or(matches!(variant, Variant::V1)),
             threshold: cfg.neff_threshold_particles(),
@@ -209,11 +137,11 @@ impl FastSlamCore {
             rng,
             known: KnownIds::default(),
             scratch: Scratch::default(),
+            assoc: vec![Vec::new(); n],
             estimate: PoseEstimate::certain(x0),
             best_map: LandmarkMap::new(),
             snapshot: Vec::with_capacity(n),
             hook: None,
-            assoc_all: Vec::new(),
         };
         core.report();
         Ok(core)
@@ -227,134 +155,8 @@ impl FastSlamCore {
         hook: Box<dyn UpdateHook>,
     ) -> Result<Self, EstimatorError> {
         let mut core = Self::new(cfg, ctx, variant)?;
-        core.assoc_all = vec![Vec::new(); cfg.particles];
         core.hook = Some(hook);
         Ok(core)
-    }
-
-    /// The observation step of a hooked filter: associate all, refine, then weight / update.
-    fn hooked_update(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
-        let Some(mut hook) = self.hook.take() else {
-            return;
-        };
-        let Self {
-            variant,
-            noise,
-            sensor,
-            mount,
-            unknown,
-            prune_counters,
-            particles,
-            weights,
-            rng,
-            known,
-            scratch,
-            assoc_all,
-            ..
-        } = self;
-        if let Some(ids) = ids {
-            known.assign(ids, &mut scratch.slots);
-        }
-        let r = noise.r();
-        let scan = Scan {
-            zs,
-            ids,
-            r,
-            mount,
-            create_term: if unknown.mode == DataAssociation::Ml {
-                unknown.ln_p0
-            } else {
-                0.0
-            },
-        };
-        let v2 = matches!(variant, Variant::V2(_));
-        for (p, out) in particles.iter().zip(assoc_all.iter_mut()) {
-            associate_particle(p, &scan, unknown, v2, scratch, out);
-        }
-        hook.refine(particles, weights.normalised(), assoc_all, &scan, rng);
-        let deferred = hook.replaces_resampling();
-        if deferred {
-            // §2.9 order: weights from the prior maps at the moved poses.
-            for ((p, a), lw) in particles
-                .iter()
-                .zip(assoc_all.iter())
-                .zip(weights.log_mut().iter_mut())
-            {
-                *lw += prior_log_likelihood(p, &scan, a);
-            }
-            self.neff = self.weights.normalise();
-            self.report();
-            let best = self.weights.argmax();
-            if self.threshold.is_none_or(|t| self.neff < t) {
-                hook.replace_resampling(
-                    &mut self.particles,
-                    &mut self.assoc_all,
-                    self.weights.normalised(),
-                    self.neff,
-                    &mut self.rng,
-                );
-                self.weights.reset_uniform();
-            }
-            self.apply_all(zs, ids);
-            self.best_map = self.particles[best].map.clone();
-        } else {
-            let logw = weights.log_mut();
-            for ((p, lw), a) in particles
-                .iter_mut()
-                .zip(logw.iter_mut())
-                .zip(assoc_all.iter())
-            {
-                scratch.assoc.clear();
-                scratch.assoc.extend_from_slice(a);
-                scratch.touched.clear();
-                match *variant {
-                    Variant::V1 => fastslam1::update_particle(p, lw, &scan, scratch),
-                    Variant::V2(joint) => {
-                        fastslam2::update_particle(p, lw, &scan, joint, rng, scratch)
-                    }
-                }
-                if *prune_counters {
-                    prune(
-                        p,
-                        sensor,
-                        mount,
-                        &scratch.assoc,
-                        &scratch.touched,
-                        &mut scratch.prune,
-                    );
-                }
-            }
-            self.neff = self.weights.normalise();
-            self.report();
-            self.best_map = self.particles[self.weights.argmax()].map.clone();
-        }
-        self.hook = Some(hook);
-    }
-
-    /// EKF updates and creations of every particle with the stored association sets; the
-    /// likelihoods are discarded (the weights were computed before, §2.9).
-    fn apply_all(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
-        let scan = Scan {
-            zs,
-            ids,
-            r: self.noise.r(),
-            mount: &self.mount,
-            create_term: 0.0,
-        };
-        for (p, a) in self.particles.iter_mut().zip(self.assoc_all.iter()) {
-            self.scratch.touched.clear();
-            apply_observations(p, &scan, a, &mut self.scratch.touched);
-            if self.prune_counters {
-                prune(
-                    p,
-                    &self.sensor,
-                    &self.mount,
-                    a,
-                    &self.scratch.touched,
-                    &mut self.scratch.prune,
-                );
-            }
-        }
     }
 
     /// One control step: predict, then (on observation steps) update, report and resample.
@@ -375,49 +177,9 @@ impl FastSlamCore {
             Some(obs) if !obs.z.is_empty() => {
                 let ids =
                     (self.da == DataAssociation::Known).then(|| obs.ids.for_known_association());
-                if self.hook.is_some() {
-                    self.hooked_step(&obs.z, ids);
-                    return;
-                }
-                self.update(&obs.z, ids);
-                self.neff = self.weights.normalise();
-                self.report();
-                self.best_map = self.particles[self.weights.argmax()].map.clone();
-                if self.map_estimate == MapEstimate::WeightedMean {
-                    self.snapshot.clear();
-                    let w = self.weights.normalised();
-                    self.snapshot.extend(
-                        self.particles
-                            .iter()
-                            .zip(w)
-                            .map(|(p, &w)| (w, p.map.clone())),
-                    );
-                }
-                if self.threshold.is_none_or(|t| self.neff < t) {
-                    self.resample();
-                }
+                self.observe(&obs.z, ids);
             }
             _ => self.report(),
-        }
-    }
-
-    /// The observation step with a hook: update (see [`Self::hooked_update`]), map snapshot and
-    /// resampling unless the hook replaced it.
-    fn hooked_step(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
-        self.hooked_update(zs, ids);
-        let replaced = self.hook.as_ref().is_some_and(|h| h.replaces_resampling());
-        if self.map_estimate == MapEstimate::WeightedMean {
-            self.snapshot.clear();
-            let w = self.weights.normalised();
-            self.snapshot.extend(
-                self.particles
-                    .iter()
-                    .zip(w)
-                    .map(|(p, &w)| (w, p.map.clone())),
-            );
-        }
-        if !replaced && self.threshold.is_none_or(|t| self.neff < t) {
-            self.resample();
         }
     }
 
@@ -426,7 +188,7 @@ impl FastSlamCore {
     fn predict(&mut self, u: &Control, dt: Real) {
         let (sv, sw) = self.noise.control_sigmas(u);
         let q = self.noise.q(u);
-        let v2 = matches!(self.variant, Variant::V2(_));
+        let v2 = self.variant.is_v2();
         for p in &mut self.particles {
             let ui = if self.predict_noise {
                 let e1: Real = self.rng.sample(StandardNormal);
@@ -445,64 +207,134 @@ impl FastSlamCore {
         }
     }
 
-    /// Associates and updates every particle for one scan.
-    fn update(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
-        let Self {
-            variant,
-            noise,
-            sensor,
-            mount,
-            unknown,
-            prune_counters,
-            particles,
-            weights,
-            rng,
-            known,
-            scratch,
-            ..
-        } = self;
-        if let Some(ids) = ids {
-            known.assign(ids, &mut scratch.slots);
+    /// The observation step of one scan:
+    ///
+    /// 1. every particle's association set, fixed for the scan (§2.7 decision 3);
+    /// 2. the hook, if any, moves the predicted poses (§2.7);
+    /// 3. each particle's weight and map update ([`Variant::update_particle`]), or, when the
+    ///    hook replaces resampling, the weights from the prior maps at the moved poses (§2.9);
+    /// 4. normalisation and the report (§1.7);
+    /// 5. with a replacing hook: its replacement when `N_eff < N_th`, then the map updates at
+    ///    the final poses (§2.9);
+    /// 6. the reported map (highest weight, or the weighted snapshot), then resampling when
+    ///    `N_eff < N_th` unless the hook replaced it (§1.6).
+    fn observe(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
+        let mut hook = self.hook.take();
+        let deferred = hook.as_ref().is_some_and(|h| h.replaces_resampling());
+        {
+            let Self {
+                variant,
+                noise,
+                mount,
+                unknown,
+                pruning,
+                particles,
+                weights,
+                rng,
+                known,
+                scratch,
+                assoc,
+                ..
+            } = self;
+            if let Some(ids) = ids {
+                known.assign(ids, &mut scratch.slots);
+            }
+            let scan = Scan {
+                zs,
+                ids,
+                r: noise.r(),
+                mount,
+                create_term: if unknown.mode == DataAssociation::Ml {
+                    unknown.ln_p0
+                } else {
+                    0.0
+                },
+            };
+            let v2 = variant.is_v2();
+            for (p, a) in particles.iter().zip(assoc.iter_mut()) {
+                associate_particle(
+                    p,
+                    &scan,
+                    unknown,
+                    v2,
+                    &scratch.slots,
+                    &mut scratch.assoc_buf,
+                    a,
+                );
+            }
+            if let Some(h) = hook.as_mut() {
+                h.refine(particles, weights.normalised(), assoc, &scan, rng);
+            }
+            let logw = weights.log_mut();
+            for ((p, lw), a) in particles.iter_mut().zip(logw.iter_mut()).zip(assoc.iter()) {
+                if deferred {
+                    *lw += prior_log_likelihood(p, &scan, a);
+                    continue;
+                }
+                variant.update_particle(p, lw, &scan, a, rng, &mut scratch.update);
+                if let Some(sensor) = pruning {
+                    let touched = &scratch.update.touched;
+                    prune(p, sensor, mount, a, touched, &mut scratch.prune);
+                }
+            }
         }
-        let r = noise.r();
+        self.neff = self.weights.normalise();
+        self.report();
+        let best = self.weights.argmax();
+        let resample = self.threshold.is_none_or(|t| self.neff < t);
+        if let Some(h) = hook.as_mut().filter(|_| deferred) {
+            if resample {
+                h.replace_resampling(
+                    &mut self.particles,
+                    &mut self.assoc,
+                    self.weights.normalised(),
+                    self.neff,
+                    &mut self.rng,
+                );
+                self.weights.reset_uniform();
+            }
+            self.update_maps(zs, ids);
+        }
+        self.hook = hook;
+        self.best_map = self.particles[best].map.clone();
+        if self.map_estimate == MapEstimate::WeightedMean {
+            self.snapshot.clear();
+            let w = self.weights.normalised();
+            self.snapshot.extend(
+                self.particles
+                    .iter()
+                    .zip(w)
+                    .map(|(p, &w)| (w, p.map.clone())),
+            );
+        }
+        if resample && !deferred {
+            self.resample();
+        }
+    }
+
+    /// EKF updates and creations of every particle with the stored association sets; the
+    /// likelihoods are discarded (the weights were computed before, §2.9).
+    fn update_maps(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
         let scan = Scan {
             zs,
             ids,
-            r,
-            mount,
-            create_term: if unknown.mode == DataAssociation::Ml {
-                unknown.ln_p0
-            } else {
-                0.0
-            },
+            r: self.noise.r(),
+            mount: &self.mount,
+            create_term: 0.0,
         };
-        let logw = weights.log_mut();
-        let v2 = matches!(variant, Variant::V2(_));
-        for (p, lw) in particles.iter_mut().zip(logw.iter_mut()) {
-            let mut assoc = std::mem::take(&mut scratch.assoc);
-            associate_particle(p, &scan, unknown, v2, scratch, &mut assoc);
-            scratch.assoc = assoc;
-            scratch.touched.clear();
-            match *variant {
-                Variant::V1 => fastslam1::update_particle(p, lw, &scan, scratch),
-                Variant::V2(joint) => fastslam2::update_particle(p, lw, &scan, joint, rng, scratch),
-            }
-            if *prune_counters {
-                prune(
-                    p,
-                    sensor,
-                    mount,
-                    &scratch.assoc,
-                    &scratch.touched,
-                    &mut scratch.prune,
-                );
+        let touched = &mut self.scratch.update.touched;
+        for (p, a) in self.particles.iter_mut().zip(self.assoc.iter()) {
+            touched.clear();
+            apply_observations(p, &scan, a, touched);
+            if let Some(sensor) = &self.pruning {
+                prune(p, sensor, &self.mount, a, touched, &mut self.scratch.prune);
             }
         }
     }
 
     /// Caches the weighted mean and covariance (§1.7).
     fn report(&mut self) {
-        let v2 = matches!(self.variant, Variant::V2(_));
+        let v2 = self.variant.is_v2();
         let m = weighted_pose_moments(
             self.particles
                 .iter()
@@ -565,146 +397,6 @@ impl FastSlamCore {
                 .zip(self.weights.normalised())
                 .map(|(p, &w)| (p.pose, w)),
         );
-    }
-}
-
-/// The association set of one particle: from the shared id table (`known`) or by
-/// [`associate_unknown`] at the particle's pose.
-fn associate_particle(
-    p: &Particle,
-    scan: &Scan<'_>,
-    unknown: &UnknownAssociation,
-    v2: bool,
-    scratch: &mut Scratch,
-    out: &mut Vec<Association>,
-) {
-    if scan.ids.is_some() {
-        out.clear();
-        out.extend(scratch.slots.iter().map(|s| match *s {
-            None => Association::Ignore,
-            Some(slot) if p.map.contains(slot) => Association::Update(slot),
-            Some(slot) => Association::Create(Some(slot)),
-        }));
-    } else {
-        let pv = v2.then_some(&p.pv);
-        associate_unknown(
-            &p.map,
-            &p.pose,
-            scan.mount,
-            pv,
-            scan.zs,
-            scan.r,
-            unknown,
-            &mut scratch.assoc_buf,
-            out,
-        );
-    }
-}
-
-/// FastSLAM 1.0's weight term of one scan from the prior landmarks, without touching the map:
-/// `Σ log N(ν; 0, S)` over updates plus `create_term` per creation (§2.1, §2.9).
-pub(crate) fn prior_log_likelihood(p: &Particle, scan: &Scan<'_>, assoc: &[Association]) -> Real {
-    let mut logl = 0.0;
-    for (k, a) in assoc.iter().enumerate() {
-        match *a {
-            Association::Update(slot) => {
-                let Some(lm) = p.map.get(slot) else {
-                    return Real::NEG_INFINITY;
-                };
-                let lin = super::landmark_ekf::Linearised::new(
-                    &p.pose,
-                    scan.mount,
-                    lm,
-                    &scan.zs[k],
-                    scan.r,
-                );
-                match super::gaussian::Chol2::new(&lin.s) {
-                    Some(c) => logl += c.log_density(&lin.nu),
-                    None => return Real::NEG_INFINITY,
-                }
-            }
-            Association::Create(_) => logl += scan.create_term,
-            Association::Ignore => {}
-        }
-    }
-    logl
-}
-
-/// Applies the updates and creations of one scan to a particle's map, in observation order.
-/// Returns the sum of the update log-likelihoods (§1.8) plus `create_term` per created landmark;
-/// records every touched slot.
-pub(crate) fn apply_observations(
-    p: &mut Particle,
-    scan: &Scan<'_>,
-    assoc: &[Association],
-    touched: &mut Vec<usize>,
-) -> Real {
-    let mut logl = 0.0;
-    let pose = p.pose;
-    for (k, a) in assoc.iter().enumerate() {
-        let z = &scan.zs[k];
-        match *a {
-            Association::Update(slot) => {
-                logl += p
-                    .map
-                    .update(slot, |lm| update_landmark(lm, &pose, scan.mount, z, scan.r))
-                    .unwrap_or(Real::NEG_INFINITY);
-                touched.push(slot);
-            }
-            Association::Create(slot) => {
-                let id = scan.ids.map(|ids| ids[k]);
-                let lm = Landmark::from_observation(&pose, scan.mount, z, scan.r, id);
-                let slot = match slot {
-                    Some(s) => {
-                        p.map.insert(s, lm);
-                        s
-                    }
-                    None => p.map.push(lm),
-                };
-                logl += scan.create_term;
-                touched.push(slot);
-            }
-            Association::Ignore => {}
-        }
-    }
-    logl
-}
-
-/// Landmark pruning (§1.9, *Probabilistic Robotics* Table 13.2): counters of associated landmarks
-/// go up by one; those inside the sensor range and field of view of the particle's sensor pose
-/// (`x ⊕ l`) that were not touched go down by one and are deleted below zero. Created landmarks
-/// start at 1.
-fn prune(
-    p: &mut Particle,
-    sensor: &LandmarkSensorSpec,
-    mount: &SensorMount,
-    assoc: &[Association],
-    touched: &[usize],
-    buf: &mut Vec<usize>,
-) {
-    buf.clear();
-    let pose = mount.sensor_pose(&p.pose);
-    let full_circle = sensor.fov >= std::f64::consts::TAU;
-    p.map
-        .for_each_within([pose.x, pose.y], sensor.max_range, |slot, lm| {
-            let b = wrap_angle((lm.mean.y - pose.y).atan2(lm.mean.x - pose.x) - pose.theta);
-            if (full_circle || b.abs() <= 0.5 * sensor.fov) && !touched.contains(&slot) {
-                buf.push(slot);
-            }
-        });
-    for &slot in buf.iter() {
-        let gone = p.map.update(slot, |lm| {
-            lm.counter -= 1;
-            lm.counter < 0
-        });
-        if gone == Some(true) {
-            p.map.remove(slot);
-        }
-    }
-    for a in assoc {
-        if let Association::Update(slot) = *a {
-            p.map.update(slot, |lm| lm.counter += 1);
-        }
     }
 }
 

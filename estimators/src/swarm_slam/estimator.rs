@@ -7,7 +7,8 @@
 use super::config::{SwarmBase, SwarmFastSlamConfig, SwarmVariant};
 use super::refiner::{SwarmRefiner, SwarmStepReport};
 use crate::slam::JointWeight;
-use crate::slam::fastslam_core::{FastSlamCore, Variant};
+use crate::slam::fastslam_core::FastSlamCore;
+use crate::slam::fastslam_update::Variant;
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
 

@@ -11,7 +11,8 @@ use crate::optim::{AnyOptimiser, Bounds, Optimiser, PerAgent, Start};
 use crate::particle::weighted_pose_moments;
 use crate::slam::Association;
 use crate::slam::Chol2;
-use crate::slam::fastslam_core::{Particle, Scan, UpdateHook};
+use crate::slam::fastslam_hook::UpdateHook;
+use crate::slam::fastslam_particle::{Particle, Scan};
 use swarmslam_core::{Pose2, Real, SimRng, wrap_angle};
 
 /// What the last observation step's swarm step (and LWPO) did, for tests and the inspector.

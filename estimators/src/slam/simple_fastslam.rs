@@ -3,13 +3,14 @@
 //! the point landmarks extracted from each lidar scan (§1.5.2).
 //!
 //! Sensor mount: the extracted `(r, b)` are in the lidar frame, so the FastSLAM core models them
-//! as `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset` ([`crate::slam::SensorMount`]),
+//! as `h(x ⊕ l, m)` with `l = EstimatorContext::sensor_offset` ([`super::SensorMount`]),
 //! exactly like a mounted landmark detector; a zero offset is the plain model.
 
-use super::scan_landmarks::{ScanLandmarkConfig, ScanLandmarkExtractor};
+use super::config::{DataAssociation, FastSlamConfig, InitMode, NeffKeyword, NeffThreshold};
+use super::fastslam_core::FastSlamCore;
+use super::fastslam_update::Variant;
+use crate::features::{ScanLandmarkConfig, ScanLandmarkExtractor};
 use crate::particle::Resampler;
-use crate::slam::fastslam_core::{FastSlamCore, Variant};
-use crate::slam::{DataAssociation, FastSlamConfig, InitMode, NeffKeyword, NeffThreshold};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError, LandmarkSensorSpec};
 use serde::{Deserialize, Serialize};
 use swarmslam_core::{

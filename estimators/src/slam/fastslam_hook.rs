@@ -1,0 +1,47 @@
+//! The hook of the FastSLAM cycle through which the swarm-refined variants (§2.7, §2.9) move the
+//! predicted poses and may replace resampling.
+
+use super::association::Association;
+use super::fastslam_particle::{Particle, Scan};
+use swarmslam_core::{Real, SimRng};
+
+/// A step inserted into the FastSLAM cycle by the swarm-refined variants (§2.7, §2.9): it moves
+/// the predicted poses after data association and before weighting, and may replace resampling.
+pub(crate) trait UpdateHook: Send {
+    /// Moves particle poses. `prev_weights` are the normalised weights of the previous step,
+    /// `assoc[i]` is particle `i`'s association set, fixed for this scan (§2.7 decision 3).
+    fn refine(
+        &mut self,
+        particles: &mut [Particle],
+        prev_weights: &[Real],
+        assoc: &[Vec<Association>],
+        scan: &Scan<'_>,
+        rng: &mut SimRng,
+    );
+
+    /// If true, resampling is replaced by [`UpdateHook::replace_resampling`] and the order of
+    /// §2.9 (ISCSO-FastSLAM) is used: weights from the prior maps, report, replacement, then the
+    /// EKF updates at the final poses.
+    fn replaces_resampling(&self) -> bool {
+        false
+    }
+
+    /// The replacement of resampling (LWPO), called when `N_eff < N_th` with the normalised
+    /// weights, before the map updates; a particle that takes another's map must also take its
+    /// association set in `assoc`. The core then resets the weights to uniform.
+    fn replace_resampling(
+        &mut self,
+        _particles: &mut [Particle],
+        _assoc: &mut [Vec<Association>],
+        _weights: &[Real],
+        _neff: Real,
+        _rng: &mut SimRng,
+    ) {
+    }
+
+    /// Objective evaluations of the last observation step.
+    fn evaluations(&self) -> u64;
+
+    /// For downcasting to the concrete hook (its reports).
+    fn as_any(&self) -> &dyn std::any::Any;
+}
