@@ -221,63 +221,7 @@ impl FastSlamCore {
     fn observe(&mut self, zs: &[RangeBearing], ids: Option<&[u32]>) {
         let mut hook = self.hook.take();
         let deferred = hook.as_ref().is_some_and(|h| h.replaces_resampling());
-        {
-            let Self {
-                variant,
-                noise,
-                mount,
-                unknown,
-                pruning,
-                particles,
-                weights,
-                rng,
-                known,
-                scratch,
-                assoc,
-                ..
-            } = self;
-            if let Some(ids) = ids {
-                known.assign(ids, &mut scratch.slots);
-            }
-            let scan = Scan {
-                zs,
-                ids,
-                r: noise.r(),
-                mount,
-                create_term: if unknown.mode == DataAssociation::Ml {
-                    unknown.ln_p0
-                } else {
-                    0.0
-                },
-            };
-            let v2 = variant.is_v2();
-            for (p, a) in particles.iter().zip(assoc.iter_mut()) {
-                associate_particle(
-                    p,
-                    &scan,
-                    unknown,
-                    v2,
-                    &scratch.slots,
-                    &mut scratch.assoc_buf,
-                    a,
-                );
-            }
-            if let Some(h) = hook.as_mut() {
-                h.refine(particles, weights.normalised(), assoc, &scan, rng);
-            }
-            let logw = weights.log_mut();
-            for ((p, lw), a) in particles.iter_mut().zip(logw.iter_mut()).zip(assoc.iter()) {
-                if deferred {
-                    *lw += prior_log_likelihood(p, &scan, a);
-                    continue;
-                }
-                variant.update_particle(p, lw, &scan, a, rng, &mut scratch.update);
-                if let Some(sensor) = pruning {
-                    let touched = &scratch.update.touched;
-                    prune(p, sensor, mount, a, touched, &mut scratch.prune);
-                }
-            }
-        }
+        self.associate_and_weigh(hook.as_deref_mut(), deferred, zs, ids);
         self.neff = self.weights.normalise();
         self.report();
         let best = self.weights.argmax();
@@ -309,6 +253,72 @@ impl FastSlamCore {
         }
         if resample && !deferred {
             self.resample();
+        }
+    }
+
+    /// Steps 1–3 of [`Self::observe`]: the association sets, the hook's refinement and the
+    /// weights (with the map updates unless `deferred`).
+    fn associate_and_weigh(
+        &mut self,
+        hook: Option<&mut (dyn UpdateHook + 'static)>,
+        deferred: bool,
+        zs: &[RangeBearing],
+        ids: Option<&[u32]>,
+    ) {
+        let Self {
+            variant,
+            noise,
+            mount,
+            unknown,
+            pruning,
+            particles,
+            weights,
+            rng,
+            known,
+            scratch,
+            assoc,
+            ..
+        } = self;
+        if let Some(ids) = ids {
+            known.assign(ids, &mut scratch.slots);
+        }
+        let scan = Scan {
+            zs,
+            ids,
+            r: noise.r(),
+            mount,
+            create_term: if unknown.mode == DataAssociation::Ml {
+                unknown.ln_p0
+            } else {
+                0.0
+            },
+        };
+        let v2 = variant.is_v2();
+        for (p, a) in particles.iter().zip(assoc.iter_mut()) {
+            associate_particle(
+                p,
+                &scan,
+                unknown,
+                v2,
+                &scratch.slots,
+                &mut scratch.assoc_buf,
+                a,
+            );
+        }
+        if let Some(h) = hook {
+            h.refine(particles, weights.normalised(), assoc, &scan, rng);
+        }
+        let logw = weights.log_mut();
+        for ((p, lw), a) in particles.iter_mut().zip(logw.iter_mut()).zip(assoc.iter()) {
+            if deferred {
+                *lw += prior_log_likelihood(p, &scan, a);
+                continue;
+            }
+            variant.update_particle(p, lw, &scan, a, rng, &mut scratch.update);
+            if let Some(sensor) = pruning {
+                let touched = &scratch.update.touched;
+                prune(p, sensor, mount, a, touched, &mut scratch.prune);
+            }
         }
     }
 
