@@ -53,14 +53,21 @@ fn the_shipped_scenarios_carry_their_table_values() {
     let lm = bailey.file().sensors.landmarks.as_ref().unwrap();
     // Observations every 0.2 s = 8 control steps (ALGORITHMS.md §1.3.1).
     assert_eq!((lm.dt / bailey.file().timing.dt_controls).round(), 8.0);
-    // Data-file paths are resolved against the scenario's folder.
+    // The data file, resolved against the scenario's folder, is read into the inline lists.
     match &bailey.file().world {
         swarmslam_sim::config::WorldConfig::LandmarkField(f) => {
-            let p = f.landmarks_file.as_ref().unwrap();
-            assert!(p.is_absolute() && p.exists(), "{}", p.display());
+            assert_eq!((f.landmarks.len(), &f.landmarks_file), (35, &None));
         }
         other => panic!("unexpected world {other:?}"),
     }
+    for d in bailey.data_files() {
+        assert!(
+            d.path.is_absolute() && d.path.exists(),
+            "{}",
+            d.path.display()
+        );
+    }
+    assert_eq!(bailey.data_files().len(), 2);
 }
 
 /// One step of a key path: a table key or an array index.
@@ -261,7 +268,7 @@ fn every_scenario_builds_and_runs_two_seconds() {
             .sensors
             .lidar
             .as_ref()
-            .map(|l| LidarSpec::from_config(l, dt).unwrap().dt);
+            .map(|l| LidarSpec::from_config(l, dt).dt);
         assert_eq!(scans, expect(lidar), "{name}: lidar scans");
         let lm = cfg.sensors.landmarks.as_ref().map(|l| l.dt);
         assert_eq!(

@@ -20,6 +20,7 @@
 //! assert!((z.range - 9.925).abs() < 1e-12);
 //! ```
 
+pub mod check;
 pub mod control;
 pub mod estimate;
 pub mod frame;

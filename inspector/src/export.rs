@@ -4,7 +4,7 @@
 use crate::InspectorError;
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-use swarmslam_envs::output::{check_estimator_ids, write_outputs};
+use swarmslam_envs::output::write_outputs;
 use swarmslam_envs::runner::{RunOptions, run_scenario};
 use swarmslam_envs::scenario::Scenario;
 
@@ -43,11 +43,9 @@ impl ExportJob {
 /// Runs and writes, returning a one-line summary of what was written.
 ///
 /// # Errors
-/// [`InspectorError::Output`] for bad estimator ids or an unwritable folder,
+/// [`InspectorError::Output`] for an unwritable folder,
 /// [`InspectorError::Run`] if a trial cannot be built.
 pub fn run_and_write(scenario: &Scenario, dir: PathBuf) -> Result<String, InspectorError> {
-    let ids: Vec<&str> = scenario.estimators().iter().map(|e| e.id()).collect();
-    check_estimator_ids(&ids)?;
     let result = run_scenario(scenario, RunOptions::default())?;
     let written = write_outputs(&result, &dir)?;
     Ok(format!(

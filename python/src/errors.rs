@@ -7,7 +7,7 @@
 //!
 //! | Rust | Python |
 //! |---|---|
-//! | `ScenarioError::Read` of a missing file, `SimError::DataFile` of a missing file | `ScenarioNotFoundError` (a `FileNotFoundError`) |
+//! | `ScenarioError::Read` of a missing file | `ScenarioNotFoundError` (a `FileNotFoundError`) |
 //! | other `ScenarioError`, `SimError`, `EstimatorError` | `ScenarioError` (a `ValueError`) |
 //! | `EnvError::InvalidAction` | `InvalidAction` (a `ValueError`) |
 //! | `EnvError::NotReset` | `ResetNeeded` (a `gymnasium.error.ResetNeeded`) |
@@ -18,7 +18,6 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyType;
-use std::path::Path;
 use swarmslam_envs::gym::EnvError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
@@ -100,14 +99,9 @@ pub fn scenario_err(py: Python<'_>, e: &ScenarioError) -> PyErr {
     }
 }
 
-/// The Python exception for a simulator build error (a bad value or data file of the scenario).
+/// The Python exception for a simulator build error (a bad value of the scenario).
 pub fn sim_err(py: Python<'_>, e: &SimError, context: &str) -> PyErr {
-    match e {
-        SimError::DataFile { path, .. } if !Path::new(path).exists() => {
-            not_found(py, format!("{context}{e}"), path.clone())
-        }
-        other => Kind::Scenario.err(py, format!("{context}{other}")),
-    }
+    Kind::Scenario.err(py, format!("{context}{e}"))
 }
 
 /// The Python exception for an environment error.

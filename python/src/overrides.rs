@@ -1,6 +1,7 @@
-//! Python override mappings (`{"sensors.lidar.beams": 360}`) → `(key, toml_edit::Value)` pairs.
+//! Python override mappings (`{"sensors.lidar.beams": 360}`) → `(key, toml_edit::Value)` pairs
+//! ([`Override`]s).
 //!
-//! The values are written into the scenario's TOML text by `swarmslam_envs` before it is parsed,
+//! The values are written into the scenario's TOML text by `Scenario::load_with` before it is parsed,
 //! so an unknown key or a bad value fails exactly as it would in the file (a `ScenarioError`).
 //! Here only the Python types are checked: `bool`, `int` (anything with `__index__`, e.g.
 //! `numpy.int64`), `float` (anything with `__float__`), `str`, lists/tuples of those, and dicts
@@ -9,6 +10,7 @@
 use pyo3::exceptions::{PyOverflowError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyMapping, PyString, PyTuple};
+use swarmslam_envs::scenario::Override;
 use toml_edit::{Array, InlineTable, Value};
 
 /// The overrides of `mapping` (`None`: none), in the mapping's iteration order.
@@ -16,7 +18,7 @@ use toml_edit::{Array, InlineTable, Value};
 /// # Errors
 /// `TypeError` if `mapping` is not a mapping, a key is not a `str` or a value has no TOML form;
 /// `OverflowError` for an int outside the 64-bit signed range of TOML integers.
-pub fn from_py(mapping: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(String, Value)>> {
+pub fn from_py(mapping: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Override>> {
     let Some(mapping) = mapping else {
         return Ok(Vec::new());
     };

@@ -11,28 +11,13 @@ use pyo3::types::{PyDict, PyList};
 use std::path::{Path, PathBuf};
 use swarmslam_core::trial_seed;
 use swarmslam_envs::runner::{self, ControlTracks, RunOptions, RunResult, TrialRecord};
-use swarmslam_envs::scenario::{MAX_TRIALS, Scenario};
+use swarmslam_envs::scenario::{Override, Scenario, check_trials};
 use swarmslam_sim::WorldLayout;
 
 /// The scenario at `path` with `overrides` written into its text before parsing, so an unknown
 /// key or bad value is reported exactly as in the file.
-fn load(
-    py: Python<'_>,
-    path: &Path,
-    overrides: &[(String, toml_edit::Value)],
-) -> PyResult<Scenario> {
-    let text = std::fs::read_to_string(path).map_err(|source| {
-        scenario_err(
-            py,
-            &swarmslam_envs::scenario::ScenarioError::Read {
-                path: path.to_owned(),
-                source,
-            },
-        )
-    })?;
-    let text = swarmslam_envs::gym::apply_overrides(&text, overrides)
-        .map_err(|e| crate::errors::env_err(py, &e))?;
-    Scenario::from_str(&text, path).map_err(|e| scenario_err(py, &e))
+fn load(py: Python<'_>, path: &Path, overrides: &[Override]) -> PyResult<Scenario> {
+    Scenario::load_with(path, overrides).map_err(|e| scenario_err(py, &e))
 }
 
 /// Loads and checks a scenario (with overrides, trial count and seed applied) without running it:
@@ -49,14 +34,16 @@ pub fn scenario_info<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let overrides = overrides::from_py(overrides)?;
     let scenario = load(py, &path, &overrides)?;
-    if let Some(t) = trials
-        && !(1..=MAX_TRIALS).contains(&t)
-    {
-        let e = runner::RunError::Option {
-            option: "trials",
-            message: format!("must be between 1 and {MAX_TRIALS}, got {t}"),
-        };
-        return Err(run_err(py, &e));
+    if let Some(t) = trials {
+        check_trials(t).map_err(|message| {
+            run_err(
+                py,
+                &runner::RunError::Option {
+                    option: "trials",
+                    message,
+                },
+            )
+        })?;
     }
     let ids: Vec<&str> = scenario.estimators().iter().map(|e| e.id()).collect();
     let d = PyDict::new(py);

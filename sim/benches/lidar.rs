@@ -41,10 +41,7 @@ fn bench_world(c: &mut Criterion, name: &str, cfg: WorldConfig, range_max: f64) 
         range_max: Some(range_max),
         ..LidarConfig::default()
     };
-    let mut lidar = Lidar::new(
-        LidarSpec::from_config(&lidar_cfg, 0.1).expect("valid lidar"),
-        &world,
-    );
+    let mut lidar = Lidar::new(LidarSpec::from_config(&lidar_cfg, 0.1), &world);
     let poses = poses(&world);
     let mut out = vec![0.0; lidar.beams()];
     let mut group = c.benchmark_group(name);

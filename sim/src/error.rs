@@ -13,16 +13,6 @@ pub enum SimError {
         /// What is wrong.
         message: String,
     },
-    /// A data file (landmarks, waypoints) could not be read or parsed.
-    #[error("{field}: cannot read data file {path}: {message}")]
-    DataFile {
-        /// Scenario key path that names the file.
-        field: String,
-        /// The file.
-        path: String,
-        /// The underlying error.
-        message: String,
-    },
 }
 
 impl SimError {

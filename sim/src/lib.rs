@@ -14,7 +14,6 @@ pub mod robot;
 pub mod route;
 pub mod sensor;
 pub mod simulation;
-pub mod validate;
 pub mod world;
 pub mod worlds;
 

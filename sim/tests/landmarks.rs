@@ -207,12 +207,15 @@ fn clutter_is_poisson_uniform_and_last() {
 
 #[test]
 fn invalid_configs_name_their_field() {
-    let f = |e: SimError| match e {
-        SimError::Invalid { field, .. } => field,
-        e => panic!("{e}"),
+    let f = |e: SimError| {
+        let SimError::Invalid { field, .. } = e;
+        field
     };
     let ok = LandmarkSensorConfig::default();
-    assert!(LandmarkDetector::validate(&ok, 0.1).is_ok());
+    assert!(
+        ok.validate("sensors.landmarks", &TimingConfig::default())
+            .is_ok()
+    );
     for (cfg, field) in [
         (
             LandmarkSensorConfig {
@@ -250,7 +253,11 @@ fn invalid_configs_name_their_field() {
             "sensors.landmarks.dt",
         ),
     ] {
-        assert_eq!(f(LandmarkDetector::validate(&cfg, 0.1).unwrap_err()), field);
+        let timing = TimingConfig::default();
+        assert_eq!(
+            f(cfg.validate("sensors.landmarks", &timing).unwrap_err()),
+            field
+        );
     }
 }
 

@@ -24,7 +24,7 @@ fn compare(
     seed: u64,
     robot: bool,
 ) -> (usize, usize) {
-    let spec = LidarSpec::from_config(cfg, 0.1).unwrap();
+    let spec = LidarSpec::from_config(cfg, 0.1);
     let limit = spec.cast_limit();
     let layout = spec.layout();
     let mut lidar = Lidar::new(spec, world);
@@ -335,7 +335,7 @@ fn sweep_sees_the_movers() {
     let normal = Point2::new(-heading.sin(), heading.cos());
     let p = c + normal * 2.0;
     let pose = Pose2::new(p.x, p.y, (-normal.y).atan2(-normal.x));
-    let spec = LidarSpec::from_config(&LidarConfig::default(), 0.1).unwrap();
+    let spec = LidarSpec::from_config(&LidarConfig::default(), 0.1);
     let mut lidar = Lidar::new(spec, &w);
     let mut out = vec![0.0; lidar.beams()];
     lidar.cast_sweep(&w, &pose, None, &mut out);
@@ -353,8 +353,7 @@ fn room_ranges_are_exact() {
         ..FieldConfig::default()
     };
     let w = world(WorldConfig::LandmarkField(cfg));
-    let spec =
-        LidarSpec::from_config(&lidar_cfg(LidarPreset::Generic360, Some(30.0)), 0.1).unwrap();
+    let spec = LidarSpec::from_config(&lidar_cfg(LidarPreset::Generic360, Some(30.0)), 0.1);
     let layout = spec.layout();
     let mut lidar = Lidar::new(spec, &w);
     let (mut sweep, mut reference) = (vec![0.0; 360], vec![0.0; 360]);
@@ -405,7 +404,7 @@ fn noise_model_statistics() {
     let cfg = WorldConfig::LandmarkField(FieldConfig::default());
     let w = world(cfg);
     let n = 100_000;
-    let make = |c: LidarConfig| Lidar::new(LidarSpec::from_config(&c, 0.1).unwrap(), &w);
+    let make = |c: LidarConfig| Lidar::new(LidarSpec::from_config(&c, 0.1), &w);
     let mut rng = stream_rng(11, "noise");
     let mut out = Vec::new();
 

@@ -1,14 +1,12 @@
 //! The methane sensor: noise statistics on the plume, the detection floor, never negative.
 
 use swarmslam_core::{Point2, stream_rng};
-use swarmslam_sim::config::{LeakConfig, MethaneConfig};
+use swarmslam_sim::config::{LeakConfig, MethaneConfig, TimingConfig};
 use swarmslam_sim::{MethaneSensor, Plume};
 
 #[test]
 fn readings_follow_the_plume_with_noise_and_floor() {
-    let plume = Plume::from_config(&LeakConfig::default(), Point2::new(0.0, 0.0))
-        .unwrap()
-        .unwrap();
+    let plume = Plume::from_config(&LeakConfig::default(), Point2::new(0.0, 0.0)).unwrap();
     let cfg = MethaneConfig {
         sigma: 0.5,
         floor: 1.0,
@@ -54,7 +52,8 @@ fn readings_follow_the_plume_with_noise_and_floor() {
 #[test]
 fn invalid_configs_are_rejected() {
     let ok = MethaneConfig::default();
-    assert!(MethaneSensor::validate(&ok, 0.1).is_ok());
+    let timing = TimingConfig::default();
+    assert!(ok.validate("sensors.methane", &timing).is_ok());
     for (cfg, field) in [
         (
             MethaneConfig {
@@ -78,7 +77,7 @@ fn invalid_configs_are_rejected() {
             "sensors.methane.dt",
         ),
     ] {
-        let e = MethaneSensor::validate(&cfg, 0.1).unwrap_err();
+        let e = cfg.validate("sensors.methane", &timing).unwrap_err();
         assert!(e.to_string().starts_with(field), "{e}");
     }
 }

@@ -134,10 +134,7 @@ fn bad_offsets_name_their_field() {
             "[route]\nkind = \"external\"\n[sensors.offset]\n{body}"
         ))
         .unwrap();
-        for result in [
-            swarmslam_sim::validate::validate(&cfg).map(|_| ()),
-            Simulation::new(&cfg, 1).map(|_| ()),
-        ] {
+        for result in [cfg.validate(), Simulation::new(&cfg, 1).map(|_| ())] {
             match result {
                 Err(SimError::Invalid { field: f, .. }) => assert_eq!(f, field, "{body}"),
                 other => panic!("{body}: {other:?}"),

@@ -6,10 +6,15 @@ use swarmslam_sim::geometry::{ObstacleKind, Primitive};
 use swarmslam_sim::worlds::{LoopRoute, STREET_LOOP, grow_bounds};
 use swarmslam_sim::{SimError, World, WorldLayout, build_layout};
 
-fn field_of(e: SimError) -> String {
-    match e {
-        SimError::Invalid { field, .. } | SimError::DataFile { field, .. } => field,
-    }
+/// The key path of the first problem of `cfg`, checked as `Simulation::new` does: validation,
+/// then the builder's own checks of values that contradict each other.
+fn rejected_field(cfg: &WorldConfig) -> String {
+    let e = cfg
+        .validate("world")
+        .and_then(|()| build_layout(cfg).map(|_| ()))
+        .unwrap_err();
+    let SimError::Invalid { field, .. } = e;
+    field
 }
 
 /// Points every `step` metres along a closed or open polyline.
@@ -111,7 +116,7 @@ fn tank_options_and_errors() {
                 landmarks: Some(vec![[f64::NAN, 0.0]]),
                 ..TankConfig::default()
             },
-            "world.landmarks[0]",
+            "world.landmarks[0][0]",
         ),
         (
             TankConfig {
@@ -124,8 +129,7 @@ fn tank_options_and_errors() {
             "world.oil.density",
         ),
     ] {
-        let e = build_layout(&WorldConfig::TransformerTank(cfg)).unwrap_err();
-        assert_eq!(field_of(e), field);
+        assert_eq!(rejected_field(&WorldConfig::TransformerTank(cfg)), field);
     }
 }
 
@@ -234,7 +238,7 @@ fn district_open_layout_and_overrides() {
         ..cfg
     };
     assert_eq!(
-        field_of(build_layout(&WorldConfig::PipelineDistrict(bad)).unwrap_err()),
+        rejected_field(&WorldConfig::PipelineDistrict(bad)),
         "world.key_landmarks[1]"
     );
     let bad_leak = DistrictConfig {
@@ -245,18 +249,29 @@ fn district_open_layout_and_overrides() {
         ..DistrictConfig::default()
     };
     assert_eq!(
-        field_of(build_layout(&WorldConfig::PipelineDistrict(bad_leak)).unwrap_err()),
+        rejected_field(&WorldConfig::PipelineDistrict(bad_leak)),
         "world.leak.wind_speed"
     );
 }
 
 #[test]
 fn landmark_field_sources_objects_and_bounds() {
+    // The scenario loader appends the landmarks of `landmarks_file` to `landmarks`.
     let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../scenarios/data/bailey_example_webmap.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let data: toml::Table = text.parse().unwrap();
+    let mut landmarks = vec![[0.0, 0.0]];
+    landmarks.extend(
+        data["landmarks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| [p[0].as_float().unwrap(), p[1].as_float().unwrap()]),
+    );
     let cfg = FieldConfig {
-        landmarks: vec![[0.0, 0.0]],
-        landmarks_file: Some(file.clone()),
+        landmarks,
+        landmarks_file: None,
         objects: vec![
             ObstacleConfig::Circle {
                 center: [2.0, 1.5],
@@ -304,25 +319,15 @@ fn landmark_field_sources_objects_and_bounds() {
     assert_eq!(grown.bounds.1.x, 510.0);
     assert_eq!(grown.bounds.0, layout.bounds.0);
 
-    let missing = FieldConfig {
-        landmarks_file: Some(file.with_file_name("nope.toml")),
+    // The simulator reads no file: a data-file key left unread is an error.
+    let unread = FieldConfig {
+        landmarks_file: Some(file),
         ..FieldConfig::default()
     };
-    let e = build_layout(&WorldConfig::LandmarkField(missing)).unwrap_err();
-    assert!(
-        matches!(&e, SimError::DataFile { field, path, .. } if field == "world.landmarks_file" && path.ends_with("nope.toml")),
-        "{e}"
+    assert_eq!(
+        rejected_field(&WorldConfig::LandmarkField(unread)),
+        "world.landmarks_file"
     );
-    let dir =
-        std::env::temp_dir().join(format!("swarmslam_worlds_test_{}.toml", std::process::id()));
-    std::fs::write(&dir, "landmarks = [[1.0, 2.0], [3.0]]").unwrap();
-    let broken = FieldConfig {
-        landmarks_file: Some(dir.clone()),
-        ..FieldConfig::default()
-    };
-    let e = build_layout(&WorldConfig::LandmarkField(broken)).unwrap_err();
-    std::fs::remove_file(&dir).unwrap();
-    assert!(matches!(e, SimError::DataFile { .. }), "{e}");
 
     for (objects, field) in [
         (
@@ -369,10 +374,7 @@ fn landmark_field_sources_objects_and_bounds() {
             objects,
             ..FieldConfig::default()
         };
-        assert_eq!(
-            field_of(build_layout(&WorldConfig::LandmarkField(cfg)).unwrap_err()),
-            field
-        );
+        assert_eq!(rejected_field(&WorldConfig::LandmarkField(cfg)), field);
     }
     let empty = build_layout(&WorldConfig::LandmarkField(FieldConfig::default())).unwrap();
     assert_eq!(

@@ -7,7 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use swarmslam_envs::output::{check_estimator_ids, write_outputs};
+use swarmslam_envs::output::write_outputs;
 use swarmslam_envs::runner::{RunOptions, run_scenario};
 use swarmslam_envs::scenario::Scenario;
 
@@ -64,8 +64,6 @@ impl RunArgs {
 /// Runs the trials, writes the outputs (only once every trial succeeded) and prints the table.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let scenario = Scenario::load(&args.scenario)?;
-    let ids: Vec<&str> = scenario.estimators().iter().map(|e| e.id()).collect();
-    check_estimator_ids(&ids)?;
     let out = args
         .out
         .clone()

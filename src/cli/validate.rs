@@ -2,14 +2,12 @@
 
 use super::{CliError, print_out};
 use std::path::Path;
-use swarmslam_envs::output::check_estimator_ids;
 use swarmslam_envs::scenario::Scenario;
 
 /// Loads `path` (parse + every value check) and prints `ok: <file> (<n> trials, <estimators>)`.
 pub fn validate(path: &Path) -> Result<(), CliError> {
     let scenario = Scenario::load(path)?;
     let ids: Vec<&str> = scenario.estimators().iter().map(|e| e.id()).collect();
-    check_estimator_ids(&ids)?;
     print_out(&ok_line(path, scenario.trials(), &ids))
 }
 

@@ -4,11 +4,10 @@ use crate::gym::action::{ActionMap, action_meaning};
 use crate::gym::episode::{Episode, EpisodeConfig};
 use crate::gym::initial::InitialSensors;
 use crate::gym::obs::{ObsInput, ObsLayout, ObsShape, ObsSpec};
-use crate::gym::overrides::apply_overrides;
 use crate::gym::seeding::SeedStream;
 use crate::gym::task::TaskParams;
 use crate::gym::{EnvError, EnvOptions, Info, TaskKind, render};
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::Scenario;
 use std::path::PathBuf;
 use swarmslam_core::{MotionModel, wrap_angle};
 use swarmslam_estimators::EstimatorConfig;
@@ -107,7 +106,7 @@ impl Env {
             default_seed,
             None,
         )?;
-        let initial = InitialSensors::new(&config, &probe.sim)?;
+        let initial = InitialSensors::new(&config, &probe.sim);
         let (v_max, w_max) = probe.sim.command_limits();
         let noise = probe.sim.odometry_noise();
         let bound_v = 1.5 * v_max + 6.0 * (noise.sigma_v + noise.k_v * v_max);
@@ -295,24 +294,17 @@ impl Env {
     }
 }
 
-/// Reads the scenario text, applies the overrides and parses it.
+/// Loads the scenario file (or the task's built-in default text) with the overrides written in.
 fn load_scenario(task: TaskKind, opts: &EnvOptions) -> Result<Scenario, EnvError> {
     let info = task.info();
-    let (text, origin) = match &opts.scenario_path {
-        Some(path) => (
-            std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-                path: path.clone(),
-                source,
-            })?,
-            path.clone(),
-        ),
-        None => (
-            info.default_scenario_text().to_owned(),
+    Ok(match &opts.scenario_path {
+        Some(path) => Scenario::load_with(path, &opts.overrides)?,
+        None => Scenario::from_str_with(
+            info.default_scenario_text(),
             PathBuf::from("scenarios").join(info.default_scenario),
-        ),
-    };
-    let text = apply_overrides(&text, &opts.overrides)?;
-    Ok(Scenario::from_str(&text, origin)?)
+            &opts.overrides,
+        )?,
+    })
 }
 
 /// The `[[estimators]]` entry to run: `id` if given (`"none"`: no estimator), else the first.

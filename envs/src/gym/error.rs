@@ -25,7 +25,8 @@ pub enum EnvError {
     #[error("step() called before reset() or after the episode ended: call reset() first")]
     NotReset,
     /// An argument other than an action is invalid: unknown task id, estimator id or task
-    /// parameter, a malformed override key, a wrong buffer length, zero environments, ...
+    /// parameter, a wrong buffer length, zero environments, ... (a malformed override key is a
+    /// [`ScenarioError::Override`]).
     #[error("invalid argument: {0}")]
     InvalidArgument(String),
     /// A bug: a sub-environment of a [`crate::gym::VecEnv`] panicked while stepping (the panic

@@ -7,7 +7,6 @@
 //! simulation does not use (`"gym/initial_scan"`, `"gym/initial_methane"`), so the simulation's
 //! own draws are unchanged.
 
-use crate::gym::EnvError;
 use swarmslam_core::{Pose2, stream_rng};
 use swarmslam_sim::config::SimConfig;
 use swarmslam_sim::{Lidar, LidarSpec, MethaneSensor, Simulation};
@@ -21,22 +20,19 @@ pub(crate) struct InitialSensors {
 impl InitialSensors {
     /// The scenario's lidar and methane sensor, over the static world of `sim` (every episode of
     /// an environment has the same static world: it depends on the scenario only).
-    ///
-    /// # Errors
-    /// [`EnvError::Sim`] for an invalid lidar configuration (already checked by the simulation).
-    pub(crate) fn new(cfg: &SimConfig, sim: &Simulation) -> Result<Self, EnvError> {
+    pub(crate) fn new(cfg: &SimConfig, sim: &Simulation) -> Self {
         let lidar = match &cfg.sensors.lidar {
             Some(l) => {
-                let lidar = Lidar::new(LidarSpec::from_config(l, sim.dt())?, sim.world());
+                let lidar = Lidar::new(LidarSpec::from_config(l, sim.dt()), sim.world());
                 let beams = lidar.beams();
                 Some((lidar, vec![0.0; beams]))
             }
             None => None,
         };
-        Ok(Self {
+        Self {
             lidar,
             methane: cfg.sensors.methane.as_ref().map(MethaneSensor::new),
-        })
+        }
     }
 
     /// The scan at the start pose into `ranges` (metres, `INFINITY` = invalid), if there is a lidar.

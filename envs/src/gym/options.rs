@@ -21,7 +21,7 @@ pub struct EnvOptions {
     /// before it is parsed, so an unknown key fails exactly as it would in the file. Array
     /// elements are addressed by index, `estimators.0.particles` or `estimators[0].particles`.
     /// Missing tables on the way are created (`sensors.methane.sigma` adds a methane sensor).
-    pub overrides: Vec<(String, toml_edit::Value)>,
+    pub overrides: Vec<crate::scenario::Override>,
     /// The `id` of the `[[estimators]]` entry run in the loop. `None`: the first entry, if any;
     /// `Some("none")`: no estimator even if the scenario lists some.
     pub estimator: Option<String>,

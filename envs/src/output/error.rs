@@ -6,16 +6,6 @@ use thiserror::Error;
 /// Why [`crate::output::write_outputs`] failed. Every variant displays as one line.
 #[derive(Debug, Error)]
 pub enum OutputError {
-    /// An estimator id would overwrite another output file.
-    #[error(
-        "estimator id `{id}` clashes with the output file `{file}`; give the estimator another `id`"
-    )]
-    IdClash {
-        /// The estimator id.
-        id: String,
-        /// The file it would overwrite.
-        file: &'static str,
-    },
     /// A file or folder could not be created or written.
     #[error("cannot write {}: {message}", path.display())]
     Io {

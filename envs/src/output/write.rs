@@ -20,30 +20,14 @@ pub fn trial_dir_name(trial: u32) -> String {
     format!("trial-{trial:03}")
 }
 
-/// Checks that no estimator id would overwrite another output file (`truth.tum`). Call it before
-/// a long run so that the run is not wasted.
-///
-/// # Errors
-/// [`OutputError::IdClash`].
-pub fn check_estimator_ids<S: AsRef<str>>(ids: &[S]) -> Result<(), OutputError> {
-    match ids.iter().find(|id| id.as_ref() == "truth") {
-        Some(id) => Err(OutputError::IdClash {
-            id: id.as_ref().to_owned(),
-            file: "truth.tum",
-        }),
-        None => Ok(()),
-    }
-}
-
 /// Every output file of `result` as `(path relative to the output folder, contents)`:
 /// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum`,
 /// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples) and,
 /// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`.
 ///
 /// # Errors
-/// [`OutputError::IdClash`], [`OutputError::Plot`].
+/// [`OutputError::Plot`].
 pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, OutputError> {
-    check_estimator_ids(&result.estimator_ids)?;
     let mapping: Vec<bool> = (0..result.estimator_ids.len())
         .map(|i| has_map(result, i))
         .collect();
@@ -265,16 +249,5 @@ mod tests {
         let e = write_outputs(&result, &blocker.join("out")).unwrap_err();
         assert!(matches!(e, OutputError::Io { .. }), "{e}");
         assert!(e.to_string().starts_with("cannot write "), "{e}");
-    }
-
-    #[test]
-    fn an_estimator_called_truth_is_refused_before_anything_is_written() {
-        let tmp = tempfile::tempdir().unwrap();
-        let dir = tmp.path().join("out");
-        let mut result = synthetic_result();
-        result.estimator_ids[0] = "truth".into();
-        let e = write_outputs(&result, &dir).unwrap_err();
-        assert!(matches!(e, OutputError::IdClash { .. }), "{e}");
-        assert!(!dir.exists());
     }
 }

@@ -2,7 +2,7 @@
 
 use super::trial::{TrialPlan, run_trial};
 use super::{RunError, RunOptions, RunResult, TrialRecord};
-use crate::scenario::{MAX_TRIALS, Scenario};
+use crate::scenario::{Scenario, check_trials};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use swarmslam_sim::WorldLayout;
@@ -80,13 +80,11 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
 /// The scenario with the run's overrides applied and re-validated (so an override such as a
 /// time limit shorter than a scripted event is reported like a bad value in the file).
 fn apply_overrides(scenario: &Scenario, options: &RunOptions) -> Result<Scenario, RunError> {
-    if let Some(trials) = options.trials
-        && !(1..=MAX_TRIALS).contains(&trials)
-    {
-        return Err(RunError::Option {
+    if let Some(trials) = options.trials {
+        check_trials(trials).map_err(|message| RunError::Option {
             option: "trials",
-            message: format!("must be between 1 and {MAX_TRIALS}, got {trials}"),
-        });
+            message,
+        })?;
     }
     if let Some(t) = options.max_time_override
         && !(t.is_finite() && t > 0.0)

@@ -1,10 +1,68 @@
-//! Point lists read from the TOML data files a scenario names (`world.landmarks_file`,
-//! `route.file`), for validation: the simulator reads them again when it builds the world.
+//! The TOML data files a scenario names (`world.landmarks_file`, `route.file`), read once, at
+//! load: their points are appended to the inline list (`world.landmarks`, `route.points`) and the
+//! file key is cleared, so the loaded scenario is self-contained and the simulator reads no file.
 
+use super::ScenarioFile;
 use super::validate::Issue;
 use serde::Deserialize;
-use std::path::Path;
-use swarmslam_sim::validate::MAX_LIST;
+use std::path::{Path, PathBuf};
+use swarmslam_sim::config::{MAX_LIST, RouteConfig, WorldConfig};
+
+/// A data file read at load and resolved into an inline list.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DataFileOrigin {
+    /// The scenario key that named the file: `world.landmarks_file` or `route.file`.
+    pub field: &'static str,
+    /// The file, absolute (resolved against the scenario's folder).
+    pub path: PathBuf,
+    /// Index in the inline list (`world.landmarks` or `route.points`) of the file's first point.
+    pub first: usize,
+    /// Number of points the file holds.
+    pub count: usize,
+}
+
+/// Reads the data files `file` names (relative paths resolved against `origin`'s folder),
+/// appends their points to the inline lists and clears the file keys.
+///
+/// # Errors
+/// An [`Issue`] on the file key, as [`read_points`].
+pub(crate) fn resolve_data_files(
+    file: &mut ScenarioFile,
+    origin: &Path,
+) -> Result<Vec<DataFileOrigin>, Issue> {
+    let folder = origin.parent().unwrap_or(Path::new(""));
+    let read = |path: &Path, which: PointList, list: &mut Vec<[f64; 2]>| {
+        let path = if path.is_relative() {
+            let joined = folder.join(path);
+            std::path::absolute(&joined).unwrap_or(joined)
+        } else {
+            path.to_owned()
+        };
+        let points = read_points(&path, which, which.field())?;
+        let record = DataFileOrigin {
+            field: which.field(),
+            path,
+            first: list.len(),
+            count: points.len(),
+        };
+        list.extend(points);
+        Ok::<_, Issue>(record)
+    };
+    let mut origins = Vec::new();
+    if let WorldConfig::LandmarkField(f) = &mut file.world
+        && let Some(p) = f.landmarks_file.take()
+    {
+        origins.push(read(&p, PointList::Landmarks, &mut f.landmarks)?);
+    }
+    if let RouteConfig::Waypoints {
+        points, file: path, ..
+    } = &mut file.route
+        && let Some(p) = path.take()
+    {
+        origins.push(read(&p, PointList::Waypoints, points)?);
+    }
+    Ok(origins)
+}
 
 /// The keys a data file may hold; any other key (source, licence, units) is metadata and ignored.
 #[derive(Deserialize)]
@@ -31,9 +89,18 @@ impl PointList {
             PointList::Waypoints => "waypoints",
         }
     }
+
+    /// The scenario key that names a file of this list.
+    fn field(self) -> &'static str {
+        match self {
+            PointList::Landmarks => "world.landmarks_file",
+            PointList::Waypoints => "route.file",
+        }
+    }
 }
 
-/// Reads list `which` of the data file at `path`, named by scenario key `field`.
+/// Reads list `which` of the data file at `path`, named by scenario key `field`. The file goes
+/// through the same size guard as a scenario ([`super::MAX_FILE_BYTES`]).
 ///
 /// # Errors
 /// An [`Issue`] on `field` if the file cannot be read or parsed, lacks the list, holds more than

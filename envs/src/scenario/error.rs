@@ -63,6 +63,18 @@ pub enum ScenarioError {
         /// What is wrong (one line).
         message: String,
     },
+    /// An override (`key = value` written into the text before parsing, see
+    /// [`super::apply_overrides`]) cannot be applied: a malformed key, an index past the end of
+    /// an array, or a path through a plain value.
+    #[error("{}: override `{key}`: {message}", file.display())]
+    Override {
+        /// The scenario file the override was meant for.
+        file: PathBuf,
+        /// The override's key path as given.
+        key: String,
+        /// Why it cannot be applied (one line).
+        message: String,
+    },
     /// A value is out of its valid range, or values contradict each other.
     #[error("{origin}: {field}: {message}")]
     Invalid {
@@ -80,6 +92,7 @@ impl ScenarioError {
     pub fn field(&self) -> Option<&str> {
         match self {
             ScenarioError::Read { .. } => None,
+            ScenarioError::Override { key, .. } => Some(key),
             ScenarioError::Parse { field, .. } => field.as_deref(),
             ScenarioError::Invalid { field, .. } => Some(field),
         }
@@ -88,7 +101,7 @@ impl ScenarioError {
     /// The scenario file the error is about.
     pub fn file(&self) -> &Path {
         match self {
-            ScenarioError::Read { path, .. } => path,
+            ScenarioError::Read { path, .. } | ScenarioError::Override { file: path, .. } => path,
             ScenarioError::Parse { origin, .. } | ScenarioError::Invalid { origin, .. } => {
                 &origin.file
             }
@@ -98,7 +111,7 @@ impl ScenarioError {
     /// The 1-based `(line, column)` of the error, when known.
     pub fn position(&self) -> Option<(usize, usize)> {
         match self {
-            ScenarioError::Read { .. } => None,
+            ScenarioError::Read { .. } | ScenarioError::Override { .. } => None,
             ScenarioError::Parse { origin, .. } | ScenarioError::Invalid { origin, .. } => {
                 origin.position
             }

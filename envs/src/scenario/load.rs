@@ -1,6 +1,9 @@
-//! Reading a scenario file: TOML parse, schema version, data-file paths, default name, validation.
+//! Reading a scenario file: overrides, TOML parse, schema version, data files, default name,
+//! validation.
 
+use super::data_file::{DataFileOrigin, resolve_data_files};
 use super::error::{Origin, ScenarioError, one_line};
+use super::overrides::{Override, apply_overrides};
 use super::source_map::{SourceMap, join_key};
 use super::validate::{Issue, validate};
 use super::{SCHEMA_VERSION, ScenarioFile};
@@ -8,10 +11,10 @@ use serde::Deserialize;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use swarmslam_estimators::EstimatorConfig;
-use swarmslam_sim::config::{RouteConfig, SimConfig, WorldConfig};
+use swarmslam_sim::config::SimConfig;
 
-/// A loaded, validated scenario: the file's contents with data-file paths resolved against the
-/// scenario's folder, its path and its name.
+/// A loaded, validated scenario: the file's contents with the data files it names read into its
+/// inline lists, its path and its name.
 ///
 /// ```
 /// use swarmslam_envs::scenario::Scenario;
@@ -38,6 +41,7 @@ pub struct Scenario {
     file: ScenarioFile,
     path: PathBuf,
     name: String,
+    data_files: Vec<DataFileOrigin>,
 }
 
 /// Only the version key, read before the full schema so that a file written for another version
@@ -48,30 +52,66 @@ struct VersionProbe {
 }
 
 impl Scenario {
-    /// Reads, parses and validates the scenario file at `path`.
+    /// Reads, parses and validates the scenario file at `path`: [`Self::load_with`] without
+    /// overrides.
     ///
     /// # Errors
-    /// [`ScenarioError::Read`] if the file cannot be read, else as [`Self::from_str`].
+    /// As [`Self::load_with`].
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        Self::load_with(path, &[])
+    }
+
+    /// The one way a scenario file is loaded: reads the file at `path` (at most
+    /// [`MAX_FILE_BYTES`]), writes the `overrides` into its text ([`apply_overrides`]), then
+    /// parses and validates it as [`Self::from_str_with`].
+    ///
+    /// # Errors
+    /// [`ScenarioError::Read`] if the file cannot be read, else as [`Self::from_str_with`].
+    pub fn load_with(
+        path: impl AsRef<Path>,
+        overrides: &[Override],
+    ) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
         let text = read_text(path).map_err(|source| ScenarioError::Read {
             path: path.to_owned(),
             source,
         })?;
-        Self::from_str(&text, path)
+        Self::from_str_with(&text, path, overrides)
     }
 
-    /// Parses and validates scenario `text` that was read from `origin` (used in messages, for
-    /// resolving relative data-file paths against its folder, and for the default name).
-    ///
-    /// Checks, in order: TOML syntax, `schema_version`, the schema (unknown keys, types, missing
-    /// keys), non-finite numbers anywhere, then the values (see [`Self::from_file`]). The first
-    /// problem is returned.
+    /// Parses and validates scenario `text` that was read from `origin`: [`Self::from_str_with`]
+    /// without overrides.
     ///
     /// # Errors
-    /// [`ScenarioError::Parse`] or [`ScenarioError::Invalid`], located at a line and column.
+    /// As [`Self::from_str_with`].
     pub fn from_str(text: &str, origin: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        Self::from_str_with(text, origin, &[])
+    }
+
+    /// Writes `overrides` into scenario `text` read from `origin` (used in messages, for
+    /// resolving relative data-file paths against its folder, and for the default name), then
+    /// parses and validates it.
+    ///
+    /// Checks, in order: the overrides' key paths, TOML syntax, `schema_version`, the schema
+    /// (unknown keys, types, missing keys), non-finite numbers anywhere, then the data files and
+    /// the values (see [`Self::from_file`]). The first problem is returned.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Override`] for an override that cannot be written,
+    /// [`ScenarioError::Parse`] or [`ScenarioError::Invalid`], located at a line and column.
+    pub fn from_str_with(
+        text: &str,
+        origin: impl AsRef<Path>,
+        overrides: &[Override],
+    ) -> Result<Self, ScenarioError> {
         let origin = origin.as_ref();
+        let edited;
+        let text = if overrides.is_empty() {
+            text
+        } else {
+            edited = apply_overrides(text, overrides, origin)?;
+            &edited
+        };
         let map = SourceMap::parse(text).map_err(|e| syntax_error(&e, text, origin))?;
         check_version(text, &map, origin)?;
         let file: ScenarioFile =
@@ -99,12 +139,13 @@ impl Scenario {
     }
 
     /// Validates an in-memory scenario (for instance one read and then modified by a caller),
-    /// resolving relative data-file paths against `origin`'s folder. Errors carry no line numbers.
+    /// reading the data files it names, if any, relative to `origin`'s folder. Errors carry no
+    /// line numbers.
     ///
-    /// Validation covers every physical value ([`swarmslam_sim::validate::validate`]), the
-    /// scenario's own keys (`trials`, `name`, estimator ids), each estimator entry's
-    /// [`EstimatorConfig::validate`], and the checks that need the world (waypoints and events
-    /// inside the bounds, the start in free space).
+    /// Validation covers every physical value ([`SimConfig::validate`]), the scenario's own keys
+    /// (`trials`, `name`, estimator ids), each estimator entry's [`EstimatorConfig::validate`],
+    /// and the checks that need the world (waypoints and events inside the bounds, the start in
+    /// free space).
     ///
     /// # Errors
     /// [`ScenarioError::Invalid`] naming the key path.
@@ -127,7 +168,7 @@ impl Scenario {
                 ),
             ));
         }
-        resolve_paths(&mut file, origin);
+        let data_files = resolve_data_files(&mut file, origin)?;
         let name = match &file.name {
             Some(n) => n.clone(),
             None => origin
@@ -135,12 +176,13 @@ impl Scenario {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "scenario".to_owned()),
         };
-        validate(&file, &name)?;
+        validate(&file, &name, &data_files)?;
         file.name = Some(name.clone());
         Ok(Self {
             file,
             path: origin.to_owned(),
             name,
+            data_files,
         })
     }
 
@@ -154,7 +196,14 @@ impl Scenario {
         &self.path
     }
 
-    /// The parsed file, with data-file paths resolved (absolute) and `name` filled in.
+    /// The data files read at load, whose points are now in the inline lists of [`Self::file`]
+    /// (none for a scenario re-validated by [`Self::from_file`] from an already loaded file).
+    pub fn data_files(&self) -> &[DataFileOrigin] {
+        &self.data_files
+    }
+
+    /// The parsed file, with the data files' points in the inline lists (`landmarks_file` and
+    /// `route.file` cleared) and `name` filled in.
     pub fn file(&self) -> &ScenarioFile {
         &self.file
     }
@@ -212,25 +261,6 @@ pub(crate) fn sim_config(file: &ScenarioFile) -> SimConfig {
         route: file.route.clone(),
         sensors: file.sensors.clone(),
         events: file.events.clone(),
-    }
-}
-
-/// Makes `world.landmarks_file` and `route.file` absolute, relative to the scenario's folder.
-fn resolve_paths(file: &mut ScenarioFile, origin: &Path) {
-    let folder = origin.parent().unwrap_or(Path::new(""));
-    let resolve = |p: &mut PathBuf| {
-        if p.is_relative() {
-            let joined = folder.join(&*p);
-            *p = std::path::absolute(&joined).unwrap_or(joined);
-        }
-    };
-    if let WorldConfig::LandmarkField(f) = &mut file.world
-        && let Some(p) = &mut f.landmarks_file
-    {
-        resolve(p);
-    }
-    if let RouteConfig::Waypoints { file: Some(p), .. } = &mut file.route {
-        resolve(p);
     }
 }
 

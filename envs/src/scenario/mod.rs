@@ -1,11 +1,13 @@
 //! Scenario files: schema, loading (with path resolution) and validation.
 //!
-//! [`Scenario::load`] reads a `scenarios/*.toml` file, checks it and resolves its data-file paths;
-//! every problem comes back as one [`ScenarioError`] naming the file, line:column and key path.
+//! [`Scenario::load_with`] reads a `scenarios/*.toml` file, writes the caller's overrides into it,
+//! reads the data files it names into inline lists and checks it; every problem comes back as one
+//! [`ScenarioError`] naming the file, line:column and key path.
 
 mod data_file;
 mod error;
 mod load;
+mod overrides;
 mod placement;
 mod schema;
 mod source_map;
@@ -13,8 +15,10 @@ mod source_map;
 mod tests;
 mod validate;
 
+pub use data_file::DataFileOrigin;
 pub use error::{Origin, ScenarioError};
 pub use load::{MAX_FILE_BYTES, Scenario};
+pub use overrides::{Override, apply_overrides};
 pub use schema::{EvaluationConfig, SCHEMA_VERSION, ScenarioFile};
 pub use source_map::SourceMap;
-pub use validate::{MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS};
+pub use validate::{MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS, RESERVED_IDS, check_trials};

@@ -13,21 +13,20 @@
 //! and so is kinematic truth (no body). Waypoints only need to lie outside every obstacle: the
 //! controller cuts corners, so a clearance test on them would say little.
 
+use super::data_file::DataFileOrigin;
 use super::validate::Issue;
 use swarmslam_core::Point2;
 use swarmslam_sim::config::{EventConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
 use swarmslam_sim::robot::Drive;
 use swarmslam_sim::worlds::{FIELD_BOUNDS_MARGIN, grow_bounds};
-use swarmslam_sim::{LidarSpec, Obstacle, Route, Simulation, World, build_layout};
+use swarmslam_sim::{Obstacle, Route, Simulation, World, build_layout};
 
-/// Builds the world of `cfg` and checks where the robot starts, goes and is moved to.
-pub(crate) fn check_placement(cfg: &SimConfig) -> Result<(), Issue> {
+/// Builds the world of `cfg` and checks where the robot starts, goes and is moved to;
+/// `data_files` says which waypoints came from `route.file`, for the messages.
+pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) -> Result<(), Issue> {
     let mut layout = build_layout(&cfg.world)?;
-    let drive = Drive::from_config(&cfg.robot, layout.oil.as_ref())?;
+    let drive = Drive::from_config(&cfg.robot, layout.oil.as_ref());
     let route = Route::from_config(&cfg.route, &drive, cfg.timing.dt_controls)?;
-    if let Some(lidar) = &cfg.sensors.lidar {
-        LidarSpec::from_config(lidar, cfg.timing.dt_controls)?;
-    }
     let start = Point2::new(cfg.start.position[0], cfg.start.position[1]);
     let grown = matches!(&cfg.world, WorldConfig::LandmarkField(f) if f.bounds.is_none());
     if grown {
@@ -52,7 +51,11 @@ pub(crate) fn check_placement(cfg: &SimConfig) -> Result<(), Issue> {
     };
 
     place.free_position("start.position", start, clearance)?;
-    route_inside(&place, cfg, &route)?;
+    let from_file = data_files
+        .iter()
+        .find(|d| d.field == "route.file")
+        .map(|d| d.first);
+    route_inside(&place, cfg, &route, from_file)?;
     for (i, e) in cfg.events.iter().enumerate() {
         match e {
             EventConfig::Kidnap { to, .. } => {
@@ -120,27 +123,26 @@ fn name(o: &Obstacle) -> String {
     }
 }
 
-/// Waypoints (or the generated route's extent) inside the bounds and outside every obstacle.
-fn route_inside(place: &Place<'_>, cfg: &SimConfig, route: &Route) -> Result<(), Issue> {
+/// Waypoints (or the generated route's extent) inside the bounds and outside every obstacle;
+/// the waypoints from index `from_file` on were read from `route.file`.
+fn route_inside(
+    place: &Place<'_>,
+    cfg: &SimConfig,
+    route: &Route,
+    from_file: Option<usize>,
+) -> Result<(), Issue> {
     match &cfg.route {
-        RouteConfig::Waypoints { points, .. } => {
+        RouteConfig::Waypoints { .. } => {
             for (i, p) in route.waypoints().iter().enumerate() {
-                let field = if i < points.len() {
-                    format!("route.points[{i}]")
-                } else {
-                    "route.file".to_owned()
-                };
-                let check = place.free_position(&field, *p, 0.0);
-                if i >= points.len() {
+                match from_file.filter(|first| i >= *first) {
                     // Say which waypoint of the file it is.
-                    check.map_err(|e| {
+                    Some(first) => place.free_position("route.file", *p, 0.0).map_err(|e| {
                         Issue::new(
                             e.field,
-                            format!("waypoint {} of the file: {}", i - points.len(), e.message),
+                            format!("waypoint {} of the file: {}", i - first, e.message),
                         )
-                    })?;
-                } else {
-                    check?;
+                    })?,
+                    None => place.free_position(&format!("route.points[{i}]"), *p, 0.0)?,
                 }
             }
         }

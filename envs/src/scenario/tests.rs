@@ -1,6 +1,7 @@
 //! Loader tests: each kind of bad input gives one message with the file, line:column and key path.
 
 use super::{Scenario, ScenarioError};
+use swarmslam_sim::config::{RouteConfig, WorldConfig};
 
 /// A small valid scenario; line numbers below refer to it.
 const BASE: &str = r#"schema_version = 1
@@ -274,4 +275,110 @@ fn names_must_be_usable_as_folder_names() {
         ("other", Some("other"))
     );
     assert_eq!(load(BASE).unwrap().file().name.as_deref(), Some("t"));
+}
+
+#[test]
+fn the_reserved_estimator_id_truth_is_rejected_where_it_is_written() {
+    let m = message(&BASE.replace(
+        "kind = \"dead_reckoning\"",
+        "kind = \"dead_reckoning\"\nid = \"truth\"",
+    ));
+    assert!(
+        m.starts_with("scenarios/t.toml:26:6: estimators[0].id: the id \"truth\" is reserved"),
+        "{m}"
+    );
+}
+
+#[test]
+fn overrides_are_written_into_the_text_and_checked_like_the_file() {
+    use toml_edit::Value;
+    let over = |k: &str, v: Value| vec![(k.to_owned(), v)];
+    let s = Scenario::from_str_with(BASE, "scenarios/t.toml", &over("trials", 5.into())).unwrap();
+    assert_eq!(s.trials(), 5);
+    // A bad value is located in the edited text, like one written in the file.
+    let e = Scenario::from_str_with(BASE, "scenarios/t.toml", &over("trials", 0.into()))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("scenarios/t.toml:2:10: trials: must be between 1 and"),
+        "{e}"
+    );
+    let e = Scenario::from_str_with(BASE, "scenarios/t.toml", &over("robot.kind.x", 1.into()))
+        .unwrap_err();
+    assert!(matches!(e, ScenarioError::Override { .. }), "{e}");
+    assert_eq!(e.field(), Some("robot.kind.x"));
+    assert!(
+        e.to_string()
+            .starts_with("scenarios/t.toml: override `robot.kind.x`: "),
+        "{e}"
+    );
+}
+
+#[test]
+fn data_files_are_read_once_at_load_into_the_inline_lists() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("points.toml"),
+        "landmarks = [[3.0, 4.0]]\nwaypoints = [[10.0, 2.5], [12.0, 3.0]]\n",
+    )
+    .unwrap();
+    let text = BASE
+        .replace(
+            "kind = \"pipeline_district\"",
+            "kind = \"landmark_field\"\nlandmarks = [[1.0, 1.0]]\nlandmarks_file = \"points.toml\"",
+        )
+        .replace(
+            "points = [[2.5, 2.5], [17.5, 2.5]]",
+            "points = [[2.5, 2.5]]\nfile = \"points.toml\"",
+        );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, &text).unwrap();
+    let s = Scenario::load(&path).unwrap();
+    let file = s.file();
+    let WorldConfig::LandmarkField(f) = &file.world else {
+        panic!("{:?}", file.world)
+    };
+    assert_eq!(f.landmarks, [[1.0, 1.0], [3.0, 4.0]]);
+    assert_eq!(f.landmarks_file, None);
+    let RouteConfig::Waypoints { points, file, .. } = &file.route else {
+        panic!("{:?}", file.route)
+    };
+    assert_eq!(points, &[[2.5, 2.5], [10.0, 2.5], [12.0, 3.0]]);
+    assert_eq!(file, &None);
+    let fields: Vec<_> = s
+        .data_files()
+        .iter()
+        .map(|d| (d.field, d.first, d.count))
+        .collect();
+    assert_eq!(
+        fields,
+        [("world.landmarks_file", 1, 1), ("route.file", 1, 2)]
+    );
+    assert!(s.data_files()[0].path.is_absolute());
+    // Without the data file, the loaded scenario still validates and builds: it is self-contained.
+    std::fs::remove_file(dir.path().join("points.toml")).unwrap();
+    let again = Scenario::from_file(s.file().clone(), s.path()).unwrap();
+    assert_eq!(again.sim_config(), s.sim_config());
+    swarmslam_sim::Simulation::new(&s.sim_config(), 0).unwrap();
+}
+
+#[test]
+fn a_waypoint_of_the_data_file_outside_the_world_names_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("w.toml"),
+        "waypoints = [[10.0, 2.5], [30.0, 2.5]]\n",
+    )
+    .unwrap();
+    let text = BASE.replace(
+        "points = [[2.5, 2.5], [17.5, 2.5]]",
+        "points = [[2.5, 2.5]]\nfile = \"w.toml\"",
+    );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, &text).unwrap();
+    let m = Scenario::load(&path).unwrap_err().to_string();
+    assert!(
+        m.contains(":19:1: route.file: waypoint 1 of the file: (30, 2.5) is outside the world"),
+        "{m}"
+    );
 }

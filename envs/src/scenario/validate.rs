@@ -1,21 +1,23 @@
-//! Value checks of a whole scenario, after parsing: the physical sections (delegated to
-//! [`swarmslam_sim::validate::validate`]), the data files, the scenario's own keys, the estimator
-//! entries, and the checks that need the world's geometry ([`super::placement`]).
+//! Value checks of a whole scenario, after parsing and reading its data files: the physical
+//! sections (delegated to [`swarmslam_sim::config::SimConfig::validate`]), the scenario's own
+//! keys, the estimator entries, and the checks that need the world's geometry
+//! ([`super::placement`]).
 //!
 //! Validation stops at the first problem, in file order, so that the one message a user sees is
 //! the first thing to fix.
 
 use super::ScenarioFile;
-use super::data_file::{PointList, read_points};
+use super::data_file::DataFileOrigin;
 use super::load::sim_config;
 use super::placement::check_placement;
 use std::collections::BTreeSet;
 use swarmslam_estimators::EstimatorError;
 use swarmslam_sim::SimError;
-use swarmslam_sim::config::{RouteConfig, WorldConfig};
 
 /// Largest number of Monte Carlo trials.
 pub const MAX_TRIALS: u32 = 100_000;
+/// Estimator ids that would overwrite another output file of a run (`truth.tum`).
+pub const RESERVED_IDS: [&str; 1] = ["truth"];
 /// Largest number of `[[estimators]]` entries.
 pub const MAX_ESTIMATORS: usize = 1_000;
 /// Largest number of particles of any estimator entry.
@@ -41,23 +43,35 @@ impl Issue {
 
 impl From<SimError> for Issue {
     fn from(e: SimError) -> Self {
-        match e {
-            SimError::Invalid { field, message } => Issue::new(field, message),
-            SimError::DataFile {
-                field,
-                path,
-                message,
-            } => Issue::new(field, format!("cannot read data file {path}: {message}")),
-        }
+        let SimError::Invalid { field, message } = e;
+        Issue::new(field, message)
     }
 }
 
-/// Checks `file` (with resolved paths) whose name is `name`; the first problem found.
-pub(crate) fn validate(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
+/// The one range check of a trial count, for the scenario's `trials` and for every caller's
+/// trial-count option: the message, without the key.
+///
+/// # Errors
+/// `must be between 1 and MAX_TRIALS, got n`.
+pub fn check_trials(n: u32) -> Result<(), String> {
+    if (1..=MAX_TRIALS).contains(&n) {
+        Ok(())
+    } else {
+        Err(format!("must be between 1 and {MAX_TRIALS}, got {n}"))
+    }
+}
+
+/// Checks `file` (its data files already read into `data_files`) whose name is `name`; the first
+/// problem found.
+pub(crate) fn validate(
+    file: &ScenarioFile,
+    name: &str,
+    data_files: &[DataFileOrigin],
+) -> Result<(), Issue> {
     scenario_keys(file, name)?;
-    swarmslam_sim::validate::validate(&sim_config(file))?;
-    data_files(file)?;
-    check_placement(&sim_config(file))?;
+    let sim = sim_config(file);
+    sim.validate()?;
+    check_placement(&sim, data_files)?;
     estimators(file)?;
     evaluation(file)
 }
@@ -82,26 +96,7 @@ fn scenario_keys(file: &ScenarioFile, name: &str) -> Result<(), Issue> {
             ),
         ));
     }
-    if !(1..=MAX_TRIALS).contains(&file.trials) {
-        return Err(Issue::new(
-            "trials",
-            format!("must be between 1 and {MAX_TRIALS}, got {}", file.trials),
-        ));
-    }
-    Ok(())
-}
-
-/// The data files exist, parse, and hold finite points.
-fn data_files(file: &ScenarioFile) -> Result<(), Issue> {
-    if let WorldConfig::LandmarkField(f) = &file.world
-        && let Some(p) = &f.landmarks_file
-    {
-        read_points(p, PointList::Landmarks, "world.landmarks_file")?;
-    }
-    if let RouteConfig::Waypoints { file: Some(p), .. } = &file.route {
-        read_points(p, PointList::Waypoints, "route.file")?;
-    }
-    Ok(())
+    check_trials(file.trials).map_err(|m| Issue::new("trials", m))
 }
 
 fn estimators(file: &ScenarioFile) -> Result<(), Issue> {
@@ -131,6 +126,15 @@ fn estimators(file: &ScenarioFile) -> Result<(), Issue> {
             return Err(Issue::new(
                 format!("estimators[{i}].id"),
                 format!("{id:?} is not usable in file names: use letters, digits, `_`, `-`, `.`"),
+            ));
+        }
+        if RESERVED_IDS.contains(&id) {
+            return Err(Issue::new(
+                id_field,
+                format!(
+                    "the id {id:?} is reserved (a run writes the ground truth to {id}.tum); give \
+                     this estimator another `id`"
+                ),
             ));
         }
         if !seen.insert(id) {

@@ -47,7 +47,8 @@ class ScenarioError(SwarmslamError, ValueError):
 
 
 class ScenarioNotFoundError(FileNotFoundError, ScenarioError):
-    """The scenario file (or a data file it names) does not exist.
+    """The scenario file does not exist (a missing data file it names is a :class:`ScenarioError`
+    naming the scenario key).
 
     A :class:`FileNotFoundError`, so ``errno`` and ``filename`` are set as for ``open()``.
     """

@@ -2,10 +2,16 @@
 //!
 //! Every struct is strict (`deny_unknown_fields`) and every field has a documented default, so a
 //! scenario file only names what differs. The scenario file format is documented key by key in
-//! `scenarios/README.md`; keep the two in step. Validation of values (positive times, σ ≥ 0, …)
-//! lives in [`crate::validate`], after parsing.
+//! `scenarios/README.md`; keep the two in step.
+//!
+//! Each type checks its own values (positive times, σ ≥ 0, …) with a `validate(&self, path)`
+//! method beside it, naming the scenario key path of the offending value;
+//! [`SimConfig::validate`] runs them all. The constructors (`Simulation::new` and the builders it
+//! calls) trust validated input.
 
+mod check;
 mod events;
+mod limits;
 mod robot;
 mod route;
 mod sensors;
@@ -13,13 +19,17 @@ mod timing;
 mod world;
 
 pub use events::EventConfig;
+pub use limits::{
+    MAX_BEAM_SAMPLES, MAX_BEAMS, MAX_CONTROL_STEPS, MAX_FALSE_RATE, MAX_LIST, MAX_LOOPS,
+    MAX_SENSOR_OFFSET, MAX_SPHERE_DIAMETER, MAX_SUBSTEPS, MULTIPLE_TOLERANCE,
+};
 pub use robot::{
-    BicycleConfig, DiffDriveConfig, DiffDrivePreset, QuadrupedConfig, RobotConfig, SphereConfig,
-    StartConfig, TruthMode,
+    BicycleConfig, DIFF_DRIVE_DEFAULT_SPEED, DiffDriveConfig, DiffDriveParams, DiffDrivePreset,
+    QuadrupedConfig, RobotConfig, SphereConfig, StartConfig, TruthMode,
 };
 pub use route::{ControllerConfig, RouteConfig, ScriptSegment};
 pub use sensors::{
-    LandmarkSensorConfig, LidarConfig, LidarPreset, MethaneConfig, OdometryConfig,
+    LandmarkSensorConfig, LidarConfig, LidarParams, LidarPreset, MethaneConfig, OdometryConfig,
     SensorOffsetConfig, SensorsConfig,
 };
 pub use timing::TimingConfig;
@@ -28,6 +38,8 @@ pub use world::{
     OilConfig, TankConfig, WeatherCondition, WorldConfig,
 };
 
+use crate::SimError;
+use check::Table;
 use serde::{Deserialize, Serialize};
 
 /// Everything the simulator needs to build and run one trial.
@@ -54,6 +66,32 @@ pub struct SimConfig {
     /// Scripted events such as a kidnap.
     pub events: Vec<EventConfig>,
 }
+
+impl SimConfig {
+    /// Checks every value; returns the first problem found, in file order (timing, start, world,
+    /// robot, route, sensors, events). Checks that need the built world (waypoints inside its
+    /// bounds, the start in free space) are the scenario loader's, in `swarmslam_envs`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] whose `field` is the scenario key path of the offending value, e.g.
+    /// `sensors.lidar.sigma0`.
+    pub fn validate(&self) -> Result<(), SimError> {
+        self.timing.validate("timing", self.truth)?;
+        self.start.validate("start")?;
+        self.world.validate("world")?;
+        self.robot.validate("robot")?;
+        self.route.validate("route")?;
+        self.sensors.validate("sensors", &self.timing)?;
+        Table("").list_len("events", self.events.len())?;
+        for (i, e) in self.events.iter().enumerate() {
+            e.validate(&format!("events[{i}]"), &self.timing)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod validate_tests;
 
 #[cfg(test)]
 mod tests {

@@ -1,3 +1,6 @@
+use super::check::Table;
+use super::limits::MAX_SPHERE_DIAMETER;
+use crate::SimError;
 use serde::{Deserialize, Serialize};
 
 /// Where the ground truth comes from (ALGORITHMS.md §0.3).
@@ -176,5 +179,159 @@ impl Default for QuadrupedConfig {
 impl Default for RobotConfig {
     fn default() -> Self {
         RobotConfig::Quadruped(QuadrupedConfig::default())
+    }
+}
+
+impl StartConfig {
+    /// Checks the start pose at key path `path` (`start`): finite.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.point("position", self.position)?;
+        at.finite("heading_deg", self.heading_deg)
+    }
+}
+
+impl RobotConfig {
+    /// Checks the robot's parameters at key path `path` (`robot`): positive sizes, masses, rates
+    /// and friction, non-negative speeds and noise (see each kind's `validate`).
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        match self {
+            RobotConfig::Bicycle(b) => b.validate(path),
+            RobotConfig::DiffDrive(d) => d.validate(path),
+            RobotConfig::Sphere(s) => s.validate(path),
+            RobotConfig::Quadruped(q) => q.validate(path),
+        }
+    }
+}
+
+impl BicycleConfig {
+    /// Checks a bicycle at key path `path`: positive sizes, mass, friction and steering limits,
+    /// the steering limit below 90°, a non-negative speed.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.positive("wheelbase", self.wheelbase)?;
+        at.non_negative("speed", self.speed)?;
+        at.positive("max_steer_deg", self.max_steer_deg)?;
+        at.below("max_steer_deg", self.max_steer_deg, 90.0)?;
+        at.positive("max_steer_rate_deg", self.max_steer_rate_deg)?;
+        at.positive("mass", self.mass)?;
+        at.positive("width", self.width)?;
+        at.positive("friction", self.friction)
+    }
+}
+
+/// The nominal speed of a `diff_drive` without `speed`, m/s.
+pub const DIFF_DRIVE_DEFAULT_SPEED: f64 = 0.3;
+
+/// A `diff_drive`'s parameters with the preset's values filled in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiffDriveParams {
+    /// Nominal speed, m/s.
+    pub speed: f64,
+    /// Track width b, metres.
+    pub track_width: f64,
+    /// Body radius, metres.
+    pub radius: f64,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Maximum wheel speed, m/s.
+    pub max_wheel_speed: f64,
+    /// Friction coefficient μ.
+    pub friction: f64,
+}
+
+impl DiffDriveConfig {
+    /// The parameters, each field that is not set taken from `preset`.
+    pub fn resolved(&self) -> DiffDriveParams {
+        let (track, radius, mass, vmax, mu) = match self.preset {
+            DiffDrivePreset::Pioneer3dx => (0.33, 0.25, 9.0, 1.2, 0.8),
+            DiffDrivePreset::Roomba => (0.235, 0.17, 3.6, 0.5, 0.6),
+        };
+        DiffDriveParams {
+            speed: self.speed.unwrap_or(DIFF_DRIVE_DEFAULT_SPEED),
+            track_width: self.track_width.unwrap_or(track),
+            radius: self.radius.unwrap_or(radius),
+            mass: self.mass.unwrap_or(mass),
+            max_wheel_speed: self.max_wheel_speed.unwrap_or(vmax),
+            friction: self.friction.unwrap_or(mu),
+        }
+    }
+
+    /// Checks a differential drive at key path `path`, with the preset's values filled in:
+    /// positive sizes, mass, wheel speed and friction, a speed in `[0, max_wheel_speed]`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        let p = self.resolved();
+        at.non_negative("speed", p.speed)?;
+        at.positive("track_width", p.track_width)?;
+        at.positive("radius", p.radius)?;
+        at.positive("mass", p.mass)?;
+        at.positive("max_wheel_speed", p.max_wheel_speed)?;
+        at.positive("friction", p.friction)?;
+        if p.speed > p.max_wheel_speed {
+            return Err(at.invalid(
+                "speed",
+                format!(
+                    "{} m/s exceeds the maximum wheel speed {} m/s",
+                    p.speed, p.max_wheel_speed
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl SphereConfig {
+    /// Checks a sphere at key path `path`: positive sizes, mass, time constants and drive force,
+    /// a diameter at most [`MAX_SPHERE_DIAMETER`], a non-negative speed.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.positive("diameter", self.diameter)?;
+        if self.diameter > MAX_SPHERE_DIAMETER {
+            return Err(at.invalid(
+                "diameter",
+                format!("must be ≤ {MAX_SPHERE_DIAMETER} m, got {}", self.diameter),
+            ));
+        }
+        at.positive("mass", self.mass)?;
+        at.non_negative("speed", self.speed)?;
+        at.positive("tau_v", self.tau_v)?;
+        at.positive("tau_w", self.tau_w)?;
+        at.positive("max_drive_force", self.max_drive_force)
+    }
+}
+
+impl QuadrupedConfig {
+    /// Checks a quadruped at key path `path`: positive mass, body, friction and gait rate,
+    /// non-negative speed and gait effects.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.non_negative("speed", self.speed)?;
+        at.positive("mass", self.mass)?;
+        at.positive("body[0]", self.body[0])?;
+        at.positive("body[1]", self.body[1])?;
+        at.positive("friction", self.friction)?;
+        at.positive("gait_hz", self.gait_hz)?;
+        at.non_negative("sway", self.sway)?;
+        at.non_negative("yaw_wobble_deg", self.yaw_wobble_deg)?;
+        at.non_negative("stride_noise", self.stride_noise)
     }
 }

@@ -1,3 +1,6 @@
+use super::check::Table;
+use super::limits::MAX_LIST;
+use crate::SimError;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -10,7 +13,9 @@ pub enum RouteConfig {
         /// Waypoints `[[x, y], …]`, metres.
         #[serde(default)]
         points: Vec<[f64; 2]>,
-        /// A TOML data file whose `waypoints = [[x, y], …]` are appended, relative to the scenario file.
+        /// A TOML data file whose `waypoints = [[x, y], …]` are appended, relative to the scenario
+        /// file. The scenario loader reads it and appends its waypoints to `points`; the simulator
+        /// reads no file, so it must be `None` by the time a simulation is built.
         #[serde(default)]
         file: Option<PathBuf>,
         /// Switch to the next waypoint within this distance, metres (default 1.0).
@@ -108,6 +113,114 @@ impl Default for ControllerConfig {
             k_w: 2.0,
             w_max: 1.0,
         }
+    }
+}
+
+impl RouteConfig {
+    /// Checks the route at key path `path` (`route`): finite points, positive distances and
+    /// gains, loop counts in `1..=MAX_LOOPS`, at most [`MAX_LIST`] waypoints, rows or segments,
+    /// and no unread `file`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        match self {
+            RouteConfig::Waypoints {
+                points,
+                file,
+                at_waypoint,
+                loops,
+                controller,
+            } => {
+                at.points("points", points)?;
+                if file.is_some() {
+                    return Err(at.invalid("file", UNREAD_FILE));
+                }
+                if points.is_empty() {
+                    return Err(at.invalid(
+                        "points",
+                        "a waypoint route needs at least one waypoint in `points` or `file`",
+                    ));
+                }
+                at.positive("at_waypoint", *at_waypoint)?;
+                at.loops("loops", *loops)?;
+                controller.validate(&at.key("controller"))
+            }
+            RouteConfig::Circle {
+                center,
+                radius,
+                loops,
+                ..
+            } => {
+                at.point("center", *center)?;
+                at.positive("radius", *radius)?;
+                at.loops("loops", *loops)
+            }
+            RouteConfig::Loop {
+                min,
+                max,
+                loops,
+                at_waypoint,
+                controller,
+            } => {
+                at.rectangle("min", "max", *min, *max)?;
+                at.loops("loops", *loops)?;
+                at.positive("at_waypoint", *at_waypoint)?;
+                controller.validate(&at.key("controller"))
+            }
+            RouteConfig::Lawnmower {
+                min,
+                max,
+                spacing,
+                at_waypoint,
+                controller,
+            } => {
+                at.rectangle("min", "max", *min, *max)?;
+                at.positive("spacing", *spacing)?;
+                let rows = (max[1] - min[1]) / spacing;
+                if rows > MAX_LIST as f64 {
+                    return Err(at.invalid(
+                        "spacing",
+                        format!("{rows:.0} rows exceed the limit of {MAX_LIST}"),
+                    ));
+                }
+                at.positive("at_waypoint", *at_waypoint)?;
+                controller.validate(&at.key("controller"))
+            }
+            RouteConfig::Script { segments } => {
+                if segments.is_empty() {
+                    return Err(at.invalid("segments", "a script needs at least one segment"));
+                }
+                at.list_len("segments", segments.len())?;
+                for (i, s) in segments.iter().enumerate() {
+                    let seg = at.key(&format!("segments[{i}]"));
+                    let seg = Table(&seg);
+                    seg.positive("duration", s.duration)?;
+                    seg.finite("v", s.v)?;
+                    seg.finite("w", s.w)?;
+                }
+                Ok(())
+            }
+            RouteConfig::External => Ok(()),
+        }
+    }
+}
+
+/// Why a data-file key is rejected by the simulator.
+pub(crate) const UNREAD_FILE: &str = "data files are read by the scenario loader \
+     (swarmslam_envs::scenario), which appends their points to the inline list; the simulator \
+     reads no file";
+
+impl ControllerConfig {
+    /// Checks the gains at key path `path` (`route.controller`): positive.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.positive("k_w", self.k_w)?;
+        at.positive("w_max", self.w_max)
     }
 }
 

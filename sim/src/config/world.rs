@@ -1,3 +1,6 @@
+use super::check::Table;
+use super::route::UNREAD_FILE;
+use crate::SimError;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -161,8 +164,10 @@ impl Default for LeakConfig {
 pub struct FieldConfig {
     /// Point landmarks `[[x, y], …]`, metres.
     pub landmarks: Vec<[f64; 2]>,
-    /// A TOML data file whose `landmarks = [[x, y], …]` are appended (e.g. `data/bailey_example_webmap.toml`),
-    /// relative to the scenario file.
+    /// A TOML data file whose `landmarks = [[x, y], …]` are appended (e.g.
+    /// `data/bailey_example_webmap.toml`), relative to the scenario file. The scenario loader
+    /// reads it and appends its landmarks to `landmarks`; the simulator reads no file, so it must
+    /// be `None` by the time a world is built.
     pub landmarks_file: Option<PathBuf>,
     /// Obstacles and objects (walls, boxes, posts).
     pub objects: Vec<ObstacleConfig>,
@@ -247,6 +252,167 @@ impl Default for BuildingLoopConfig {
         Self {
             layout_seed: 3,
             condition: WeatherCondition::Sunny,
+        }
+    }
+}
+
+impl WorldConfig {
+    /// Checks the world's parameters at key path `path` (`world`): see each kind's `validate`.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        match self {
+            WorldConfig::TransformerTank(t) => t.validate(path),
+            WorldConfig::PipelineDistrict(d) => d.validate(path),
+            WorldConfig::LandmarkField(f) => f.validate(path),
+            WorldConfig::BuildingLoop(_) => Ok(()),
+        }
+    }
+}
+
+impl TankConfig {
+    /// Checks a tank at key path `path` (`world`): positive sizes, finite landmarks, its oil.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.positive("length", self.length)?;
+        at.positive("width", self.width)?;
+        at.positive("winding_radius", self.winding_radius)?;
+        if let Some(l) = &self.landmarks {
+            at.points("landmarks", l)?;
+        }
+        self.oil.validate(&at.key("oil"))
+    }
+}
+
+impl OilConfig {
+    /// Checks the oil at key path `path` (`world.oil`): positive density and correlation time,
+    /// non-negative viscosity, drag and current.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.positive("density", self.density)?;
+        at.non_negative("viscosity", self.viscosity)?;
+        at.non_negative("drag_coefficient", self.drag_coefficient)?;
+        at.non_negative("current_sigma", self.current_sigma)?;
+        at.positive("current_tau", self.current_tau)
+    }
+}
+
+impl DistrictConfig {
+    /// Checks a district at key path `path` (`world`): finite landmarks, key-landmark indices
+    /// inside the landmark list (the given one, else the built-in one), its leak.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        if let Some(l) = &self.landmarks {
+            at.points("landmarks", l)?;
+        }
+        if let Some(keys) = &self.key_landmarks {
+            let (n, list) = match &self.landmarks {
+                Some(l) => (l.len(), at.key("landmarks")),
+                None => (
+                    crate::worlds::district_builtin_landmark_count(),
+                    "the built-in landmarks".to_owned(),
+                ),
+            };
+            if let Some((i, k)) = keys.iter().enumerate().find(|(_, k)| **k >= n) {
+                return Err(at.invalid(
+                    &format!("key_landmarks[{i}]"),
+                    format!("index {k} is past the end of {list} ({n} entries)"),
+                ));
+            }
+            at.list_len("key_landmarks", keys.len())?;
+        }
+        self.leak.validate(&at.key("leak"))
+    }
+}
+
+impl LeakConfig {
+    /// Checks the leak at key path `path` (`world.leak`), enabled or not: a finite source and
+    /// wind direction, positive wind speed and diffusion, non-negative emission and background.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        if let Some(s) = self.source {
+            at.point("source", s)?;
+        }
+        at.non_negative("emission_rate", self.emission_rate)?;
+        at.positive("wind_speed", self.wind_speed)?;
+        at.finite("wind_direction_deg", self.wind_direction_deg)?;
+        at.positive("diffusion_a", self.diffusion_a)?;
+        at.positive("diffusion_b", self.diffusion_b)?;
+        at.non_negative("background", self.background)
+    }
+}
+
+impl FieldConfig {
+    /// Checks a landmark field at key path `path` (`world`): finite landmarks, no unread
+    /// `landmarks_file`, at most `MAX_LIST` objects, each valid, non-empty bounds.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        at.points("landmarks", &self.landmarks)?;
+        if self.landmarks_file.is_some() {
+            return Err(at.invalid("landmarks_file", UNREAD_FILE));
+        }
+        at.list_len("objects", self.objects.len())?;
+        for (i, o) in self.objects.iter().enumerate() {
+            o.validate(&at.key(&format!("objects[{i}]")))?;
+        }
+        if let Some([min, max]) = self.bounds {
+            at.rectangle("bounds[0]", "bounds[1]", min, max)?;
+        }
+        Ok(())
+    }
+}
+
+impl ObstacleConfig {
+    /// Checks the object at key path `path` (`world.objects[i]`): finite points, positive sizes,
+    /// a segment's two distinct ends, a room's non-empty rectangle.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming the offending key.
+    pub fn validate(&self, path: &str) -> Result<(), SimError> {
+        let at = Table(path);
+        match self {
+            ObstacleConfig::Circle { center, radius, .. } => {
+                at.point("center", *center)?;
+                at.positive("radius", *radius)
+            }
+            ObstacleConfig::Box {
+                center,
+                size,
+                yaw_deg,
+                ..
+            } => {
+                at.point("center", *center)?;
+                at.positive("size[0]", size[0])?;
+                at.positive("size[1]", size[1])?;
+                at.finite("yaw_deg", *yaw_deg)
+            }
+            ObstacleConfig::Segment { a, b } => {
+                at.point("a", *a)?;
+                at.point("b", *b)?;
+                // Also rejects ends so close that the length underflows to 0.
+                let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                if a == b || (dx * dx + dy * dy).sqrt() <= 0.0 {
+                    return Err(at.invalid("b", "a wall segment needs two distinct ends"));
+                }
+                Ok(())
+            }
+            ObstacleConfig::Room { min, max } => at.rectangle("min", "max", *min, *max),
         }
     }
 }

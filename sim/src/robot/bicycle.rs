@@ -25,10 +25,8 @@
 //!
 //! **Kinematic truth** is exactly [`MotionModel::Bicycle`]'s `predict` with the true controls.
 
-use super::checks::{non_negative, positive};
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
-use crate::SimError;
 use crate::config::BicycleConfig;
 use crate::convert::f32_of;
 use rapier2d::prelude::ColliderBuilder;
@@ -63,25 +61,18 @@ pub struct Bicycle {
 }
 
 impl Bicycle {
-    /// Checks `robot.*` of a bicycle.
-    pub fn from_config(c: &BicycleConfig) -> Result<Self, SimError> {
-        let max_steer_deg = positive("robot.max_steer_deg", c.max_steer_deg)?;
-        if max_steer_deg >= 90.0 {
-            return Err(SimError::invalid(
-                "robot.max_steer_deg",
-                format!("must be below 90, got {max_steer_deg}"),
-            ));
+    /// The bicycle of a validated `robot` ([`BicycleConfig::validate`]).
+    pub fn from_config(c: &BicycleConfig) -> Self {
+        debug_assert_eq!(c.validate("robot"), Ok(()), "unvalidated robot");
+        Self {
+            wheelbase: c.wheelbase,
+            speed: c.speed,
+            max_steer: c.max_steer_deg.to_radians(),
+            max_steer_rate: c.max_steer_rate_deg.to_radians(),
+            mass: c.mass,
+            width: c.width,
+            friction: c.friction,
         }
-        Ok(Self {
-            wheelbase: positive("robot.wheelbase", c.wheelbase)?,
-            speed: non_negative("robot.speed", c.speed)?,
-            max_steer: max_steer_deg.to_radians(),
-            max_steer_rate: positive("robot.max_steer_rate_deg", c.max_steer_rate_deg)?
-                .to_radians(),
-            mass: positive("robot.mass", c.mass)?,
-            width: positive("robot.width", c.width)?,
-            friction: positive("robot.friction", c.friction)?,
-        })
     }
 
     /// `(V_max, G_max)`: speed m/s, steering angle rad.

@@ -31,19 +31,15 @@
 //! **Kinematic truth** is the §1.3.2 midpoint unicycle with the limited command; the encoders then
 //! report that command.
 
-use super::checks::{non_negative, positive};
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
-use crate::SimError;
-use crate::config::{DiffDriveConfig, DiffDrivePreset};
+use crate::config::DiffDriveConfig;
 use crate::convert::f32_of;
 use rapier2d::prelude::ColliderBuilder;
 use swarmslam_core::{Control, MotionModel, Point2, Pose2};
 
 /// Nominal wheel slip time constant τ_t, seconds.
 const TAU_WHEEL: f64 = 0.05;
-/// Default nominal speed, m/s.
-const DEFAULT_SPEED: f64 = 0.3;
 
 /// Validated parameters and wheel state of a differential-drive robot.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,31 +65,21 @@ pub struct DiffDrive {
 }
 
 impl DiffDrive {
-    /// Resolves the preset and checks `robot.*`.
-    pub fn from_config(c: &DiffDriveConfig) -> Result<Self, SimError> {
-        let (track, radius, mass, vmax, mu) = match c.preset {
-            DiffDrivePreset::Pioneer3dx => (0.33, 0.25, 9.0, 1.2, 0.8),
-            DiffDrivePreset::Roomba => (0.235, 0.17, 3.6, 0.5, 0.6),
-        };
-        let max_wheel_speed = positive("robot.max_wheel_speed", c.max_wheel_speed.unwrap_or(vmax))?;
-        let speed = non_negative("robot.speed", c.speed.unwrap_or(DEFAULT_SPEED))?;
-        if speed > max_wheel_speed {
-            return Err(SimError::invalid(
-                "robot.speed",
-                format!("{speed} m/s exceeds the maximum wheel speed {max_wheel_speed} m/s"),
-            ));
-        }
-        Ok(Self {
-            speed,
-            track_width: positive("robot.track_width", c.track_width.unwrap_or(track))?,
-            radius: positive("robot.radius", c.radius.unwrap_or(radius))?,
-            mass: positive("robot.mass", c.mass.unwrap_or(mass))?,
-            max_wheel_speed,
-            friction: positive("robot.friction", c.friction.unwrap_or(mu))?,
+    /// Resolves the preset of a validated `robot` ([`DiffDriveConfig::validate`]).
+    pub fn from_config(c: &DiffDriveConfig) -> Self {
+        debug_assert_eq!(c.validate("robot"), Ok(()), "unvalidated robot");
+        let p = c.resolved();
+        Self {
+            speed: p.speed,
+            track_width: p.track_width,
+            radius: p.radius,
+            mass: p.mass,
+            max_wheel_speed: p.max_wheel_speed,
+            friction: p.friction,
             wheels: [0.0; 2],
             wheel_sum: [0.0; 2],
             wheel_samples: 0,
-        })
+        }
     }
 
     /// `(v_max, ω_max)` = `(max wheel speed, 2·max wheel speed / b)`.

@@ -7,7 +7,6 @@
 //! without gravity): see `ground.rs`.
 
 mod bicycle;
-pub(crate) mod checks;
 mod diff_drive;
 mod ground;
 mod quadruped;

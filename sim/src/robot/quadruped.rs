@@ -33,10 +33,8 @@
 //! contact law that keeps the base from pushing through obstacles; on free ground it only shapes
 //! the first steps of an acceleration (≤ `μ g` = 4.9 m/s² with the defaults).
 
-use super::checks::{non_negative, positive};
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
-use crate::SimError;
 use crate::config::QuadrupedConfig;
 use crate::convert::f32_of;
 use rand::Rng;
@@ -113,26 +111,24 @@ pub struct Quadruped {
 }
 
 impl Quadruped {
-    /// Checks `robot.*` of a quadruped.
-    pub fn from_config(c: &QuadrupedConfig) -> Result<Self, SimError> {
-        Ok(Self {
-            speed: non_negative("robot.speed", c.speed)?,
-            mass: positive("robot.mass", c.mass)?,
-            body: [
-                positive("robot.body[0]", c.body[0])?,
-                positive("robot.body[1]", c.body[1])?,
-            ],
-            friction: positive("robot.friction", c.friction)?,
-            gait_hz: positive("robot.gait_hz", c.gait_hz)?,
-            sway: non_negative("robot.sway", c.sway)?,
-            yaw_wobble: non_negative("robot.yaw_wobble_deg", c.yaw_wobble_deg)?.to_radians(),
-            stride_noise: non_negative("robot.stride_noise", c.stride_noise)?,
+    /// The quadruped of a validated `robot` ([`QuadrupedConfig::validate`]).
+    pub fn from_config(c: &QuadrupedConfig) -> Self {
+        debug_assert_eq!(c.validate("robot"), Ok(()), "unvalidated robot");
+        Self {
+            speed: c.speed,
+            mass: c.mass,
+            body: c.body,
+            friction: c.friction,
+            gait_hz: c.gait_hz,
+            sway: c.sway,
+            yaw_wobble: c.yaw_wobble_deg.to_radians(),
+            stride_noise: c.stride_noise,
             slip: TrotSlip::default(),
             enabled: c.enabled,
             phase: None,
             stride_error: (Point2::zeros(), 0.0),
             slip_steps: 0,
-        })
+        }
     }
 
     /// `(v_max, ω_max)` = `(nominal speed, 2 rad/s)`.

@@ -2,9 +2,9 @@
 
 use super::rigid::RigidRobot;
 use super::{Bicycle, DiffDrive, Quadruped, Sphere};
+use crate::World;
 use crate::config::{RobotConfig, TruthMode};
 use crate::world::Oil;
-use crate::{SimError, World};
 use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
 use swarmslam_core::{Control, MotionModel, Pose2, SimRng};
 
@@ -22,17 +22,15 @@ pub enum Drive {
 }
 
 impl Drive {
-    /// Validates `robot.*`; the sphere also takes the world's oil (`layout.oil`).
-    ///
-    /// # Errors
-    /// [`SimError::Invalid`] naming the offending `robot.*` (or `world.oil.*`) key.
-    pub fn from_config(cfg: &RobotConfig, oil: Option<&Oil>) -> Result<Self, SimError> {
-        Ok(match cfg {
-            RobotConfig::Bicycle(c) => Drive::Bicycle(Bicycle::from_config(c)?),
-            RobotConfig::DiffDrive(c) => Drive::DiffDrive(DiffDrive::from_config(c)?),
-            RobotConfig::Sphere(c) => Drive::Sphere(Sphere::from_config(c, oil)?),
-            RobotConfig::Quadruped(c) => Drive::Quadruped(Quadruped::from_config(c)?),
-        })
+    /// The drive of a validated `robot` ([`RobotConfig::validate`]); the sphere also takes the
+    /// world's oil (`layout.oil`).
+    pub fn from_config(cfg: &RobotConfig, oil: Option<&Oil>) -> Self {
+        match cfg {
+            RobotConfig::Bicycle(c) => Drive::Bicycle(Bicycle::from_config(c)),
+            RobotConfig::DiffDrive(c) => Drive::DiffDrive(DiffDrive::from_config(c)),
+            RobotConfig::Sphere(c) => Drive::Sphere(Sphere::from_config(c, oil)),
+            RobotConfig::Quadruped(c) => Drive::Quadruped(Quadruped::from_config(c)),
+        }
     }
 
     /// Nominal speed, m/s: what a route drives at.

@@ -32,13 +32,10 @@
 //!
 //! **Odometry** reports the commanded set-points (Bailey's "controls, not odometry").
 
-use super::checks::{non_negative, positive};
 use super::ground::unit;
 use super::rigid::RigidState;
-use crate::SimError;
 use crate::config::SphereConfig;
 use crate::convert::f32_of;
-use crate::validate::MAX_SPHERE_DIAMETER;
 use crate::world::Oil;
 use rand::Rng;
 use rand_distr::StandardNormal;
@@ -78,42 +75,36 @@ pub struct Sphere {
 }
 
 impl Sphere {
-    /// Checks `robot.*` (D ≤ 0.2 m) and combines it with the world's oil.
-    pub fn from_config(c: &SphereConfig, oil: Option<&Oil>) -> Result<Self, SimError> {
-        let diameter = positive("robot.diameter", c.diameter)?;
-        if diameter > MAX_SPHERE_DIAMETER {
-            return Err(SimError::invalid(
-                "robot.diameter",
-                format!("the sphere's diameter is at most {MAX_SPHERE_DIAMETER} m, got {diameter}"),
-            ));
-        }
-        let mass = positive("robot.mass", c.mass)?;
+    /// The sphere of a validated `robot` ([`SphereConfig::validate`]) in the world's oil (of a
+    /// validated `world.oil`), if any.
+    pub fn from_config(c: &SphereConfig, oil: Option<&Oil>) -> Self {
+        debug_assert_eq!(c.validate("robot"), Ok(()), "unvalidated robot");
         let (density, cd, sigma_c, tau_c) = match oil {
             Some(o) => (
-                non_negative("world.oil.density", o.density)?,
-                non_negative("world.oil.drag_coefficient", o.drag_coefficient)?,
-                non_negative("world.oil.current_sigma", o.current_sigma)?,
-                positive("world.oil.current_tau", o.current_tau)?,
+                o.density,
+                o.drag_coefficient,
+                o.current_sigma,
+                o.current_tau,
             ),
             None => (0.0, 0.0, 0.0, 1.0),
         };
-        let r = 0.5 * diameter;
+        let r = 0.5 * c.diameter;
         let volume = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
         let area = std::f64::consts::PI * r * r;
-        Ok(Self {
-            diameter,
-            mass,
-            speed: non_negative("robot.speed", c.speed)?,
-            tau_v: positive("robot.tau_v", c.tau_v)?,
-            tau_w: positive("robot.tau_w", c.tau_w)?,
-            max_drive_force: positive("robot.max_drive_force", c.max_drive_force)?,
-            effective_mass: 1.4 * mass + 0.5 * density * volume,
+        Self {
+            diameter: c.diameter,
+            mass: c.mass,
+            speed: c.speed,
+            tau_v: c.tau_v,
+            tau_w: c.tau_w,
+            max_drive_force: c.max_drive_force,
+            effective_mass: 1.4 * c.mass + 0.5 * density * volume,
             drag: 0.5 * density * cd * area,
             current: (sigma_c, tau_c),
             drift: Point2::zeros(),
             v: 0.0,
             w: 0.0,
-        })
+        }
     }
 
     /// `(v_max, ω_max)` = `(nominal speed, 2 rad/s)`.

@@ -14,7 +14,6 @@ pub mod lawnmower;
 mod route;
 mod script;
 mod unicycle_controller;
-mod waypoint_file;
 mod waypoints;
 
 pub use bailey_steering::BaileySteering;
@@ -22,5 +21,4 @@ pub use circle::CircleRoute;
 pub use route::{Route, RouteStep};
 pub use script::ScriptRoute;
 pub use unicycle_controller::UnicycleController;
-pub use waypoint_file::read_waypoint_file;
 pub use waypoints::{Steering, WaypointRoute};

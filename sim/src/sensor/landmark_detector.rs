@@ -1,9 +1,8 @@
 //! [`LandmarkDetector`]: the range–bearing point-feature sensor (ALGORITHMS.md §1.4).
 
-use super::lidar_spec::check_period;
+use crate::World;
 use crate::config::LandmarkSensorConfig;
 use crate::geometry::segment_may_touch_aabb;
-use crate::{SimError, World};
 use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
 use std::f64::consts::{PI, TAU};
@@ -47,7 +46,7 @@ pub struct LandmarkDetector {
 impl LandmarkDetector {
     /// A detector with the parameters of `cfg` (angles converted to radians). `occlusion` is the
     /// resolved switch (`cfg.occlusion`, or the truth-mode default). Never panics; check the
-    /// config with [`LandmarkDetector::validate`] first.
+    /// config with [`LandmarkSensorConfig::validate`] first.
     pub fn new(cfg: &LandmarkSensorConfig, occlusion: bool) -> Self {
         Self {
             max_range: cfg.max_range,
@@ -57,35 +56,6 @@ impl LandmarkDetector {
             false_rate: cfg.false_rate,
             occlusion,
         }
-    }
-
-    /// Checks `[sensors.landmarks]`.
-    ///
-    /// # Errors
-    /// [`SimError::Invalid`] (fields `sensors.landmarks.<key>`) for a range that is not finite
-    /// and positive, a FOV outside (0, 360], a negative or non-finite σ or false rate, or a
-    /// period that is not a positive multiple of `dt_controls`.
-    pub fn validate(cfg: &LandmarkSensorConfig, dt_controls: f64) -> Result<(), SimError> {
-        let f = |k: &str| format!("sensors.landmarks.{k}");
-        let bad = |k: &str, what: &str, v: f64| {
-            Err(SimError::invalid(f(k), format!("must be {what}, got {v}")))
-        };
-        if !(cfg.max_range.is_finite() && cfg.max_range > 0.0) {
-            return bad("max_range", "finite and positive", cfg.max_range);
-        }
-        if !(cfg.fov_deg > 0.0 && cfg.fov_deg <= 360.0) {
-            return bad("fov_deg", "in (0, 360]", cfg.fov_deg);
-        }
-        for (k, v) in [
-            ("sigma_r", cfg.sigma_r),
-            ("sigma_b_deg", cfg.sigma_b_deg),
-            ("false_rate", cfg.false_rate),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return bad(k, "finite and non-negative", v);
-            }
-        }
-        check_period(cfg.dt, dt_controls, &f("dt")).map(|_| ())
     }
 
     /// `(max_range m, fov rad, σ_r m, σ_b rad)`.

@@ -1,8 +1,6 @@
 //! [`MethaneSensor`]: methane concentration at the robot from the leak's plume.
 
 use super::Plume;
-use super::lidar_spec::check_period;
-use crate::SimError;
 use crate::config::MethaneConfig;
 use rand::Rng;
 use rand_distr::StandardNormal;
@@ -18,29 +16,12 @@ pub struct MethaneSensor {
 
 impl MethaneSensor {
     /// A sensor with `cfg`'s noise σ (mg/m³) and floor (mg/m³). Never panics; check the config
-    /// with [`MethaneSensor::validate`] first.
+    /// with [`MethaneConfig::validate`] first.
     pub fn new(cfg: &MethaneConfig) -> Self {
         Self {
             sigma: cfg.sigma,
             floor: cfg.floor.max(0.0),
         }
-    }
-
-    /// Checks `[sensors.methane]`.
-    ///
-    /// # Errors
-    /// [`SimError::Invalid`] (fields `sensors.methane.<key>`) for a negative or non-finite σ or
-    /// floor, or a period that is not a positive multiple of `dt_controls`.
-    pub fn validate(cfg: &MethaneConfig, dt_controls: f64) -> Result<(), SimError> {
-        for (k, v) in [("sigma", cfg.sigma), ("floor", cfg.floor)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(SimError::invalid(
-                    format!("sensors.methane.{k}"),
-                    format!("must be finite and non-negative, got {v}"),
-                ));
-            }
-        }
-        check_period(cfg.dt, dt_controls, "sensors.methane.dt").map(|_| ())
     }
 
     /// One reading at `p`, mg/m³ (one normal draw when σ > 0).

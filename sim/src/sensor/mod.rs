@@ -10,7 +10,7 @@ mod plume;
 
 pub use landmark_detector::{LandmarkDetector, OCCLUSION_PREFILTER_MARGIN, OWN_OBJECT_TOLERANCE};
 pub use lidar::Lidar;
-pub use lidar_spec::{LidarSpec, MAX_BEAMS, check_period};
+pub use lidar_spec::LidarSpec;
 pub use methane::MethaneSensor;
 pub use odometry::Odometry;
 pub use plume::{PLUME_NEAR_FIELD, Plume};

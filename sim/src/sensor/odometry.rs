@@ -1,8 +1,6 @@
 //! Odometry: what the actuators report, plus noise (ALGORITHMS.md §1.3.1–§1.3.2).
 
-use crate::SimError;
 use crate::config::OdometryConfig;
-use crate::robot::checks::non_negative;
 use rand::Rng;
 use rand_distr::StandardNormal;
 use swarmslam_core::{Control, SimRng};
@@ -18,17 +16,14 @@ pub struct Odometry {
 }
 
 impl Odometry {
-    /// Checks `sensors.odometry.*` (all finite and ≥ 0).
-    ///
-    /// # Errors
-    /// [`SimError::Invalid`] naming the offending key.
-    pub fn new(cfg: &OdometryConfig) -> Result<Self, SimError> {
-        non_negative("sensors.odometry.sigma_v", cfg.sigma_v)?;
-        non_negative("sensors.odometry.k_v", cfg.k_v)?;
-        non_negative("sensors.odometry.sigma_w", cfg.sigma_w)?;
-        non_negative("sensors.odometry.k_w", cfg.k_w)?;
-        non_negative("sensors.odometry.k_wv", cfg.k_wv)?;
-        Ok(Self { cfg: cfg.clone() })
+    /// The odometry of a validated `sensors.odometry` ([`OdometryConfig::validate`]).
+    pub fn new(cfg: &OdometryConfig) -> Self {
+        debug_assert_eq!(
+            cfg.validate("sensors.odometry"),
+            Ok(()),
+            "unvalidated odometry"
+        );
+        Self { cfg: cfg.clone() }
     }
 
     /// The noise configuration.
@@ -68,7 +63,7 @@ mod tests {
             k_w: 0.1,
             k_wv: 0.05,
         };
-        let odo = Odometry::new(&cfg).unwrap();
+        let odo = Odometry::new(&cfg);
         let u = Control::new(2.0, -0.5);
         let (sv, sw) = odo.sigmas(u);
         assert!((sv - 0.22).abs() < 1e-12 && (sw - 0.16).abs() < 1e-12);
@@ -92,18 +87,15 @@ mod tests {
             sigma_v: 0.0,
             sigma_w: 0.0,
             ..cfg.clone()
-        })
-        .unwrap();
+        });
         assert_eq!(
             zero.measure(Control::new(0.0, 0.0), &mut rng),
             Control::new(0.0, 0.0)
         );
-        assert!(
-            Odometry::new(&OdometryConfig {
-                sigma_v: -1.0,
-                ..cfg
-            })
-            .is_err()
-        );
+        let bad = OdometryConfig {
+            sigma_v: -1.0,
+            ..cfg
+        };
+        assert!(bad.validate("sensors.odometry").is_err());
     }
 }

@@ -1,6 +1,5 @@
 //! A steady Gaussian gas plume from a ground-level point source.
 
-use crate::SimError;
 use crate::config::LeakConfig;
 use swarmslam_core::Point2;
 
@@ -28,52 +27,25 @@ pub struct Plume {
 }
 
 impl Plume {
-    /// The plume of `[world.leak]`, or `None` if the leak is disabled. `default_source` is used
-    /// when `leak.source` is absent (the district puts it at regulator box #2).
-    ///
-    /// # Errors
-    /// [`SimError::Invalid`] (fields `world.leak.*`) for a non-finite source, a negative emission
-    /// rate or background, a wind speed that is not positive, or diffusion parameters that are
-    /// not positive.
-    pub fn from_config(
-        cfg: &LeakConfig,
-        default_source: Point2,
-    ) -> Result<Option<Plume>, SimError> {
+    /// The plume of a validated `[world.leak]` ([`LeakConfig::validate`]), or `None` if the leak
+    /// is disabled. `default_source` is used when `leak.source` is absent (the district puts it
+    /// at regulator box #2).
+    pub fn from_config(cfg: &LeakConfig, default_source: Point2) -> Option<Plume> {
         if !cfg.enabled {
-            return Ok(None);
+            return None;
         }
-        let source = match cfg.source {
-            Some([x, y]) if x.is_finite() && y.is_finite() => Point2::new(x, y),
-            Some(_) => return Err(SimError::invalid("world.leak.source", "must be finite")),
-            None => default_source,
-        };
-        let check = |v: f64, name: &str, positive: bool| {
-            let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
-            if ok {
-                Ok(v)
-            } else {
-                let what = if positive { "positive" } else { "non-negative" };
-                Err(SimError::invalid(
-                    format!("world.leak.{name}"),
-                    format!("must be finite and {what}, got {v}"),
-                ))
-            }
-        };
-        if !cfg.wind_direction_deg.is_finite() {
-            return Err(SimError::invalid(
-                "world.leak.wind_direction_deg",
-                "must be finite",
-            ));
-        }
-        Ok(Some(Plume {
-            source,
-            emission_rate: check(cfg.emission_rate, "emission_rate", false)?,
-            wind_speed: check(cfg.wind_speed, "wind_speed", true)?,
+        debug_assert_eq!(cfg.validate("world.leak"), Ok(()), "unvalidated leak");
+        Some(Plume {
+            source: cfg
+                .source
+                .map_or(default_source, |[x, y]| Point2::new(x, y)),
+            emission_rate: cfg.emission_rate,
+            wind_speed: cfg.wind_speed,
             wind_direction: cfg.wind_direction_deg.to_radians(),
-            diffusion_a: check(cfg.diffusion_a, "diffusion_a", true)?,
-            diffusion_b: check(cfg.diffusion_b, "diffusion_b", true)?,
-            background: check(cfg.background, "background", false)?,
-        }))
+            diffusion_a: cfg.diffusion_a,
+            diffusion_b: cfg.diffusion_b,
+            background: cfg.background,
+        })
     }
 
     /// Ground-level concentration at `p`, mg/m³.
@@ -111,9 +83,7 @@ mod tests {
     use super::*;
 
     fn plume() -> Plume {
-        Plume::from_config(&LeakConfig::default(), Point2::new(2.0, 3.0))
-            .unwrap()
-            .unwrap()
+        Plume::from_config(&LeakConfig::default(), Point2::new(2.0, 3.0)).unwrap()
     }
 
     #[test]
@@ -142,9 +112,7 @@ mod tests {
             background: 0.5,
             ..LeakConfig::default()
         };
-        let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0))
-            .unwrap()
-            .unwrap();
+        let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0)).unwrap();
         // Crosswind at zero downwind distance: background only.
         assert_eq!(p.concentration(Point2::new(3.0, 0.0)), 0.5);
         assert!(p.concentration(Point2::new(0.0, 3.0)) > 10.0);
@@ -152,18 +120,11 @@ mod tests {
     }
 
     #[test]
-    fn invalid_leaks_are_rejected() {
-        let cfg = LeakConfig {
-            wind_speed: 0.0,
-            ..LeakConfig::default()
-        };
-        let e = Plume::from_config(&cfg, Point2::zeros()).unwrap_err();
-        assert!(e.to_string().starts_with("world.leak.wind_speed"), "{e}");
+    fn a_disabled_leak_has_no_plume() {
         let cfg = LeakConfig {
             enabled: false,
-            wind_speed: -1.0,
             ..LeakConfig::default()
         };
-        assert_eq!(Plume::from_config(&cfg, Point2::zeros()), Ok(None));
+        assert_eq!(Plume::from_config(&cfg, Point2::zeros()), None);
     }
 }

@@ -1,8 +1,6 @@
 //! Scripted events (`[[events]]`), converted to the control step they happen at.
 
-use crate::SimError;
 use crate::config::EventConfig;
-use crate::robot::checks::{finite, non_negative};
 use swarmslam_core::Pose2;
 
 /// A kidnap: at the end of control step `step` (0-based), after the physics and before the
@@ -15,24 +13,19 @@ pub(crate) struct Kidnap {
     pub to: Pose2,
 }
 
-/// The kidnaps of `events`, sorted by step (stable: equal steps keep file order). An event at time
-/// `t` fires at the end of the first control step ending at or after `t`:
+/// The kidnaps of validated `events`, sorted by step (stable: equal steps keep file order). An
+/// event at time `t` fires at the end of the first control step ending at or after `t`:
 /// `step = max(0, ceil(t/Δt − 10⁻⁹) − 1)`.
-pub(crate) fn kidnaps(events: &[EventConfig], dt: f64) -> Result<Vec<Kidnap>, SimError> {
+pub(crate) fn kidnaps(events: &[EventConfig], dt: f64) -> Vec<Kidnap> {
     let mut out = Vec::with_capacity(events.len());
-    for (i, e) in events.iter().enumerate() {
+    for e in events {
         let EventConfig::Kidnap { t, to, heading_deg } = e;
-        let key = |k: &str| format!("events[{i}].{k}");
-        let t = non_negative(&key("t"), *t)?;
-        let x = finite(&key("to"), to[0])?;
-        let y = finite(&key("to"), to[1])?;
-        let h = finite(&key("heading_deg"), *heading_deg)?;
         let step = ((t / dt - 1e-9).ceil() as u64).saturating_sub(1);
         out.push(Kidnap {
             step,
-            to: Pose2::new(x, y, h.to_radians()),
+            to: Pose2::new(to[0], to[1], heading_deg.to_radians()),
         });
     }
     out.sort_by_key(|k| k.step);
-    Ok(out)
+    out
 }

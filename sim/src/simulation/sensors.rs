@@ -1,9 +1,9 @@
 //! The exteroceptive sensors a simulation carries, their schedules, RNG streams and reused buffers.
 
 use super::Schedule;
+use crate::World;
 use crate::config::{SensorsConfig, TruthMode};
 use crate::sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor};
-use crate::{SimError, World};
 use rapier2d::prelude::RigidBodyHandle;
 use std::sync::Arc;
 use swarmslam_core::{
@@ -32,18 +32,17 @@ pub(crate) struct SensorSuite {
 }
 
 impl SensorSuite {
-    /// Builds `[sensors]` (odometry excluded) for control step `dt`. Landmark occlusion defaults
-    /// to on with physics truth and off with kinematic truth (Bailey's rule).
+    /// Builds a validated `[sensors]` (odometry excluded) for control step `dt`. Landmark
+    /// occlusion defaults to on with physics truth and off with kinematic truth (Bailey's rule).
     pub fn new(
         cfg: &SensorsConfig,
         truth: TruthMode,
         world: &World,
         dt: f64,
         trial_seed: u64,
-    ) -> Result<Self, SimError> {
+    ) -> Self {
         let landmarks = match &cfg.landmarks {
             Some(c) => {
-                LandmarkDetector::validate(c, dt)?;
                 let occlusion = c.occlusion.unwrap_or(truth == TruthMode::Physics);
                 Some((
                     LandmarkDetector::new(c, occlusion),
@@ -55,7 +54,7 @@ impl SensorSuite {
         };
         let lidar = match &cfg.lidar {
             Some(c) => {
-                let spec = LidarSpec::from_config(c, dt)?;
+                let spec = LidarSpec::from_config(c, dt);
                 let schedule = Schedule::from_period(spec.dt, dt);
                 let lidar = Lidar::new(spec, world);
                 let beams = lidar.beams();
@@ -73,14 +72,11 @@ impl SensorSuite {
             None => None,
         };
         let methane = match &cfg.methane {
-            Some(c) => {
-                MethaneSensor::validate(c, dt)?;
-                Some((
-                    MethaneSensor::new(c),
-                    Schedule::from_period(c.dt, dt),
-                    stream_rng(trial_seed, "world/methane"),
-                ))
-            }
+            Some(c) => Some((
+                MethaneSensor::new(c),
+                Schedule::from_period(c.dt, dt),
+                stream_rng(trial_seed, "world/methane"),
+            )),
             None => None,
         };
         // Room for every landmark plus a generous number of false detections, so the buffers
@@ -90,7 +86,7 @@ impl SensorSuite {
             .as_ref()
             .map_or(0.0, |c| (4.0 * c.false_rate).ceil() + 8.0) as usize;
         let capacity = world.layout.landmarks.len() + clutter;
-        Ok(Self {
+        Self {
             landmarks,
             spare_landmarks: Some(LandmarkObservations {
                 z: Vec::with_capacity(capacity),
@@ -98,7 +94,7 @@ impl SensorSuite {
             }),
             lidar,
             methane,
-        })
+        }
     }
 
     /// `(max_range, fov_rad, sigma_r, sigma_b_rad)` of the landmark detector.

@@ -4,7 +4,6 @@ use super::StepStatus;
 use super::events::{Kidnap, kidnaps};
 use super::sensors::SensorSuite;
 use crate::config::{OdometryConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
-use crate::robot::checks::{finite, positive};
 use crate::robot::{Drive, Robot};
 use crate::route::Route;
 use crate::sensor::Odometry;
@@ -72,48 +71,31 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Builds trial `trial_seed` of `cfg`.
+    /// Builds trial `trial_seed` of `cfg`, which is validated first ([`SimConfig::validate`]):
+    /// the builders below trust it.
     ///
     /// # Errors
     /// [`SimError`] naming the scenario key of the first invalid value (timing, world, robot,
-    /// route, sensors, events), or an unreadable data file.
+    /// route, sensors, events), or of values that contradict each other.
     pub fn new(cfg: &SimConfig, trial_seed: u64) -> Result<Self, SimError> {
+        cfg.validate()?;
         let t = &cfg.timing;
-        let dt = positive("timing.dt_controls", t.dt_controls)?;
-        let hz = positive("timing.physics_hz", t.physics_hz)?;
-        let max_time = positive("timing.max_time", t.max_time)?;
+        let (dt, hz, max_time) = (t.dt_controls, t.physics_hz, t.max_time);
         let per_step = dt * hz;
         let substeps = match cfg.truth {
-            TruthMode::Physics => {
-                let n = per_step.round();
-                if !(n >= 1.0 && (per_step - n).abs() <= 1e-9 * n) {
-                    return Err(SimError::invalid(
-                        "timing.physics_hz",
-                        format!(
-                            "dt_controls · physics_hz must be a whole number ≥ 1 of physics steps \
-                             in physics mode, got {dt} · {hz} = {per_step}"
-                        ),
-                    ));
-                }
-                n as u32
-            }
+            // A whole number ≥ 1 (validated).
+            TruthMode::Physics => per_step.round() as u32,
             // Only movers are stepped in kinematic mode, at the nearest whole rate.
             TruthMode::Kinematic => (per_step.round().max(1.0)).min(f64::from(u32::MAX)) as u32,
         };
-        if max_time / dt > crate::validate::MAX_CONTROL_STEPS {
-            return Err(SimError::invalid(
-                "timing.max_time",
-                format!("{max_time} s of {dt} s steps is too many control steps"),
-            ));
-        }
         let start = Pose2::new(
-            finite("start.position", cfg.start.position[0])?,
-            finite("start.position", cfg.start.position[1])?,
-            finite("start.heading_deg", cfg.start.heading_deg)?.to_radians(),
+            cfg.start.position[0],
+            cfg.start.position[1],
+            cfg.start.heading_deg.to_radians(),
         );
 
         let mut layout = build_layout(&cfg.world)?;
-        let drive = Drive::from_config(&cfg.robot, layout.oil.as_ref())?;
+        let drive = Drive::from_config(&cfg.robot, layout.oil.as_ref());
         let route = Route::from_config(&cfg.route, &drive, dt)?;
         if let WorldConfig::LandmarkField(f) = &cfg.world
             && f.bounds.is_none()
@@ -135,12 +117,11 @@ impl Simulation {
         let mut world = World::new(layout, world_hz);
         let robot = Robot::new(drive, cfg.truth, &mut world, &start, dt, substeps);
         world.sync_queries();
-        crate::validate::sensor_offset(&cfg.sensors.offset)?;
-        let odometry = Odometry::new(&cfg.sensors.odometry)?;
-        let sensors = SensorSuite::new(&cfg.sensors, cfg.truth, &world, dt, trial_seed)?;
+        let odometry = Odometry::new(&cfg.sensors.odometry);
+        let sensors = SensorSuite::new(&cfg.sensors, cfg.truth, &world, dt, trial_seed);
         let initial = robot.sensor_pose(&world);
         Ok(Self {
-            kidnaps: kidnaps(&cfg.events, dt)?,
+            kidnaps: kidnaps(&cfg.events, dt),
             next_kidnap: 0,
             frame: SensorFrame {
                 dt,

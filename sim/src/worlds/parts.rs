@@ -1,7 +1,6 @@
 //! Small building blocks shared by the world builders: obstacles, wall rectangles, landmark
 //! lists and value checks with scenario field paths.
 
-use crate::SimError;
 use crate::geometry::{Obstacle, ObstacleKind, Primitive};
 use crate::world::Landmark;
 use swarmslam_core::Point2;
@@ -88,43 +87,7 @@ pub(super) fn landmarks(points: impl IntoIterator<Item = (Point2, String)>) -> V
         .collect()
 }
 
-/// A list of `[x, y]` pairs as points, each finite; errors name `field[i]`.
-pub(super) fn finite_points(field: &str, pts: &[[f64; 2]]) -> Result<Vec<Point2>, SimError> {
-    pts.iter()
-        .enumerate()
-        .map(|(i, &[x, y])| {
-            if x.is_finite() && y.is_finite() {
-                Ok(Point2::new(x, y))
-            } else {
-                Err(SimError::invalid(
-                    format!("{field}[{i}]"),
-                    format!("coordinates must be finite, got [{x}, {y}]"),
-                ))
-            }
-        })
-        .collect()
-}
-
-/// `v` if it is finite and positive.
-pub(super) fn positive(field: &str, v: f64) -> Result<f64, SimError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(SimError::invalid(
-            field,
-            format!("must be finite and positive, got {v}"),
-        ))
-    }
-}
-
-/// `v` if it is finite and non-negative.
-pub(super) fn non_negative(field: &str, v: f64) -> Result<f64, SimError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(SimError::invalid(
-            field,
-            format!("must be finite and non-negative, got {v}"),
-        ))
-    }
+/// A validated list of `[x, y]` pairs as points.
+pub(super) fn points(pts: &[[f64; 2]]) -> Vec<Point2> {
+    pts.iter().map(|&[x, y]| Point2::new(x, y)).collect()
 }

@@ -26,8 +26,7 @@
 //! (6.25, 8.0), so that with the default wind (towards +x) the plume runs east along the
 //! pavement south of the middle east–west street and reaches the loop on that street.
 
-use super::parts::{aligned_box, circle, finite_points, landmarks, obstacle, rect_walls, segment};
-use crate::SimError;
+use super::parts::{aligned_box, circle, landmarks, obstacle, points, rect_walls, segment};
 use crate::config::{DistrictConfig, DistrictLayout};
 use crate::geometry::{Obstacle, ObstacleKind, Primitive};
 use crate::sensor::Plume;
@@ -75,12 +74,13 @@ const LAMP_POSTS: [[f64; 2]; 8] = [
 ];
 const BINS: [[f64; 2]; 3] = [[7.5, 4.35], [15.65, 11.85], [4.35, 15.65]];
 
-/// Builds the district.
-///
-/// # Errors
-/// [`SimError::Invalid`] for non-finite landmark coordinates, a key-landmark index out of range,
-/// or an invalid leak (see [`Plume::from_config`]).
-pub fn build(cfg: &DistrictConfig) -> Result<WorldLayout, SimError> {
+/// Number of built-in landmarks (when `world.landmarks` is not given).
+pub(crate) fn builtin_landmark_count() -> usize {
+    REGULATOR_BOXES.len() + VALVE_WELLS.len() + HYDRANTS.len() + LAMP_POSTS.len() + BINS.len()
+}
+
+/// Builds a validated district ([`DistrictConfig::validate`]).
+pub fn build(cfg: &DistrictConfig) -> WorldLayout {
     let mut layout = WorldLayout {
         kind: "pipeline_district",
         bounds: (Point2::zeros(), Point2::new(DISTRICT_SIZE, DISTRICT_SIZE)),
@@ -98,7 +98,7 @@ pub fn build(cfg: &DistrictConfig) -> Result<WorldLayout, SimError> {
     }
     match &cfg.landmarks {
         Some(list) => {
-            let pts = finite_points("world.landmarks", list)?;
+            let pts = points(list);
             layout.landmarks = landmarks(
                 pts.into_iter()
                     .enumerate()
@@ -111,27 +111,12 @@ pub fn build(cfg: &DistrictConfig) -> Result<WorldLayout, SimError> {
         }
     }
     if let Some(keys) = &cfg.key_landmarks {
-        layout.key_landmarks = keys
-            .iter()
-            .enumerate()
-            .map(|(i, &k)| {
-                if k < layout.landmarks.len() {
-                    Ok(k as u32)
-                } else {
-                    Err(SimError::invalid(
-                        format!("world.key_landmarks[{i}]"),
-                        format!(
-                            "index {k} is out of range: there are {} landmarks",
-                            layout.landmarks.len()
-                        ),
-                    ))
-                }
-            })
-            .collect::<Result<_, _>>()?;
+        // Inside the landmark list (validated).
+        layout.key_landmarks = keys.iter().map(|&k| k as u32).collect();
     }
     let [cx, cy] = REGULATOR_BOXES[1].0;
-    layout.plume = Plume::from_config(&cfg.leak, Point2::new(cx, cy))?;
-    Ok(layout)
+    layout.plume = Plume::from_config(&cfg.leak, Point2::new(cx, cy));
+    layout
 }
 
 /// Buildings, the garage, the yard fence and the kerbs.

@@ -25,9 +25,7 @@
 //! 0.2 m sphere on it keeps at least 0.16 m from every obstacle (the clamps; the windings and the
 //! tap-changer are 0.2 m or more away).
 
-use super::parts::{
-    aligned_box, circle, finite_points, landmarks, non_negative, positive, rect_walls,
-};
+use super::parts::{aligned_box, circle, landmarks, points, rect_walls};
 use crate::SimError;
 use crate::config::{OilConfig, TankConfig};
 use crate::geometry::ObstacleKind;
@@ -43,16 +41,13 @@ const WALL_FEATURE_SPACING: f64 = 1.0;
 /// Depth (along x) and width (along y) of the tap-changer, metres.
 const TAP_CHANGER: [f64; 2] = [0.2, 0.6];
 
-/// Builds the tank.
+/// Builds a validated tank ([`TankConfig::validate`]).
 ///
 /// # Errors
-/// [`SimError::Invalid`] if a dimension is not finite and positive, if the core (windings and
-/// clamps) and the tap-changer do not fit the floor with 0.1 m to spare, or for invalid oil
-/// parameters or landmark coordinates.
+/// [`SimError::Invalid`] if the core (windings and clamps) and the tap-changer do not fit the
+/// floor with 0.1 m to spare.
 pub fn build(cfg: &TankConfig) -> Result<WorldLayout, SimError> {
-    let l = positive("world.length", cfg.length)?;
-    let w = positive("world.width", cfg.width)?;
-    let r = positive("world.winding_radius", cfg.winding_radius)?;
+    let (l, w, r) = (cfg.length, cfg.width, cfg.winding_radius);
     let pitch = 2.0 * r + WINDING_GAP;
     let (cx, cy) = (l / 2.0, w / 2.0);
     let clamp_x = pitch + r + 0.1;
@@ -85,7 +80,7 @@ pub fn build(cfg: &TankConfig) -> Result<WorldLayout, SimError> {
     let mut layout = WorldLayout {
         kind: "transformer_tank",
         bounds: (Point2::zeros(), Point2::new(l, w)),
-        oil: Some(oil(&cfg.oil)?),
+        oil: Some(oil(&cfg.oil)),
         ..WorldLayout::default()
     };
     layout.obstacles = rect_walls(
@@ -120,7 +115,7 @@ pub fn build(cfg: &TankConfig) -> Result<WorldLayout, SimError> {
     }
 
     let features = match &cfg.landmarks {
-        Some(list) => finite_points("world.landmarks", list)?
+        Some(list) => points(list)
             .into_iter()
             .map(|p| (p, "point feature".to_owned()))
             .collect(),
@@ -187,13 +182,13 @@ fn builtin_features(
     out
 }
 
-/// The oil, checked.
-fn oil(cfg: &OilConfig) -> Result<Oil, SimError> {
-    Ok(Oil {
-        density: positive("world.oil.density", cfg.density)?,
-        viscosity: non_negative("world.oil.viscosity", cfg.viscosity)?,
-        drag_coefficient: non_negative("world.oil.drag_coefficient", cfg.drag_coefficient)?,
-        current_sigma: non_negative("world.oil.current_sigma", cfg.current_sigma)?,
-        current_tau: positive("world.oil.current_tau", cfg.current_tau)?,
-    })
+/// The oil of a validated `world.oil`.
+fn oil(cfg: &OilConfig) -> Oil {
+    Oil {
+        density: cfg.density,
+        viscosity: cfg.viscosity,
+        drag_coefficient: cfg.drag_coefficient,
+        current_sigma: cfg.current_sigma,
+        current_tau: cfg.current_tau,
+    }
 }

@@ -4,8 +4,12 @@
 //! goes through exactly the checks a file does: an unknown key is rejected by the schema's
 //! `deny_unknown_fields`, a wrong type by serde, a bad value by validation.
 
-use crate::gym::EnvError;
+use super::error::ScenarioError;
+use std::path::Path;
 use toml_edit::{ArrayOfTables, DocumentMut, InlineTable, Item, Table, TableLike, Value};
+
+/// One override: a dotted key path such as `sensors.lidar.beams` and the value written there.
+pub type Override = (String, Value);
 
 /// One step of a key path: a table key or an array index.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -14,9 +18,10 @@ enum Segment {
     Index(usize),
 }
 
-/// Splits `a.b[3].c` or `a.b.3.c` into segments. All-digit parts are array indices.
-fn parse_key(key: &str) -> Result<Vec<Segment>, EnvError> {
-    let bad = |why: &str| EnvError::argument(format!("override key `{key}`: {why}"));
+/// Splits `a.b[3].c` or `a.b.3.c` into segments. All-digit parts are array indices; the error
+/// says why the key is malformed.
+fn parse_key(key: &str) -> Result<Vec<Segment>, String> {
+    let bad = |why: &str| why.to_owned();
     let mut out = Vec::new();
     for part in key.split('.') {
         let (name, mut rest) = match part.find('[') {
@@ -90,7 +95,8 @@ fn of_value(v: &mut Value) -> Cursor<'_> {
 }
 
 /// Returns the TOML `text` with every `(key, value)` of `overrides` written into it, in order
-/// (comments and layout kept), for [`crate::scenario::Scenario::from_str`] to parse and check.
+/// (comments and layout kept), for [`super::Scenario::from_str`] to parse and check; `origin` is
+/// the file the text was read from, named in errors.
 ///
 /// Keys are dotted paths; array elements are addressed by index, `estimators.0.particles` or
 /// `estimators[0].particles`. Missing tables on the way are created.
@@ -99,10 +105,14 @@ fn of_value(v: &mut Value) -> Cursor<'_> {
 /// error with its position.
 ///
 /// # Errors
-/// [`EnvError::InvalidArgument`] for a malformed key, an index past the end of an array, or a
+/// [`ScenarioError::Override`] for a malformed key, an index past the end of an array, or a
 /// key path that runs through a plain value (`robot.kind.x`). Unknown keys are *not* detected
 /// here: they are written, and the schema rejects them when the text is parsed.
-pub fn apply_overrides(text: &str, overrides: &[(String, Value)]) -> Result<String, EnvError> {
+pub fn apply_overrides(
+    text: &str,
+    overrides: &[Override],
+    origin: &Path,
+) -> Result<String, ScenarioError> {
     if overrides.is_empty() {
         return Ok(text.to_owned());
     }
@@ -110,9 +120,13 @@ pub fn apply_overrides(text: &str, overrides: &[(String, Value)]) -> Result<Stri
         return Ok(text.to_owned());
     };
     for (key, value) in overrides {
-        let path = parse_key(key)?;
-        set(doc.as_table_mut(), &path, value.clone())
-            .map_err(|why| EnvError::argument(format!("override key `{key}`: {why}")))?;
+        parse_key(key)
+            .and_then(|path| set(doc.as_table_mut(), &path, value.clone()))
+            .map_err(|message| ScenarioError::Override {
+                file: origin.to_owned(),
+                key: key.clone(),
+                message,
+            })?;
     }
     Ok(doc.to_string())
 }
@@ -191,12 +205,12 @@ controller = { k_w = 2.0 }
 kind = "dead_reckoning"
 "#;
 
-    fn with(overrides: &[(&str, Value)]) -> Result<toml::Table, EnvError> {
+    fn with(overrides: &[(&str, Value)]) -> Result<toml::Table, ScenarioError> {
         let o: Vec<_> = overrides
             .iter()
             .map(|(k, v)| ((*k).to_owned(), v.clone()))
             .collect();
-        let text = apply_overrides(TEXT, &o)?;
+        let text = apply_overrides(TEXT, &o, Path::new("t.toml"))?;
         Ok(text.parse::<toml::Table>().expect("valid TOML"))
     }
 
@@ -239,7 +253,8 @@ kind = "dead_reckoning"
         assert_eq!(t["route"]["controller"]["k_w"].as_float(), Some(2.0));
         assert_eq!(t["estimators"][0]["id"].as_str(), Some("dr"));
         assert_eq!(t["seed"].as_integer(), Some(7));
-        let text = apply_overrides(TEXT, &[("seed".to_owned(), Value::from(7i64))]).unwrap();
+        let seed = [("seed".to_owned(), Value::from(7i64))];
+        let text = apply_overrides(TEXT, &seed, Path::new("t.toml")).unwrap();
         assert!(text.contains("# a comment that must survive"), "{text}");
     }
 
@@ -252,7 +267,10 @@ kind = "dead_reckoning"
             ("schema_version[0]", "applied to a integer"),
         ] {
             let e = with(&[(key, Value::from(1i64))]).unwrap_err().to_string();
-            assert!(e.contains(key) && e.contains(why), "{key}: {e}");
+            assert!(
+                e.starts_with(&format!("t.toml: override `{key}`: ")) && e.contains(why),
+                "{key}: {e}"
+            );
         }
     }
 }
