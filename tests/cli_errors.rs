@@ -4,41 +4,10 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::LazyLock;
 
 /// A valid scenario that each case breaks in one place; line numbers refer to it.
-const BASE: &str = r#"schema_version = 1
-trials = 2
-
-[timing]
-dt_controls = 0.1
-
-[start]
-position = [2.5, 2.5]
-
-[world]
-kind = "pipeline_district"
-
-[robot]
-kind = "quadruped"
-
-[route]
-kind = "waypoints"
-points = [[2.5, 2.5], [17.5, 2.5]]
-
-[sensors.lidar]
-sigma0 = 0.01
-beams = 90
-
-[sensors.landmarks]
-sigma_r = 0.5
-
-[[estimators]]
-kind = "dead_reckoning"
-
-[[estimators]]
-kind = "fastslam1"
-particles = 20
-"#;
+static BASE: LazyLock<String> = LazyLock::new(swarmslam_testkit::pipeline_district_two_estimators);
 
 fn swarmslam(args: &[&std::ffi::OsStr]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_swarmslam"))
@@ -109,15 +78,14 @@ fn case(text: &str, expected_start: &str) {
 }
 
 fn base_with(from: &str, to: &str) -> String {
-    assert!(BASE.contains(from), "{from}");
-    BASE.replacen(from, to, 1)
+    swarmslam_testkit::replace_once(&BASE, from, to)
 }
 
 #[test]
 fn the_base_scenario_validates() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("ok.toml");
-    std::fs::write(&file, BASE).unwrap();
+    std::fs::write(&file, &*BASE).unwrap();
     let o = swarmslam(&["validate".as_ref(), file.as_os_str()]);
     assert_eq!(
         o.status.code(),

@@ -166,29 +166,21 @@ fn range_for(v: f64, integer: bool) -> RangeInclusive<f64> {
 mod tests {
     use super::*;
 
-    const TEXT: &str = r#"
-        schema_version = 1
-        seed = 4
-        [timing]
-        max_time = 5.0
-        [world]
-        kind = "landmark_field"
-        landmarks = [[5.0, 0.0]]
-        [robot]
-        kind = "bicycle"
-        [route]
-        kind = "waypoints"
-        points = [[20.0, 0.0]]
-        [sensors.landmarks]
-        max_range = 10.0
-        [[estimators]]
-        kind = "fastslam1"
-        particles = 20
-    "#;
+    /// The bicycle's run through a landmark field, with FastSLAM 1.0.
+    fn text() -> String {
+        let extra = r#"
+            [sensors.landmarks]
+            max_range = 10.0
+            [[estimators]]
+            kind = "fastslam1"
+            particles = 20
+        "#;
+        swarmslam_testkit::bicycle_field("tiny", 4, extra)
+    }
 
     #[test]
     fn edits_apply_and_invalid_values_are_reported() {
-        let s = Scenario::from_str(TEXT, "tiny.toml").unwrap();
+        let s = Scenario::from_str(&text(), "tiny.toml").unwrap();
         let mut p = ParamSet::of(&s).unwrap();
         assert!(!p.is_changed());
         let particles = p
@@ -210,7 +202,7 @@ mod tests {
         assert_eq!(json["particles"], 7);
         // The world is not offered, and the untouched values survive the round trip.
         assert!(p.params.iter().all(|q| !q.path.starts_with("world")));
-        assert_eq!(edited.sim_config().timing.max_time, 5.0);
+        assert_eq!(edited.sim_config().timing.max_time, 4.0);
 
         assert!(p.set("sensors.landmarks.max_range", -1.0));
         let e = p.apply(&s).unwrap_err().to_string();

@@ -6,7 +6,7 @@ use crate::action::action_from_py;
 use crate::errors::{env_err, value_err};
 use crate::info::info_dict;
 use crate::obs::ObsLayout;
-use crate::options::{env_options, task_kind};
+use crate::options::EnvArgs;
 use crate::tasks::ObsField;
 use numpy::{PyArray1, PyArrayMethods, PyReadwriteArray1};
 use pyo3::prelude::*;
@@ -87,18 +87,16 @@ impl Env {
         render_size: Option<(i64, i64)>,
         max_episode_steps: Option<u32>,
     ) -> PyResult<Self> {
-        let kind = task_kind(py, task)?;
-        let opts = env_options(
+        let args = EnvArgs {
+            task,
             scenario,
             overrides,
             estimator,
             params,
             render_size,
             max_episode_steps,
-        )?;
-        let env = py
-            .detach(|| gym::Env::new(kind, opts))
-            .map_err(|e| env_err(py, &e))?;
+        };
+        let env = args.build(py, gym::Env::new)?;
         let spec = env.obs_spec();
         let fields: Vec<ObsField> = spec.fields().iter().map(ObsField::from).collect();
         Ok(Env {

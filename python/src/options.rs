@@ -1,4 +1,5 @@
-//! The keyword arguments shared by `Env` and `VecEnv` → [`EnvOptions`] and the [`TaskKind`].
+//! The constructor arguments shared by `Env` and `VecEnv`: [`EnvArgs`] → the [`TaskKind`] and
+//! [`EnvOptions`], and the native build with the GIL released.
 
 use crate::errors::{env_err, value_err};
 use crate::overrides;
@@ -6,46 +7,72 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyMapping, PyString};
 use std::path::PathBuf;
-use swarmslam_envs::gym::{EnvOptions, TaskKind};
+use swarmslam_envs::gym::{EnvError, EnvOptions, TaskKind};
 
-/// The task named `task` (`"LandmarkField-v0"`, with or without the `swarmslam/` namespace).
-pub fn task_kind(py: Python<'_>, task: &str) -> PyResult<TaskKind> {
-    TaskKind::from_id(task).map_err(|e| env_err(py, &e))
+/// The arguments both native constructors take, as PyO3 hands them over (the signatures of
+/// `Env.__new__` and `VecEnv.__new__` list them; this is the one place that reads them).
+pub struct EnvArgs<'a, 'py> {
+    /// Task id, with or without the `swarmslam/` namespace.
+    pub task: &'a str,
+    /// Scenario file replacing the task's default.
+    pub scenario: Option<PathBuf>,
+    /// Mapping of dotted scenario keys to values.
+    pub overrides: Option<&'a Bound<'py, PyAny>>,
+    /// Id of the estimator run in the loop.
+    pub estimator: Option<String>,
+    /// Mapping of task parameter names to numbers.
+    pub params: Option<&'a Bound<'py, PyAny>>,
+    /// `(width, height)` of rendered frames in pixels.
+    pub render_size: Option<(i64, i64)>,
+    /// Time limit in control steps.
+    pub max_episode_steps: Option<u32>,
 }
 
-/// Builds the options; `None` arguments keep [`EnvOptions::default`]'s values.
-///
-/// # Errors
-/// `TypeError` for a wrong argument type (e.g. a non-str estimator id, non-numeric params),
-/// `ValueError` for a render size that is not two positive pixel counts.
-pub fn env_options(
-    scenario: Option<PathBuf>,
-    overrides: Option<&Bound<'_, PyAny>>,
-    estimator: Option<String>,
-    params: Option<&Bound<'_, PyAny>>,
-    render_size: Option<(i64, i64)>,
-    max_episode_steps: Option<u32>,
-) -> PyResult<EnvOptions> {
-    let mut opts = EnvOptions {
-        scenario_path: scenario,
-        overrides: overrides::from_py(overrides)?,
-        estimator,
-        params: params_from_py(params)?,
-        max_episode_steps,
-        ..EnvOptions::default()
-    };
-    if let Some((w, h)) = render_size {
-        let px = |v: i64| u32::try_from(v).ok().filter(|&v| v > 0);
-        match (px(w), px(h)) {
-            (Some(w), Some(h)) => opts.render_size = (w, h),
-            _ => {
-                return Err(value_err(format!(
-                    "render_size must be (width, height) in positive pixels, got ({w}, {h})"
-                )));
+impl EnvArgs<'_, '_> {
+    /// The task and the options; `None` arguments keep [`EnvOptions::default`]'s values.
+    ///
+    /// # Errors
+    /// `InvalidArgument` for an unknown task id, `TypeError` for a wrong argument type (e.g.
+    /// non-numeric params), `ValueError` for a render size that is not two positive pixel
+    /// counts.
+    fn resolve(self, py: Python<'_>) -> PyResult<(TaskKind, EnvOptions)> {
+        let kind = TaskKind::from_id(self.task).map_err(|e| env_err(py, &e))?;
+        let mut opts = EnvOptions {
+            scenario_path: self.scenario,
+            overrides: overrides::from_py(self.overrides)?,
+            estimator: self.estimator,
+            params: params_from_py(self.params)?,
+            max_episode_steps: self.max_episode_steps,
+            ..EnvOptions::default()
+        };
+        if let Some((w, h)) = self.render_size {
+            let px = |v: i64| u32::try_from(v).ok().filter(|&v| v > 0);
+            match (px(w), px(h)) {
+                (Some(w), Some(h)) => opts.render_size = (w, h),
+                _ => {
+                    return Err(value_err(format!(
+                        "render_size must be (width, height) in positive pixels, got ({w}, {h})"
+                    )));
+                }
             }
         }
+        Ok((kind, opts))
     }
-    Ok(opts)
+
+    /// Resolves the arguments, then runs `build` on them with the GIL released (loading the
+    /// scenario and building the simulation take a while); its error becomes the matching
+    /// `swarmslam` exception.
+    ///
+    /// # Errors
+    /// Those of [`Self::resolve`] and of `build`.
+    pub fn build<T: Send>(
+        self,
+        py: Python<'_>,
+        build: impl FnOnce(TaskKind, EnvOptions) -> Result<T, EnvError> + Send,
+    ) -> PyResult<T> {
+        let (kind, opts) = self.resolve(py)?;
+        py.detach(|| build(kind, opts)).map_err(|e| env_err(py, &e))
+    }
 }
 
 fn params_from_py(params: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<(String, f64)>> {

@@ -3,7 +3,7 @@
 
 use crate::errors::{env_err, value_err};
 use crate::info::{InfoMasks, batched_info_dict};
-use crate::options::{env_options, task_kind};
+use crate::options::EnvArgs;
 use crate::tasks::ObsField;
 use numpy::{
     PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArray1, PyReadwriteArrayDyn,
@@ -83,24 +83,22 @@ impl VecEnv {
         render_size: Option<(i64, i64)>,
         max_episode_steps: Option<u32>,
     ) -> PyResult<Self> {
-        let kind = task_kind(py, task)?;
-        let opts = env_options(
+        let args = EnvArgs {
+            task,
             scenario,
             overrides,
             estimator,
             params,
             render_size,
             max_episode_steps,
-        )?;
-        let envs = py
-            .detach(|| gym::VecEnv::new(kind, opts, num_envs))
-            .map_err(|e| env_err(py, &e))?;
+        };
+        let envs = args.build(py, |kind, opts| gym::VecEnv::new(kind, opts, num_envs))?;
         let spec = envs.obs_spec();
-        let (action_meaning, dt) = envs
-            .with_env(0, |e| (e.action_meaning(), e.dt()))
+        let (task, action_meaning, dt) = envs
+            .with_env(0, |e| (e.task().name(), e.action_meaning(), e.dt()))
             .ok_or_else(|| value_err("num_envs must be at least 1"))?;
         Ok(VecEnv {
-            task: kind.name(),
+            task,
             num_envs: envs.num_envs(),
             flat_len: spec.flat_len(),
             fields: spec.fields().iter().map(ObsField::from).collect(),

@@ -1,7 +1,7 @@
 //! [`Episode`]: one episode's simulation, estimator, task state and the held sensor readings.
 
 use crate::gym::initial::InitialSensors;
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::tasks::{StepContext, TaskSetup, TaskState, TaskStep};
 use crate::gym::{EnvError, TaskKind};
 use crate::runner::estimator_context;

@@ -36,10 +36,10 @@ mod obs;
 mod options;
 mod overrides;
 mod raster;
+mod registry;
 mod render;
 mod seeding;
 mod step_team;
-mod task;
 mod tasks;
 mod vec_env;
 
@@ -50,5 +50,5 @@ pub use info::Info;
 pub use obs::{COV_BOUND, METHANE_SATURATION, ObsField, ObsSpec};
 pub use options::EnvOptions;
 pub use overrides::apply_overrides;
-pub use task::{TaskInfo, TaskKind, TaskParam, registered_tasks};
+pub use registry::{TaskInfo, TaskKind, TaskParam, registered_tasks};
 pub use vec_env::VecEnv;

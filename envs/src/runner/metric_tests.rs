@@ -9,27 +9,7 @@ use swarmslam_sim::Simulation;
 /// A kinematic-truth bicycle in a landmark field with two landmarks in sensor range and one far
 /// away; `extra` (sensors, estimators) is appended.
 fn field(extra: &str) -> Scenario {
-    let text = format!(
-        r#"
-        schema_version = 1
-        name = "metric_test"
-        seed = 9
-        trials = 2
-        truth = "kinematic"
-        [timing]
-        dt_controls = 0.05
-        max_time = 4.0
-        [robot]
-        kind = "bicycle"
-        [world]
-        kind = "landmark_field"
-        landmarks = [[4.0, 3.0], [8.0, -3.0], [40.0, 30.0]]
-        [route]
-        kind = "waypoints"
-        points = [[30.0, 0.0]]
-        {extra}
-        "#
-    );
+    let text = swarmslam_testkit::bicycle_field("metric_test", 9, extra);
     Scenario::from_str(&text, "metric_test.toml").unwrap()
 }
 

@@ -8,27 +8,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A kinematic-truth bicycle in a landmark field; `sensors` and `estimators` are appended.
 fn scenario(extra: &str) -> Scenario {
-    let text = format!(
-        r#"
-        schema_version = 1
-        name = "runner_test"
-        seed = 5
-        trials = 2
-        truth = "kinematic"
-        [timing]
-        dt_controls = 0.05
-        max_time = 4.0
-        [robot]
-        kind = "bicycle"
-        [world]
-        kind = "landmark_field"
-        landmarks = [[4.0, 3.0], [8.0, -3.0], [40.0, 30.0]]
-        [route]
-        kind = "waypoints"
-        points = [[30.0, 0.0]]
-        {extra}
-        "#
-    );
+    let text = swarmslam_testkit::bicycle_field("runner_test", 5, extra);
     Scenario::from_str(&text, "runner_test.toml").unwrap()
 }
 

@@ -1,34 +1,10 @@
 //! Loader tests: each kind of bad input gives one message with the file, line:column and key path.
 
 use super::{Scenario, ScenarioError};
+use swarmslam_testkit::replace_once;
 
 /// A small valid scenario; line numbers below refer to it.
-const BASE: &str = r#"schema_version = 1
-trials = 2
-
-[timing]
-dt_controls = 0.1
-
-[start]
-position = [2.5, 2.5]
-
-[world]
-kind = "pipeline_district"
-
-[robot]
-kind = "quadruped"
-
-[route]
-kind = "waypoints"
-points = [[2.5, 2.5], [17.5, 2.5]]
-
-[sensors.lidar]
-sigma0 = 0.01
-beams = 90
-
-[[estimators]]
-kind = "dead_reckoning"
-"#;
+const BASE: &str = swarmslam_testkit::PIPELINE_DISTRICT;
 
 fn load(text: &str) -> Result<Scenario, ScenarioError> {
     Scenario::from_str(text, "scenarios/t.toml")
@@ -51,7 +27,7 @@ fn the_base_scenario_is_valid_and_named_after_its_file() {
 
 #[test]
 fn syntax_errors_give_line_and_column() {
-    let m = message(&BASE.replace("trials = 2", "trials = "));
+    let m = message(&replace_once(BASE, "trials = 2", "trials = "));
     assert!(
         m.starts_with("scenarios/t.toml:2:10: TOML syntax error: "),
         "{m}"
@@ -60,17 +36,21 @@ fn syntax_errors_give_line_and_column() {
 
 #[test]
 fn unknown_keys_are_named_and_located_even_inside_tagged_tables() {
-    let m = message(&BASE.replace("kind = \"quadruped\"", "kind = \"quadruped\"\nsped = 0.5"));
+    let m = message(&replace_once(
+        BASE,
+        "kind = \"quadruped\"",
+        "kind = \"quadruped\"\nsped = 0.5",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:15:1: robot.sped: unknown field `sped`, expected one of"),
         "{m}"
     );
-    let m = message(&BASE.replace("beams = 90", "beamz = 90"));
+    let m = message(&replace_once(BASE, "beams = 90", "beamz = 90"));
     assert!(
         m.starts_with("scenarios/t.toml:22:1: sensors.lidar.beamz: unknown field `beamz`"),
         "{m}"
     );
-    let m = message(&BASE.replace("trials = 2", "trails = 2"));
+    let m = message(&replace_once(BASE, "trials = 2", "trails = 2"));
     assert!(
         m.starts_with("scenarios/t.toml:2:1: trails: unknown field `trails`"),
         "{m}"
@@ -80,7 +60,11 @@ fn unknown_keys_are_named_and_located_even_inside_tagged_tables() {
         m.starts_with("scenarios/t.toml:26:1: estimators[0].particles: unknown field `particles`"),
         "{m}"
     );
-    let m = message(&BASE.replace("kind = \"waypoints\"", "kind = \"external\"\nspeed = 1.0"));
+    let m = message(&replace_once(
+        BASE,
+        "kind = \"waypoints\"",
+        "kind = \"external\"\nspeed = 1.0",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:18:1: route.speed: unknown field `speed`"),
         "{m}"
@@ -89,12 +73,16 @@ fn unknown_keys_are_named_and_located_even_inside_tagged_tables() {
 
 #[test]
 fn unknown_variants_point_at_the_kind() {
-    let m = message(&BASE.replace("\"dead_reckoning\"", "\"dead_reckonin\""));
+    let m = message(&replace_once(
+        BASE,
+        "\"dead_reckoning\"",
+        "\"dead_reckonin\"",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:25:8: estimators[0].kind: unknown variant `dead_reckonin`"),
         "{m}"
     );
-    let m = message(&BASE.replace("\"quadruped\"", "\"quadrupd\""));
+    let m = message(&replace_once(BASE, "\"quadruped\"", "\"quadrupd\""));
     assert!(
         m.starts_with("scenarios/t.toml:14:8: robot.kind: unknown variant `quadrupd`"),
         "{m}"
@@ -103,13 +91,14 @@ fn unknown_variants_point_at_the_kind() {
 
 #[test]
 fn wrong_types_name_the_value() {
-    let m = message(&BASE.replace("trials = 2", "trials = \"2\""));
+    let m = message(&replace_once(BASE, "trials = 2", "trials = \"2\""));
     assert_eq!(
         m,
         "scenarios/t.toml:2:10: trials: invalid type: string \"2\", expected u32"
     );
     // Inside an internally tagged table serde reports the header; the value is found by its text.
-    let m = message(&BASE.replace(
+    let m = message(&replace_once(
+        BASE,
         "kind = \"quadruped\"",
         "kind = \"quadruped\"\nspeed = \"fast\"",
     ));
@@ -117,12 +106,16 @@ fn wrong_types_name_the_value() {
         m,
         "scenarios/t.toml:15:9: robot.speed: invalid type: string \"fast\", expected f64"
     );
-    let m = message(&BASE.replace("kind = \"quadruped\"", "kind = \"quadruped\"\nmass = true"));
+    let m = message(&replace_once(
+        BASE,
+        "kind = \"quadruped\"",
+        "kind = \"quadruped\"\nmass = true",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:15:8: robot.mass: invalid type: boolean `true`"),
         "{m}"
     );
-    let m = message(&BASE.replace("beams = 90", "beams = 9.5"));
+    let m = message(&replace_once(BASE, "beams = 90", "beams = 9.5"));
     assert!(
         m.starts_with("scenarios/t.toml:22:9: sensors.lidar.beams: invalid type"),
         "{m}"
@@ -131,12 +124,12 @@ fn wrong_types_name_the_value() {
 
 #[test]
 fn non_finite_numbers_anywhere_are_rejected_by_field() {
-    let m = message(&BASE.replace("sigma0 = 0.01", "sigma0 = nan"));
+    let m = message(&replace_once(BASE, "sigma0 = 0.01", "sigma0 = nan"));
     assert_eq!(
         m,
         "scenarios/t.toml:21:10: sensors.lidar.sigma0: must be a finite number, got nan"
     );
-    let m = message(&BASE.replace("[17.5, 2.5]]", "[17.5, -inf]]"));
+    let m = message(&replace_once(BASE, "[17.5, 2.5]]", "[17.5, -inf]]"));
     assert_eq!(
         m,
         "scenarios/t.toml:18:30: route.points[1][1]: must be a finite number, got -inf"
@@ -145,17 +138,17 @@ fn non_finite_numbers_anywhere_are_rejected_by_field() {
 
 #[test]
 fn out_of_range_values_are_located_at_their_value() {
-    let m = message(&BASE.replace("sigma0 = 0.01", "sigma0 = -0.1"));
+    let m = message(&replace_once(BASE, "sigma0 = 0.01", "sigma0 = -0.1"));
     assert_eq!(
         m,
         "scenarios/t.toml:21:10: sensors.lidar.sigma0: must be ≥ 0, got -0.1"
     );
-    let m = message(&BASE.replace("trials = 2", "trials = 1000000000"));
+    let m = message(&replace_once(BASE, "trials = 2", "trials = 1000000000"));
     assert_eq!(
         m,
         "scenarios/t.toml:2:10: trials: must be between 1 and 100000, got 1000000000"
     );
-    let m = message(&BASE.replace("beams = 90", "beams = 1000000000"));
+    let m = message(&replace_once(BASE, "beams = 90", "beams = 1000000000"));
     assert_eq!(
         m,
         "scenarios/t.toml:22:9: sensors.lidar.beams: must be between 1 and 100000, got 1000000000"
@@ -165,7 +158,11 @@ fn out_of_range_values_are_located_at_their_value() {
 #[test]
 fn defaults_that_clash_are_located_at_the_enclosing_table() {
     // The lidar's default period (0.1 s) is not a multiple of a 0.3 s control step.
-    let m = message(&BASE.replace("dt_controls = 0.1", "dt_controls = 0.3\nphysics_hz = 10.0"));
+    let m = message(&replace_once(
+        BASE,
+        "dt_controls = 0.1",
+        "dt_controls = 0.3\nphysics_hz = 10.0",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:21:1: sensors.lidar.dt: "),
         "{m}"
@@ -174,18 +171,26 @@ fn defaults_that_clash_are_located_at_the_enclosing_table() {
 
 #[test]
 fn placement_errors_name_the_point() {
-    let m = message(&BASE.replace("[17.5, 2.5]]", "[25.0, 2.5]]"));
+    let m = message(&replace_once(BASE, "[17.5, 2.5]]", "[25.0, 2.5]]"));
     assert!(
         m.starts_with("scenarios/t.toml:18:23: route.points[1]: (25, 2.5) is outside the world"),
         "{m}"
     );
-    let m = message(&BASE.replace("position = [2.5, 2.5]", "position = [6.25, 6.25]"));
+    let m = message(&replace_once(
+        BASE,
+        "position = [2.5, 2.5]",
+        "position = [6.25, 6.25]",
+    ));
     assert_eq!(
         m,
         "scenarios/t.toml:8:12: start.position: (6.25, 6.25) is inside the building"
     );
     // On the perimeter fence's line.
-    let m = message(&BASE.replace("position = [2.5, 2.5]", "position = [0.2, 2.5]"));
+    let m = message(&replace_once(
+        BASE,
+        "position = [2.5, 2.5]",
+        "position = [0.2, 2.5]",
+    ));
     assert!(
         m.starts_with(
             "scenarios/t.toml:8:12: start.position: (0.2, 2.5) is 0.200 m from the perimeter fence"
@@ -219,12 +224,16 @@ fn estimator_entries_are_checked_by_index() {
 
 #[test]
 fn schema_version_is_checked_first() {
-    let m = message(&BASE.replace("schema_version = 1", "schema_version = 2"));
+    let m = message(&replace_once(
+        BASE,
+        "schema_version = 1",
+        "schema_version = 2",
+    ));
     assert_eq!(
         m,
         "scenarios/t.toml:1:18: schema_version: this build reads version 1, got 2"
     );
-    let m = message(&BASE.replace("schema_version = 1", ""));
+    let m = message(&replace_once(BASE, "schema_version = 1", ""));
     assert!(
         m.starts_with("scenarios/t.toml: schema_version: missing"),
         "{m}"
@@ -238,7 +247,8 @@ fn missing_files_and_data_files_are_reported() {
         e.to_string(),
         "cannot read /nonexistent/x.toml: No such file or directory"
     );
-    let field = BASE.replace(
+    let field = replace_once(
+        BASE,
         "kind = \"pipeline_district\"",
         "kind = \"landmark_field\"\nlandmarks_file = \"nope.toml\"",
     );
@@ -263,12 +273,20 @@ fn names_must_be_usable_as_folder_names() {
         "scenarios/my run.toml: name: \"my run\" (the file stem; set `name` to choose another) is \
          not usable as a folder name: use letters, digits, `_`, `-` and `.` (not first)"
     );
-    let m = message(&BASE.replace("trials = 2", "trials = 2\nname = \"../x\""));
+    let m = message(&replace_once(
+        BASE,
+        "trials = 2",
+        "trials = 2\nname = \"../x\"",
+    ));
     assert!(
         m.starts_with("scenarios/t.toml:3:8: name: \"../x\" is not usable"),
         "{m}"
     );
-    let s = Scenario::from_str(&BASE.replace("trials = 2", "name = \"other\""), "t.toml").unwrap();
+    let s = Scenario::from_str(
+        &replace_once(BASE, "trials = 2", "name = \"other\""),
+        "t.toml",
+    )
+    .unwrap();
     assert_eq!(
         (s.name(), s.file().name.as_deref()),
         ("other", Some("other"))

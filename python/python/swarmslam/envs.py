@@ -17,7 +17,7 @@ import numpy as np
 from gymnasium import logger
 
 from swarmslam import _spaces, _swarmslam
-from swarmslam.errors import InvalidArgument
+from swarmslam._env_args import native_args, task_info
 
 #: Action dtypes the native step reads directly (others are converted first).
 _NATIVE_ACTION_DTYPES = (np.dtype(np.float64), np.dtype(np.float32))
@@ -78,22 +78,19 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         max_episode_steps: int | None = None,
         **task_params: float,
     ) -> None:
-        task = _resolve_task(task, type(self).task_name)
-        params = merge_task_params(task, params, task_params)
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise InvalidArgument(
-                f"render_mode must be None or one of {self.metadata['render_modes']}, "
-                f"got {render_mode!r}"
-            )
-        self._native = _swarmslam.Env(
+        task, native = native_args(
+            self,
             task,
             scenario=scenario,
             overrides=overrides,
             estimator=estimator,
             params=params,
+            task_params=task_params,
+            render_mode=render_mode,
             render_size=render_size,
             max_episode_steps=max_episode_steps,
         )
+        self._native = _swarmslam.Env(task, **native)
         self.render_mode = render_mode
         self.flatten = bool(flatten)
         self.observation_space = _spaces.observation_space(self._native.obs_fields, self.flatten)
@@ -172,53 +169,9 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         """Nothing to release beyond the native object (freed with the env)."""
 
 
-def _resolve_task(task: str | None, fixed: str | None) -> str:
-    if fixed is None:
-        if task is None:
-            raise InvalidArgument("SwarmslamEnv needs a task, e.g. task='LandmarkField-v0'")
-        if not isinstance(task, str):
-            raise TypeError(f"task must be a str, got {type(task).__name__}")
-        return task
-    if task is not None and task != fixed:
-        raise InvalidArgument(f"this class is fixed to task {fixed!r}, got task={task!r}")
-    return fixed
-
-
-def merge_task_params(
-    task: str, params: Mapping[str, float] | None, keywords: Mapping[str, float]
-) -> dict[str, float] | None:
-    """``params`` and the task-parameter keywords as one mapping for the native side.
-
-    Raises:
-        TypeError: a keyword is not a parameter of ``task`` (Python's unexpected-keyword
-            convention), or a name is given both ways.
-    """
-    if not keywords:
-        return dict(params) if params is not None else None
-    info = _task_info(task)
-    known = [p.name for p in info.params] if info is not None else []
-    for name in keywords:
-        if name not in known:
-            raise TypeError(
-                f"unexpected keyword argument {name!r}; the parameters of {task} are "
-                f"{', '.join(known) or 'none'}"
-            )
-        if params is not None and name in params:
-            raise TypeError(f"task parameter {name!r} given both in params= and as a keyword")
-    return {**(params or {}), **keywords}
-
-
-def _task_info(name: str) -> _swarmslam.TaskInfo | None:
-    bare = name.split("/", 1)[-1]
-    for info in _swarmslam.registered_tasks():
-        if info.id.split("/", 1)[-1] == bare:
-            return info
-    return None
-
-
 def task_doc(name: str) -> str | None:
     """The Gymnasium-style documentation of native task ``name`` (e.g. ``"LandmarkField-v0"``)."""
-    info = _task_info(name)
+    info = task_info(name)
     return info.doc if info is not None else None
 
 

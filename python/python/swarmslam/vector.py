@@ -21,7 +21,8 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from swarmslam import _spaces, _swarmslam
-from swarmslam.envs import _resolve_task, merge_task_params, task_doc
+from swarmslam._env_args import native_args
+from swarmslam.envs import task_doc
 from swarmslam.errors import InvalidArgument
 
 __all__ = [
@@ -78,27 +79,23 @@ class SwarmslamVectorEnv(VectorEnv):
         copy: bool = True,
         **task_params: float,
     ) -> None:
-        task = _resolve_task(task, type(self).task_name)
-        params = merge_task_params(task, params, task_params)
-        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
-            raise TypeError(f"num_envs must be an int, got {type(num_envs).__name__}")
-        if num_envs < 1:
-            raise InvalidArgument(f"num_envs must be at least 1, got {num_envs}")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise InvalidArgument(
-                f"render_mode must be None or one of {self.metadata['render_modes']}, "
-                f"got {render_mode!r}"
-            )
-        self._native = _swarmslam.VecEnv(
+        task, native = native_args(
+            self,
             task,
-            int(num_envs),
             scenario=scenario,
             overrides=overrides,
             estimator=estimator,
             params=params,
+            task_params=task_params,
+            render_mode=render_mode,
             render_size=render_size,
             max_episode_steps=max_episode_steps,
         )
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
+            raise TypeError(f"num_envs must be an int, got {type(num_envs).__name__}")
+        if num_envs < 1:
+            raise InvalidArgument(f"num_envs must be at least 1, got {num_envs}")
+        self._native = _swarmslam.VecEnv(task, int(num_envs), **native)
         self.num_envs = int(num_envs)
         self.render_mode = render_mode
         self.flatten = bool(flatten)

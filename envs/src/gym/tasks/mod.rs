@@ -1,15 +1,17 @@
 //! The tasks: reward, termination and targets of each registered environment.
 //!
-//! Each task file holds its registry entry (`INFO`, with the docstring from the `.md` file beside
-//! it), its parameters and its per-episode state. [`TaskState`] dispatches to them.
+//! Each task file is named after what the agent must do (`leak_search`, `inspection_tour`,
+//! `waypoint_tour`, `route_follow`) and holds its registry entry (`INFO`, with the docstring from
+//! the `.md` file of the same name beside it), its parameters and its per-episode state;
+//! `route_geometry` holds the route helpers two of them share. [`TaskState`] dispatches to them.
 
-pub(crate) mod landmark_field;
-pub(crate) mod pipeline_district;
-mod route_progress;
-pub(crate) mod scenario;
-pub(crate) mod transformer_tank;
+pub(crate) mod inspection_tour;
+pub(crate) mod leak_search;
+pub(crate) mod route_follow;
+mod route_geometry;
+pub(crate) mod waypoint_tour;
 
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskKind};
 use swarmslam_core::{Point2, Pose2, PoseEstimate};
 use swarmslam_sim::Simulation;
@@ -59,13 +61,13 @@ pub(crate) struct TaskSetup<'a> {
 #[derive(Clone, Debug)]
 pub(crate) enum TaskState {
     /// `PipelineDistrict-v0`.
-    Pipeline(pipeline_district::LeakSearch),
+    LeakSearch(leak_search::LeakSearch),
     /// `TransformerTank-v0`.
-    Tank(transformer_tank::InspectionTour),
+    InspectionTour(inspection_tour::InspectionTour),
     /// `LandmarkField-v0`.
-    Field(landmark_field::WaypointTour),
+    WaypointTour(waypoint_tour::WaypointTour),
     /// `Scenario-v0`.
-    Scenario(scenario::RouteFollow),
+    RouteFollow(route_follow::RouteFollow),
 }
 
 impl TaskState {
@@ -82,50 +84,52 @@ impl TaskState {
     ) -> Result<Self, EnvError> {
         Ok(match kind {
             TaskKind::PipelineDistrict => {
-                TaskState::Pipeline(pipeline_district::LeakSearch::new(params, setup)?)
+                TaskState::LeakSearch(leak_search::LeakSearch::new(params, setup)?)
             }
             TaskKind::TransformerTank => {
-                TaskState::Tank(transformer_tank::InspectionTour::new(params, setup)?)
+                TaskState::InspectionTour(inspection_tour::InspectionTour::new(params, setup)?)
             }
             TaskKind::LandmarkField => {
-                TaskState::Field(landmark_field::WaypointTour::new(params, setup)?)
+                TaskState::WaypointTour(waypoint_tour::WaypointTour::new(params, setup)?)
             }
-            TaskKind::Scenario => TaskState::Scenario(scenario::RouteFollow::new(params, setup)?),
+            TaskKind::Scenario => {
+                TaskState::RouteFollow(route_follow::RouteFollow::new(params, setup)?)
+            }
         })
     }
 
     /// Scores one step.
     pub(crate) fn step(&mut self, ctx: &StepContext<'_>) -> TaskStep {
         match self {
-            TaskState::Pipeline(t) => t.step(ctx),
-            TaskState::Tank(t) => t.step(ctx),
-            TaskState::Field(t) => t.step(ctx),
-            TaskState::Scenario(t) => t.step(ctx),
+            TaskState::LeakSearch(t) => t.step(ctx),
+            TaskState::InspectionTour(t) => t.step(ctx),
+            TaskState::WaypointTour(t) => t.step(ctx),
+            TaskState::RouteFollow(t) => t.step(ctx),
         }
     }
 
     /// The targets shown in the observation and the picture (empty for tasks without).
     pub(crate) fn targets(&self) -> &[Target] {
         match self {
-            TaskState::Tank(t) => t.targets(),
-            TaskState::Field(t) => t.targets(),
-            TaskState::Pipeline(_) | TaskState::Scenario(_) => &[],
+            TaskState::InspectionTour(t) => t.targets(),
+            TaskState::WaypointTour(t) => t.targets(),
+            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) => &[],
         }
     }
 
     /// The radius within which a target counts as visited, metres (0 without targets).
     pub(crate) fn target_radius(&self) -> f64 {
         match self {
-            TaskState::Tank(t) => t.visit_radius(),
-            TaskState::Field(t) => t.reach_radius(),
-            TaskState::Pipeline(_) | TaskState::Scenario(_) => 0.0,
+            TaskState::InspectionTour(t) => t.visit_radius(),
+            TaskState::WaypointTour(t) => t.reach_radius(),
+            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) => 0.0,
         }
     }
 
     /// A goal region to draw: `(centre, radius)` (the leak and its success radius).
     pub(crate) fn goal(&self) -> Option<(Point2, f64)> {
         match self {
-            TaskState::Pipeline(t) => Some(t.goal()),
+            TaskState::LeakSearch(t) => Some(t.goal()),
             _ => None,
         }
     }
@@ -133,7 +137,7 @@ impl TaskState {
     /// The route polyline to draw, if the task follows one.
     pub(crate) fn route(&self) -> &[Point2] {
         match self {
-            TaskState::Scenario(t) => t.route(),
+            TaskState::RouteFollow(t) => t.route(),
             _ => &[],
         }
     }

@@ -1,7 +1,7 @@
-//! `TransformerTank-v0`: visit every inspection point (see `transformer_tank.md`).
+//! `TransformerTank-v0`: visit every inspection point (see `inspection_tour.md`).
 
 use super::{StepContext, Target, TaskSetup, TaskStep, nearest_unvisited};
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskInfo, TaskKind, TaskParam};
 use swarmslam_core::Point2;
 
@@ -28,7 +28,7 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     id: "swarmslam/TransformerTank-v0",
     default_scenario: "gym_transformer_tank.toml",
     max_episode_steps: 4000,
-    doc: include_str!("transformer_tank.md"),
+    doc: include_str!("inspection_tour.md"),
     params: PARAMS,
 };
 

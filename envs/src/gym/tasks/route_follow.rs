@@ -1,8 +1,8 @@
-//! `Scenario-v0`: any scenario file; reward = progress along its route (see `scenario.md`).
+//! `Scenario-v0`: any scenario file; reward = progress along its route (see `route_follow.md`).
 
-use super::route_progress::{Polyline, route_waypoints};
+use super::route_geometry::{Polyline, route_waypoints};
 use super::{StepContext, TaskSetup, TaskStep};
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskInfo, TaskKind, TaskParam};
 use swarmslam_core::Point2;
 
@@ -25,7 +25,7 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     id: "swarmslam/Scenario-v0",
     default_scenario: "gym_landmark_field.toml",
     max_episode_steps: 2000,
-    doc: include_str!("scenario.md"),
+    doc: include_str!("route_follow.md"),
     params: PARAMS,
 };
 

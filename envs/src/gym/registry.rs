@@ -7,13 +7,13 @@ use crate::gym::tasks;
 /// (also available as [`TaskInfo::doc`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum TaskKind {
-    #[doc = include_str!("tasks/pipeline_district.md")]
+    #[doc = include_str!("tasks/leak_search.md")]
     PipelineDistrict,
-    #[doc = include_str!("tasks/transformer_tank.md")]
+    #[doc = include_str!("tasks/inspection_tour.md")]
     TransformerTank,
-    #[doc = include_str!("tasks/landmark_field.md")]
+    #[doc = include_str!("tasks/waypoint_tour.md")]
     LandmarkField,
-    #[doc = include_str!("tasks/scenario.md")]
+    #[doc = include_str!("tasks/route_follow.md")]
     Scenario,
 }
 
@@ -137,10 +137,10 @@ impl TaskKind {
     /// The task's registry entry.
     pub fn info(self) -> TaskInfo {
         match self {
-            TaskKind::PipelineDistrict => tasks::pipeline_district::INFO,
-            TaskKind::TransformerTank => tasks::transformer_tank::INFO,
-            TaskKind::LandmarkField => tasks::landmark_field::INFO,
-            TaskKind::Scenario => tasks::scenario::INFO,
+            TaskKind::PipelineDistrict => tasks::leak_search::INFO,
+            TaskKind::TransformerTank => tasks::inspection_tour::INFO,
+            TaskKind::LandmarkField => tasks::waypoint_tour::INFO,
+            TaskKind::Scenario => tasks::route_follow::INFO,
         }
     }
 }

@@ -1,8 +1,8 @@
-//! `LandmarkField-v0`: reach the route's waypoints in order (see `landmark_field.md`).
+//! `LandmarkField-v0`: reach the route's waypoints in order (see `waypoint_tour.md`).
 
-use super::route_progress::route_waypoints;
+use super::route_geometry::route_waypoints;
 use super::{StepContext, Target, TaskSetup, TaskStep};
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskInfo, TaskKind, TaskParam};
 use swarmslam_core::Point2;
 
@@ -31,7 +31,7 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     id: "swarmslam/LandmarkField-v0",
     default_scenario: "gym_landmark_field.toml",
     max_episode_steps: 1500,
-    doc: include_str!("landmark_field.md"),
+    doc: include_str!("waypoint_tour.md"),
     params: PARAMS,
 };
 

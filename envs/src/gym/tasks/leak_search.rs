@@ -1,8 +1,8 @@
-//! `PipelineDistrict-v0`: find the gas leak (see `pipeline_district.md` for the docstring).
+//! `PipelineDistrict-v0`: find the gas leak (see `leak_search.md` for the docstring).
 
 use super::{StepContext, TaskSetup, TaskStep};
 use crate::gym::obs::METHANE_SATURATION;
-use crate::gym::task::TaskParams;
+use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskInfo, TaskKind, TaskParam};
 use swarmslam_core::Point2;
 use swarmslam_sim::sensor::Plume;
@@ -36,7 +36,7 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     id: "swarmslam/PipelineDistrict-v0",
     default_scenario: "gym_pipeline_district.toml",
     max_episode_steps: 1200,
-    doc: include_str!("pipeline_district.md"),
+    doc: include_str!("leak_search.md"),
     params: PARAMS,
 };
 
