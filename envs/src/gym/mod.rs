@@ -35,10 +35,10 @@ mod initial;
 mod obs;
 mod options;
 mod raster;
+mod registry;
 mod render;
 mod seeding;
 mod step_team;
-mod task;
 mod tasks;
 mod vec_env;
 
@@ -48,5 +48,5 @@ pub use error::EnvError;
 pub use info::Info;
 pub use obs::{COV_BOUND, METHANE_SATURATION, ObsField, ObsSpec};
 pub use options::EnvOptions;
-pub use task::{TaskInfo, TaskKind, TaskParam, registered_tasks};
+pub use registry::{TaskInfo, TaskKind, TaskParam, registered_tasks};
 pub use vec_env::VecEnv;
