@@ -210,7 +210,9 @@ fn the_report_is_an_svg_with_a_path_per_estimator() {
     for (i, id) in IDS.iter().enumerate() {
         let stroke = format!(
             "stroke=\"{}\"",
-            swarmslam_envs::output::hex(swarmslam_envs::output::estimator_colour(i))
+            swarmslam_envs::output::hex(swarmslam_envs::output::colour(
+                swarmslam_sim::debug_draw::DrawRole::Estimate(i),
+            ))
         );
         let long_paths = svg
             .split("<polyline")

@@ -1,6 +1,7 @@
 //! `render_rgb` returns an H×W×3 image that shows the world, the robot and its lidar hits.
 
 use swarmslam_envs::gym::{Env, EnvOptions, TaskKind};
+use swarmslam_sim::debug_draw::DrawRole;
 
 fn count(img: &[u8], pred: impl Fn([u8; 3]) -> bool) -> usize {
     img.chunks_exact(3)
@@ -41,14 +42,14 @@ fn frames_have_the_requested_size_and_show_the_scene() {
             "{task:?}: only {} colours",
             colours.len()
         );
-        // The robot is drawn green, and is big enough to see.
+        // The robot is drawn in its colour, and is big enough to see.
         assert!(
-            count(&img, |p| p == [20, 150, 50]) >= 20,
+            count(&img, |p| p == DrawRole::Robot.rgb()) >= 20,
             "{task:?}: robot missing"
         );
         if task != TaskKind::LandmarkField && task != TaskKind::Scenario {
             assert!(
-                count(&img, |p| p == [230, 30, 30]) >= 20,
+                count(&img, |p| p == DrawRole::LidarHit.rgb()) >= 20,
                 "{task:?}: lidar hits missing"
             );
         }
@@ -62,17 +63,21 @@ fn the_leak_and_the_targets_are_drawn() {
     let mut img = Vec::new();
     env.render_rgb(&mut img);
     assert!(
-        count(&img, |p| p == [220, 20, 20]) > 30,
+        count(&img, |p| p == DrawRole::LeakSource.rgb()) > 30,
         "leak ring missing"
     );
-    // The plume: the floor tinted orange (red stays high, blue drops most).
-    let orange = |p: [u8; 3]| p[0] >= 245 && p[1] < 245 && p[2] + 10 < p[1];
-    assert!(count(&img, orange) > 100, "plume missing");
+    // The plume: the floor tinted towards the plume's colour (each channel between the two).
+    let (floor, plume) = (DrawRole::Floor.rgb(), DrawRole::Plume.rgb());
+    let tinted = |p: [u8; 3]| {
+        let within = |k: usize| (floor[k].min(plume[k])..=floor[k].max(plume[k])).contains(&p[k]);
+        p != floor && (0..3).all(within)
+    };
+    assert!(count(&img, tinted) > 100, "plume missing");
     let mut env = Env::new(TaskKind::TransformerTank, EnvOptions::default()).unwrap();
     env.reset(Some(0)).unwrap();
     env.render_rgb(&mut img);
     assert!(
-        count(&img, |p| p == [240, 140, 0]) > 4 * 20,
+        count(&img, |p| p == DrawRole::Inspection.rgb()) > 4 * 20,
         "inspection points missing"
     );
 }

@@ -2,12 +2,16 @@
 //! tests drive it with egui_kittest.
 
 use crate::InspectorError;
-use crate::canvas::{self, CanvasState, Selection};
+use crate::canvas::{self, CanvasState};
 use crate::export::ExportJob;
+use crate::inspector_state::{Busy, InspectorState, Request};
 use crate::layers::Layers;
-use crate::panels;
+use crate::panels::{
+    self, ExportPanel, LayersPanel, Numbers, Panel, ParamsPanel, Plots, ScenarioPicker,
+    SelectionPanel, Toolbar,
+};
 use crate::params::ParamSet;
-use crate::scenario_list::{default_scenarios_dir, list_scenarios};
+use crate::scenario_list::default_scenarios_dir;
 use crate::screenshot::{crop, write_png};
 use crate::session::{Playback, Session};
 use egui::{ColorImage, Rect};
@@ -24,34 +28,32 @@ struct PendingPng {
     slot: Arc<Mutex<Option<Arc<ColorImage>>>>,
 }
 
-/// The inspector's state and UI.
+/// The panels, each with its own state (text fields, the scenario list).
+struct Panels {
+    toolbar: Toolbar,
+    plots: Plots,
+    picker: ScenarioPicker,
+    layers: LayersPanel,
+    params: ParamsPanel,
+    numbers: Numbers,
+    selection: SelectionPanel,
+    export: ExportPanel,
+}
+
+/// The inspector's state and UI: the panels' [`InspectorState`], the panels, the canvas, and
+/// the window plumbing (PNG captures, the export job, the frame clock).
 pub struct InspectorApp {
-    pub(crate) session: Option<Session>,
-    pub(crate) params: Option<ParamSet>,
-    /// The last error (scenario, parameters, kidnap, export), shown in a banner until dismissed.
-    pub(crate) error: Option<String>,
-    /// The last success message (screenshot saved, outputs written).
-    pub(crate) status: Option<String>,
-    pub(crate) playback: Playback,
-    pub(crate) layers: Layers,
-    pub(crate) canvas: CanvasState,
-    pub(crate) selection: Option<Selection>,
-    pub(crate) scenarios_dir: PathBuf,
-    pub(crate) scenarios: Vec<PathBuf>,
-    /// The "open file" text field.
-    pub(crate) open_text: String,
-    /// The "save PNG" path field.
-    pub(crate) png_text: String,
-    /// The "write run outputs" folder field.
-    pub(crate) outputs_text: String,
-    pub(crate) export: Option<ExportJob>,
+    state: InspectorState,
+    panels: Panels,
+    canvas: CanvasState,
+    export: Option<ExportJob>,
     pending_png: Option<PendingPng>,
     canvas_rect: Option<Rect>,
     /// Wall-clock seconds per frame used for playback instead of the measured one (screenshots
     /// and tests: deterministic progress per frame).
-    pub(crate) fixed_frame_dt: Option<f64>,
+    fixed_frame_dt: Option<f64>,
     /// Results of finished PNG captures (for the screenshot mode).
-    pub(crate) png_results: Vec<Result<PathBuf, String>>,
+    png_results: Vec<Result<PathBuf, String>>,
 }
 
 impl Default for InspectorApp {
@@ -63,21 +65,19 @@ impl Default for InspectorApp {
 impl InspectorApp {
     /// An inspector with no scenario open, listing `./scenarios` (or the source tree's).
     pub fn new() -> Self {
-        let scenarios_dir = default_scenarios_dir();
         Self {
-            session: None,
-            params: None,
-            error: None,
-            status: None,
-            playback: Playback::default(),
-            layers: Layers::default(),
+            state: InspectorState::default(),
+            panels: Panels {
+                toolbar: Toolbar,
+                plots: Plots,
+                picker: ScenarioPicker::new(&default_scenarios_dir()),
+                layers: LayersPanel,
+                params: ParamsPanel,
+                numbers: Numbers,
+                selection: SelectionPanel,
+                export: ExportPanel::default(),
+            },
             canvas: CanvasState::default(),
-            selection: None,
-            scenarios: list_scenarios(&scenarios_dir),
-            scenarios_dir,
-            open_text: String::new(),
-            png_text: String::new(),
-            outputs_text: String::new(),
             export: None,
             pending_png: None,
             canvas_rect: None,
@@ -89,16 +89,15 @@ impl InspectorApp {
     /// Opens the scenario file at `path`. A file that does not load leaves the current session
     /// as it was and shows the located error message.
     pub fn open_path(&mut self, path: &Path) {
-        self.open_text = path.display().to_string();
+        self.panels.picker.show_path(path);
         match Scenario::load(path) {
             Ok(s) => {
                 if let Some(dir) = path.parent().filter(|d| d.is_dir()) {
-                    self.scenarios_dir = dir.to_owned();
-                    self.scenarios = list_scenarios(dir);
+                    self.panels.picker.list(dir);
                 }
                 self.open_scenario(s);
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.state.error = Some(e.to_string()),
         }
     }
 
@@ -106,9 +105,9 @@ impl InspectorApp {
     /// shown in the UI.
     pub fn open_scenario(&mut self, scenario: Scenario) {
         match ParamSet::of(&scenario) {
-            Ok(p) => self.params = Some(p),
+            Ok(p) => self.state.params = Some(p),
             Err(e) => {
-                self.error = Some(e.to_string());
+                self.state.error = Some(e.to_string());
                 return;
             }
         }
@@ -120,48 +119,48 @@ impl InspectorApp {
         let name = scenario.name().to_owned();
         match Session::new(scenario) {
             Ok(s) => {
-                self.layers.estimator_visible = vec![true; s.estimator_ids().len()];
-                self.session = Some(s);
-                self.error = None;
-                self.selection = None;
-                self.playback.playing = false;
+                let state = &mut self.state;
+                state.layers.estimator_visible = vec![true; s.estimator_ids().len()];
+                state.session = Some(s);
+                state.error = None;
+                state.selection = None;
+                state.playback.playing = false;
                 self.canvas.reset();
-                self.png_text = format!("runs/{name}/inspector.png");
-                self.outputs_text = format!("runs/{name}");
+                self.panels.export.started(&name);
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.state.error = Some(e.to_string()),
         }
     }
 
     /// Applies the edited parameters and restarts the session with them ("re-run").
     pub fn rerun(&mut self) {
-        let (Some(session), Some(params)) = (&self.session, &self.params) else {
+        let (Some(session), Some(params)) = (&self.state.session, &self.state.params) else {
             return;
         };
         match params.apply(session.scenario()) {
             Ok(s) => self.start_session(s),
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.state.error = Some(e.to_string()),
         }
     }
 
     /// The session on display, if a scenario is open.
     pub fn session(&self) -> Option<&Session> {
-        self.session.as_ref()
+        self.state.session.as_ref()
     }
 
     /// The session on display, mutably.
     pub fn session_mut(&mut self) -> Option<&mut Session> {
-        self.session.as_mut()
+        self.state.session.as_mut()
     }
 
     /// The editable parameters of the open scenario.
     pub fn params_mut(&mut self) -> Option<&mut ParamSet> {
-        self.params.as_mut()
+        self.state.params.as_mut()
     }
 
     /// The error banner's text, if any.
     pub fn error(&self) -> Option<&str> {
-        self.error.as_deref()
+        self.state.error.as_deref()
     }
 
     /// The canvas's world ↔ screen transform (as of the last frame).
@@ -171,12 +170,17 @@ impl InspectorApp {
 
     /// The layer toggles.
     pub fn layers(&self) -> &Layers {
-        &self.layers
+        &self.state.layers
+    }
+
+    /// The layer toggles, to change.
+    pub fn layers_mut(&mut self) -> &mut Layers {
+        &mut self.state.layers
     }
 
     /// The playback clock (play/pause, speed).
     pub fn playback_mut(&mut self) -> &mut Playback {
-        &mut self.playback
+        &mut self.state.playback
     }
 
     /// Uses `dt` wall-clock seconds per frame for playback instead of the measured frame time.
@@ -188,7 +192,7 @@ impl InspectorApp {
     /// needs a renderer, so not under egui_kittest).
     pub fn request_png(&mut self, ctx: &egui::Context, path: PathBuf) {
         let Some(rect) = self.canvas_rect else {
-            self.error = Some("nothing to save: no scenario is open".to_owned());
+            self.state.error = Some("nothing to save: no scenario is open".to_owned());
             return;
         };
         let slot = Arc::new(Mutex::new(None));
@@ -211,18 +215,23 @@ impl InspectorApp {
         self.pending_png.is_some()
     }
 
+    /// The result of the oldest finished PNG capture not yet taken: the path written, or why not.
+    pub fn take_png_result(&mut self) -> Option<Result<PathBuf, String>> {
+        (!self.png_results.is_empty()).then(|| self.png_results.remove(0))
+    }
+
     /// Starts writing the run's outputs (all trials, as `swarmslam run`) in the background.
     pub fn start_export(&mut self, dir: PathBuf) {
-        let scenario = match (&self.session, &self.params) {
+        let scenario = match (&self.state.session, &self.state.params) {
             (Some(s), Some(p)) => p.apply(s.scenario()),
             _ => return,
         };
         match scenario {
             Ok(s) => {
-                self.status = Some(format!("running {} for its outputs…", s.name()));
+                self.state.status = Some(format!("running {} for its outputs…", s.name()));
                 self.export = Some(ExportJob::start(s, dir));
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.state.error = Some(e.to_string()),
         }
     }
 
@@ -233,21 +242,27 @@ impl InspectorApp {
         self.advance(&ctx);
         self.poll_background(&ctx);
 
-        egui::Panel::top("toolbar").show(ui, |ui| panels::toolbar::show(ui, self));
-        egui::Panel::bottom("plots")
+        self.state.busy = Busy {
+            png: self.pending_png.is_some(),
+            export: self.export.is_some(),
+        };
+
+        let (state, p) = (&mut self.state, &mut self.panels);
+        egui::Panel::top(p.toolbar.name()).show(ui, |ui| p.toolbar.ui(ui, state));
+        egui::Panel::bottom(p.plots.name())
             .resizable(true)
             .default_size(190.0)
-            .show(ui, |ui| panels::plots::show(ui, self));
+            .show(ui, |ui| p.plots.ui(ui, state));
         egui::Panel::left("scenario")
             .resizable(true)
             .default_size(290.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    panels::scenario_picker::show(ui, self);
-                    ui.separator();
-                    panels::layers_panel::show(ui, self);
-                    ui.separator();
-                    panels::params_panel::show(ui, self);
+                    panels::column(
+                        ui,
+                        state,
+                        &mut [&mut p.picker, &mut p.layers, &mut p.params],
+                    );
                 });
             });
         egui::Panel::right("numbers")
@@ -255,18 +270,42 @@ impl InspectorApp {
             .default_size(330.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    panels::numbers::show(ui, self);
-                    ui.separator();
-                    panels::selection::show(ui, self);
-                    ui.separator();
-                    panels::export_panel::show(ui, self);
+                    panels::column(
+                        ui,
+                        state,
+                        &mut [&mut p.numbers, &mut p.selection, &mut p.export],
+                    );
                 });
             });
         egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui));
+        self.serve_requests(&ctx);
+    }
+
+    /// Does what the panels asked for this frame, in order, and draws the result next frame.
+    fn serve_requests(&mut self, ctx: &egui::Context) {
+        let requests = std::mem::take(&mut self.state.requests);
+        if requests.is_empty() {
+            return;
+        }
+        for r in requests {
+            match r {
+                Request::Open(path) => self.open_path(&path),
+                Request::Rerun => self.rerun(),
+                Request::SavePng(path) => self.request_png(ctx, path),
+                Request::WriteOutputs(dir) => self.start_export(dir),
+                Request::FitView => {
+                    if let Some(s) = &self.state.session {
+                        self.canvas.fit(s);
+                    }
+                }
+            }
+        }
+        ctx.request_repaint();
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui) {
-        let Some(session) = self.session.as_mut() else {
+        let state = &mut self.state;
+        let Some(session) = state.session.as_mut() else {
             self.canvas_rect = None;
             ui.centered_and_justified(|ui| {
                 ui.label("Pick a scenario on the left, or drop a .toml file here.");
@@ -277,12 +316,12 @@ impl InspectorApp {
             ui,
             &mut self.canvas,
             session,
-            &self.layers,
-            &mut self.selection,
+            &state.layers,
+            &mut state.selection,
         );
         self.canvas_rect = Some(rect);
         if let Some(e) = events.error {
-            self.error = Some(e);
+            state.error = Some(e);
         }
     }
 
@@ -302,20 +341,21 @@ impl InspectorApp {
 
     /// Plays: simulates or replays the steps due this frame.
     fn advance(&mut self, ctx: &egui::Context) {
-        let Some(session) = self.session.as_mut() else {
+        let Some(session) = self.state.session.as_mut() else {
             return;
         };
+        let playback = &mut self.state.playback;
         let frame_dt = self
             .fixed_frame_dt
             .unwrap_or_else(|| f64::from(ctx.input(|i| i.stable_dt)));
-        let due = self.playback.steps_due(frame_dt, session.dt());
+        let due = playback.steps_due(frame_dt, session.dt());
         for _ in 0..due {
             if !session.step() {
-                self.playback.playing = false;
+                playback.playing = false;
                 break;
             }
         }
-        if self.playback.playing {
+        if playback.playing {
             ctx.request_repaint();
         }
     }
@@ -329,8 +369,8 @@ impl InspectorApp {
                     let shot = crop(&img, p.rect, p.pixels_per_point);
                     let r = write_png(&shot, &p.path);
                     match &r {
-                        Ok(()) => self.status = Some(format!("saved {}", p.path.display())),
-                        Err(e) => self.error = Some(e.to_string()),
+                        Ok(()) => self.state.status = Some(format!("saved {}", p.path.display())),
+                        Err(e) => self.state.error = Some(e.to_string()),
                     }
                     self.png_results
                         .push(r.map(|()| p.path.clone()).map_err(|e| e.to_string()));
@@ -343,8 +383,8 @@ impl InspectorApp {
             match job.poll() {
                 Some(r) => {
                     match r {
-                        Ok(m) => self.status = Some(m),
-                        Err(e) => self.error = Some(report(&e)),
+                        Ok(m) => self.state.status = Some(m),
+                        Err(e) => self.state.error = Some(report(&e)),
                     }
                     self.export = None;
                 }

@@ -7,13 +7,17 @@
 //!
 //! Structure: [`session`] holds the simulation state and its history and knows nothing of the
 //! UI; [`InspectorApp`] is the UI as one `ui(&mut egui::Ui)` function (driven by egui_kittest in
-//! the tests); [`native::run`] wraps it in an eframe window. What the world looks like comes
-//! from the simulator's backend-free [`swarmslam_sim::debug_draw`] description.
+//! the tests); [`native::run`] wraps it in an eframe window. Each side, top and bottom panel is a
+//! small `Panel` over a narrow `InspectorState` (session, parameters, layers, playback, messages)
+//! and asks the app for what only it can do (open, re-run, capture, export) by a request. What
+//! the world looks like, shapes and colours, comes from the simulator's backend-free
+//! [`swarmslam_sim::debug_draw`] description, shared with the Gym frame and `report.svg`.
 
 mod app;
 pub mod canvas;
 mod error;
 pub mod export;
+mod inspector_state;
 pub mod layers;
 pub mod native;
 pub mod palette;

@@ -48,7 +48,7 @@ impl eframe::App for NativeApp {
         if self.frames == *frames {
             self.app.request_png(&ctx, path.clone());
         }
-        if let Some(r) = self.app.png_results.pop() {
+        if let Some(r) = self.app.take_png_result() {
             if let Ok(mut slot) = self.result.lock() {
                 *slot = Some(r);
             }
@@ -79,10 +79,11 @@ impl eframe::App for NativeApp {
 pub fn run(options: ViewOptions) -> Result<(), InspectorError> {
     let mut app = InspectorApp::new();
     if let Some(speed) = options.speed {
-        app.playback.speed = speed.clamp(crate::session::MIN_SPEED, crate::session::MAX_SPEED);
+        app.playback_mut().speed =
+            speed.clamp(crate::session::MIN_SPEED, crate::session::MAX_SPEED);
     }
     for name in &options.layers {
-        if !app.layers.set(name, true) {
+        if !app.layers_mut().set(name, true) {
             return Err(InspectorError::Window(format!(
                 "unknown layer `{name}` (expected one of {})",
                 crate::layers::Layers::NAMES.join(", ")
@@ -101,8 +102,8 @@ pub fn run(options: ViewOptions) -> Result<(), InspectorError> {
         }
     }
     if let Some((_, frames)) = &options.screenshot {
-        app.playback.playing = true;
-        app.fixed_frame_dt = Some(SCREENSHOT_FRAME_DT);
+        app.playback_mut().playing = true;
+        app.set_fixed_frame_dt(Some(SCREENSHOT_FRAME_DT));
         if *frames == 0 {
             return Err(InspectorError::Window(
                 "--frames must be at least 1".to_owned(),

@@ -4,8 +4,7 @@
 //! Coordinates are pixels, `(0, 0)` at the top-left corner of the top-left pixel; a pixel is
 //! covered when its centre is inside the shape (no anti-aliasing: cheap and deterministic).
 
-/// An RGB colour.
-pub(crate) type Rgb = [u8; 3];
+use swarmslam_sim::debug_draw::Rgb;
 
 /// A view of an RGB8 image buffer of `width × height` pixels.
 pub(crate) struct Canvas<'a> {
@@ -29,6 +28,16 @@ impl<'a> Canvas<'a> {
             height,
             crossings: Vec::with_capacity(16),
         }
+    }
+
+    /// Image width, pixels.
+    pub(crate) fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Image height, pixels.
+    pub(crate) fn height(&self) -> usize {
+        self.height
     }
 
     /// Fills the whole image with `c`.

@@ -12,7 +12,7 @@ mod write;
 pub use error::OutputError;
 pub use errors_csv::{ERRORS_CSV_HEADER, errors_csv};
 pub use landmarks_csv::{LANDMARKS_CSV_HEADER, has_map, landmarks_csv};
-pub use report::{ErrorBand, TRUTH_COLOUR, estimator_colour, hex, render_report};
+pub use report::{ErrorBand, colour, hex, render_report};
 pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};
 pub use write::{
     WrittenOutputs, check_estimator_ids, render_outputs, trial_dir_name, write_outputs,

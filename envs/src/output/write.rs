@@ -119,10 +119,9 @@ fn io_error(path: &Path, e: &std::io::Error) -> OutputError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::{
-        ERRORS_CSV_HEADER, LANDMARKS_CSV_HEADER, estimator_colour, hex, parse_tum,
-    };
+    use crate::output::{ERRORS_CSV_HEADER, LANDMARKS_CSV_HEADER, colour, hex, parse_tum};
     use crate::runner::synthetic::synthetic_result;
+    use swarmslam_sim::debug_draw::DrawRole;
 
     fn file<'a>(files: &'a [(PathBuf, String)], name: &str) -> &'a str {
         &files.iter().find(|(p, _)| p == Path::new(name)).unwrap().1
@@ -227,7 +226,7 @@ mod tests {
         let svg = render_report(&synthetic_result()).unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         for (i, id) in ["dr", "slam"].iter().enumerate() {
-            let stroke = format!("stroke=\"{}\"", hex(estimator_colour(i)));
+            let stroke = format!("stroke=\"{}\"", hex(colour(DrawRole::Estimate(i))));
             let paths = svg
                 .match_indices("<polyline")
                 .filter(|(at, _)| svg[*at..].split('>').next().unwrap().contains(&stroke))
@@ -241,7 +240,7 @@ mod tests {
         assert!(svg.contains("<polygon opacity=\"0.18\""));
         // The final map of trial 0: one ring per slam landmark in its colour, none for dr.
         let rings = |i: usize| {
-            let stroke = format!("stroke=\"{}\"", hex(estimator_colour(i)));
+            let stroke = format!("stroke=\"{}\"", hex(colour(DrawRole::Estimate(i))));
             svg.match_indices("<circle")
                 .filter(|(at, _)| svg[*at..].split('>').next().unwrap().contains(&stroke))
                 .count()

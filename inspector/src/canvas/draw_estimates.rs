@@ -7,7 +7,7 @@ use crate::palette;
 use crate::session::Session;
 use crate::view_transform::ViewTransform;
 use egui::{Color32, Painter, Stroke};
-use swarmslam_sim::debug_draw::{ColorRole, DebugShape};
+use swarmslam_sim::debug_draw::{DebugShape, DrawRole};
 
 /// Most points drawn per path (longer paths are decimated).
 const MAX_PATH_POINTS: usize = 4000;
@@ -18,11 +18,12 @@ pub fn draw_truth(painter: &Painter, view: &ViewTransform, session: &Session) {
     if let Some(s) = path(
         shown.iter().map(|s| view.to_screen(s.truth.position())),
         MAX_PATH_POINTS,
-        Stroke::new(2.0, palette::TRUTH),
+        Stroke::new(2.0, palette::color(DrawRole::Truth)),
     ) {
         painter.add(s);
     }
-    robot(painter, view, &session.current().truth, 7.0, palette::TRUTH);
+    let body = palette::color(DrawRole::Robot);
+    robot(painter, view, &session.current().truth, 7.0, body);
 }
 
 /// Draws every visible estimator's layers, in scenario order.
@@ -56,7 +57,7 @@ pub fn draw_estimators(
                     half_axes,
                     angle,
                     ..
-                } = DebugShape::covariance_ellipse(l.mean, cov, 2.0, ColorRole::Landmark)
+                } = DebugShape::covariance_ellipse(l.mean, cov, 2.0, DrawRole::Estimate(i))
                 {
                     painter.add(ellipse(
                         view,

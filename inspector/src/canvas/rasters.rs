@@ -112,7 +112,7 @@ fn methane_texture(ctx: &Context, session: &Session) -> Option<(TextureHandle, R
     let scale = (1.0 + max).ln();
     let pixels = values
         .iter()
-        .map(|&v| palette::heat(((1.0 + v).ln() / scale) as f32))
+        .map(|&v| palette::plume(((1.0 + v).ln() / scale) as f32))
         .collect();
     let img = ColorImage::new([nx, ny], pixels);
     let tex = ctx.load_texture("methane", img, TextureOptions::LINEAR);

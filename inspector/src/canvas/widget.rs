@@ -9,6 +9,8 @@ use crate::palette;
 use crate::session::Session;
 use crate::view_transform::ViewTransform;
 use egui::{Rect, Sense, Stroke, Ui};
+use swarmslam_core::Point2;
+use swarmslam_sim::debug_draw::DrawRole;
 
 /// What a drag on the canvas is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,8 +119,14 @@ pub fn show(
     }
 
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, palette::BACKGROUND);
+    painter.rect_filled(rect, 0.0, palette::color(DrawRole::Outside));
     let view = state.view;
+    let (lo, hi) = session.layout().bounds;
+    let floor = Rect::from_two_pos(
+        view.to_screen(Point2::new(lo.x, hi.y)),
+        view.to_screen(Point2::new(hi.x, lo.y)),
+    );
+    painter.rect_filled(floor, 0.0, palette::color(DrawRole::Floor));
     let ctx = ui.ctx().clone();
     if layers.methane {
         state.rasters.draw_methane(&ctx, &painter, &view, session);
@@ -148,7 +156,11 @@ pub fn show(
     if state.drag == Some(Drag::Robot)
         && let Some(p) = pointer
     {
-        painter.circle_stroke(p, 8.0, Stroke::new(2.0, palette::SELECTION));
+        painter.circle_stroke(
+            p,
+            8.0,
+            Stroke::new(2.0, palette::color(DrawRole::Selection)),
+        );
     }
     if let Some(sel) = selection {
         highlight(&painter, &view, session, sel);
@@ -179,6 +191,7 @@ fn highlight(painter: &egui::Painter, view: &ViewTransform, session: &Session, s
             .map(|p| p.0.position()),
     };
     if let Some(p) = at {
-        painter.circle_stroke(view.to_screen(p), 9.0, Stroke::new(2.0, palette::SELECTION));
+        let selection = palette::color(DrawRole::Selection);
+        painter.circle_stroke(view.to_screen(p), 9.0, Stroke::new(2.0, selection));
     }
 }

@@ -1,14 +1,27 @@
 //! Per-estimator live numbers at the step on display: position and heading error, Neff,
 //! landmarks in the map, time per step.
 
-use crate::app::InspectorApp;
+use super::Panel;
+use crate::inspector_state::InspectorState;
 use crate::palette;
 use egui::{RichText, Ui};
 
-/// Draws the numbers table.
-pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
-    ui.heading("Estimators");
-    let Some(session) = &app.session else {
+/// The numbers table (no state of its own).
+#[derive(Debug, Default)]
+pub(crate) struct Numbers;
+
+impl Panel for Numbers {
+    fn name(&self) -> &'static str {
+        "Estimators"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, state: &mut InspectorState) {
+        show(ui, state);
+    }
+}
+
+fn show(ui: &mut Ui, state: &InspectorState) {
+    let Some(session) = &state.session else {
         return;
     };
     let now = session.current();

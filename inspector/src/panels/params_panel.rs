@@ -1,38 +1,48 @@
 //! The scenario's parameters, editable within ranges; "Re-run" restarts with them.
 
-use crate::app::InspectorApp;
+use super::Panel;
+use crate::inspector_state::{InspectorState, Request};
+use crate::params::ParamSet;
 use egui::Ui;
 
-/// Draws the parameter editors, grouped by the first key of their path.
-pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
-    ui.heading("Parameters");
-    let Some(params) = app.params.as_mut() else {
-        ui.label("No scenario open.");
-        return;
-    };
-    let changed = params.is_changed();
-    ui.horizontal(|ui| {
-        if ui
-            .button("Re-run")
-            .on_hover_text("restart the trial with these values")
-            .clicked()
-        {
-            app.rerun();
-        }
-        if ui
-            .add_enabled(changed, egui::Button::new("Reset values"))
-            .clicked()
-            && let Some(p) = app.params.as_mut()
-        {
-            for q in &mut p.params {
-                q.value = q.original;
+/// The parameter editors, grouped by the first key of their path (no state of their own).
+#[derive(Debug, Default)]
+pub(crate) struct ParamsPanel;
+
+impl Panel for ParamsPanel {
+    fn name(&self) -> &'static str {
+        "Parameters"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, state: &mut InspectorState) {
+        let Some(params) = state.params.as_mut() else {
+            ui.label("No scenario open.");
+            return;
+        };
+        let mut rerun = false;
+        ui.horizontal(|ui| {
+            rerun = ui
+                .button("Re-run")
+                .on_hover_text("restart the trial with these values")
+                .clicked();
+            if ui
+                .add_enabled(params.is_changed(), egui::Button::new("Reset values"))
+                .clicked()
+            {
+                for q in &mut params.params {
+                    q.value = q.original;
+                }
             }
+        });
+        editors(ui, params);
+        if rerun {
+            state.request(Request::Rerun);
         }
-    });
-    // Re-run may have replaced the parameter set.
-    let Some(params) = app.params.as_mut() else {
-        return;
-    };
+    }
+}
+
+/// One collapsible grid of drag values per group.
+fn editors(ui: &mut Ui, params: &mut ParamSet) {
     let mut group_start = 0;
     while group_start < params.params.len() {
         let group = group_of(&params.params[group_start].path).to_owned();

@@ -1,7 +1,8 @@
 //! The plots (egui_plot): position error over time for each estimator, and Neff, up to the
 //! newest recorded step, with the cursor's time marked.
 
-use crate::app::InspectorApp;
+use super::Panel;
+use crate::inspector_state::InspectorState;
 use crate::palette;
 use crate::session::Snapshot;
 use egui::Ui;
@@ -10,9 +11,22 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 /// Most points per plotted series (longer histories are decimated).
 const MAX_PLOT_POINTS: usize = 3000;
 
-/// Draws the two plots side by side.
-pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
-    let Some(session) = &app.session else {
+/// The two plots side by side (no state of their own).
+#[derive(Debug, Default)]
+pub(crate) struct Plots;
+
+impl Panel for Plots {
+    fn name(&self) -> &'static str {
+        "plots"
+    }
+
+    fn ui(&mut self, ui: &mut Ui, state: &mut InspectorState) {
+        show(ui, state);
+    }
+}
+
+fn show(ui: &mut Ui, state: &InspectorState) {
+    let Some(session) = &state.session else {
         return;
     };
     let history = session.history();
@@ -22,7 +36,7 @@ pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
     let height = ui.available_height().max(80.0);
     let width = ui.available_width() / 2.0 - 8.0;
     let shown: Vec<bool> = (0..ids.len())
-        .map(|i| app.layers.shows_estimator(i))
+        .map(|i| state.layers.shows_estimator(i))
         .collect();
     let frame = TimePlot {
         ids,

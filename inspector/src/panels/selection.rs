@@ -1,23 +1,32 @@
 //! Details of the clicked landmark, particle or robot.
 
-use crate::app::InspectorApp;
+use super::Panel;
+use crate::inspector_state::InspectorState;
 use egui::Ui;
 
-/// Draws the selection's details.
-pub fn show(ui: &mut Ui, app: &mut InspectorApp) {
-    ui.heading("Selection");
-    let (Some(session), Some(sel)) = (&app.session, app.selection) else {
-        ui.label("Click a landmark, particle or the robot on the canvas.");
-        return;
-    };
-    let lines = sel.describe(session);
-    if lines.is_empty() {
-        ui.label("(not present at this step)");
+/// The selection's details (no state of their own: the selection is the canvas's).
+#[derive(Debug, Default)]
+pub(crate) struct SelectionPanel;
+
+impl Panel for SelectionPanel {
+    fn name(&self) -> &'static str {
+        "Selection"
     }
-    for l in lines {
-        ui.label(l);
-    }
-    if ui.small_button("clear").clicked() {
-        app.selection = None;
+
+    fn ui(&mut self, ui: &mut Ui, state: &mut InspectorState) {
+        let (Some(session), Some(sel)) = (&state.session, state.selection) else {
+            ui.label("Click a landmark, particle or the robot on the canvas.");
+            return;
+        };
+        let lines = sel.describe(session);
+        if lines.is_empty() {
+            ui.label("(not present at this step)");
+        }
+        for l in lines {
+            ui.label(l);
+        }
+        if ui.small_button("clear").clicked() {
+            state.selection = None;
+        }
     }
 }

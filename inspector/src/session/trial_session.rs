@@ -99,8 +99,8 @@ impl Session {
         &self.layout
     }
 
-    /// The world's static drawing: bounds, obstacles, movers at t = 0, landmarks, inspection
-    /// targets, leak source ([`draw_world`]).
+    /// The world's static drawing: bounds, obstacles, landmarks, inspection targets, leak
+    /// source ([`draw_world`]; movers are drawn at the time on display).
     pub fn world_shapes(&self) -> &[DebugShape] {
         &self.shapes
     }

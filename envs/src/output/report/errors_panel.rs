@@ -2,10 +2,11 @@
 
 use super::decimate::decimate;
 use super::error_band::ErrorBand;
-use super::palette::estimator_colour;
+use super::palette::colour;
 use crate::runner::RunResult;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use swarmslam_sim::debug_draw::DrawRole;
 
 /// Most points drawn per curve.
 const MAX_CURVE_POINTS: usize = 4000;
@@ -56,7 +57,7 @@ pub(super) fn draw_errors<DB: DrawingBackend>(
         .map_err(err)?;
 
     for (i, (band, id)) in bands.iter().zip(&result.estimator_ids).enumerate() {
-        let colour = estimator_colour(i);
+        let colour = colour(DrawRole::Estimate(i));
         let samples: Vec<usize> =
             decimate(&(0..band.t.len()).collect::<Vec<_>>(), MAX_CURVE_POINTS);
         if m > 1 {

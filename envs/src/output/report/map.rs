@@ -1,18 +1,17 @@
-//! The top-down panel: world obstacles and landmarks, the true path and every estimator's path
-//! and final map of trial 0 (each estimated landmark a ring in the estimator's colour, joined to
-//! the true landmark the metrics paired it with), with a legend.
+//! The top-down panel: the world's static shapes ([`draw_world`]: bounds, obstacles, landmarks,
+//! inspection points, leak source), the true path and every estimator's path and final map of
+//! trial 0 (each estimated landmark a ring in the estimator's colour, joined to the true landmark
+//! the metrics paired it with), with a legend. Colours are the shared [`DrawRole`] table.
 
 use super::bounds::Bounds;
 use super::decimate::decimate;
-use super::palette::{
-    LANDMARK_COLOUR, OBSTACLE_EDGE, OBSTACLE_FILL, TRUTH_COLOUR, estimator_colour,
-};
+use super::palette::colour;
 use crate::runner::{RunResult, TrialRecord};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_core::{Point2, Pose2};
 use swarmslam_estimators::metrics::association_for;
-use swarmslam_sim::Primitive;
+use swarmslam_sim::debug_draw::{DebugShape, DrawRole, draw_world};
 
 /// Most points drawn per path.
 const MAX_PATH_POINTS: usize = 4000;
@@ -66,37 +65,32 @@ pub(super) fn draw_map<DB: DrawingBackend>(
         .draw()
         .map_err(err)?;
 
-    draw_obstacles(&mut chart, result)?;
-    if !world.landmarks.is_empty() {
-        let style = LANDMARK_COLOUR.stroke_width(1);
-        chart
-            .draw_series(
-                world
-                    .landmarks
-                    .iter()
-                    .map(|l| Cross::new((l.position.x, l.position.y), 4, style)),
-            )
-            .map_err(err)?
-            .label("landmarks")
-            .legend(move |(x, y)| Cross::new((x + 10, y), 4, style));
+    let mut shapes = Vec::new();
+    draw_world(world, &mut shapes);
+    if world_box.is_none() {
+        // A result without a world (synthetic data) has no bounds to outline.
+        shapes.retain(|s| s.role() != DrawRole::Bounds);
     }
+    draw_outlines(&mut chart, &shapes)?;
+    draw_markers(&mut chart, &shapes)?;
 
     // Wider than the estimates, so that an exact estimate drawn on top leaves it visible.
-    let truth_style = TRUTH_COLOUR.stroke_width(3);
+    let truth_colour = colour(DrawRole::Truth);
+    let truth_style = truth_colour.stroke_width(3);
     draw_path(&mut chart, &truth, &view, truth_style, "truth")?;
     if let Some(start) = truth.first() {
         chart
             .draw_series(std::iter::once(Circle::new(
                 (start.x, start.y),
                 5,
-                TRUTH_COLOUR.filled(),
+                truth_colour.filled(),
             )))
             .map_err(err)?;
     }
     if let Some(trial) = trial {
         for (i, id) in result.estimator_ids.iter().enumerate() {
             let path = estimator_path(trial, i);
-            let style = estimator_colour(i).stroke_width(2);
+            let style = colour(DrawRole::Estimate(i)).stroke_width(2);
             draw_path(&mut chart, &path, &view, style, id)?;
         }
         for i in 0..result.estimator_ids.len() {
@@ -180,7 +174,7 @@ fn draw_final_map<DB: DrawingBackend>(
     if map.is_empty() {
         return Ok(());
     }
-    let colour = estimator_colour(i);
+    let colour = colour(DrawRole::Estimate(i));
     let association = association_for(map, d_gate);
     let mut pairs = Vec::new();
     association.associate(&trial.seen_landmarks, map, &mut pairs);
@@ -202,50 +196,97 @@ fn draw_final_map<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Filled polygons for circles and boxes, lines for walls.
-fn draw_obstacles<DB: DrawingBackend>(
+/// Obstacles (closed ones filled with a tint of their colour) and the world's bounds.
+fn draw_outlines<DB: DrawingBackend>(
     chart: &mut MapChart<'_, DB>,
-    result: &RunResult,
+    shapes: &[DebugShape],
 ) -> Result<(), String> {
     let mut filled = Vec::new();
     let mut lines = Vec::new();
-    for o in &result.world.obstacles {
-        match &o.shape {
-            Primitive::Segment { a, b } => lines.push(vec![(a.x, a.y), (b.x, b.y)]),
-            Primitive::Circle { center, radius } => {
-                let ring: Vec<(f64, f64)> = (0..=36)
-                    .map(|k| {
-                        let a = f64::from(k) * std::f64::consts::TAU / 36.0;
-                        (center.x + radius * a.cos(), center.y + radius * a.sin())
-                    })
-                    .collect();
-                filled.push(ring.clone());
-                lines.push(ring);
-            }
-            shape @ Primitive::Box { .. } => {
-                if let Some(c) = shape.box_corners() {
-                    let ring: Vec<(f64, f64)> =
-                        c.iter().chain(&c[..1]).map(|p| (p.x, p.y)).collect();
-                    filled.push(ring.clone());
-                    lines.push(ring);
-                }
-            }
+    for shape in shapes {
+        let role = shape.role();
+        let ring: Vec<(f64, f64)> = match shape {
+            DebugShape::Line { a, b, .. } => vec![(a.x, a.y), (b.x, b.y)],
+            DebugShape::Circle { center, radius, .. } => (0..=36)
+                .map(|k| {
+                    let a = f64::from(k) * std::f64::consts::TAU / 36.0;
+                    (center.x + radius * a.cos(), center.y + radius * a.sin())
+                })
+                .collect(),
+            DebugShape::Polygon { points, .. } => points
+                .iter()
+                .chain(points.first())
+                .map(|p| (p.x, p.y))
+                .collect(),
+            DebugShape::Ellipse { .. } | DebugShape::Point { .. } => continue,
+        };
+        let closed = !matches!(shape, DebugShape::Line { .. });
+        if closed && role.is_obstacle() {
+            filled.push((ring.clone(), role));
         }
+        let width = if role.is_obstacle() { 2 } else { 1 };
+        lines.push((ring, role, width));
     }
     chart
         .draw_series(
             filled
                 .into_iter()
-                .map(|r| Polygon::new(r, OBSTACLE_FILL.filled())),
+                .map(|(r, role)| Polygon::new(r, colour(role).mix(0.35).filled())),
         )
         .map_err(err)?;
     chart
         .draw_series(
             lines
                 .into_iter()
-                .map(|r| PathElement::new(r, OBSTACLE_EDGE.stroke_width(2))),
+                .map(|(r, role, w)| PathElement::new(r, colour(role).stroke_width(w))),
         )
         .map_err(err)?;
+    Ok(())
+}
+
+/// The point markers, one legend entry per kind present: landmarks and key landmarks as crosses,
+/// inspection points as rings, the leak source as a large cross.
+fn draw_markers<DB: DrawingBackend>(
+    chart: &mut MapChart<'_, DB>,
+    shapes: &[DebugShape],
+) -> Result<(), String> {
+    let kinds = [
+        (DrawRole::Landmark, "landmarks"),
+        (DrawRole::KeyLandmark, "key landmarks"),
+        (DrawRole::Inspection, "inspection points"),
+        (DrawRole::LeakSource, "leak source"),
+    ];
+    for (role, label) in kinds {
+        let points: Vec<(f64, f64)> = shapes
+            .iter()
+            .filter_map(|s| match s {
+                DebugShape::Point { p, role: r } if *r == role => Some((p.x, p.y)),
+                _ => None,
+            })
+            .collect();
+        if points.is_empty() {
+            continue;
+        }
+        let style = colour(role).stroke_width(if role == DrawRole::Landmark { 1 } else { 2 });
+        let size = match role {
+            DrawRole::Landmark => 4,
+            DrawRole::LeakSource => 8,
+            _ => 6,
+        };
+        if role == DrawRole::Inspection {
+            chart
+                .draw_series(points.into_iter().map(|p| Circle::new(p, size, style)))
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), size, style));
+        } else {
+            chart
+                .draw_series(points.into_iter().map(|p| Cross::new(p, size, style)))
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| Cross::new((x + 10, y), size, style));
+        }
+    }
     Ok(())
 }
 

@@ -9,5 +9,5 @@ mod palette;
 mod render;
 
 pub use error_band::ErrorBand;
-pub use palette::{TRUTH_COLOUR, estimator_colour, hex};
+pub use palette::{colour, hex};
 pub use render::render_report;

@@ -1,35 +1,12 @@
-//! Colours of the report: black for the truth, the Tableau-10 cycle for the estimators.
+//! The report's colours: [`DrawRole::rgb`], the table shared with the Gym frame and the inspector.
 
 use plotters::style::RGBColor;
+use swarmslam_sim::debug_draw::DrawRole;
 
-/// The colour of the true trajectory.
-pub const TRUTH_COLOUR: RGBColor = RGBColor(0, 0, 0);
-
-/// Obstacle fill.
-pub const OBSTACLE_FILL: RGBColor = RGBColor(200, 200, 200);
-
-/// Obstacle outlines and walls.
-pub const OBSTACLE_EDGE: RGBColor = RGBColor(110, 110, 110);
-
-/// Landmark markers.
-pub const LANDMARK_COLOUR: RGBColor = RGBColor(140, 86, 75);
-
-/// Tableau 10 (as in matplotlib), without the brown used for landmarks: distinct on screen and in print.
-const CYCLE: [RGBColor; 9] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
-
-/// The colour of estimator `i` (in scenario order); repeats after nine estimators.
-pub fn estimator_colour(i: usize) -> RGBColor {
-    CYCLE[i % CYCLE.len()]
+/// The colour of `role` for plotters.
+pub fn colour(role: DrawRole) -> RGBColor {
+    let [r, g, b] = role.rgb();
+    RGBColor(r, g, b)
 }
 
 /// `#RRGGBB` of a colour, as the SVG backend writes it.
