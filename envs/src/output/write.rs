@@ -20,30 +20,14 @@ pub fn trial_dir_name(trial: u32) -> String {
     format!("trial-{trial:03}")
 }
 
-/// Checks that no estimator id would overwrite another output file (`truth.tum`). Call it before
-/// a long run so that the run is not wasted.
-///
-/// # Errors
-/// [`OutputError::IdClash`].
-pub fn check_estimator_ids<S: AsRef<str>>(ids: &[S]) -> Result<(), OutputError> {
-    match ids.iter().find(|id| id.as_ref() == "truth") {
-        Some(id) => Err(OutputError::IdClash {
-            id: id.as_ref().to_owned(),
-            file: "truth.tum",
-        }),
-        None => Ok(()),
-    }
-}
-
 /// Every output file of `result` as `(path relative to the output folder, contents)`:
 /// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum`,
 /// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples) and,
 /// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`.
 ///
 /// # Errors
-/// [`OutputError::IdClash`], [`OutputError::Plot`].
+/// [`OutputError::Plot`].
 pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, OutputError> {
-    check_estimator_ids(&result.estimator_ids)?;
     let mapping: Vec<bool> = (0..result.estimator_ids.len())
         .map(|i| has_map(result, i))
         .collect();
@@ -119,10 +103,9 @@ fn io_error(path: &Path, e: &std::io::Error) -> OutputError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::{
-        ERRORS_CSV_HEADER, LANDMARKS_CSV_HEADER, estimator_colour, hex, parse_tum,
-    };
+    use crate::output::{ERRORS_CSV_HEADER, LANDMARKS_CSV_HEADER, colour, hex, parse_tum};
     use crate::runner::synthetic::synthetic_result;
+    use swarmslam_sim::debug_draw::DrawRole;
 
     fn file<'a>(files: &'a [(PathBuf, String)], name: &str) -> &'a str {
         &files.iter().find(|(p, _)| p == Path::new(name)).unwrap().1
@@ -227,7 +210,7 @@ mod tests {
         let svg = render_report(&synthetic_result()).unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         for (i, id) in ["dr", "slam"].iter().enumerate() {
-            let stroke = format!("stroke=\"{}\"", hex(estimator_colour(i)));
+            let stroke = format!("stroke=\"{}\"", hex(colour(DrawRole::Estimate(i))));
             let paths = svg
                 .match_indices("<polyline")
                 .filter(|(at, _)| svg[*at..].split('>').next().unwrap().contains(&stroke))
@@ -241,7 +224,7 @@ mod tests {
         assert!(svg.contains("<polygon opacity=\"0.18\""));
         // The final map of trial 0: one ring per slam landmark in its colour, none for dr.
         let rings = |i: usize| {
-            let stroke = format!("stroke=\"{}\"", hex(estimator_colour(i)));
+            let stroke = format!("stroke=\"{}\"", hex(colour(DrawRole::Estimate(i))));
             svg.match_indices("<circle")
                 .filter(|(at, _)| svg[*at..].split('>').next().unwrap().contains(&stroke))
                 .count()
@@ -265,16 +248,5 @@ mod tests {
         let e = write_outputs(&result, &blocker.join("out")).unwrap_err();
         assert!(matches!(e, OutputError::Io { .. }), "{e}");
         assert!(e.to_string().starts_with("cannot write "), "{e}");
-    }
-
-    #[test]
-    fn an_estimator_called_truth_is_refused_before_anything_is_written() {
-        let tmp = tempfile::tempdir().unwrap();
-        let dir = tmp.path().join("out");
-        let mut result = synthetic_result();
-        result.estimator_ids[0] = "truth".into();
-        let e = write_outputs(&result, &dir).unwrap_err();
-        assert!(matches!(e, OutputError::IdClash { .. }), "{e}");
-        assert!(!dir.exists());
     }
 }
