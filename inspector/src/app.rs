@@ -40,7 +40,7 @@ struct Panels {
     export: ExportPanel,
 }
 
-/// The inspector's state and UI: the panels' [`InspectorState`], the panels, the canvas, and
+/// The inspector's state and UI: the panels' shared `InspectorState`, the panels, the canvas, and
 /// the window plumbing (PNG captures, the export job, the frame clock).
 pub struct InspectorApp {
     state: InspectorState,
