@@ -28,21 +28,31 @@ fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
-/// `summary.json` without the wall-clock timings, pretty-printed with sorted keys.
+/// `summary.json` without the wall-clock timings: every `"time_per_step_us": { … }` block is cut
+/// out line by line (from its key's line to the closing brace at the key's indent), the rest is
+/// kept byte for byte. A plain text rule, so that a script can record the same hashes from any
+/// build.
 fn summary_without_timings(text: &str) -> String {
-    fn strip(v: &mut serde_json::Value) {
-        match v {
-            serde_json::Value::Object(map) => {
-                map.remove("time_per_step_us");
-                map.values_mut().for_each(strip);
+    let mut kept = Vec::new();
+    let mut skipping: Option<usize> = None;
+    for line in text.split('\n') {
+        let indent = line.len() - line.trim_start().len();
+        if let Some(at) = skipping {
+            if indent == at && line.trim_start().starts_with('}') {
+                skipping = None;
             }
-            serde_json::Value::Array(items) => items.iter_mut().for_each(strip),
-            _ => {}
+            continue;
         }
+        if line.trim_start().starts_with("\"time_per_step_us\"") {
+            if !line.trim_end().ends_with('{') {
+                continue;
+            }
+            skipping = Some(indent);
+            continue;
+        }
+        kept.push(line);
     }
-    let mut v: serde_json::Value = serde_json::from_str(text).expect("summary.json parses");
-    strip(&mut v);
-    serde_json::to_string_pretty(&v).expect("serialises")
+    kept.join("\n")
 }
 
 /// Runs `scenarios/<name>.toml` with its cut limits and returns `file → sha256` of the checked
