@@ -71,14 +71,13 @@ impl SensorSuite {
             }
             None => None,
         };
-        let methane = match &cfg.methane {
-            Some(c) => Some((
+        let methane = cfg.methane.as_ref().map(|c| {
+            (
                 MethaneSensor::new(c),
                 Schedule::from_period(c.dt, dt),
                 stream_rng(trial_seed, "world/methane"),
-            )),
-            None => None,
-        };
+            )
+        });
         // Room for every landmark plus a generous number of false detections, so the buffers
         // rarely grow after construction.
         let clutter = cfg
