@@ -10,6 +10,14 @@ fn webmap() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../scenarios/data/bailey_example_webmap.toml")
 }
 
+/// The webmap's waypoints as an inline `points = [...]` line: the simulator reads no file (the
+/// scenario loader resolves `route.file`), so the test inlines them itself.
+fn webmap_points() -> String {
+    let text = std::fs::read_to_string(webmap()).unwrap();
+    let v: toml::Value = toml::from_str(&text).unwrap();
+    format!("points = {}", v["waypoints"])
+}
+
 fn config(route: &str) -> SimConfig {
     toml::from_str(&format!(
         r#"
@@ -48,10 +56,7 @@ fn run(sim: &mut Simulation) -> (Vec<Point2>, Vec<u64>, StepStatus) {
 
 #[test]
 fn compute_steering_drives_two_loops_of_baileys_example_map_in_order() {
-    let cfg = config(&format!(
-        "file = {:?}\nloops = 2",
-        webmap().display().to_string()
-    ));
+    let cfg = config(&format!("{}\nloops = 2", webmap_points()));
     let mut sim = Simulation::new(&cfg, 3).unwrap();
     let wps = sim.route().waypoints().to_vec();
     assert_eq!(wps.len(), 17);

@@ -396,7 +396,7 @@ fn a_waypoint_of_the_data_file_outside_the_world_names_the_file() {
     std::fs::write(&path, &text).unwrap();
     let m = Scenario::load(&path).unwrap_err().to_string();
     assert!(
-        m.contains(":19:1: route.file: waypoint 1 of the file: (30, 2.5) is outside the world"),
+        m.contains(":19:8: route.file: waypoint 1 of the file: (30, 2.5) is outside the world"),
         "{m}"
     );
 }
