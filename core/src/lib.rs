@@ -1,6 +1,6 @@
 //! # swarmslam_core — the shared vocabulary of swarmslam
 //!
-//! Poses, angles, controls, measurements, the filter-form motion and observation models with their
+//! Poses, angles, controls, measurements, the occupancy map a localiser is given, the filter-form motion and observation models with their
 //! Jacobians, and seeding. Both the simulator (`swarmslam_sim`) and the estimators
 //! (`swarmslam_estimators`) speak these types; this crate depends on neither, and on no physics.
 //!
@@ -27,6 +27,7 @@ pub mod frame;
 pub mod math;
 pub mod measurement;
 pub mod motion;
+pub mod occupancy_map;
 pub mod range_bearing;
 pub mod rng;
 
@@ -36,4 +37,5 @@ pub use frame::SensorFrame;
 pub use math::{Point2, Pose2, Real, circular_mean, wrap_angle};
 pub use measurement::{LandmarkObservations, LidarScan, RangeBearing, ScanLayout, TrueIds};
 pub use motion::MotionModel;
+pub use occupancy_map::OccupancyMap;
 pub use rng::{SimRng, stream_rng, trial_seed};

@@ -3,6 +3,8 @@
 //!
 //! * `mcl/{100,300}` and `dpso_tracker/80` on the synthetic 128 m loop (360 beams, 128 references,
 //!   1 m apart), after 30 scans of tracking;
+//! * `amcl/500x60`: one `amcl` filter update (odometry motion, likelihood-field weighting of 60
+//!   beams, KLD resampling held at 500 particles, clustering) on the loop world's 5 cm map;
 //! * `grid_scanmatch_slam/{pso,fa}` with P4's budget (m = 100, K = 500) on the P4-like room,
 //!   stepping the same scan into a map built from the first one.
 //!
@@ -12,7 +14,7 @@
 mod mcl_support;
 
 use criterion::{Criterion, criterion_main};
-use mcl_support::{Round, World, database, frames, lidar_360, loop_world, route_pose};
+use mcl_support::{Round, World, database, frames, lidar_360, loop_map, loop_world, route_pose};
 use std::sync::Arc;
 use swarmslam_core::{LidarScan, MotionModel, Pose2, SensorFrame, stream_rng};
 use swarmslam_estimators::{ControlNoise, EstimatorConfig, EstimatorContext};
@@ -122,9 +124,58 @@ fn grid(c: &mut Criterion) {
     group.finish();
 }
 
+/// One `amcl` update per iteration: every frame carries a scan and 0.3 m of odometry, and with
+/// `min_particles = max_particles = 500` and `resample_interval = 1` each iteration moves, weights,
+/// resamples and clusters 500 particles over 60 beams.
+fn amcl(c: &mut Criterion) {
+    let world = loop_world();
+    let layout = lidar_360();
+    let ctx = EstimatorContext {
+        lidar_layout: Some(layout.clone()),
+        occupancy_map: Some(Arc::new(loop_map(&world, 0.05))),
+        id: "bench".into(),
+        ..EstimatorContext::new(route_pose(0.0, 0.0), MotionModel::Unicycle, 0.1, 1)
+    };
+    let cfg: EstimatorConfig = toml::from_str(
+        "kind = \"amcl\"\nmin_particles = 500\nmax_particles = 500\nlaser_max_beams = 60\n\
+         resample_interval = 1\nupdate_min_d = 0.0\nupdate_min_a = 0.0",
+    )
+    .expect("valid entry");
+    let mut est = cfg.build(&ctx).expect("builds");
+    let mut rng = stream_rng(5, "amcl_bench");
+    // 426 × 0.3 m ≈ one 128 m loop, so cycling through the frames keeps the track continuous.
+    let frames: Vec<SensorFrame> = (1..=426u32)
+        .map(|k| {
+            let p = route_pose(0.3 * f64::from(k), 0.0);
+            SensorFrame {
+                step: u64::from(k),
+                t: 0.5 * f64::from(k),
+                dt: 0.5,
+                control: swarmslam_core::Control::new(0.6, 0.0),
+                lidar: Some(LidarScan {
+                    layout: layout.clone(),
+                    ranges: world.scan(&p, &layout, 0.03, &mut rng),
+                }),
+                ..Default::default()
+            }
+        })
+        .collect();
+    for f in &frames[..8] {
+        est.step(f);
+    }
+    let mut k = 8;
+    c.bench_function("amcl/500x60", |b| {
+        b.iter(|| {
+            est.step(std::hint::black_box(&frames[k % frames.len()]));
+            k += 1;
+        })
+    });
+}
+
 fn benches() {
     let mut c = Criterion::default().configure_from_args();
     localisers(&mut c);
+    amcl(&mut c);
     grid(&mut c);
 }
 

@@ -1,7 +1,7 @@
 //! The `[[estimators]]` entries of a scenario: `kind = "..."` plus the kind's parameters.
 
 use crate::grid_slam::{GridScanMatchConfig, GridScanMatchSlam};
-use crate::localisation::{DpsoConfig, DpsoTracker, Mcl, MclConfig};
+use crate::localisation::{Amcl, AmclConfig, DpsoConfig, DpsoTracker, Mcl, MclConfig};
 use crate::slam::{
     EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig, SimpleFastSlam,
     SimpleFastSlamConfig,
@@ -39,6 +39,9 @@ pub enum EstimatorKind {
     EkfSlam(EkfSlamConfig),
     /// Monte Carlo localisation against the reference-scan database (docs/estimators.md#mcl, P3 baseline).
     Mcl(MclConfig),
+    /// Adaptive Monte Carlo localisation on the occupancy map of the world's static geometry,
+    /// after ROS `amcl` (docs/estimators.md#amcl).
+    Amcl(AmclConfig),
     /// Dynamic PSO location tracker against the reference-scan database (docs/estimators.md#dpso_tracker, P3).
     DpsoTracker(DpsoConfig),
     /// Grid-based scan-matching SLAM without odometry, PSO or FA matcher (docs/estimators.md#grid_scanmatch_slam, P4).
@@ -69,6 +72,7 @@ impl EstimatorKind {
             EstimatorKind::Fastslam2(_) => "fastslam2",
             EstimatorKind::EkfSlam(_) => "ekf_slam",
             EstimatorKind::Mcl(_) => "mcl",
+            EstimatorKind::Amcl(_) => "amcl",
             EstimatorKind::DpsoTracker(_) => "dpso_tracker",
             EstimatorKind::GridScanmatchSlam(_) => "grid_scanmatch_slam",
             EstimatorKind::PsoFastslam(_) => "pso_fastslam",
@@ -76,6 +80,15 @@ impl EstimatorKind {
             EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
             EstimatorKind::IscsoFastslam(_) => "iscso_fastslam",
             EstimatorKind::SimpleFastslam(_) => "simple_fastslam",
+        }
+    }
+
+    /// The occupancy-map resolution this estimator needs, metres per cell (`amcl`), or `None` if
+    /// it uses no occupancy map.
+    pub fn map_resolution(&self) -> Option<f64> {
+        match self {
+            EstimatorKind::Amcl(c) => Some(c.map_resolution),
+            _ => None,
         }
     }
 
@@ -101,6 +114,10 @@ impl EstimatorKind {
             (
                 "mcl",
                 "Monte Carlo localisation against a reference-scan database (P3 baseline)",
+            ),
+            (
+                "amcl",
+                "adaptive MCL on the floor plan's occupancy map (ROS amcl: likelihood field, KLD)",
             ),
             (
                 "dpso_tracker",
@@ -159,6 +176,7 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam2(c) => c.validate(true),
             EstimatorKind::EkfSlam(c) => c.validate(),
             EstimatorKind::Mcl(c) => c.validate(),
+            EstimatorKind::Amcl(c) => c.validate(),
             EstimatorKind::DpsoTracker(c) => c.validate(),
             EstimatorKind::GridScanmatchSlam(c) => c.validate(),
             EstimatorKind::PsoFastslam(c) => c.validate(SwarmVariant::Pso),
@@ -181,6 +199,7 @@ impl EstimatorConfig {
             EstimatorKind::Fastslam2(c) => Box::new(FastSlam2::new(c, ctx)?),
             EstimatorKind::EkfSlam(c) => Box::new(EkfSlam::new(c, ctx)?),
             EstimatorKind::Mcl(c) => Box::new(Mcl::new(c, ctx)?),
+            EstimatorKind::Amcl(c) => Box::new(Amcl::new(c, ctx)?),
             EstimatorKind::DpsoTracker(c) => Box::new(DpsoTracker::new(c, ctx)?),
             EstimatorKind::GridScanmatchSlam(c) => Box::new(GridScanMatchSlam::new(c, ctx)?),
             EstimatorKind::PsoFastslam(c) => {

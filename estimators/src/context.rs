@@ -3,7 +3,7 @@
 use crate::EstimatorError;
 use crate::localisation::ReferenceDb;
 use std::sync::Arc;
-use swarmslam_core::{MotionModel, Pose2, Real, ScanLayout};
+use swarmslam_core::{MotionModel, OccupancyMap, Pose2, Real, ScanLayout};
 
 /// The scenario's odometry / control noise, `σ_v = sigma_v + k_v|v|`, `σ_w = sigma_w + k_w|w| + k_wv|v|`.
 /// Estimators use it as their filter Q unless their entry overrides it.
@@ -57,6 +57,10 @@ pub struct EstimatorContext {
     /// The P3 reference-scan database (scans of a training round at their true poses: the prior
     /// map of `mcl` and `dpso_tracker`, docs/estimators.md#reference-scans-and-similarity), if the runner recorded one.
     pub reference_db: Option<Arc<ReferenceDb>>,
+    /// The floor plan as an occupancy grid of the world's static geometry (movers absent): the
+    /// prior map of `amcl`, at the resolution it asked for
+    /// ([`crate::EstimatorKind::map_resolution`]), if the trial built one.
+    pub occupancy_map: Option<Arc<OccupancyMap>>,
     /// The trial seed `s_m`; an estimator seeds its own stream from `(s_m, id)` (docs/models.md#seeding-and-monte-carlo-trials).
     pub trial_seed: u64,
     /// The estimator's id in the scenario (its RNG stream name and output file name).
@@ -80,6 +84,7 @@ impl EstimatorContext {
             lidar_layout: None,
             sensor_offset: Pose2::default(),
             reference_db: None,
+            occupancy_map: None,
             trial_seed,
             id: String::new(),
         }

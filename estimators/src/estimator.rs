@@ -1,6 +1,7 @@
 //! The [`Estimator`] trait every estimator implements.
 
 use crate::grid_slam::OccupancyGrid;
+use crate::localisation::amcl::LikelihoodField;
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
 
 /// Per-step diagnostics an estimator may report (all optional).
@@ -12,6 +13,9 @@ pub struct Diagnostics {
     pub evaluations: u64,
     /// How often the weights have collapsed and been reset to uniform (docs/estimators.md#particle-weights-and-resampling), cumulative.
     pub weight_collapse_events: u64,
+    /// Number of particles held after the last step, for filters whose set size adapts (KLD
+    /// sampling in `amcl`); `None` for fixed-size sets.
+    pub particle_count: Option<usize>,
 }
 
 /// An estimator run in the loop: one call to [`Estimator::step`] per control step.
@@ -47,6 +51,12 @@ pub trait Estimator: Send {
 
     /// The occupancy grid the estimator maps into, if it builds one (grid SLAM). Default: none.
     fn occupancy(&self) -> Option<&OccupancyGrid> {
+        None
+    }
+
+    /// The likelihood field the estimator scores scans with, if it has one (`amcl`). Default:
+    /// none.
+    fn likelihood_field(&self) -> Option<&LikelihoodField> {
         None
     }
 }

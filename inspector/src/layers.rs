@@ -19,6 +19,8 @@ pub struct Layers {
     pub lidar: bool,
     /// Occupancy grids of grid SLAM estimators.
     pub occupancy: bool,
+    /// The likelihood field of map-based localisers (`amcl`).
+    pub likelihood: bool,
     /// The methane plume's concentration.
     pub methane: bool,
     /// Inspection targets.
@@ -38,6 +40,7 @@ impl Default for Layers {
             swarm: false,
             lidar: false,
             occupancy: true,
+            likelihood: false,
             methane: false,
             inspection: true,
             estimator_visible: Vec::new(),
@@ -47,7 +50,7 @@ impl Default for Layers {
 
 impl Layers {
     /// The toggles with their labels, in panel order.
-    pub fn toggles(&mut self) -> [(&'static str, &mut bool); 10] {
+    pub fn toggles(&mut self) -> [(&'static str, &mut bool); 11] {
         [
             ("World and landmarks", &mut self.world),
             ("True path", &mut self.truth),
@@ -57,13 +60,14 @@ impl Layers {
             ("Optimiser swarm", &mut self.swarm),
             ("Lidar rays", &mut self.lidar),
             ("Occupancy grid", &mut self.occupancy),
+            ("Likelihood field (amcl)", &mut self.likelihood),
             ("Methane plume", &mut self.methane),
             ("Inspection targets", &mut self.inspection),
         ]
     }
 
     /// The names [`Self::set`] accepts, in panel order.
-    pub const NAMES: [&'static str; 10] = [
+    pub const NAMES: [&'static str; 11] = [
         "world",
         "truth",
         "estimates",
@@ -72,6 +76,7 @@ impl Layers {
         "swarm",
         "lidar",
         "occupancy",
+        "likelihood",
         "methane",
         "inspection",
     ];
@@ -105,5 +110,7 @@ mod tests {
         assert!(l.set("world", false) && !l.world);
         assert!(l.set("landmarks", false) && !l.landmark_estimates);
         assert!(!l.set("nope", true));
+        assert!(!l.likelihood);
+        assert!(l.set("likelihood", true) && l.likelihood);
     }
 }

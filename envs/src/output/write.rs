@@ -2,7 +2,7 @@
 
 use super::report::render_report;
 use super::tum::tum_trajectory;
-use super::{OutputError, errors_csv, has_map, landmarks_csv};
+use super::{OutputError, errors_csv, has_map, landmarks_csv, particles_csv};
 use crate::runner::RunResult;
 use std::path::{Path, PathBuf};
 
@@ -23,7 +23,8 @@ pub fn trial_dir_name(trial: u32) -> String {
 /// Every output file of `result` as `(path relative to the output folder, contents)`:
 /// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum`,
 /// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples) and,
-/// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`.
+/// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`,
+/// and for every estimator whose particle count adapts, `trial-NNN/<estimator id>_particles.csv`.
 ///
 /// # Errors
 /// [`OutputError::Plot`].
@@ -52,6 +53,12 @@ pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, Outp
                 dir.join(format!("{id}.tum")),
                 tum_trajectory(&trial.eval_t, track.eval.iter().map(|e| e.pose)),
             ));
+            if !track.particle_count.is_empty() {
+                files.push((
+                    dir.join(format!("{id}_particles.csv")),
+                    particles_csv(&trial.eval_t, &track.particle_count),
+                ));
+            }
             if mapping[i] {
                 files.push((
                     dir.join(format!("{id}_landmarks.csv")),

@@ -23,6 +23,10 @@ pub struct EstimatorTrack {
     /// [`swarmslam_estimators::Diagnostics::evaluations`] after every step (0 for estimators that
     /// do not count them).
     pub evaluations: u64,
+    /// The particle count at each evaluation step, for estimators whose set size adapts
+    /// ([`swarmslam_estimators::Diagnostics::particle_count`], `amcl`'s KLD-sampling); empty for
+    /// the others.
+    pub particle_count: Vec<u32>,
 }
 
 /// The record of one trial of a run.

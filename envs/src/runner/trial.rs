@@ -110,6 +110,11 @@ pub(crate) fn run_trial(
             record.eval_truth.push(truth);
             for (est, track) in estimators.iter().zip(&mut record.estimators) {
                 track.eval.push(est.pose());
+                if let Some(n) = est.diagnostics().particle_count {
+                    track
+                        .particle_count
+                        .push(u32::try_from(n).unwrap_or(u32::MAX));
+                }
             }
         }
         if keep_control {

@@ -35,6 +35,7 @@ pub fn estimator_context(sim: &Simulation, trial_seed: u64, id: &str) -> Estimat
         lidar_layout: sim.lidar_layout(),
         sensor_offset: sim.sensor_offset(),
         reference_db: None,
+        occupancy_map: None,
         trial_seed,
         id: id.to_owned(),
     }

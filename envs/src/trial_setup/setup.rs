@@ -1,6 +1,8 @@
 //! [`TrialSetup::new`]: simulation + estimators + the reference-scan database, built once.
 
-use super::{SetupError, estimator_context, needs_reference_db, record_reference_db};
+use super::{
+    OccupancyMaps, SetupError, estimator_context, needs_reference_db, record_reference_db,
+};
 use std::sync::Arc;
 use swarmslam_core::trial_seed;
 use swarmslam_estimators::{Estimator, EstimatorConfig};
@@ -13,7 +15,8 @@ use swarmslam_sim::config::SimConfig;
 /// Every estimator gets the context [`estimator_context`] fills from the simulation (the same for
 /// all of them but the id, which names each one's random stream), plus the trial's reference-scan
 /// database when a localiser (`mcl`, `dpso_tracker`) needs one: recorded once on the trial's
-/// training round and shared by all of them.
+/// training round and shared by all of them, and the occupancy map of the world's static
+/// geometry when a map-based localiser (`amcl`) needs one: rasterised once per resolution.
 ///
 /// ```
 /// use swarmslam_envs::scenario::Scenario;
@@ -81,11 +84,15 @@ impl TrialSetup {
         } else {
             None
         };
+        let mut maps = OccupancyMaps::default();
         let estimators = estimators
             .iter()
             .map(|cfg| {
                 let mut ctx = estimator_context(&simulation, seed, cfg.id());
                 ctx.reference_db = reference_db.clone();
+                if let Some(resolution) = cfg.kind.map_resolution() {
+                    ctx.occupancy_map = Some(maps.get(&simulation, resolution, cfg.id())?);
+                }
                 cfg.build(&ctx).map_err(|source| SetupError::Estimator {
                     id: cfg.id().to_owned(),
                     source,

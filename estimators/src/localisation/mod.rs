@@ -1,7 +1,9 @@
 //! Localisation against a prior map (P3, docs/estimators.md#localisation-against-reference-scans): the reference-scan database,
 //! its scan similarity with rotation search and per-step cache, Monte Carlo localisation (`mcl`)
-//! and the dynamic PSO location tracker (`dpso_tracker`).
+//! and the dynamic PSO location tracker (`dpso_tracker`); and `amcl`, the AMCL-grade particle
+//! filter on the occupancy map.
 
+pub mod amcl;
 mod dpso_config;
 mod dpso_tracker;
 mod kd_tree;
@@ -10,6 +12,7 @@ mod reference_db;
 mod similarity;
 mod similarity_cache;
 
+pub use amcl::{Amcl, AmclConfig};
 pub use dpso_config::DpsoConfig;
 pub use dpso_tracker::{DpsoTracker, TrackerMode};
 pub use kd_tree::KdTree2;

@@ -396,6 +396,7 @@ impl FastSlamCore {
             neff: Some(self.neff),
             evaluations: self.hook.as_ref().map_or(0, |h| h.evaluations()),
             weight_collapse_events: self.weights.collapse_events(),
+            ..Diagnostics::default()
         }
     }
 

@@ -7,7 +7,9 @@
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
 use std::sync::Arc;
-use swarmslam_core::{Control, LidarScan, Pose2, ScanLayout, SensorFrame, SimRng, wrap_angle};
+use swarmslam_core::{
+    Control, LidarScan, OccupancyMap, Pose2, ScanLayout, SensorFrame, SimRng, wrap_angle,
+};
 use swarmslam_estimators::localisation::ReferenceDb;
 
 /// Line segments `(x0, y0, x1, y1)` and circles `(cx, cy, r)`, metres.
@@ -257,4 +259,49 @@ pub fn frames(
         poses.push(b);
     }
     (out, poses)
+}
+
+/// The world rasterised at `res` metres per cell over `[x0, x1) × [y0, y1)`: a cell is occupied if
+/// a segment or circle comes within half a cell diagonal of its centre (the rule of the
+/// simulator's floor plans).
+pub fn occupancy_map(world: &World, res: f64, lo: [f64; 2], hi: [f64; 2]) -> OccupancyMap {
+    let w = ((hi[0] - lo[0]) / res).ceil() as usize;
+    let h = ((hi[1] - lo[1]) / res).ceil() as usize;
+    let mut map = OccupancyMap::free(lo, res, w, h).unwrap();
+    let reach = 0.5 * std::f64::consts::SQRT_2 * res;
+    let cells = |a: f64, b: f64, o: f64, n: usize| {
+        let i0 = (((a.min(b) - reach - o) / res).floor().max(0.0) as usize).min(n - 1);
+        let i1 = (((a.max(b) + reach - o) / res).floor().max(0.0) as usize).min(n - 1);
+        i0..=i1
+    };
+    for s in &world.segments {
+        for j in cells(s[1], s[3], lo[1], h) {
+            for i in cells(s[0], s[2], lo[0], w) {
+                let c = map.cell_center(i, j);
+                let (ex, ey) = (s[2] - s[0], s[3] - s[1]);
+                let l2 = ex * ex + ey * ey;
+                let t = (((c[0] - s[0]) * ex + (c[1] - s[1]) * ey) / l2).clamp(0.0, 1.0);
+                let d = (c[0] - s[0] - t * ex).hypot(c[1] - s[1] - t * ey);
+                if d <= reach {
+                    map.set_occupied(i, j);
+                }
+            }
+        }
+    }
+    for c in &world.circles {
+        for j in cells(c[1] - c[2], c[1] + c[2], lo[1], h) {
+            for i in cells(c[0] - c[2], c[0] + c[2], lo[0], w) {
+                let p = map.cell_center(i, j);
+                if (p[0] - c[0]).hypot(p[1] - c[1]) - c[2] <= reach {
+                    map.set_occupied(i, j);
+                }
+            }
+        }
+    }
+    map
+}
+
+/// [`occupancy_map`] of [`loop_world`] over its outer walls plus 1 m.
+pub fn loop_map(world: &World, res: f64) -> OccupancyMap {
+    occupancy_map(world, res, [-13.0, -10.0], [56.0, 36.0])
 }

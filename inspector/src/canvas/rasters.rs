@@ -1,11 +1,13 @@
 //! Raster layers as textures: the methane plume heatmap (steady, built once per session) and
-//! each grid SLAM estimator's occupancy grid at the step on display (rebuilt when it changes).
+//! each grid SLAM estimator's occupancy grid at the step on display (rebuilt when it changes), and
+//! each map-based localiser's likelihood field (steady, built once per session).
 
 use crate::palette;
 use crate::session::{GridHistory, Session};
 use crate::view_transform::ViewTransform;
 use egui::{Color32, ColorImage, Context, Painter, Rect, TextureHandle, TextureOptions, pos2};
 use swarmslam_core::Point2;
+use swarmslam_estimators::localisation::amcl::LikelihoodField;
 
 /// Methane heatmap resolution, cells along the longer side of the world.
 const HEATMAP_CELLS: usize = 256;
@@ -18,6 +20,8 @@ pub struct Rasters {
     methane: Option<(TextureHandle, Rect)>,
     methane_built: bool,
     grids: Vec<Option<(u64, TextureHandle)>>,
+    fields: Vec<Option<TextureHandle>>,
+    fields_built: bool,
 }
 
 impl Rasters {
@@ -42,6 +46,47 @@ impl Rasters {
             let a = view.to_screen(Point2::new(f64::from(world.min.x), f64::from(world.max.y)));
             let b = view.to_screen(Point2::new(f64::from(world.max.x), f64::from(world.min.y)));
             painter.image(tex.id(), Rect::from_two_pos(a, b), uv(), Color32::WHITE);
+        }
+    }
+
+    /// Draws the likelihood field of each visible estimator that has one (`amcl`): the beam
+    /// score per cell, brightest where a beam end point fits a wall best.
+    pub fn draw_likelihood(
+        &mut self,
+        ctx: &Context,
+        painter: &Painter,
+        view: &ViewTransform,
+        session: &Session,
+        visible: impl Fn(usize) -> bool,
+    ) {
+        let n = session.estimator_ids().len();
+        if !self.fields_built {
+            self.fields_built = true;
+            self.fields = (0..n)
+                .map(|i| {
+                    let f = session.likelihood_field(i)?;
+                    let img = field_image(f, palette::estimator(i));
+                    Some(ctx.load_texture(format!("likelihood-{i}"), img, TextureOptions::LINEAR))
+                })
+                .collect();
+        }
+        for i in 0..n {
+            let (Some(Some(tex)), Some(f)) = (self.fields.get(i), session.likelihood_field(i))
+            else {
+                continue;
+            };
+            if !visible(i) {
+                continue;
+            }
+            let ((origin, cell), (nx, ny)) = (f.geometry(), f.dims());
+            let lo = Point2::new(origin[0], origin[1] + cell * ny as f64);
+            let hi = Point2::new(origin[0] + cell * nx as f64, origin[1]);
+            painter.image(
+                tex.id(),
+                Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi)),
+                uv(),
+                Color32::WHITE,
+            );
         }
     }
 
@@ -121,6 +166,35 @@ fn methane_texture(ctx: &Context, session: &Session) -> Option<(TextureHandle, R
         pos2((lo.x + nx as f64 * cell) as f32, hi.y as f32),
     );
     Some((tex, world))
+}
+
+/// A likelihood field as an image (row 0 at the top, at most [`MAX_GRID_TEXTURE`] per side, the
+/// largest score of each block), scores scaled to the field's range as `color`'s opacity.
+fn field_image(f: &LikelihoodField, color: Color32) -> ColorImage {
+    let (nx, ny) = f.dims();
+    let scores = f.scores();
+    let (lo, hi) = scores
+        .iter()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    let sub = nx.max(ny).div_ceil(MAX_GRID_TEXTURE).max(1);
+    let (w, ht) = (nx.div_ceil(sub), ny.div_ceil(sub));
+    let mut pixels = vec![Color32::TRANSPARENT; w * ht];
+    for r in 0..ht {
+        let j0 = ny.saturating_sub((r + 1) * sub);
+        let j1 = ny - r * sub;
+        for c in 0..w {
+            let (i0, i1) = (c * sub, ((c + 1) * sub).min(nx));
+            let v = (j0..j1)
+                .flat_map(|j| (i0..i1).map(move |i| j * nx + i))
+                .map(|k| scores[k])
+                .fold(lo, f32::max);
+            pixels[r * w + c] = color.gamma_multiply(0.7 * (v - lo) / span);
+        }
+    }
+    ColorImage::new([w, ht], pixels)
 }
 
 /// The grid at `step` as an image (row 0 at the top), occupied cells in `color`.

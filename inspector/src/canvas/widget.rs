@@ -131,6 +131,13 @@ pub fn show(
     if layers.methane {
         state.rasters.draw_methane(&ctx, &painter, &view, session);
     }
+    if layers.likelihood {
+        state
+            .rasters
+            .draw_likelihood(&ctx, &painter, &view, session, |i| {
+                layers.shows_estimator(i)
+            });
+    }
     if layers.occupancy {
         state
             .rasters

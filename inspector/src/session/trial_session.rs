@@ -83,6 +83,14 @@ impl Session {
         &self.scenario
     }
 
+    /// The likelihood field of estimator `i` (`amcl`), if it has one.
+    pub fn likelihood_field(
+        &self,
+        i: usize,
+    ) -> Option<&swarmslam_estimators::localisation::amcl::LikelihoodField> {
+        self.estimators.get(i)?.likelihood_field()
+    }
+
     /// The estimator ids, in scenario order.
     pub fn estimator_ids(&self) -> &[String] {
         &self.ids

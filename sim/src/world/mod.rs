@@ -1,8 +1,10 @@
 //! The simulated world: its layout (what it is made of) and the Rapier state (how it moves).
 
 mod layout;
+mod occupancy;
 #[allow(clippy::module_inception)]
 mod world;
 
 pub use layout::{Landmark, Mover, Oil, WorldLayout};
+pub use occupancy::MAP_MARGIN;
 pub use world::World;

@@ -1,0 +1,183 @@
+//! KLD-sampling (Fox, "Adapting the sample size in particle filters through KLD-sampling", IJRR
+//! 2003; *Probabilistic Robotics* Table 8.4): the particle count that bounds, with probability
+//! `1 − δ`, the Kullback–Leibler divergence between the sample-based and the true posterior by
+//! `ε`, given the number `k` of histogram bins the samples occupy.
+
+use std::collections::HashSet;
+use swarmslam_core::{Pose2, Real};
+
+/// The KLD bound `n = (k − 1) / (2ε) · (1 − 2/(9(k−1)) + √(2/(9(k−1))) · z)³`, rounded up and
+/// clamped to `[min, max]`; `max` for `k ≤ 1` (ROS `pf_resample_limit`).
+pub fn kld_limit(k: usize, err: Real, z: Real, min: usize, max: usize) -> usize {
+    if k <= 1 {
+        return max;
+    }
+    let km1 = (k - 1) as Real;
+    let b = 2.0 / (9.0 * km1);
+    let x = 1.0 - b + b.sqrt() * z;
+    let n = (km1 / (2.0 * err) * x * x * x).ceil();
+    if n >= max as Real {
+        max
+    } else {
+        (n as usize).max(min)
+    }
+}
+
+/// The upper standard-normal quantile `z` with `Φ(z) = p` (Acklam's rational approximation, error
+/// below 1.2·10⁻⁹), for `kld_z` given as the probability `1 − δ` as in ROS.
+pub fn normal_quantile(p: Real) -> Real {
+    const A: [Real; 6] = [
+        -3.969_683_028_665_376e1,
+        2.209_460_984_245_205e2,
+        -2.759_285_104_469_687e2,
+        1.383_577_518_672_69e2,
+        -3.066_479_806_614_716e1,
+        2.506_628_277_459_239,
+    ];
+    const B: [Real; 5] = [
+        -5.447_609_879_822_406e1,
+        1.615_858_368_580_409e2,
+        -1.556_989_798_598_866e2,
+        6.680_131_188_771_972e1,
+        -1.328_068_155_288_572e1,
+    ];
+    const C: [Real; 6] = [
+        -7.784_894_002_430_293e-3,
+        -3.223_964_580_411_365e-1,
+        -2.400_758_277_161_838,
+        -2.549_732_539_343_734,
+        4.374_664_141_464_968,
+        2.938_163_982_698_783,
+    ];
+    const D: [Real; 4] = [
+        7.784_695_709_041_462e-3,
+        3.224_671_290_700_398e-1,
+        2.445_134_137_142_996,
+        3.754_408_661_907_416,
+    ];
+    let p = p.clamp(1e-12, 1.0 - 1e-12);
+    let tail = |q: Real| {
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
+            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    if p < 0.02425 {
+        tail((-2.0 * p.ln()).sqrt())
+    } else if p > 1.0 - 0.02425 {
+        -tail((-2.0 * (1.0 - p).ln()).sqrt())
+    } else {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+    }
+}
+
+/// The pose histogram: bins of `bin_xy × bin_xy × bin_theta`, headings wrapped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseBins {
+    inv_xy: Real,
+    inv_theta: Real,
+    n_theta: i32,
+}
+
+impl PoseBins {
+    /// Bins of `bin_xy` metres and `bin_theta` radians (both > 0).
+    pub fn new(bin_xy: Real, bin_theta: Real) -> Self {
+        let n_theta = ((2.0 * std::f64::consts::PI / bin_theta).ceil() as i32).max(1);
+        Self {
+            inv_xy: 1.0 / bin_xy,
+            inv_theta: Real::from(n_theta) / (2.0 * std::f64::consts::PI),
+            n_theta,
+        }
+    }
+
+    /// The bin of a pose.
+    #[inline]
+    pub fn key(&self, p: &Pose2) -> (i32, i32, i32) {
+        let t = ((p.theta + std::f64::consts::PI) * self.inv_theta).floor() as i32;
+        (
+            (p.x * self.inv_xy).floor() as i32,
+            (p.y * self.inv_xy).floor() as i32,
+            t.rem_euclid(self.n_theta),
+        )
+    }
+
+    /// Number of heading bins.
+    pub fn n_theta(&self) -> i32 {
+        self.n_theta
+    }
+}
+
+/// The set of occupied bins while a new particle set is drawn; keeps its capacity between uses.
+#[derive(Clone, Debug, Default)]
+pub struct BinSet {
+    bins: HashSet<(i32, i32, i32)>,
+}
+
+impl BinSet {
+    /// An empty set with room for `n` bins.
+    pub fn with_capacity(n: usize) -> Self {
+        Self {
+            bins: HashSet::with_capacity(n),
+        }
+    }
+
+    /// Forgets every bin (capacity kept).
+    pub fn clear(&mut self) {
+        self.bins.clear();
+    }
+
+    /// Adds a bin; returns the number of occupied bins.
+    pub fn insert(&mut self, key: (i32, i32, i32)) -> usize {
+        self.bins.insert(key);
+        self.bins.len()
+    }
+
+    /// Number of occupied bins.
+    pub fn len(&self) -> usize {
+        self.bins.len()
+    }
+
+    /// True before the first insertion.
+    pub fn is_empty(&self) -> bool {
+        self.bins.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bound_grows_with_the_bins_and_falls_with_the_error() {
+        let z = normal_quantile(0.99);
+        assert!((z - 2.326_347_874).abs() < 1e-8, "{z}");
+        assert!((normal_quantile(0.5)).abs() < 1e-9);
+        assert!((normal_quantile(0.025) + 1.959_963_985).abs() < 1e-8);
+        assert_eq!(kld_limit(1, 0.01, z, 100, 5000), 5000);
+        let two = kld_limit(2, 0.01, z, 1, 100_000);
+        let many = kld_limit(200, 0.01, z, 1, 100_000);
+        assert!(two < many);
+        assert!(kld_limit(200, 0.05, z, 1, 100_000) < many);
+        // 200 bins: χ²₁₉₉(0.99) / 2ε ≈ 248.3 / 0.02 (Wilson–Hilferty, worked by hand).
+        assert!((many as f64 - 12_416.0).abs() < 5.0, "{many}");
+        assert_eq!(kld_limit(3, 0.01, z, 500, 5000), 500, "floored at min");
+    }
+
+    #[test]
+    fn bins_wrap_the_heading_and_count_distinct_cells() {
+        let b = PoseBins::new(0.5, 10f64.to_radians());
+        assert_eq!(b.n_theta(), 36);
+        let k1 = b.key(&Pose2::new(0.1, 0.1, std::f64::consts::PI - 1e-9));
+        let k2 = b.key(&Pose2::new(0.2, 0.4, -std::f64::consts::PI));
+        assert_eq!((k1.0, k1.1), (k2.0, k2.1));
+        assert_eq!(k1.2, 35);
+        assert_eq!(k2.2, 0);
+        let mut s = BinSet::with_capacity(8);
+        assert!(s.is_empty());
+        s.insert(k1);
+        s.insert(k1);
+        assert_eq!(s.insert(k2), 2);
+        assert_eq!(s.len(), 2);
+    }
+}
