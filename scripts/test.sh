@@ -35,8 +35,11 @@ if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v Xvfb >/dev/null 2>&1; t
     exit 1
   fi
 fi
-cargo build --locked --quiet -p swarmslam --bin swarmslam
+# The debug CLI the integration tests above were built with (cargo builds it for them).
 view_bin="${CARGO_TARGET_DIR:-$root/target}/debug/swarmslam"
+if [ ! -x "$view_bin" ]; then
+  cargo build --locked --quiet -p swarmslam --bin swarmslam
+fi
 shot_dir=$(mktemp -d)
 LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1600x1000x24" \
   "$view_bin" view inspector/tests/fixtures/small.toml --screenshot "$shot_dir/view.png" \
@@ -54,7 +57,8 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   # The CLI, for the test comparing swarmslam.run_scenario with `swarmslam run`: the debug build the
   # inspector step made (same results bit for bit; a second, release build of the CLI would cost minutes).
   export SWARMSLAM_BIN="$view_bin"
-  (cd python && maturin develop --release --locked --quiet)
+  # The pytest profile (Cargo.toml): optimised dependencies without LTO or debug info.
+  (cd python && maturin develop --profile pytest --locked --quiet)
   python -m pytest -q python/tests
 fi
 

@@ -178,6 +178,10 @@ macro_rules! golden {
 }
 
 golden!(
+    (amcl_building_loop, 1, 91.0),
+    (amcl_building_loop_global, 1, 8.0),
+    (amcl_pipeline_district, 1, 8.0),
+    (amcl_transformer_tank, 1, 8.0),
     (bailey_example, 2, 120.0),
     (default, 2, 60.0),
     (district_kidnap, 2, 90.0),

@@ -108,14 +108,18 @@ mod tests {
             "a wall is about one cell wide"
         );
         assert!(!occ(8.0, 8.0));
-        // The disc's area in cells, within the rim's rounding.
-        let filled = m.cells().iter().filter(|&&c| c == 1).count();
-        let wall_cells = 8.0 / 0.1;
-        let disc = std::f64::consts::PI / 0.01;
-        assert!(
-            (filled as f64 - disc - wall_cells).abs() < 0.25 * disc,
-            "{filled}"
+        // Between the disc and a one-cell wall, and the disc grown by half a cell diagonal and a
+        // two-cell wall (the wall at x = 6 lies on a cell boundary, so both neighbours take it).
+        let filled = m.cells().iter().filter(|&&c| c == 1).count() as f64;
+        let reach = 0.5 * std::f64::consts::SQRT_2 * 0.1;
+        let (lo, hi) = (
+            std::f64::consts::PI / 0.01 + 80.0,
+            // plus half the rim's cells, for the lattice's rounding at the rim
+            std::f64::consts::PI * (1.0 + reach).powi(2) / 0.01
+                + 2.0 * 82.0
+                + std::f64::consts::PI * (1.0 + reach) / 0.1,
         );
+        assert!((lo..=hi).contains(&filled), "{filled} not in [{lo}, {hi}]");
     }
 
     #[test]

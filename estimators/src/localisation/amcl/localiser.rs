@@ -196,14 +196,14 @@ impl Amcl {
     }
 
     fn filter_update(&mut self, ranges: &[Real]) {
-        if self.updated_once {
-            let d = decompose(&self.odom_at_update, &self.odom);
-            let c = &self.config;
-            let alpha = [c.odom_alpha1, c.odom_alpha2, c.odom_alpha3, c.odom_alpha4];
-            let sigma = noise_sigmas(alpha, d.0, d.1, d.2);
-            for p in &mut self.particles {
-                *p = sample(p, d, sigma, &mut self.rng);
-            }
+        // The particles stand at the odometry pose of the last update (the start pose before the
+        // first one), so even the first update moves them by the odometry since then.
+        let d = decompose(&self.odom_at_update, &self.odom);
+        let c = &self.config;
+        let alpha = [c.odom_alpha1, c.odom_alpha2, c.odom_alpha3, c.odom_alpha4];
+        let sigma = noise_sigmas(alpha, d.0, d.1, d.2);
+        for p in &mut self.particles {
+            *p = sample(p, d, sigma, &mut self.rng);
         }
         self.updated_once = true;
         self.odom_at_update = self.odom;
