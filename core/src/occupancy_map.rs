@@ -6,8 +6,10 @@ use crate::Real;
 /// A binary occupancy grid over `[origin.x, origin.x + width·resolution) × [origin.y, …)`.
 ///
 /// Cell `(i, j)` covers `[origin.x + i·res, origin.x + (i+1)·res) × [origin.y + j·res, …)` and is
-/// stored at `j · width + i`; 1 means occupied, 0 free. Everything outside the grid counts as
-/// unknown: [`OccupancyMap::cell`] returns `None` there.
+/// stored at `j · width + i` as [`OccupancyMap::FREE`], [`OccupancyMap::OCCUPIED`] (a surface a beam
+/// can hit) or [`OccupancyMap::INTERIOR`] (inside a solid: neither free nor a surface, as the
+/// unknown inside of a building in a recorded map). Everything outside the grid counts as unknown:
+/// [`OccupancyMap::cell`] returns `None` there.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OccupancyMap {
     origin: [Real; 2],
@@ -18,6 +20,13 @@ pub struct OccupancyMap {
 }
 
 impl OccupancyMap {
+    /// Cell value of free space.
+    pub const FREE: u8 = 0;
+    /// Cell value of an obstacle's surface.
+    pub const OCCUPIED: u8 = 1;
+    /// Cell value of the inside of a solid obstacle.
+    pub const INTERIOR: u8 = 2;
+
     /// An all-free map of `width × height` cells of side `resolution` metres, lower-left corner at
     /// `origin`. `None` if the resolution is not finite and positive, the origin is not finite, or
     /// a dimension is zero.
@@ -51,7 +60,8 @@ impl OccupancyMap {
         (self.width, self.height)
     }
 
-    /// The cells, row by row from the bottom (`j · width + i`), 1 if occupied.
+    /// The cells, row by row from the bottom (`j · width + i`): [`Self::FREE`], [`Self::OCCUPIED`]
+    /// or [`Self::INTERIOR`].
     pub fn cells(&self) -> &[u8] {
         &self.cells
     }
@@ -79,22 +89,45 @@ impl OccupancyMap {
         ]
     }
 
-    /// Whether cell `(i, j)` is occupied (`false` outside the grid).
+    /// Whether cell `(i, j)` blocks a beam: a surface or the inside of a solid (`false` outside
+    /// the grid).
     #[inline]
     pub fn is_occupied(&self, i: usize, j: usize) -> bool {
-        i < self.width && j < self.height && self.cells[j * self.width + i] != 0
+        i < self.width && j < self.height && self.cells[j * self.width + i] != Self::FREE
     }
 
-    /// Marks cell `(i, j)` occupied (ignored outside the grid).
+    /// Whether cell `(i, j)` is free space (`false` outside the grid).
+    #[inline]
+    pub fn is_free(&self, i: usize, j: usize) -> bool {
+        i < self.width && j < self.height && self.cells[j * self.width + i] == Self::FREE
+    }
+
+    /// Marks cell `(i, j)` as a surface (ignored outside the grid).
     pub fn set_occupied(&mut self, i: usize, j: usize) {
         if i < self.width && j < self.height {
-            self.cells[j * self.width + i] = 1;
+            self.cells[j * self.width + i] = Self::OCCUPIED;
+        }
+    }
+
+    /// Marks cell `(i, j)` as the inside of a solid, unless it is a surface (ignored outside the
+    /// grid).
+    pub fn set_interior(&mut self, i: usize, j: usize) {
+        if i < self.width && j < self.height {
+            let c = &mut self.cells[j * self.width + i];
+            if *c == Self::FREE {
+                *c = Self::INTERIOR;
+            }
         }
     }
 
     /// The number of free cells.
     pub fn free_count(&self) -> usize {
-        self.cells.iter().filter(|&&c| c == 0).count()
+        self.cells.iter().filter(|&&c| c == Self::FREE).count()
+    }
+
+    /// The number of surface cells.
+    pub fn occupied_count(&self) -> usize {
+        self.cells.iter().filter(|&&c| c == Self::OCCUPIED).count()
     }
 }
 
@@ -112,9 +145,13 @@ mod tests {
         assert_eq!(m.cell_center(1, 2), [-0.25, 3.25]);
         m.set_occupied(1, 2);
         m.set_occupied(9, 9);
-        assert!(m.is_occupied(1, 2));
+        m.set_interior(2, 2);
+        m.set_interior(1, 2);
+        assert!(m.is_occupied(1, 2) && m.is_occupied(2, 2));
+        assert!(!m.is_free(2, 2) && m.is_free(0, 0));
         assert!(!m.is_occupied(9, 9));
-        assert_eq!(m.free_count(), 11);
+        assert_eq!(m.free_count(), 10);
+        assert_eq!(m.occupied_count(), 1, "a surface stays a surface");
     }
 
     #[test]

@@ -12,9 +12,12 @@ pub const MAP_MARGIN: f64 = 1.0;
 
 impl WorldLayout {
     /// Rasterises the static obstacles at `resolution` metres per cell over the world's bounds
-    /// grown by [`MAP_MARGIN`]: a cell is occupied if some obstacle comes within half its
-    /// diagonal of the cell's centre (every cell a wall passes through, solid inside circles and
-    /// boxes). Each obstacle only visits the cells of its bounding box, so the cost is the sum of
+    /// grown by [`MAP_MARGIN`]: a cell is a surface ([`OccupancyMap::OCCUPIED`]) if an obstacle's
+    /// boundary comes within half its diagonal of the cell's centre (every cell a wall passes
+    /// through, the rim of circles and boxes), and [`OccupancyMap::INTERIOR`] deeper inside a
+    /// solid. Only surfaces attract beam end points in the likelihood field; a filled building
+    /// would score end points anywhere inside it as perfect fits and pull the particles into it.
+    /// Each obstacle only visits the cells of its bounding box, so the cost is the sum of
     /// the obstacles' areas in cells plus one pass to allocate the grid.
     ///
     /// Returns `None` if `resolution` is not finite and positive or the grid would exceed
@@ -50,8 +53,11 @@ impl WorldLayout {
             for j in j0..=j1 {
                 for i in i0..=i1 {
                     let c = map.cell_center(i, j);
-                    if o.shape.distance(&Point2::new(c[0], c[1])) <= reach {
+                    let d = o.shape.distance(&Point2::new(c[0], c[1]));
+                    if d.abs() <= reach {
                         map.set_occupied(i, j);
+                    } else if d < 0.0 {
+                        map.set_interior(i, j);
                     }
                 }
             }
@@ -101,6 +107,12 @@ mod tests {
         };
         assert!(occ(3.0, 3.0), "inside the disc");
         assert!(occ(3.95, 3.0), "on the rim");
+        let cell = |x: f64, y: f64| {
+            let (i, j) = m.cell(x, y).unwrap();
+            m.cells()[j * 120 + i]
+        };
+        assert_eq!(cell(3.0, 3.0), swarmslam_core::OccupancyMap::INTERIOR);
+        assert_eq!(cell(3.95, 3.0), swarmslam_core::OccupancyMap::OCCUPIED);
         assert!(!occ(4.2, 3.0));
         assert!(occ(6.0, 5.0), "on the wall");
         assert!(
@@ -110,7 +122,7 @@ mod tests {
         assert!(!occ(8.0, 8.0));
         // Between the disc and a one-cell wall, and the disc grown by half a cell diagonal and a
         // two-cell wall (the wall at x = 6 lies on a cell boundary, so both neighbours take it).
-        let filled = m.cells().iter().filter(|&&c| c == 1).count() as f64;
+        let filled = m.cells().iter().filter(|&&c| c != 0).count() as f64;
         let reach = 0.5 * std::f64::consts::SQRT_2 * 0.1;
         let (lo, hi) = (
             std::f64::consts::PI / 0.01 + 80.0,

@@ -5,7 +5,7 @@ use super::distance_transform::squared_distance_transform;
 use swarmslam_core::{OccupancyMap, Real};
 
 /// `p(end point in cell) = z_hit · exp(−d² / 2σ_hit²) + z_rand / range_max`, with `d` the exact
-/// Euclidean distance from the cell's centre to the nearest occupied cell capped at
+/// Euclidean distance from the cell's centre to the nearest surface cell capped at
 /// `laser_likelihood_max_dist` (ROS's `max_occ_dist`), precomputed once per map. An end point
 /// off the map scores as `d = max_dist` (ROS).
 ///
@@ -37,7 +37,14 @@ impl LikelihoodField {
         range_max: Real,
     ) -> Option<Self> {
         let (width, height) = map.dims();
-        let d2 = squared_distance_transform(map.cells(), width, height)?;
+        // Only surfaces attract end points; the inside of a solid is as far from a fit as its
+        // distance to the surface.
+        let surfaces: Vec<u8> = map
+            .cells()
+            .iter()
+            .map(|&c| u8::from(c == OccupancyMap::OCCUPIED))
+            .collect();
+        let d2 = squared_distance_transform(&surfaces, width, height)?;
         let res = map.resolution();
         let denom = 2.0 * sigma_hit * sigma_hit;
         let rand = z_rand / range_max;

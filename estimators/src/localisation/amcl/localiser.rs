@@ -397,7 +397,7 @@ fn free_pose(map: &OccupancyMap, rng: &mut SimRng) -> Pose2 {
         let x = o[0] + rng.random::<Real>() * w as Real * res;
         let y = o[1] + rng.random::<Real>() * h as Real * res;
         if let Some((i, j)) = map.cell(x, y)
-            && !map.is_occupied(i, j)
+            && map.is_free(i, j)
         {
             return Pose2 { x, y, theta };
         }
@@ -405,7 +405,7 @@ fn free_pose(map: &OccupancyMap, rng: &mut SimRng) -> Pose2 {
     let start = rng.random_range(0..w * h);
     let k = (0..w * h)
         .map(|d| (start + d) % (w * h))
-        .find(|&k| map.cells()[k] == 0)
+        .find(|&k| map.cells()[k] == OccupancyMap::FREE)
         .unwrap_or(start);
     let c = map.cell_center(k % w, k / w);
     Pose2 {
