@@ -92,6 +92,18 @@ impl EstimatorKind {
         }
     }
 
+    /// Whether the kind works on lidar scans (and so needs `[sensors.lidar]`).
+    pub fn needs_lidar(&self) -> bool {
+        matches!(
+            self,
+            EstimatorKind::Amcl(_)
+                | EstimatorKind::Mcl(_)
+                | EstimatorKind::DpsoTracker(_)
+                | EstimatorKind::GridScanmatchSlam(_)
+                | EstimatorKind::SimpleFastslam(_)
+        )
+    }
+
     /// Every kind with a one-line description (for `swarmslam list`).
     pub fn catalogue() -> &'static [(&'static str, &'static str)] {
         &[

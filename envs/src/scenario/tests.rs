@@ -400,3 +400,25 @@ fn a_waypoint_of_the_data_file_outside_the_world_names_the_file() {
         "{m}"
     );
 }
+
+#[test]
+fn a_lidar_estimator_without_a_lidar_is_a_located_error() {
+    let no_lidar = replace_once(BASE, "[sensors.lidar]\nsigma0 = 0.01\nbeams = 90\n", "");
+    for kind in ["amcl", "mcl", "dpso_tracker", "simple_fastslam"] {
+        let text = replace_once(
+            &no_lidar,
+            "kind = \"dead_reckoning\"",
+            &format!("kind = \"{kind}\""),
+        );
+        let m = Scenario::from_str(&text, "scenarios/t.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            m.starts_with("scenarios/t.toml:")
+                && m.contains(&format!(
+                    "estimators[0].kind: `{kind}` works on lidar scans, and the scenario has no [sensors.lidar]"
+                )),
+            "{m}"
+        );
+    }
+}

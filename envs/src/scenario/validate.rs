@@ -73,6 +73,7 @@ pub(crate) fn validate(
     sim.validate()?;
     check_placement(&sim, data_files)?;
     estimators(file)?;
+    estimator_sensors(file, &sim)?;
     evaluation(file)
 }
 
@@ -150,6 +151,28 @@ fn estimators(file: &ScenarioFile) -> Result<(), Issue> {
             }
             other => Issue::new(format!("estimators[{i}]"), other.to_string()),
         })?;
+    }
+    Ok(())
+}
+
+/// Every estimator that localises or maps from lidar scans has a `[sensors.lidar]` to read.
+fn estimator_sensors(
+    file: &ScenarioFile,
+    sim: &swarmslam_sim::config::SimConfig,
+) -> Result<(), Issue> {
+    if sim.sensors.lidar.is_some() {
+        return Ok(());
+    }
+    for (i, e) in file.estimators.iter().enumerate() {
+        if e.kind.needs_lidar() {
+            return Err(Issue::new(
+                format!("estimators[{i}].kind"),
+                format!(
+                    "`{}` works on lidar scans, and the scenario has no [sensors.lidar]",
+                    e.kind.name()
+                ),
+            ));
+        }
     }
     Ok(())
 }
