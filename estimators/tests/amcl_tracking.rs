@@ -107,6 +107,17 @@ fn tracks_from_a_local_start_and_shrinks_its_particle_set() {
         assert!(cov[(0, 0)] > 0.0 && cov[(0, 0)].is_finite());
         est.diagnostics().particle_count.unwrap()
     };
+    let field = build("kind = \"amcl\"", &ctx);
+    let (w, h) = field
+        .likelihood_field()
+        .expect("the field model shows its field")
+        .dims();
+    assert_eq!((w, h), ctx.occupancy_map.as_ref().unwrap().dims());
+    assert!(
+        build("kind = \"amcl\"\nlaser_model_type = \"beam\"", &ctx)
+            .likelihood_field()
+            .is_none()
+    );
     let ros = count("");
     let matched =
         count("odom_alpha1 = 0.02\nodom_alpha2 = 0.02\nodom_alpha3 = 0.02\nodom_alpha4 = 0.02");

@@ -1,12 +1,15 @@
 //! `iterate` allocates nothing (the house rule for hot loops), and neither does a restart of an
 //! already used optimiser, checked with a counting global allocator.
 //!
-//! This binary holds a single test so that no other test thread allocates while it counts.
+//! This binary holds a single test, and the allocator counts only on the thread that asked for it:
+//! the harness's own threads (its timer and output capture) allocate now and then, which made a
+//! process-wide count fail under load.
 // The counting allocator must implement the `unsafe` `GlobalAlloc` trait; it only forwards to
 // the system allocator and counts. This is test-only code.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicU64, Ordering};
 use swarmslam_core::stream_rng;
 use swarmslam_estimators::optim::{
@@ -17,10 +20,22 @@ struct Counting;
 
 static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
 
+thread_local! {
+    /// Whether allocations on this thread are counted (a `const` initialiser: no allocation).
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Counts one allocation if the current thread is counted.
+fn count() {
+    if COUNTED.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 // SAFETY: forwards every call unchanged to `System`, which upholds the `GlobalAlloc` contract.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         // SAFETY: same layout as given to us.
         unsafe { System.alloc(layout) }
     }
@@ -29,7 +44,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         // SAFETY: forwarded unchanged.
         unsafe { System.realloc(ptr, layout, new_size) }
     }
@@ -44,6 +59,7 @@ fn allocations() -> u64 {
 
 #[test]
 fn start_and_iterate_allocate_nothing_once_built() {
+    COUNTED.with(|c| c.set(true));
     let mut configs: Vec<OptimiserConfig> = ALGORITHMS
         .iter()
         .map(|n| OptimiserConfig::by_name(n).unwrap())

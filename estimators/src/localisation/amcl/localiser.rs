@@ -451,6 +451,10 @@ impl Estimator for Amcl {
                 .zip(self.weights.iter().copied()),
         );
     }
+
+    fn likelihood_field(&self) -> Option<&LikelihoodField> {
+        self.field.as_deref()
+    }
 }
 
 #[cfg(test)]
