@@ -55,7 +55,8 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   python -m pip install --quiet --upgrade pip
   python -m pip install --quiet -r python/requirements-test.txt
   # The CLI, for the test comparing swarmslam.run_scenario with `swarmslam run`: the debug build the
-  # inspector step made (same results bit for bit; a second, release build of the CLI would cost minutes).
+  # integration tests and the inspector step used (same results bit for bit; a release build of the CLI
+  # would cost minutes).
   export SWARMSLAM_BIN="$view_bin"
   # The pytest profile (Cargo.toml): optimised dependencies without LTO or debug info.
   (cd python && maturin develop --profile pytest --locked --quiet)
