@@ -125,9 +125,9 @@ pub fn chi_square_quantile(p: Real, dof: Real) -> Real {
     x
 }
 
-/// The standard normal quantile by Acklam's rational approximation (relative error ≈ 1e-9), used
-/// only as the starting point of the χ² Newton iteration.
-fn standard_normal_quantile(p: Real) -> Real {
+/// The standard normal quantile by Acklam's rational approximation (relative error ≈ 1e-9): the
+/// starting point of the χ² Newton iteration, and `amcl`'s KLD quantile `z_{1−δ}`.
+pub(crate) fn standard_normal_quantile(p: Real) -> Real {
     const A: [Real; 6] = [
         -3.969_683_028_665_376e1,
         2.209_460_984_245_205e2,

@@ -2,7 +2,7 @@
 //!
 //! These functions see the truth, so only the harness calls them, never an estimator.
 
-mod chi_square;
+pub(crate) mod chi_square;
 mod hungarian;
 mod landmark_rmse;
 mod landmarks;

@@ -4,9 +4,10 @@
 use super::beam_model::expected_range;
 use super::clusters::Clusterer;
 use super::config::{AmclConfig, AmclInit, LaserModel};
-use super::kld::{BinSet, PoseBins, kld_limit, normal_quantile};
+use super::kld::{BinSet, PoseBins, kld_limit};
 use super::likelihood_field::LikelihoodField;
 use super::odometry_motion::{decompose, noise_sigmas, sample};
+use crate::metrics::chi_square::standard_normal_quantile;
 use crate::particle::effective_sample_size;
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use nalgebra::Matrix3;
@@ -127,7 +128,7 @@ impl Amcl {
             bins: PoseBins::new(config.kld_bin_xy, config.kld_bin_theta_deg.to_radians()),
             binset: BinSet::with_capacity(n),
             clusterer: Clusterer::default(),
-            kld_z: normal_quantile(config.kld_z),
+            kld_z: standard_normal_quantile(config.kld_z),
             rng: stream_rng(ctx.trial_seed, &ctx.id),
             odom: ctx.initial_pose,
             odom_at_update: ctx.initial_pose,

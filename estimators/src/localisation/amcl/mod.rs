@@ -16,7 +16,7 @@ pub use beam_model::expected_range;
 pub use clusters::{ClusterStats, Clusterer};
 pub use config::{AmclConfig, AmclInit, LaserModel, MAX_AMCL_PARTICLES, MAX_MAP_CELLS};
 pub use distance_transform::squared_distance_transform;
-pub use kld::{BinSet, PoseBins, kld_limit, normal_quantile};
+pub use kld::{BinSet, PoseBins, kld_limit};
 pub use likelihood_field::LikelihoodField;
 pub use localiser::Amcl;
 pub use odometry_motion::{decompose, noise_sigmas, sample};
