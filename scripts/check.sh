@@ -11,3 +11,6 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 
 echo "== cargo doc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+
+echo "== dependency features (maturin reuses the test build)"
+scripts/check_features.sh

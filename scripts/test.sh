@@ -11,7 +11,7 @@ step() { printf '\n== %s\n' "$*"; }
 step "checks: fmt, clippy, doc"
 scripts/check.sh
 
-step "Rust tests (workspace, release-optimised dependencies)"
+step "Rust tests (workspace, dev profile with optimised dependencies)"
 if command -v cargo-nextest >/dev/null 2>&1; then
   # default-members: every crate but the pyo3 extension, which only links inside Python
   cargo nextest run --locked --no-fail-fast
@@ -58,8 +58,9 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   # integration tests and the inspector step used (same results bit for bit; a release build of the CLI
   # would cost minutes).
   export SWARMSLAM_BIN="$view_bin"
-  # The pytest profile (Cargo.toml): optimised dependencies without LTO or debug info.
-  (cd python && maturin develop --profile pytest --locked --quiet)
+  # The dev profile, on the dependency artifacts the Rust tests above built: only pyo3, numpy and the
+  # extension itself compile here (workspace-hack/Cargo.toml keeps the features equal).
+  (cd python && maturin develop --locked --quiet)
   python -m pytest -q python/tests
 fi
 
