@@ -222,13 +222,19 @@ fn the_report_is_an_svg_with_a_path_per_estimator() {
                 tag.contains(&stroke) && tag.matches(',').count() > 10
             })
             .count();
-        // The map path and the error curve.
-        assert!(long_paths >= 2, "{id}: {long_paths} long polylines");
+        // The map path, the error curve and, for fastslam1 (which reports a covariance), its
+        // ANEES curve.
+        let expected = if *id == "fastslam1" { 3 } else { 2 };
+        assert!(long_paths >= expected, "{id}: {long_paths} long polylines");
         assert!(
             svg.contains(&format!(">\n{id}\n</text>")),
             "no legend entry for {id}"
         );
     }
+    assert!(
+        svg.contains("pose NEES averaged over 2 trials"),
+        "the consistency panel is drawn"
+    );
 }
 
 fn assert_one_line_error(o: &Output, starts: &str) {

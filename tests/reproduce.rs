@@ -118,11 +118,30 @@ fn p1_and_p2_shortened_have_their_tables() {
 #[test]
 fn p3_and_p4_shortened_have_their_tables() {
     let dir = tempfile::tempdir().unwrap();
-    let md = reproduce("p3", &["--trials", "1", "--max-time", "40"], dir.path());
+    let md = reproduce(
+        "p3",
+        &["--trials", "1", "--max-time", "40", "--start-stride", "12"],
+        dir.path(),
+    );
     check_common(&md, "p3");
-    for needle in ["| pso80 |", "| pf300 |", "Kidnapping (P3 §6.1)", "3.95"] {
+    for needle in [
+        "| pso80 |",
+        "| pf300 |",
+        "| amcl_local |",
+        "| S vs C |",
+        "φ0 sweep",
+        "Kidnapping (P3 §6.1)",
+        "3.95",
+        "--start-stride",
+    ] {
         assert!(md.contains(needle), "{needle} missing in\n{md}");
     }
+    let p3 = summary(dir.path(), "p3");
+    assert_eq!(p3["extra"]["start_stride"], 12);
+    assert_eq!(
+        p3["extra"]["rounds_per_condition"], 2,
+        "a pair needs two rounds"
+    );
     let dir = tempfile::tempdir().unwrap();
     let md = reproduce("p4", &["--trials", "1", "--max-time", "0.5"], dir.path());
     check_common(&md, "p4");

@@ -5,6 +5,7 @@
 
 pub mod gym;
 pub mod output;
+pub mod rounds;
 pub mod runner;
 pub mod scenario;
 pub mod trial_setup;

@@ -36,7 +36,9 @@ fn score(field: &LikelihoodField, frame: &SensorFrame, pose: &Pose2) -> f64 {
 fn the_true_pose_scores_best_on_the_rasterised_map() {
     let scenario = Scenario::load(std::path::Path::new(KIDNAP)).unwrap();
     let mut sim = Simulation::new(&scenario.sim_config(), 7).unwrap();
-    let map = OccupancyMaps::default().get(&sim, 0.05, "amcl").unwrap();
+    let map = OccupancyMaps::default()
+        .get(&sim.world().layout, 0.05, "amcl")
+        .unwrap();
     let field = LikelihoodField::new(&map, 2.0, 0.95, 0.05, 0.2, 30.0).unwrap();
     let mut checked = 0;
     while checked < 20 && !sim.is_done() {

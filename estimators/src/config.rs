@@ -92,6 +92,12 @@ impl EstimatorKind {
         }
     }
 
+    /// Whether the kind localises against the reference-scan database of a training round
+    /// (`mcl`, `dpso_tracker`).
+    pub fn needs_reference_db(&self) -> bool {
+        matches!(self, EstimatorKind::Mcl(_) | EstimatorKind::DpsoTracker(_))
+    }
+
     /// Whether the kind works on lidar scans (and so needs `[sensors.lidar]`).
     pub fn needs_lidar(&self) -> bool {
         matches!(

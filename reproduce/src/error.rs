@@ -38,6 +38,12 @@ pub enum ReproduceError {
         /// The runner's error (boxed: it is large).
         source: Box<RunError>,
     },
+    /// A protocol's recorded rounds or replays could not be set up (P3).
+    #[error("{message}")]
+    Setup {
+        /// What failed.
+        message: String,
+    },
     /// The optimiser benchmark (P4) failed.
     #[error("optimiser benchmark: {0}")]
     Optim(#[from] OptimError),

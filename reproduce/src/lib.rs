@@ -65,6 +65,14 @@ pub fn reproduce(paper: Paper, options: &ReproduceOptions) -> Result<PaperReport
             " **Reduced run:** --trials set {n} trial(s) per run instead of the protocol's count."
         ));
     }
+    if let Some(n) = options.start_stride
+        && paper == Paper::P3
+    {
+        report.protocol.push_str(&format!(
+            " **Reduced run:** --start-stride restarted localisation at every {n}th scan instead              of every {}th.",
+            p3_kidnap_tracking::START_STRIDE
+        ));
+    }
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)
 }

@@ -60,6 +60,29 @@ fn render_paper(s: &mut String, p: &PaperReport) {
         p.paper.name(),
         p.wall_s
     );
+    if !p.runs.is_empty() {
+        // Each run's report.svg (written beside REPORT.md by write_reproduction): trial 0's map,
+        // the position error over time and, for filters with a covariance, the ANEES against its
+        // χ² band.
+        let links: Vec<String> = p
+            .runs
+            .iter()
+            .map(|m| {
+                format!(
+                    "[{}]({}/{}/report.svg)",
+                    m.label,
+                    p.paper.name(),
+                    super::write::run_dir_name(&m.label)
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "Figures in the output folder beside this report (map, error and ANEES over time \
+             against the band): {}.\n",
+            links.join(" · ")
+        );
+    }
     for section in &p.sections {
         let _ = writeln!(s, "### {}\n", section.heading);
         for block in &section.blocks {

@@ -78,6 +78,10 @@ pub struct ReproduceOptions {
     /// Time limit of every trial instead of the scenarios' `timing.max_time`, seconds (a
     /// shortened run for tests; the report says so).
     pub max_time: Option<f64>,
+    /// P3's start stride instead of the protocol's 10 (docs/protocols.md#p3): localisation restarts
+    /// at every `start_stride`-th scan of a test round (a larger stride for quick runs; the report
+    /// says so).
+    pub start_stride: Option<usize>,
     /// Worker threads of each run (see [`swarmslam_envs::runner::RunOptions::threads`]); results do not
     /// depend on it.
     pub threads: Option<usize>,
@@ -92,6 +96,7 @@ impl ReproduceOptions {
             scenarios_dir: scenarios_dir.into(),
             trials: TrialCounts::default(),
             max_time: None,
+            start_stride: None,
             threads: None,
             progress: None,
         }
@@ -104,6 +109,7 @@ impl fmt::Debug for ReproduceOptions {
             .field("scenarios_dir", &self.scenarios_dir)
             .field("trials", &self.trials)
             .field("max_time", &self.max_time)
+            .field("start_stride", &self.start_stride)
             .field("threads", &self.threads)
             .field("progress", &self.progress.as_ref().map(|_| "callback"))
             .finish()

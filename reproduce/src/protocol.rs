@@ -68,6 +68,42 @@ impl<'a> Protocol<'a> {
         }
     }
 
+    /// Worker threads (see [`swarmslam_envs::runner::RunOptions::threads`]); results do not
+    /// depend on it.
+    pub fn threads(&self) -> Option<usize> {
+        self.options.threads
+    }
+
+    /// The start stride to use where the protocol says `protocol` (P3's replays).
+    pub fn start_stride(&self, protocol: usize) -> usize {
+        self.options.start_stride.unwrap_or(protocol).max(1)
+    }
+
+    /// Reports progress `(label, done, total)`, if the caller asked for it.
+    pub fn progress(&self, label: &str, done: usize, total: usize) {
+        if let Some(p) = &self.options.progress {
+            p(label, done, total);
+        }
+    }
+
+    /// `scenario` with `edit` applied to its file and the caller's time limit, re-validated: the
+    /// physical side of a protocol's recorded rounds.
+    ///
+    /// # Errors
+    /// [`ReproduceError::Scenario`] if the edited file is not valid.
+    pub fn edited(
+        &self,
+        scenario: &Scenario,
+        edit: impl FnOnce(&mut ScenarioFile),
+    ) -> Result<Scenario, ReproduceError> {
+        let mut file = scenario.file().clone();
+        edit(&mut file);
+        if let Some(t) = self.options.max_time {
+            file.timing.max_time = t;
+        }
+        Ok(Scenario::from_file(file, scenario.path())?)
+    }
+
     /// Runs `scenario` with `edit` applied to its file, the estimator list replaced by
     /// `estimators` and `protocol_trials` trials (or the override), keeping only the evaluation
     /// steps of every trial and the per-control-step tracks of trial 0 (for `report.svg`).

@@ -1,11 +1,8 @@
 //! Numbers the reports need beyond [`swarmslam_envs::runner::RunSummary`], computed from the trial records:
-//! map counts, key-landmark errors, per-step error profiles, kidnap
-//! recovery, and paired comparisons of two estimators on the same trials (D1).
+//! map counts, key-landmark errors, per-step error profiles, and paired comparisons of two estimators on the same trials (D1).
 
 use swarmslam_core::Real;
-use swarmslam_envs::runner::{
-    KidnapRecovery, RunResult, final_map_scores, first_eval_from, kidnap_recoveries,
-};
+use swarmslam_envs::runner::{RunResult, final_map_scores};
 use swarmslam_estimators::metrics::{MetricSummary, SeenLandmark, mean_and_sample_std};
 
 /// The index of estimator `id` in `result`.
@@ -112,54 +109,6 @@ pub fn fraction_above(values: &[Real], threshold: Real) -> Real {
     values.iter().filter(|v| **v > threshold).count() as Real / values.len() as Real
 }
 
-/// Mean position error over the evaluation steps of each trial (P3's error metric, docs/protocols.md#p3).
-pub fn mean_error_per_trial(result: &RunResult, i: usize) -> Vec<Real> {
-    result
-        .trials
-        .iter()
-        .map(|t| {
-            let e: Vec<Real> = t.position_errors(i).collect();
-            if e.is_empty() {
-                Real::NAN
-            } else {
-                e.iter().sum::<Real>() / e.len() as Real
-            }
-        })
-        .collect()
-}
-
-/// What happened after the first kidnap of one trial.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Recovery {
-    /// Mean error over the evaluation steps before the kidnap, metres.
-    pub before_m: Real,
-    /// The kidnap as the run scores it ([`kidnap_recoveries`]: error jump, steps and seconds
-    /// to recovery).
-    pub kidnap: KidnapRecovery,
-}
-
-/// Recovery of estimator `i` after the first kidnap of each trial, scored by the run's own
-/// [`kidnap_recoveries`] (the rule behind `recovery_s` in `summary.json`, so the report and the
-/// summary cannot disagree), with the mean error before the kidnap; `None` for a trial without
-/// a kidnap or without evaluation steps after it.
-pub fn recovery(result: &RunResult, i: usize) -> Vec<Option<Recovery>> {
-    result
-        .trials
-        .iter()
-        .map(|t| {
-            let kidnap = kidnap_recoveries(t, i).into_iter().next()?;
-            let start = first_eval_from(t, kidnap.t_kidnap)?;
-            let before: Vec<Real> = t.position_errors(i).take(start).collect();
-            let before_m = if before.is_empty() {
-                Real::NAN
-            } else {
-                before.iter().sum::<Real>() / before.len() as Real
-            };
-            Some(Recovery { before_m, kidnap })
-        })
-        .collect()
-}
-
 /// Mean over trials of the time spent inside estimator `i`'s `step` calls per trial, seconds.
 pub fn run_time_s(result: &RunResult, i: usize) -> Real {
     let m = result.trials.len().max(1) as Real;
@@ -232,23 +181,6 @@ mod tests {
     use super::super::testdata::two_trial_result;
     use super::*;
     use approx::assert_relative_eq;
-
-    #[test]
-    fn recovery_is_the_runs_own_with_the_error_before() {
-        // Errors of estimator 0: 1, 1, 20, 9, 2, 2, 2 (trial 0) and 1, 1, 20, 9, 9, 9, 9 (trial 1)
-        // at t = 1…7; a kidnap taking effect at t = 3 in trial 0 only.
-        let mut r = two_trial_result();
-        r.trials[0].kidnap_t = vec![3.0];
-        r.trials[0].dt_controls = 0.1;
-        let rec = recovery(&r, 0);
-        let first = rec[0].unwrap();
-        assert_relative_eq!(first.before_m, 1.0, epsilon = 1e-12);
-        assert_eq!(first.kidnap, kidnap_recoveries(&r.trials[0], 0)[0]);
-        assert_relative_eq!(first.kidnap.jump_m, 20.0, epsilon = 1e-12);
-        // Three good steps at the end: fewer than the five the run requires.
-        assert_eq!(first.kidnap.steps, None);
-        assert!(rec[1].is_none(), "no kidnap in trial 1");
-    }
 
     #[test]
     fn paired_comparison_and_quantiles() {

@@ -60,14 +60,21 @@ pub fn percent(fraction: Real) -> String {
     }
 }
 
-/// `inside / above (band lo–hi)` of a NEES summary.
+/// `inside / above (band lo–hi); trials in band; regularised` of a NEES summary: the
+/// fractions of steps whose trial-averaged NEES is inside and above its band, the fraction of
+/// trials whose own median NEES is inside the one-trial band, and how many covariances needed
+/// regularisation.
 pub fn nees_cell(n: &NeesSummary) -> String {
+    let trials = n.per_trial_median.iter().flatten().count();
     format!(
-        "{} / {} (band {:.2}–{:.2})",
+        "{} / {} (band {:.2}–{:.2}); trial medians in band: {} of {trials}; regularised: {}",
         percent(n.inside),
         percent(n.above),
         n.lower,
-        n.upper
+        n.upper,
+        n.trials_inside
+            .map_or(0, |f| (f * trials as Real).round() as usize),
+        n.regularised
     )
 }
 

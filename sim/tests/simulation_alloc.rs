@@ -40,7 +40,9 @@ fn record() {
         INSIDE.with(|c| c.set(true));
         let bt = std::backtrace::Backtrace::force_capture().to_string();
         INSIDE.with(|c| c.set(false));
-        if bt.contains("rapier2d::") {
+        // A Rapier frame shows as `rapier2d::…` with full debug info and, with the dev profile's
+        // line tables only, by its source path in the registry (`…/rapier2d-0.36.1/src/…`).
+        if bt.contains("rapier2d::") || bt.contains("/rapier2d-") {
             return;
         }
     }

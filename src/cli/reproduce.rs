@@ -43,6 +43,10 @@ pub struct ReproduceArgs {
     /// tests; the report says so).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub max_time: Option<f64>,
+    /// P3's start stride instead of the protocol's 10: localisation restarts at every N-th scan of
+    /// a test round (a larger N for a quick run; the report says so).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000))]
+    pub start_stride: Option<u64>,
     /// Worker threads for the trials (default: one per core). Results do not depend on it.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
@@ -73,6 +77,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         scenarios_dir: scenarios,
         trials,
         max_time: args.max_time,
+        start_stride: args.start_stride.and_then(|n| usize::try_from(n).ok()),
         threads: args.threads,
         progress: Some(Arc::new(move |label: &str, done: usize, total: usize| {
             if done == 0 {

@@ -47,12 +47,19 @@ const COLUMNS: &[Column] = &[
         },
     },
     Column {
-        header: "NEES med (in band)",
+        header: "NEES med (steps/trials in band, reg.)",
         always: false,
         cell: |s| {
-            s.nees
-                .as_ref()
-                .map(|n| format!("{} ({:.0}%)", compact(n.median), 100.0 * n.inside))
+            s.nees.as_ref().map(|n| {
+                format!(
+                    "{} ({:.0}%/{}, {})",
+                    compact(n.median),
+                    100.0 * n.inside,
+                    n.trials_inside
+                        .map_or_else(|| "n/a".to_owned(), |f| format!("{:.0}%", 100.0 * f)),
+                    n.regularised
+                )
+            })
         },
     },
     Column {
@@ -270,6 +277,10 @@ mod tests {
             nan_steps: 0,
             regularised: 0,
             per_trial: Vec::new(),
+            per_trial_median: vec![Some(3.0), Some(40.0)],
+            trial_lower: 0.22,
+            trial_upper: 9.35,
+            trials_inside: Some(0.5),
         });
         let dr = summary(
             metric(Some(9.0), None, None),
@@ -293,7 +304,7 @@ mod tests {
             "{t}"
         );
         assert!(lines[2].contains("30.0/1.5/0.0"), "{t}");
-        assert!(lines[2].contains("3.25 (88%)"), "{t}");
+        assert!(lines[2].contains("3.25 (88%/50%, 0)"), "{t}");
         let cells: Vec<&str> = lines[3].split_whitespace().collect();
         assert_eq!(
             cells,

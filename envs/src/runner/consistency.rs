@@ -42,11 +42,80 @@ pub struct NeesSummary {
     pub regularised: usize,
     /// Per trial, the mean NEES over its evaluation steps (`None` without a finite value).
     pub per_trial: Vec<Option<Real>>,
+    /// Per trial, the median NEES over its evaluation steps (`None` without a finite value): one
+    /// collapsed trial cannot move the others' medians.
+    pub per_trial_median: Vec<Option<Real>>,
+    /// The band a single trial's NEES falls in with [`NEES_CONFIDENCE`] when the filter is
+    /// consistent: `[χ²_{0.025}(3), χ²_{0.975}(3)]`, lower bound.
+    pub trial_lower: Real,
+    /// Upper bound of the one-trial band.
+    pub trial_upper: Real,
+    /// Fraction of the trials (with a finite median) whose median lies inside the one-trial band;
+    /// `None` if no trial has one.
+    pub trials_inside: Option<Real>,
 }
 
 impl NeesSummary {
     /// The NEES summary of estimator `i` of `result`; `None` if it never reports a covariance
     /// (every evaluation covariance zero: NEES is meaningless for it).
+    pub fn of(result: &RunResult, i: usize) -> Option<Self> {
+        let NeesSeries {
+            per_trial: per_trial_series,
+            average: avg,
+            band,
+            regularised,
+            ..
+        } = NeesSeries::of(result, i)?;
+        let fractions = band.classify(&avg);
+        let one = NeesBand::new(NEES_DOF, 1, NEES_CONFIDENCE);
+        let per_trial_median: Vec<Option<Real>> =
+            per_trial_series.iter().map(|s| finite_median(s)).collect();
+        let medians: Vec<Real> = per_trial_median.iter().flatten().copied().collect();
+        let trials_inside = (!medians.is_empty()).then(|| {
+            medians
+                .iter()
+                .filter(|m| (one.lower..=one.upper).contains(*m))
+                .count() as Real
+                / medians.len() as Real
+        });
+        Some(Self {
+            dof: NEES_DOF,
+            lower: band.lower,
+            upper: band.upper,
+            mean: finite_mean(&avg),
+            median: finite_median(&avg),
+            inside: fractions.inside,
+            above: fractions.above,
+            below: fractions.below,
+            nan_steps: fractions.nan,
+            regularised,
+            per_trial: per_trial_series.iter().map(|s| finite_mean(s)).collect(),
+            per_trial_median,
+            trial_lower: one.lower,
+            trial_upper: one.upper,
+            trials_inside,
+        })
+    }
+}
+
+/// The pose NEES of one estimator at every evaluation step: per trial, and averaged over the
+/// trials (ANEES) with its χ² band; what [`NeesSummary`] summarises and `report.svg` plots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NeesSeries {
+    /// Times of the evaluation steps of the longest trial, seconds.
+    pub t: Vec<Real>,
+    /// `ε_{k,m}` per trial m and evaluation step k.
+    pub per_trial: Vec<Vec<Real>>,
+    /// `ε̄_k`, the average over the trials that reached step k.
+    pub average: Vec<Real>,
+    /// The 95 % band of `ε̄_k` for the run's trial count.
+    pub band: NeesBand,
+    /// (trial, step) covariances that needed regularisation.
+    pub regularised: usize,
+}
+
+impl NeesSeries {
+    /// The series of estimator `i` of `result`; `None` if it never reports a covariance.
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
         let has_cov = result.trials.iter().any(|t| {
             t.estimators[i]
@@ -58,7 +127,7 @@ impl NeesSummary {
             return None;
         }
         let mut regularised = 0usize;
-        let per_trial_series: Vec<Vec<Real>> = result
+        let per_trial: Vec<Vec<Real>> = result
             .trials
             .iter()
             .map(|t| {
@@ -73,21 +142,19 @@ impl NeesSummary {
                     .collect()
             })
             .collect();
-        let avg = average_over_trials(&per_trial_series);
-        let band = NeesBand::new(NEES_DOF, result.trials.len().max(1), NEES_CONFIDENCE);
-        let fractions = band.classify(&avg);
+        let average = average_over_trials(&per_trial);
+        let t = result
+            .trials
+            .iter()
+            .max_by_key(|t| t.eval_t.len())
+            .map(|t| t.eval_t.clone())
+            .unwrap_or_default();
         Some(Self {
-            dof: NEES_DOF,
-            lower: band.lower,
-            upper: band.upper,
-            mean: finite_mean(&avg),
-            median: finite_median(&avg),
-            inside: fractions.inside,
-            above: fractions.above,
-            below: fractions.below,
-            nan_steps: fractions.nan,
+            t,
+            per_trial,
+            average,
+            band: NeesBand::new(NEES_DOF, result.trials.len().max(1), NEES_CONFIDENCE),
             regularised,
-            per_trial: per_trial_series.iter().map(|s| finite_mean(s)).collect(),
         })
     }
 }

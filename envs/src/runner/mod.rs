@@ -21,14 +21,14 @@ pub(crate) mod synthetic;
 mod tests;
 mod trial;
 
-pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSummary};
+pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSeries, NeesSummary};
 pub use error::RunError;
 pub use map_counts::{MapCounts, final_map_scores};
 pub use options::{ControlTracks, ProgressFn, RunOptions};
 pub use record::{EstimatorTrack, TrialRecord};
 pub use recovery::{
     KidnapRecovery, RECOVERY_STEPS, RECOVERY_THRESHOLD_M, RecoverySummary, first_eval_from,
-    kidnap_recoveries,
+    kidnap_recoveries, recovery_index,
 };
 pub use result::RunResult;
 pub use run::run_scenario;

@@ -52,20 +52,7 @@ pub fn kidnap_recoveries(trial: &TrialRecord, estimator: usize) -> Vec<KidnapRec
             continue;
         }
         let window = &errors[start..end];
-        let mut run = 0usize;
-        let mut found = None;
-        for (j, e) in window.iter().enumerate() {
-            // NaN errors (a diverged estimate) count as not recovered.
-            if *e < RECOVERY_THRESHOLD_M {
-                run += 1;
-                if run >= RECOVERY_STEPS {
-                    found = Some(j + 1 - run);
-                    break;
-                }
-            } else {
-                run = 0;
-            }
-        }
+        let found = recovery_index(window);
         out.push(KidnapRecovery {
             trial: trial.trial,
             t_kidnap,
@@ -75,6 +62,24 @@ pub fn kidnap_recoveries(trial: &TrialRecord, estimator: usize) -> Vec<KidnapRec
         });
     }
     out
+}
+
+/// The index in `errors` (position errors after a kidnap, the first one just after it) of the
+/// first of [`RECOVERY_STEPS`] consecutive errors below [`RECOVERY_THRESHOLD_M`]; `None` if there
+/// is no such run. NaN errors (a diverged estimate) count as not recovered.
+pub fn recovery_index(errors: &[Real]) -> Option<usize> {
+    let mut run = 0usize;
+    for (j, e) in errors.iter().enumerate() {
+        if *e < RECOVERY_THRESHOLD_M {
+            run += 1;
+            if run >= RECOVERY_STEPS {
+                return Some(j + 1 - run);
+            }
+        } else {
+            run = 0;
+        }
+    }
+    None
 }
 
 /// Index of the first evaluation step of `trial` at or after time `t` (a kidnap's effect time,

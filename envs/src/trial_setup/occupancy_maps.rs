@@ -6,7 +6,7 @@ use std::sync::Arc;
 use swarmslam_core::OccupancyMap;
 use swarmslam_estimators::EstimatorError;
 use swarmslam_estimators::localisation::amcl::MAX_MAP_CELLS;
-use swarmslam_sim::Simulation;
+use swarmslam_sim::WorldLayout;
 
 /// The maps built so far in one trial, by resolution (bit pattern), so two `amcl` entries at the
 /// same resolution share one.
@@ -16,14 +16,14 @@ pub struct OccupancyMaps {
 }
 
 impl OccupancyMaps {
-    /// The static geometry of `sim`'s world at `resolution` metres per cell.
+    /// The static geometry of the world `layout` at `resolution` metres per cell.
     ///
     /// # Errors
     /// [`SetupError::Estimator`] for estimator `id` (field `map_resolution`) if the grid would
     /// exceed [`MAX_MAP_CELLS`] cells.
     pub fn get(
         &mut self,
-        sim: &Simulation,
+        layout: &WorldLayout,
         resolution: f64,
         id: &str,
     ) -> Result<Arc<OccupancyMap>, SetupError> {
@@ -31,7 +31,6 @@ impl OccupancyMaps {
         if let Some((_, m)) = self.built.iter().find(|(k, _)| *k == key) {
             return Ok(m.clone());
         }
-        let layout = &sim.world().layout;
         let map = layout
             .occupancy_map(resolution, MAX_MAP_CELLS)
             .ok_or_else(|| {
@@ -52,5 +51,14 @@ impl OccupancyMaps {
         let map = Arc::new(map);
         self.built.push((key, map.clone()));
         Ok(map)
+    }
+
+    /// The map built at `resolution`, if [`Self::get`] built one.
+    pub fn built(&self, resolution: f64) -> Option<Arc<OccupancyMap>> {
+        let key = resolution.to_bits();
+        self.built
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, m)| m.clone())
     }
 }

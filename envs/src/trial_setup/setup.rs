@@ -91,7 +91,8 @@ impl TrialSetup {
                 let mut ctx = estimator_context(&simulation, seed, cfg.id());
                 ctx.reference_db = reference_db.clone();
                 if let Some(resolution) = cfg.kind.map_resolution() {
-                    ctx.occupancy_map = Some(maps.get(&simulation, resolution, cfg.id())?);
+                    ctx.occupancy_map =
+                        Some(maps.get(&simulation.world().layout, resolution, cfg.id())?);
                 }
                 cfg.build(&ctx).map_err(|source| SetupError::Estimator {
                     id: cfg.id().to_owned(),

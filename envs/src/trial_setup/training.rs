@@ -21,10 +21,9 @@
 
 use super::SetupError;
 use rand::Rng;
-use swarmslam_core::{Pose2, stream_rng};
+use swarmslam_core::stream_rng;
+use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::localisation::ReferenceDb;
-use swarmslam_estimators::{EstimatorConfig, EstimatorKind};
-use swarmslam_sim::Simulation;
 use swarmslam_sim::config::SimConfig;
 
 /// Name of the stream (docs/models.md#seeding-and-monte-carlo-trials) the training round's simulation seed is drawn from.
@@ -33,12 +32,7 @@ pub const TRAINING_STREAM: &str = "training_round";
 /// True if some estimator of the list localises against the reference-scan database
 /// (`mcl`, `dpso_tracker`), i.e. the trial needs a training round.
 pub fn needs_reference_db(estimators: &[EstimatorConfig]) -> bool {
-    estimators.iter().any(|e| {
-        matches!(
-            e.kind,
-            EstimatorKind::Mcl(_) | EstimatorKind::DpsoTracker(_)
-        )
-    })
+    estimators.iter().any(|e| e.kind.needs_reference_db())
 }
 
 /// The seed of the training round of the trial seeded `trial_seed`: the first `u64` of the
@@ -68,23 +62,5 @@ pub fn record_reference_db(
     if sim.sensors.lidar.is_none() {
         return Ok(None);
     }
-    let cfg = training_config(sim);
-    let mut training =
-        Simulation::new(&cfg, training_seed(trial_seed)).map_err(SetupError::Simulation)?;
-    let Some(layout) = training.lidar_layout() else {
-        return Ok(None);
-    };
-    let mut entries: Vec<(Pose2, Vec<f64>)> = Vec::new();
-    while !training.is_done() {
-        training.step(None);
-        if let Some(scan) = &training.frame().lidar {
-            entries.push((training.truth(), scan.ranges.clone()));
-        }
-    }
-    ReferenceDb::new(layout, entries)
-        .map(Some)
-        .map_err(|source| SetupError::Estimator {
-            id: "reference_db".to_owned(),
-            source,
-        })
+    crate::rounds::Round::record(&training_config(sim), training_seed(trial_seed))?.reference_db()
 }

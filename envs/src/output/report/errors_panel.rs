@@ -1,5 +1,6 @@
 //! The lower panel: position error against time per estimator, with the Monte Carlo band.
 
+use super::chart_style::{draw_legend, draw_mesh, err};
 use super::decimate::decimate;
 use super::error_band::ErrorBand;
 use super::palette::colour;
@@ -46,15 +47,7 @@ pub(super) fn draw_errors<DB: DrawingBackend>(
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..t_max, 0.0..e_max)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .light_line_style(WHITE)
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 16))
-        .x_desc("t [s]")
-        .y_desc("position error [m]")
-        .draw()
-        .map_err(err)?;
+    draw_mesh(&mut chart, "t [s]", "position error [m]")?;
 
     for (i, (band, id)) in bands.iter().zip(&result.estimator_ids).enumerate() {
         let colour = colour(DrawRole::Estimate(i));
@@ -85,17 +78,6 @@ pub(super) fn draw_errors<DB: DrawingBackend>(
             .label(id.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(err)?;
+    draw_legend(&mut chart)?;
     Ok(())
-}
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
 }

@@ -4,6 +4,7 @@
 //! the metrics paired it with), with a legend. Colours are the shared [`DrawRole`] table.
 
 use super::bounds::Bounds;
+use super::chart_style::{draw_mesh, err};
 use super::decimate::decimate;
 use super::palette::colour;
 use crate::runner::{RunResult, TrialRecord};
@@ -55,15 +56,7 @@ pub(super) fn draw_map<DB: DrawingBackend>(
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(view.min.x..view.max.x, view.min.y..view.max.y)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .light_line_style(WHITE)
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 16))
-        .x_desc("x [m]")
-        .y_desc("y [m]")
-        .draw()
-        .map_err(err)?;
+    draw_mesh(&mut chart, "x [m]", "y [m]")?;
 
     let mut shapes = Vec::new();
     draw_world(world, &mut shapes);
@@ -288,8 +281,4 @@ fn draw_markers<DB: DrawingBackend>(
         }
     }
     Ok(())
-}
-
-fn err(e: impl std::fmt::Display) -> String {
-    e.to_string()
 }

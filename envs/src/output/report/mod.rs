@@ -1,10 +1,13 @@
-//! `report.svg`: a top-down map of trial 0 and the position error over time (plotters, SVG).
+//! `report.svg`: a top-down map of trial 0, the position error over time and, for estimators that
+//! report a covariance, the trial-averaged NEES against its χ² band (plotters, SVG).
 
 mod bounds;
+mod chart_style;
 mod decimate;
 mod error_band;
 mod errors_panel;
 mod map;
+mod nees_panel;
 mod palette;
 mod render;
 

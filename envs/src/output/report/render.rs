@@ -2,26 +2,35 @@
 
 use super::errors_panel::draw_errors;
 use super::map::draw_map;
+use super::nees_panel::{draw_nees, nees_series};
 use crate::output::OutputError;
 use crate::runner::RunResult;
 use plotters::prelude::*;
 
-/// Size of the report, pixels: the map takes the top 1000, the error panel the rest.
-const SIZE: (u32, u32) = (1000, 1450);
+/// Width of the report and height of its panels, pixels: the map on top, the error panel below
+/// it, and the NEES panel when an estimator reports a covariance.
+const WIDTH: u32 = 1000;
 const MAP_HEIGHT: u32 = 1000;
+const PANEL_HEIGHT: u32 = 450;
 
-/// Draws `report.svg` of `result`: top-down map of trial 0 over the position error against time.
+/// Draws `report.svg` of `result`: top-down map of trial 0 over the position error against time,
+/// and the trial-averaged NEES against its band when some estimator reports a covariance.
 ///
 /// # Errors
 /// [`OutputError::Plot`] if plotters reports a drawing error.
 pub fn render_report(result: &RunResult) -> Result<String, OutputError> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        let nees = nees_series(result);
+        let panels = if nees.is_empty() { 1 } else { 2 };
+        let size = (WIDTH, MAP_HEIGHT + panels * PANEL_HEIGHT);
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(plot)?;
-        let (top, bottom) = root.split_vertically(MAP_HEIGHT);
+        let (top, rest) = root.split_vertically(MAP_HEIGHT);
         draw_map(&top, result).map_err(OutputError::Plot)?;
-        draw_errors(&bottom, result).map_err(OutputError::Plot)?;
+        let (errors, consistency) = rest.split_vertically(PANEL_HEIGHT);
+        draw_errors(&errors, result).map_err(OutputError::Plot)?;
+        draw_nees(&consistency, result, &nees).map_err(OutputError::Plot)?;
         root.present().map_err(plot)?;
     }
     Ok(svg)
