@@ -47,7 +47,12 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          association), {} trial{} (P0: {TRIALS}{}), N = {PARTICLES} particles for all three \
          filters, every filter on the same controls and measurements in each trial (D1). \
          P0's \"PF SLAM\" is run as `fastslam1` and its \"FastSLAM\" as `fastslam2` (D19); \
-         PSO-FastSLAM is `pso_fastslam` on the FastSLAM 1.0 base with the docs/estimators.md#pso_fastslam parameters.",
+         PSO-FastSLAM is `pso_fastslam` on the FastSLAM 1.0 base with the docs/estimators.md#pso_fastslam parameters. \
+         The map is not P0's own (its §3.1 environment) but Tim Bailey's example map `webmap` \
+         (`scenarios/data/bailey_example_webmap.toml`: the landmark and waypoint arrays of \
+         `example_webmap.mat` in OpenSLAM-org/openslam_bailey-slam, whose repository states no \
+         licence, so only the numbers are copied, no code), so that the run can be compared with \
+         Bailey's simulators.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
         p.reduction_note(),

@@ -116,3 +116,34 @@ pub fn all(s: &Scenario) -> Result<Vec<Method>, ReproduceError> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_name_phi0_and_recovery() {
+        assert_eq!(pso80_id(1.0, true), "pso80");
+        assert_eq!(pso80_id(0.005, true), "pso80_phi0.005");
+        assert_eq!(pso80_id(1.0, false), "pso80_norecovery");
+        assert_eq!(pso80_id(1.6, false), "pso80_phi1.6_norecovery");
+    }
+
+    #[test]
+    fn every_method_builds_from_the_shipped_scenario_with_a_unique_id() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../scenarios/district_kidnap.toml"
+        );
+        let s = Scenario::load(path).unwrap();
+        let methods = all(&s).unwrap();
+        assert_eq!(methods.len(), 4 + PHI0_SWEEP.len() + 2 + 3 + 2);
+        let mut ids: Vec<&str> = methods.iter().map(|m| m.id.as_str()).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), methods.len(), "ids are unique");
+        for m in &methods {
+            assert_eq!(m.config.id(), m.id);
+        }
+    }
+}
