@@ -63,11 +63,7 @@ pub fn replay(
     reference_db: Option<Arc<ReferenceDb>>,
 ) -> Result<ReplayRun, SetupError> {
     let first = cycle.segment(start).start;
-    let ctx = round.context(cfg, first, seed, reference_db)?;
-    let mut est = cfg.build(&ctx).map_err(|source| SetupError::Estimator {
-        id: cfg.id().to_owned(),
-        source,
-    })?;
+    let mut est = round.estimator(cfg, first, seed, reference_db)?;
     let frames = round.frames();
     let truth = round.truth();
     let mut run = ReplayRun {

@@ -1,10 +1,10 @@
 //! [`Round`]: one drive of a scenario's route, its frames and truth kept for replay.
 
-use crate::trial_setup::{OccupancyMaps, SetupError, estimator_context};
+use crate::trial_setup::{OccupancyMaps, SetupError, build_estimator, estimator_context};
 use std::sync::Arc;
 use swarmslam_core::{Pose2, SensorFrame};
 use swarmslam_estimators::localisation::ReferenceDb;
-use swarmslam_estimators::{EstimatorConfig, EstimatorContext};
+use swarmslam_estimators::{Estimator, EstimatorConfig, EstimatorContext};
 use swarmslam_sim::config::SimConfig;
 use swarmslam_sim::{Simulation, WorldLayout};
 
@@ -101,7 +101,7 @@ impl Round {
     }
 
     /// Builds the occupancy maps the map-based localisers of `estimators` need (once per
-    /// resolution), so that [`Self::context`] can hand them out from a shared round.
+    /// resolution), so that [`Self::estimator`] can hand them out from a shared round.
     ///
     /// # Errors
     /// [`SetupError::Estimator`] if a map would be too large.
@@ -114,28 +114,26 @@ impl Round {
         Ok(())
     }
 
-    /// The context of estimator `cfg` starting before frame `start` (the true pose there is the
-    /// run's shared initial pose), seeded `seed`, with the training round's `reference_db` and,
-    /// for a map-based localiser, this round's occupancy map.
+    /// Builds estimator `cfg` to start before frame `start` (the true pose there is the run's
+    /// shared initial pose), seeded `seed`, with the training round's `reference_db` and, for a
+    /// map-based localiser, this round's occupancy map ([`build_estimator`]).
     ///
     /// # Errors
-    /// [`SetupError::Estimator`] for `cfg` if its occupancy map was not built by
-    /// [`Self::prepare`].
-    pub fn context(
+    /// [`SetupError::Estimator`] if the estimator cannot be built, or its occupancy map was not
+    /// built by [`Self::prepare`].
+    pub fn estimator(
         &self,
         cfg: &EstimatorConfig,
         start: usize,
         seed: u64,
         reference_db: Option<Arc<ReferenceDb>>,
-    ) -> Result<EstimatorContext, SetupError> {
+    ) -> Result<Box<dyn Estimator>, SetupError> {
         let mut ctx = self.context.clone();
         ctx.initial_pose = self.truth_before(start);
         ctx.trial_seed = seed;
         cfg.id().clone_into(&mut ctx.id);
-        ctx.reference_db = reference_db;
-        if let Some(resolution) = cfg.kind.map_resolution() {
-            let map = self
-                .maps
+        build_estimator(ctx, cfg, reference_db, |resolution| {
+            self.maps
                 .built(resolution)
                 .ok_or_else(|| SetupError::Estimator {
                     id: cfg.id().to_owned(),
@@ -143,9 +141,7 @@ impl Round {
                         field: "map_resolution".into(),
                         message: "no occupancy map was prepared at this resolution".into(),
                     },
-                })?;
-            ctx.occupancy_map = Some(map);
-        }
-        Ok(ctx)
+                })
+        })
     }
 }

@@ -1,6 +1,7 @@
 //! [`estimator_context`]: what an estimator is told about the robot and its sensors, filled from
-//! the simulation. Called only by [`super::TrialSetup`], so an estimator is built exactly alike in
-//! a run, a Gym episode and the inspector.
+//! the simulation. Called by [`super::TrialSetup`] (a run, a Gym episode, the inspector) and by
+//! [`crate::rounds::Round`] (replays), which both build their estimators with
+//! [`super::build_estimator`].
 
 use swarmslam_estimators::{ControlNoise, EstimatorContext, LandmarkSensorSpec};
 use swarmslam_sim::Simulation;

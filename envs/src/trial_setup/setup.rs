@@ -4,8 +4,10 @@ use super::{
     OccupancyMaps, SetupError, estimator_context, needs_reference_db, record_reference_db,
 };
 use std::sync::Arc;
+use swarmslam_core::OccupancyMap;
 use swarmslam_core::trial_seed;
-use swarmslam_estimators::{Estimator, EstimatorConfig};
+use swarmslam_estimators::localisation::ReferenceDb;
+use swarmslam_estimators::{Estimator, EstimatorConfig, EstimatorContext};
 use swarmslam_sim::Simulation;
 use swarmslam_sim::config::SimConfig;
 
@@ -88,16 +90,12 @@ impl TrialSetup {
         let estimators = estimators
             .iter()
             .map(|cfg| {
-                let mut ctx = estimator_context(&simulation, seed, cfg.id());
-                ctx.reference_db = reference_db.clone();
-                if let Some(resolution) = cfg.kind.map_resolution() {
-                    ctx.occupancy_map =
-                        Some(maps.get(&simulation.world().layout, resolution, cfg.id())?);
-                }
-                cfg.build(&ctx).map_err(|source| SetupError::Estimator {
-                    id: cfg.id().to_owned(),
-                    source,
-                })
+                build_estimator(
+                    estimator_context(&simulation, seed, cfg.id()),
+                    cfg,
+                    reference_db.clone(),
+                    |resolution| maps.get(&simulation.world().layout, resolution, cfg.id()),
+                )
             })
             .collect::<Result<_, _>>()?;
         Ok(Self {
@@ -106,4 +104,26 @@ impl TrialSetup {
             estimators,
         })
     }
+}
+
+/// Builds estimator `cfg` on `ctx` (the robot, sensors, start pose, seed and id already filled),
+/// handing it the training round's `reference_db` and, for a map-based localiser, the occupancy map
+/// `map` returns for its resolution: how every estimator of a trial or a replay is built.
+///
+/// # Errors
+/// [`SetupError::Estimator`] if the map cannot be had or the estimator cannot be built.
+pub fn build_estimator(
+    mut ctx: EstimatorContext,
+    cfg: &EstimatorConfig,
+    reference_db: Option<Arc<ReferenceDb>>,
+    map: impl FnOnce(f64) -> Result<Arc<OccupancyMap>, SetupError>,
+) -> Result<Box<dyn Estimator>, SetupError> {
+    ctx.reference_db = reference_db;
+    if let Some(resolution) = cfg.kind.map_resolution() {
+        ctx.occupancy_map = Some(map(resolution)?);
+    }
+    cfg.build(&ctx).map_err(|source| SetupError::Estimator {
+        id: cfg.id().to_owned(),
+        source,
+    })
 }

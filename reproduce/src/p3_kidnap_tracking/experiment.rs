@@ -5,7 +5,7 @@
 use super::methods::Method;
 use crate::ReproduceError;
 use crate::protocol::Protocol;
-use crate::run_statistics::mean_std;
+use crate::run_statistics::{mean_std, quantile};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -223,23 +223,15 @@ impl Cell {
 
     /// Mean evaluations per scan over the runs.
     pub fn evals(&self) -> Option<Real> {
-        mean(self.runs.iter().map(|r| r.evals_per_scan))
+        let v: Vec<Real> = self.runs.iter().map(|r| r.evals_per_scan).collect();
+        mean_std(&v).0
     }
 
     /// Median estimator time per scan over the runs, milliseconds (medians: the machine is shared).
     pub fn ms(&self) -> Option<Real> {
-        let mut v: Vec<Real> = self.runs.iter().map(|r| r.ms_per_scan).collect();
-        if v.is_empty() {
-            return None;
-        }
-        v.sort_by(Real::total_cmp);
-        Some(v[v.len() / 2])
+        let v: Vec<Real> = self.runs.iter().map(|r| r.ms_per_scan).collect();
+        quantile(&v, 0.5)
     }
-}
-
-fn mean(v: impl Iterator<Item = Real>) -> Option<Real> {
-    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
-    (n > 0).then(|| s / n as Real)
 }
 
 /// One batch of the protocol: these methods on these pairs, kidnapped or not.

@@ -30,6 +30,8 @@ const AMCL: &str = "kind = \"amcl\"\nodom_alpha1 = 0.02\nodom_alpha2 = 0.02\nodo
 pub struct Method {
     /// Estimator id (the report's row name).
     pub id: String,
+    /// What P3 calls it, or what it is for (the report's second column).
+    pub paper: String,
     /// The entry, merged over the shipped scenario's entry of its kind.
     pub config: EstimatorConfig,
 }
@@ -53,12 +55,16 @@ pub fn pso80_id(phi0: f64, recovery: bool) -> String {
 /// # Errors
 /// [`ReproduceError::Estimator`] if an entry does not merge into a valid one.
 pub fn all(s: &Scenario) -> Result<Vec<Method>, ReproduceError> {
-    // (id, what P3 calls it or what it is for, the entry)
+    // (id, paper name, the entry)
     let mut out: Vec<(String, String, String)> = Vec::new();
     for n in [30, 60, 80, 100] {
         out.push((
             format!("pso{n}"),
-            format!("PSO-{n}"),
+            if n == 80 {
+                "PSO-80, φ0 = 1".to_owned()
+            } else {
+                format!("PSO-{n}")
+            },
             format!("kind = \"dpso_tracker\"\nn_individuals = {n}\nphi0 = 1.0"),
         ));
     }
@@ -108,10 +114,11 @@ pub fn all(s: &Scenario) -> Result<Vec<Method>, ReproduceError> {
         format!("{AMCL}\ninit = \"local\""),
     ));
     out.into_iter()
-        .map(|(id, _paper, snippet)| {
+        .map(|(id, paper, snippet)| {
             Ok(Method {
                 config: estimator(s, &id, &snippet)?,
                 id,
+                paper,
             })
         })
         .collect()

@@ -142,7 +142,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         },
     );
     let sections = vec![
-        tables::comparison(&results, EXEMPLARY),
+        tables::comparison(&results, EXEMPLARY, &methods),
         tables::table4(&results),
         tables::sweeps(&results, EXEMPLARY),
         tables::kidnap(&results, KIDNAP, k),

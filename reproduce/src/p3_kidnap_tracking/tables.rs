@@ -2,7 +2,7 @@
 //! 4), swarm size, φ0 and recovery (Tables 1–3), the kidnap (§6.1), and what is not reproduced.
 
 use super::experiment::{Cell, Results};
-use super::methods::{PHI0_SWEEP, TABLE1, pso80_id};
+use super::methods::{Method, PHI0_SWEEP, TABLE1, pso80_id};
 use super::{PAIRINGS, TABLE4_IDS};
 use crate::report_model::{Outcome, Section, Table, Verdict};
 use crate::run_statistics::{Paired, mean_std};
@@ -81,7 +81,7 @@ fn variance(r: &Results, batch: &str, id: &str) -> Option<f64> {
 
 /// PSO trackers, particle filters and `amcl` on the exemplary pair (P3 Table 2), with P3's
 /// numbers and the cost verdict.
-pub fn comparison(r: &Results, batch: &str) -> Section {
+pub fn comparison(r: &Results, batch: &str, methods: &[Method]) -> Section {
     let mut s = Section::new("PSO tracker against the particle filters (P3 Table 2)");
     let mut t = Table::new(
         format!(
@@ -100,17 +100,21 @@ pub fn comparison(r: &Results, batch: &str) -> Section {
             "P3 comparisons / image",
         ],
     );
-    for (id, paper) in [
-        ("pso30", "PSO-30"),
-        ("pso60", "PSO-60"),
-        ("pso80", "PSO-80, φ0 = 1"),
-        ("pso100", "PSO-100"),
-        ("pf100", "PF-100"),
-        ("pf300", "PF-300"),
-        ("pf100_randomwalk", "PF-100 without odometry"),
-        ("amcl", "amcl, global start (not in P3)"),
-        ("amcl_local", "amcl, told the start pose (not in P3)"),
+    for id in [
+        "pso30",
+        "pso60",
+        "pso80",
+        "pso100",
+        "pf100",
+        "pf300",
+        "pf100_randomwalk",
+        "amcl",
+        "amcl_local",
     ] {
+        let paper = methods
+            .iter()
+            .find(|m| m.id == id)
+            .map_or(MISSING, |m| m.paper.as_str());
         let p3 = TABLE2.iter().find(|row| row.0 == id);
         t.push(vec![
             id.to_owned(),

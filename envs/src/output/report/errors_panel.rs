@@ -78,6 +78,6 @@ pub(super) fn draw_errors<DB: DrawingBackend>(
             .label(id.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
-    draw_legend(&mut chart)?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
     Ok(())
 }

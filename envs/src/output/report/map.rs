@@ -4,7 +4,7 @@
 //! the metrics paired it with), with a legend. Colours are the shared [`DrawRole`] table.
 
 use super::bounds::Bounds;
-use super::chart_style::{draw_mesh, err};
+use super::chart_style::{draw_legend, draw_mesh, err};
 use super::decimate::decimate;
 use super::palette::colour;
 use crate::runner::{RunResult, TrialRecord};
@@ -90,14 +90,7 @@ pub(super) fn draw_map<DB: DrawingBackend>(
             draw_final_map(&mut chart, trial, i, result.d_gate, &view)?;
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(err)?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     Ok(())
 }
 
