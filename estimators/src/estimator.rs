@@ -16,6 +16,17 @@ pub struct Diagnostics {
     /// Number of particles held after the last step, for filters whose set size adapts (KLD
     /// sampling in `amcl`); `None` for fixed-size sets.
     pub particle_count: Option<usize>,
+    /// Distinct particle poses (bit-exact) of the set the last estimate came from; `None` for
+    /// estimators without a particle set (docs/estimators.md#particle-set-health).
+    pub distinct_poses: Option<usize>,
+    /// Lineages of the initial particle set that some particle still descends from, after the
+    /// last step; `None` for estimators without a particle set.
+    pub lineages: Option<usize>,
+    /// Resamplings (or swarm replacements of the set) so far, cumulative.
+    pub resamplings: u64,
+    /// Poses drawn afresh by the last resampling (`amcl`'s augmented MCL); `None` for filters
+    /// without such a recovery.
+    pub injected: Option<usize>,
 }
 
 /// An estimator run in the loop: one call to [`Estimator::step`] per control step.

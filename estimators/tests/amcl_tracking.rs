@@ -105,7 +105,14 @@ fn tracks_from_a_local_start_and_shrinks_its_particle_set() {
         assert!(mean < 0.3, "{cfg}: mean position error {mean} m");
         let cov = est.pose().cov;
         assert!(cov[(0, 0)] > 0.0 && cov[(0, 0)].is_finite());
-        est.diagnostics().particle_count.unwrap()
+        let d = est.diagnostics();
+        let n = d.particle_count.unwrap();
+        // After 1 000 steps of resampling, copies share poses and few start particles have heirs.
+        let (distinct, lineages) = (d.distinct_poses.unwrap(), d.lineages.unwrap());
+        assert!(distinct >= 1 && distinct < n, "{distinct} of {n}");
+        assert!((1..5000).contains(&lineages), "{lineages}");
+        assert!(d.resamplings > 10 && d.injected == Some(0), "{d:?}");
+        n
     };
     let field = build("kind = \"amcl\"", &ctx);
     let (w, h) = field

@@ -11,6 +11,7 @@
 //! [`swarmslam_envs::runner::run_scenario`]. Nothing here is tuned toward a paper's number: the estimators
 //! run with the parameters docs/protocols.md gives, and a disagreement is reported as such.
 
+mod consistency_study;
 mod error;
 mod markdown;
 mod options;
@@ -53,6 +54,7 @@ pub fn reproduce(paper: Paper, options: &ReproduceOptions) -> Result<PaperReport
         Paper::P2 => p2_laser_feature_fastslam::run(&protocol)?,
         Paper::P3 => p3_kidnap_tracking::run(&protocol)?,
         Paper::P4 => p4_firefly_scan_matching::run(&protocol)?,
+        Paper::Consistency => consistency_study::run(&protocol)?,
     };
     if let Some(t) = options.max_time {
         report.protocol.push_str(&format!(

@@ -17,7 +17,7 @@ pub struct TrialCounts {
     /// For every paper without its own entry.
     pub all: Option<u32>,
     /// Per paper, indexed by [`Paper::index`]; wins over `all`.
-    pub per_paper: [Option<u32>; 5],
+    pub per_paper: [Option<u32>; Paper::ALL.len()],
 }
 
 impl TrialCounts {

@@ -3,7 +3,8 @@
 use super::ReproduceError;
 use std::fmt;
 
-/// One of the five source papers whose protocol `swarmslam reproduce` runs.
+/// One of the five source papers whose protocol `swarmslam reproduce` runs, or the consistency
+/// study beside them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Paper {
     /// P0: PSO-FastSLAM against "PF SLAM" and FastSLAM in Bailey's simulator (docs/estimators.md#pso_fastslam, docs/protocols.md#p0).
@@ -19,13 +20,23 @@ pub enum Paper {
     /// P4: firefly algorithm against PSO on benchmarks and in grid scan-matching SLAM
     /// (docs/protocols.md#p4).
     P4,
+    /// The consistency study after Bailey, Nieto and Nebot (ICRA 2006): FastSLAM 1.0/2.0 at three
+    /// particle numbers and EKF-SLAM on Bailey's map (docs/protocols.md#consistency).
+    Consistency,
 }
 
 impl Paper {
-    /// All five, in order.
-    pub const ALL: [Paper; 5] = [Paper::P0, Paper::P1, Paper::P2, Paper::P3, Paper::P4];
+    /// All of them, in order.
+    pub const ALL: [Paper; 6] = [
+        Paper::P0,
+        Paper::P1,
+        Paper::P2,
+        Paper::P3,
+        Paper::P4,
+        Paper::Consistency,
+    ];
 
-    /// The command-line name: `p0` … `p4`.
+    /// The command-line name: `p0` … `p4`, `consistency`.
     pub fn name(self) -> &'static str {
         match self {
             Paper::P0 => "p0",
@@ -33,10 +44,11 @@ impl Paper {
             Paper::P2 => "p2",
             Paper::P3 => "p3",
             Paper::P4 => "p4",
+            Paper::Consistency => "consistency",
         }
     }
 
-    /// Index 0…4.
+    /// Index 0…5.
     pub fn index(self) -> usize {
         self as usize
     }
@@ -53,10 +65,13 @@ impl Paper {
                 "A dynamic swarm for visual location tracking (dynamic PSO vs particle filter)"
             }
             Paper::P4 => "Firefly algorithm vs particle swarm optimisation for SLAM problems",
+            Paper::Consistency => {
+                "Consistency of FastSLAM and EKF-SLAM on Bailey's map (after Bailey, Nieto and Nebot, ICRA 2006)"
+            }
         }
     }
 
-    /// Parses `p0` … `p4` (case-insensitive) or `all` into the list of papers to run.
+    /// Parses `p0` … `p4`, `consistency` (case-insensitive) or `all` into the list to run.
     ///
     /// # Errors
     /// [`ReproduceError::UnknownPaper`] for anything else.
@@ -75,7 +90,10 @@ impl Paper {
 
 impl fmt::Display for Paper {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.name().to_ascii_uppercase())
+        match self {
+            Paper::Consistency => f.write_str("Consistency study"),
+            _ => f.write_str(&self.name().to_ascii_uppercase()),
+        }
     }
 }
 

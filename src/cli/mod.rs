@@ -44,7 +44,7 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Open the interactive inspector on a scenario (one trial, step by step).
     View(view::ViewArgs),
-    /// Run the source papers' protocols (p0 … p4, or all) and write REPORT.md.
+    /// Run the source papers' protocols (p0 … p4), the consistency study, or all, and write REPORT.md.
     Reproduce(reproduce::ReproduceArgs),
 }
 

@@ -1,4 +1,4 @@
-//! `swarmslam reproduce PAPER`: runs the protocols of the source papers (p0 … p4, or all) on the
+//! `swarmslam reproduce PAPER`: runs the protocols of the source papers (p0 … p4), the consistency study, or all, on the
 //! shipped scenarios and writes `REPORT.md`, each paper's `summary.json` and every run's outputs.
 //!
 //! ```text
@@ -26,7 +26,7 @@ const BUILT_IN_SCENARIOS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios
 /// Arguments of `swarmslam reproduce`.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
-    /// The paper: p0, p1, p2, p3, p4, or all.
+    /// The paper: p0, p1, p2, p3, p4, consistency, or all.
     pub paper: String,
     /// Output folder: `REPORT.md`, `<paper>/summary.json` and each run's outputs.
     #[arg(long, value_name = "DIR", default_value = "runs/reproduce")]

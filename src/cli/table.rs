@@ -208,6 +208,7 @@ mod tests {
             nees: None,
             evals_per_step: None,
             recovery_s: None,
+            particle_health: None,
             time_per_step_us: time,
         }
     }

@@ -53,10 +53,10 @@ pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, Outp
                 dir.join(format!("{id}.tum")),
                 tum_trajectory(&trial.eval_t, track.eval.iter().map(|e| e.pose)),
             ));
-            if !track.particle_count.is_empty() {
+            if !track.health.is_empty() {
                 files.push((
                     dir.join(format!("{id}_particles.csv")),
-                    particles_csv(&trial.eval_t, &track.particle_count),
+                    particles_csv(&trial.eval_t, &track.health),
                 ));
             }
             if mapping[i] {

@@ -170,7 +170,8 @@ fn finite_mean(values: &[Real]) -> Option<Real> {
 
 /// Median of the finite values (the mean of the two middle ones for an even count), `None` if
 /// there are none.
-fn finite_median(values: &[Real]) -> Option<Real> {
+/// The median of the finite values of `values` (`None` if there is none).
+pub(crate) fn finite_median(values: &[Real]) -> Option<Real> {
     let mut v: Vec<Real> = values.iter().copied().filter(|v| v.is_finite()).collect();
     if v.is_empty() {
         return None;

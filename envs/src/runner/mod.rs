@@ -6,6 +6,7 @@
 
 mod consistency;
 mod error;
+mod health_summary;
 mod map_counts;
 #[cfg(test)]
 mod metric_tests;
@@ -23,9 +24,10 @@ mod trial;
 
 pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSeries, NeesSummary};
 pub use error::RunError;
+pub use health_summary::ParticleHealthSummary;
 pub use map_counts::{MapCounts, final_map_scores};
 pub use options::{ControlTracks, ProgressFn, RunOptions};
-pub use record::{EstimatorTrack, TrialRecord};
+pub use record::{EstimatorTrack, ParticleHealth, TrialRecord};
 pub use recovery::{
     KidnapRecovery, RECOVERY_STEPS, RECOVERY_THRESHOLD_M, RecoverySummary, first_eval_from,
     kidnap_recoveries, recovery_index,

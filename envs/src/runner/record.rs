@@ -23,10 +23,44 @@ pub struct EstimatorTrack {
     /// [`swarmslam_estimators::Diagnostics::evaluations`] after every step (0 for estimators that
     /// do not count them).
     pub evaluations: u64,
-    /// The particle count at each evaluation step, for estimators whose set size adapts
-    /// ([`swarmslam_estimators::Diagnostics::particle_count`], `amcl`'s KLD-sampling); empty for
-    /// the others.
-    pub particle_count: Vec<u32>,
+    /// The particle set's health at each evaluation step, for estimators that hold a particle set
+    /// (they report [`swarmslam_estimators::Diagnostics::distinct_poses`]); empty for the others.
+    pub health: Vec<ParticleHealth>,
+}
+
+/// A particle filter's degeneracy diagnostics at one evaluation step
+/// (docs/estimators.md#particle-set-health), from [`swarmslam_estimators::Diagnostics`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ParticleHealth {
+    /// Particles held (adaptive sets: `amcl`'s KLD-sampling), else `None`.
+    pub particles: Option<u32>,
+    /// Effective sample size of the last weighting.
+    pub neff: Option<Real>,
+    /// Distinct poses of the set the estimate came from.
+    pub distinct: u32,
+    /// Surviving lineages of the initial particle set.
+    pub lineages: Option<u32>,
+    /// Resamplings since the previous evaluation step (for the first, since the start).
+    pub resamplings: u32,
+    /// Poses drawn afresh by the last resampling (augmented MCL), else `None`.
+    pub injected: Option<u32>,
+}
+
+impl ParticleHealth {
+    /// The sample of `d`, or `None` for an estimator without a particle set; `resamplings_before`
+    /// is the cumulative count at the previous evaluation step.
+    pub fn of(d: &swarmslam_estimators::Diagnostics, resamplings_before: u64) -> Option<Self> {
+        let clamp = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
+        Some(Self {
+            particles: d.particle_count.map(clamp),
+            neff: d.neff,
+            distinct: clamp(d.distinct_poses?),
+            lineages: d.lineages.map(clamp),
+            resamplings: u32::try_from(d.resamplings.saturating_sub(resamplings_before))
+                .unwrap_or(u32::MAX),
+            injected: d.injected.map(clamp),
+        })
+    }
 }
 
 /// The record of one trial of a run.

@@ -1,7 +1,7 @@
 //! [`RunSummary`]: the per-estimator metric summaries of a run (the `summary.json` file).
 
 use super::map_counts::{MapCounts, final_map_scores};
-use super::{NeesSummary, RecoverySummary, RunResult};
+use super::{NeesSummary, ParticleHealthSummary, RecoverySummary, RunResult};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
@@ -52,6 +52,10 @@ pub struct EstimatorSummary {
     /// Recovery after the scenario's kidnaps (docs/estimators.md#kidnap-recovery); present when the run has kidnaps.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub recovery_s: Option<RecoverySummary>,
+    /// The particle set's health (docs/estimators.md#particle-set-health); present for particle
+    /// filters.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub particle_health: Option<ParticleHealthSummary>,
     /// Wall-clock time inside the estimator's `step`, microseconds per control step. The pooled
     /// value is total time over total steps. Not reproducible: it depends on the machine and load.
     pub time_per_step_us: MetricSummary,
@@ -138,6 +142,7 @@ impl EstimatorSummary {
             nees: NeesSummary::of(result, i),
             evals_per_step,
             recovery_s: RecoverySummary::of(result, i),
+            particle_health: ParticleHealthSummary::of(result, i),
             time_per_step_us: MetricSummary::from_sums(&time),
         }
     }

@@ -1,6 +1,6 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
-use super::{ControlTracks, EstimatorTrack, RunError, TrialRecord};
+use super::{ControlTracks, EstimatorTrack, ParticleHealth, RunError, TrialRecord};
 use crate::trial_setup::{SetupError, TrialSetup};
 use std::time::{Duration, Instant};
 use swarmslam_core::{ScanLayout, TrueIds, trial_seed, wrap_angle};
@@ -70,6 +70,8 @@ pub(crate) fn run_trial(
         ..TrialRecord::default()
     };
     let mut time_in_step = vec![Duration::ZERO; estimators.len()];
+    // Each estimator's cumulative resampling count at the last evaluation step.
+    let mut resamplings = vec![0u64; estimators.len()];
     let mut seen = vec![false; n_landmarks];
     if keep_control {
         record.control_t.push(0.0);
@@ -108,13 +110,17 @@ pub(crate) fn run_trial(
         if eval_every_step || frame.has_observation() {
             record.eval_t.push(frame.t);
             record.eval_truth.push(truth);
-            for (est, track) in estimators.iter().zip(&mut record.estimators) {
+            for ((est, track), before) in estimators
+                .iter()
+                .zip(&mut record.estimators)
+                .zip(&mut resamplings)
+            {
                 track.eval.push(est.pose());
-                if let Some(n) = est.diagnostics().particle_count {
-                    track
-                        .particle_count
-                        .push(u32::try_from(n).unwrap_or(u32::MAX));
+                let d = est.diagnostics();
+                if let Some(h) = ParticleHealth::of(&d, *before) {
+                    track.health.push(h);
                 }
+                *before = d.resamplings;
             }
         }
         if keep_control {

@@ -29,6 +29,14 @@ pub struct ScanLandmarkConfig {
     pub w_max: Real,
     /// Apply the circle correction `c ← c + (w/π) c/‖c‖` (default true).
     pub radius_correction: bool,
+    /// Drop clusters that touch either edge of a scan narrower than a full circle (default
+    /// true): the object may go on beyond the field of view, so the centroid lies off the
+    /// object's, and a filter maps it as a new landmark.
+    pub reject_edge: bool,
+    /// Drop clusters whose neighbouring beam on either side returned more than `d_break` nearer
+    /// than the cluster's end point, i.e. partly occluded ones (default false: on
+    /// `pioneer_line.toml` it removed no ghost and raised the pose RMSE from 0.37 to 0.47 m).
+    pub reject_occluded: bool,
 }
 
 impl Default for ScanLandmarkConfig {
@@ -38,6 +46,8 @@ impl Default for ScanLandmarkConfig {
             n_min: 3,
             w_max: 1.0,
             radius_correction: true,
+            reject_edge: true,
+            reject_occluded: false,
         }
     }
 }
@@ -79,6 +89,9 @@ struct Cluster {
     sum: [Real; 2],
     first: [Real; 2],
     last: [Real; 2],
+    /// Position in segmentation order (0 … beams − 1) of the first and last point.
+    k_first: usize,
+    k_last: usize,
 }
 
 /// The docs/models.md#point-landmark-extraction extractor. Allocation-free per scan (it writes into the caller's buffer).
@@ -90,10 +103,15 @@ struct Cluster {
 /// use std::sync::Arc;
 /// use swarmslam_core::{LidarScan, ScanLayout};
 /// use swarmslam_estimators::features::{ScanLandmarkConfig, ScanLandmarkExtractor};
-/// let layout = ScanLayout { angle_min: -0.1, angle_increment: 0.01, beams: 21,
+/// let layout = ScanLayout { angle_min: -0.12, angle_increment: 0.01, beams: 25,
 ///                           range_min: 0.1, range_max: 10.0 };
-/// // A flat patch 0.2 m wide at 2 m: one landmark straight ahead.
-/// let ranges = (0..21).map(|j| 2.0 / (-0.1 + 0.01 * j as f64).cos()).collect();
+/// // A flat patch 0.2 m wide at 2 m, open space either side: one landmark straight ahead.
+/// let ranges = (0..25)
+///     .map(|j| {
+///         let a = -0.12 + 0.01 * j as f64;
+///         if a.abs() <= 0.1 + 1e-9 { 2.0 / a.cos() } else { f64::INFINITY }
+///     })
+///     .collect();
 /// let scan = LidarScan { layout: Arc::new(layout), ranges };
 /// let mut out = Vec::new();
 /// ScanLandmarkExtractor::new(ScanLandmarkConfig::default()).extract(&scan, &mut out);
@@ -147,26 +165,50 @@ impl ScanLandmarkExtractor {
         } else {
             0
         };
+        let at = |k: usize| (start + k) % n;
+        // Whether the cluster may be cut short: at a scan edge, or beside a nearer return.
+        let partial = |c: &Cluster| -> bool {
+            if self.cfg.reject_edge && !full_circle && (c.k_first == 0 || c.k_last + 1 >= n) {
+                return true;
+            }
+            if !self.cfg.reject_occluded {
+                return false;
+            }
+            let nearer = |k: usize, end: [Real; 2]| {
+                let r = scan.ranges[at(k)];
+                r.is_finite()
+                    && r >= l.range_min
+                    && r < l.range_max
+                    && r < end[0].hypot(end[1]) - self.cfg.d_break
+            };
+            nearer((c.k_first + n - 1) % n, c.first) || nearer((c.k_last + 1) % n, c.last)
+        };
         let mut c = Cluster::default();
         let mut prev: Option<[Real; 2]> = None;
         for k in 0..n {
-            let p = point((start + k) % n);
+            let p = point(at(k));
             if !joined(prev, p) {
-                self.flush(&c, out);
+                if !partial(&c) {
+                    self.flush(&c, out);
+                }
                 c = Cluster::default();
             }
             if let Some(p) = p {
                 if c.n == 0 {
                     c.first = p;
+                    c.k_first = k;
                 }
                 c.n += 1;
                 c.sum[0] += p[0];
                 c.sum[1] += p[1];
                 c.last = p;
+                c.k_last = k;
             }
             prev = p;
         }
-        self.flush(&c, out);
+        if !partial(&c) {
+            self.flush(&c, out);
+        }
     }
 
     /// Emits a cluster if it passes the size filter (docs/models.md#point-landmark-extraction steps 3–5).

@@ -5,7 +5,7 @@
 //! ([`crate::EstimatorError::UnsupportedSensorOffset`]) rather than run biased.
 
 use super::{ReferenceDb, SimilarityCache};
-use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
+use crate::particle::{Lineages, LogWeights, Resampler, distinct_poses, weighted_pose_moments};
 use crate::{ControlNoise, Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use nalgebra::Matrix3;
 use rand::Rng;
@@ -167,6 +167,8 @@ pub struct Mcl {
     w_fast: f64,
     /// Particles replaced by random poses at the last scan (augmented MCL).
     injected: usize,
+    lineages: Lineages,
+    pose_bits: Vec<[u64; 3]>,
 }
 
 impl Mcl {
@@ -202,8 +204,11 @@ impl Mcl {
             w_slow: 0.0,
             w_fast: 0.0,
             injected: 0,
+            lineages: Lineages::new(n),
+            pose_bits: Vec::with_capacity(n),
         };
         mcl.estimate_from_weights();
+        mcl.record_health();
         Ok(mcl)
     }
 
@@ -268,6 +273,8 @@ impl Mcl {
             *dst = self.particles[a];
         }
         std::mem::swap(&mut self.particles, &mut self.scratch);
+        self.lineages.resampled(&self.ancestors);
+        self.diagnostics.resamplings += 1;
         self.weights.reset_uniform();
         self.injected = 0;
         if self.config.augmented {
@@ -275,6 +282,16 @@ impl Mcl {
         }
         self.diagnostics.neff = Some(neff);
         self.diagnostics.evaluations = self.cache.evaluations();
+        self.record_health();
+    }
+
+    /// Distinct poses, surviving lineages and injections of the set after the scan's resampling
+    /// (docs/estimators.md#particle-set-health).
+    fn record_health(&mut self) {
+        self.diagnostics.distinct_poses =
+            Some(distinct_poses(&self.particles, &mut self.pose_bits));
+        self.diagnostics.lineages = Some(self.lineages.surviving());
+        self.diagnostics.injected = self.config.augmented.then_some(self.injected);
     }
 
     /// Augmented MCL (*Probabilistic Robotics* Table 8.3): updates `w_slow`, `w_fast` with the mean
@@ -299,12 +316,17 @@ impl Mcl {
         if p_inject <= 0.0 {
             return;
         }
-        for p in &mut self.particles {
+        self.lineages.begin();
+        for (i, p) in self.particles.iter_mut().enumerate() {
             if self.rng.random::<f64>() < p_inject {
                 *p = global_pose(&self.db, &mut self.rng);
                 self.injected += 1;
+                self.lineages.push_new();
+            } else {
+                self.lineages.push_copy(i);
             }
         }
+        self.lineages.finish();
     }
 
     /// Caches the weighted mean and covariance of the particles.

@@ -20,7 +20,7 @@ use super::landmark_ekf::Landmark;
 use super::landmark_map::LandmarkMap;
 use super::noise::FilterNoise;
 use super::sensor_mount::SensorMount;
-use crate::particle::{LogWeights, Resampler, weighted_pose_moments};
+use crate::particle::{Lineages, LogWeights, Resampler, distinct_poses, weighted_pose_moments};
 use crate::{Diagnostics, EstimatorContext, EstimatorError, LandmarkSensorSpec};
 use nalgebra::{Matrix2, Matrix3, Vector2};
 use rand::Rng;
@@ -68,6 +68,11 @@ pub(crate) struct FastSlamCore {
     snapshot: Vec<(Real, LandmarkMap<Landmark>)>,
     neff: Real,
     hook: Option<Box<dyn UpdateHook>>,
+    lineages: Lineages,
+    resamplings: u64,
+    /// Distinct poses of the weighted set the last estimate came from.
+    distinct: usize,
+    pose_bits: Vec<[u64; 3]>,
 }
 
 impl FastSlamCore {
@@ -142,8 +147,13 @@ impl FastSlamCore {
             best_map: LandmarkMap::new(),
             snapshot: Vec::with_capacity(n),
             hook: None,
+            lineages: Lineages::new(n),
+            resamplings: 0,
+            distinct: 0,
+            pose_bits: Vec::with_capacity(n),
         };
         core.report();
+        core.distinct = distinct_poses(core.particles.iter().map(|p| &p.pose), &mut core.pose_bits);
         Ok(core)
     }
 
@@ -224,6 +234,7 @@ impl FastSlamCore {
         self.associate_and_weigh(hook.as_deref_mut(), deferred, zs, ids);
         self.neff = self.weights.normalise();
         self.report();
+        self.distinct = distinct_poses(self.particles.iter().map(|p| &p.pose), &mut self.pose_bits);
         let best = self.weights.argmax();
         let resample = self.threshold.is_none_or(|t| self.neff < t);
         if let Some(h) = hook.as_mut().filter(|_| deferred) {
@@ -234,7 +245,9 @@ impl FastSlamCore {
                     self.weights.normalised(),
                     self.neff,
                     &mut self.rng,
+                    &mut self.lineages,
                 );
+                self.resamplings += 1;
                 self.weights.reset_uniform();
             }
             self.update_maps(zs, ids);
@@ -368,6 +381,8 @@ impl FastSlamCore {
             dst.clone_from(&self.particles[a]);
         }
         std::mem::swap(&mut self.particles, &mut self.spare);
+        self.lineages.resampled(&self.ancestors);
+        self.resamplings += 1;
         self.weights.reset_uniform();
     }
 
@@ -396,6 +411,9 @@ impl FastSlamCore {
             neff: Some(self.neff),
             evaluations: self.hook.as_ref().map_or(0, |h| h.evaluations()),
             weight_collapse_events: self.weights.collapse_events(),
+            distinct_poses: Some(self.distinct),
+            lineages: Some(self.lineages.surviving()),
+            resamplings: self.resamplings,
             ..Diagnostics::default()
         }
     }

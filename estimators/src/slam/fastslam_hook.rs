@@ -3,6 +3,7 @@
 
 use super::association::Association;
 use super::fastslam_particle::{Particle, Scan};
+use crate::particle::Lineages;
 use swarmslam_core::{Real, SimRng};
 
 /// A step inserted into the FastSLAM cycle by the swarm-refined variants (docs/estimators.md#swarm-refined-fastslam, docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam): it moves
@@ -28,7 +29,8 @@ pub(crate) trait UpdateHook: Send {
 
     /// The replacement of resampling (LWPO), called when `N_eff < N_th` with the normalised
     /// weights, before the map updates; a particle that takes another's map must also take its
-    /// association set in `assoc`. The core then resets the weights to uniform.
+    /// association set in `assoc`, and its lineage in `lineages`. The core then resets the
+    /// weights to uniform.
     fn replace_resampling(
         &mut self,
         _particles: &mut [Particle],
@@ -36,6 +38,7 @@ pub(crate) trait UpdateHook: Send {
         _weights: &[Real],
         _neff: Real,
         _rng: &mut SimRng,
+        _lineages: &mut Lineages,
     ) {
     }
 

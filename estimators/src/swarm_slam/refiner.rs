@@ -8,7 +8,7 @@ use super::fitness::{has_terms, log_likelihood};
 use super::lwpo::lwpo;
 use crate::EstimatorError;
 use crate::optim::{AnyOptimiser, Bounds, Optimiser, PerAgent, Start};
-use crate::particle::weighted_pose_moments;
+use crate::particle::{Lineages, weighted_pose_moments};
 use crate::slam::Association;
 use crate::slam::Chol2;
 use crate::slam::fastslam_hook::UpdateHook;
@@ -247,6 +247,7 @@ impl UpdateHook for SwarmRefiner {
         weights: &[Real],
         neff: Real,
         rng: &mut SimRng,
+        lineages: &mut Lineages,
     ) {
         let Some(cfg) = self.lwpo else {
             return;
@@ -267,6 +268,17 @@ impl UpdateHook for SwarmRefiner {
                 self.report.lwpo_moved.push(i);
             }
         }
+        // A particle that takes another's map takes its history, and so its lineage; the maps are
+        // copied in particle order below, so a partner replaced earlier passes on its new one.
+        lineages.begin();
+        for i in 0..particles.len() {
+            match self.partner[i] {
+                Some(a) if cfg.copy_map && a < i => lineages.push_like(a),
+                Some(a) if cfg.copy_map => lineages.push_copy(a),
+                _ => lineages.push_copy(i),
+            }
+        }
+        lineages.finish();
         if cfg.copy_map {
             for i in 0..particles.len() {
                 if let Some(a) = self.partner[i] {

@@ -1,5 +1,7 @@
-//! The plots (egui_plot): position error over time for each estimator, and Neff, up to the
-//! newest recorded step, with the cursor's time marked.
+//! The plots (egui_plot): position error over time for each estimator, and the particle set's
+//! health (Neff, distinct poses, surviving lineages of the initial set;
+//! docs/estimators.md#particle-set-health), up to the newest recorded step, with the cursor's
+//! time marked.
 
 use super::Panel;
 use crate::inspector_state::InspectorState;
@@ -11,7 +13,7 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 /// Most points per plotted series (longer histories are decimated).
 const MAX_PLOT_POINTS: usize = 3000;
 
-/// The two plots side by side (no state of their own).
+/// The four plots side by side (no state of their own).
 #[derive(Debug, Default)]
 pub(crate) struct Plots;
 
@@ -34,7 +36,7 @@ fn show(ui: &mut Ui, state: &InspectorState) {
     let t_now = session.current().t;
     let ids = session.estimator_ids();
     let height = ui.available_height().max(80.0);
-    let width = ui.available_width() / 2.0 - 8.0;
+    let width = ui.available_width() / 4.0 - 8.0;
     let shown: Vec<bool> = (0..ids.len())
         .map(|i| state.layers.shows_estimator(i))
         .collect();
@@ -54,10 +56,16 @@ fn show(ui: &mut Ui, state: &InspectorState) {
         frame.show(ui, "neff", "effective sample size Neff", |s, i| {
             s.estimators[i].diagnostics.neff
         });
+        frame.show(ui, "distinct_poses", "distinct particle poses", |s, i| {
+            s.estimators[i].diagnostics.distinct_poses.map(|n| n as f64)
+        });
+        frame.show(ui, "lineages", "surviving lineages", |s, i| {
+            s.estimators[i].diagnostics.lineages.map(|n| n as f64)
+        });
     });
 }
 
-/// What both time plots share: the series to draw, the decimation and the cursor.
+/// What the time plots share: the series to draw, the decimation and the cursor.
 struct TimePlot<'a> {
     ids: &'a [String],
     shown: &'a [bool],

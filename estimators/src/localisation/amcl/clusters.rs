@@ -4,14 +4,40 @@
 
 use super::kld::PoseBins;
 use crate::particle::{PoseMoments, weighted_pose_moments};
+use rustc_hash::FxHashMap;
 use swarmslam_core::{Pose2, Real};
 
 type Key = (i32, i32, i32);
 
+/// The 13 neighbour offsets `(dx, dy, dθ)` that come after `(0, 0, 0)` in lexicographic order:
+/// half of the 26-neighbourhood, enough for a union–find, since adjacency is symmetric.
+const FORWARD: [Key; 13] = {
+    let mut out = [(0, 0, 0); 13];
+    let mut n = 0;
+    let mut dx = -1;
+    while dx <= 1 {
+        let mut dy = -1;
+        while dy <= 1 {
+            let mut dt = -1;
+            while dt <= 1 {
+                if dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dt > 0))) {
+                    out[n] = (dx, dy, dt);
+                    n += 1;
+                }
+                dt += 1;
+            }
+            dy += 1;
+        }
+        dx += 1;
+    }
+    out
+};
+
 /// Reusable buffers of the clustering (no allocation once they have grown to the particle count).
 #[derive(Clone, Debug, Default)]
 pub struct Clusterer {
-    keyed: Vec<(Key, u32)>,
+    /// Bin key → index into `bins`, in order of first occupation.
+    index: FxHashMap<Key, u32>,
     bins: Vec<Key>,
     parent: Vec<u32>,
     mass: Vec<Real>,
@@ -33,29 +59,25 @@ pub struct ClusterStats {
 
 impl Clusterer {
     /// Clusters `particles` with normalised `weights` over the bins of `bins` (26-connected,
-    /// headings wrapped).
+    /// headings wrapped). Ties between equally heavy clusters go to the one whose first bin was
+    /// occupied first (in particle order).
     pub fn cluster(
         &mut self,
         particles: &[Pose2],
         weights: &[Real],
         bins: &PoseBins,
     ) -> ClusterStats {
-        self.keyed.clear();
-        self.keyed.extend(
-            particles
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (bins.key(p), i as u32)),
-        );
-        self.keyed.sort_unstable();
+        self.index.clear();
         self.bins.clear();
         self.bin_of.clear();
-        self.bin_of.resize(particles.len(), 0);
-        for &(k, i) in &self.keyed {
-            if self.bins.last() != Some(&k) {
+        for p in particles {
+            let k = bins.key(p);
+            let next = self.bins.len() as u32;
+            let b = *self.index.entry(k).or_insert(next);
+            if b == next {
                 self.bins.push(k);
             }
-            self.bin_of[i as usize] = (self.bins.len() - 1) as u32;
+            self.bin_of.push(b);
         }
         let n = self.bins.len();
         self.parent.clear();
@@ -63,17 +85,10 @@ impl Clusterer {
         let nt = bins.n_theta();
         for b in 0..n {
             let (x, y, t) = self.bins[b];
-            for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dt in -1..=1 {
-                        if (dx, dy, dt) == (0, 0, 0) {
-                            continue;
-                        }
-                        let k = (x + dx, y + dy, (t + dt).rem_euclid(nt));
-                        if let Ok(o) = self.bins.binary_search(&k) {
-                            union(&mut self.parent, b as u32, o as u32);
-                        }
-                    }
+            for &(dx, dy, dt) in &FORWARD {
+                let k = (x + dx, y + dy, (t + dt).rem_euclid(nt));
+                if let Some(&o) = self.index.get(&k) {
+                    union(&mut self.parent, b as u32, o);
                 }
             }
         }

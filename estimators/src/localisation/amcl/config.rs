@@ -71,6 +71,11 @@ pub struct AmclConfig {
     /// Decay rate of the short-term likelihood average (augmented MCL); 0 disables recovery.
     /// Default: 0.
     pub recovery_alpha_fast: f64,
+    /// How augmented MCL's averages start (docs/estimators.md#amcl): `false` (ROS) starts both at
+    /// the first update's score; `true` corrects both for a start at zero, so `w_slow` is the
+    /// exponentially weighted mean of the scores seen so far and carries no trace of the start
+    /// cloud. Not a ROS parameter. Default: false.
+    pub recovery_bias_correction: bool,
     /// Rotation noise from rotation (odometry model α1). Default: 0.2.
     pub odom_alpha1: f64,
     /// Rotation noise from translation (α2). Default: 0.2.
@@ -118,6 +123,7 @@ impl Default for AmclConfig {
             resample_interval: 2,
             recovery_alpha_slow: 0.0,
             recovery_alpha_fast: 0.0,
+            recovery_bias_correction: false,
             odom_alpha1: 0.2,
             odom_alpha2: 0.2,
             odom_alpha3: 0.2,

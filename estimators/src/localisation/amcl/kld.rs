@@ -3,14 +3,20 @@
 //! `1 − δ`, the Kullback–Leibler divergence between the sample-based and the true posterior by
 //! `ε`, given the number `k` of histogram bins the samples occupy.
 
-use std::collections::HashSet;
+use rustc_hash::FxHashSet;
 use swarmslam_core::{Pose2, Real};
 
 /// The KLD bound `n = (k − 1) / (2ε) · (1 − 2/(9(k−1)) + √(2/(9(k−1))) · z)³`, rounded up and
-/// clamped to `[min, max]`; `max` for `k ≤ 1` (ROS `pf_resample_limit`).
+/// clamped to `[min, max]`; `min` for `k ≤ 1`.
+///
+/// Decision (docs/DECISIONS.md): *Probabilistic Robotics* Table 8.4 leaves the bound at 0 until a
+/// second bin is occupied, so a set inside one bin keeps `min` particles; ROS's
+/// `pf_resample_limit` returns `max` there, which holds a filter converged into one bin at its
+/// largest set (5 000 particles at every update of `amcl_building_loop.toml`, about 0.7 ms per
+/// step).
 pub fn kld_limit(k: usize, err: Real, z: Real, min: usize, max: usize) -> usize {
     if k <= 1 {
-        return max;
+        return min.min(max);
     }
     let km1 = (k - 1) as Real;
     let b = 2.0 / (9.0 * km1);
@@ -62,14 +68,14 @@ impl PoseBins {
 /// The set of occupied bins while a new particle set is drawn; keeps its capacity between uses.
 #[derive(Clone, Debug, Default)]
 pub struct BinSet {
-    bins: HashSet<(i32, i32, i32)>,
+    bins: FxHashSet<(i32, i32, i32)>,
 }
 
 impl BinSet {
     /// An empty set with room for `n` bins.
     pub fn with_capacity(n: usize) -> Self {
         Self {
-            bins: HashSet::with_capacity(n),
+            bins: FxHashSet::with_capacity_and_hasher(n, Default::default()),
         }
     }
 
@@ -106,7 +112,7 @@ mod tests {
         assert!((z - 2.326_347_874).abs() < 1e-8, "{z}");
         assert!((normal_quantile(0.5)).abs() < 1e-9);
         assert!((normal_quantile(0.025) + 1.959_963_985).abs() < 1e-8);
-        assert_eq!(kld_limit(1, 0.01, z, 100, 5000), 5000);
+        assert_eq!(kld_limit(1, 0.01, z, 100, 5000), 100, "one bin: min");
         let two = kld_limit(2, 0.01, z, 1, 100_000);
         let many = kld_limit(200, 0.01, z, 1, 100_000);
         assert!(two < many);

@@ -19,8 +19,14 @@ pub struct LikelihoodField {
     height: usize,
     /// Distance to the nearest occupied cell, metres, capped.
     distance: Vec<f32>,
-    /// The beam score per cell.
+    /// The beam score per cell (display and [`Self::score`]).
     score: Vec<f32>,
+    /// `p_z³` per cell in units of `cubed_unit` (what the filter sums), two bytes a cell.
+    cubed: Vec<u16>,
+    /// The value of one unit of `cubed`: the largest `p_z³` over 65 535.
+    cubed_unit: Real,
+    /// `p_z³` off the map.
+    cubed_off_map: Real,
     off_map: f32,
     max_dist: Real,
 }
@@ -53,7 +59,19 @@ impl LikelihoodField {
             .iter()
             .map(|&c| ((c.sqrt() * res).min(max_dist)) as f32)
             .collect();
-        let score = distance.iter().map(|&d| score_of(Real::from(d))).collect();
+        let score: Vec<f32> = distance.iter().map(|&d| score_of(Real::from(d))).collect();
+        let cube = |p: f32| Real::from(p).powi(3);
+        let largest = Real::from(score_of(0.0)).powi(3);
+        let cubed_unit = if largest > 0.0 {
+            largest / Real::from(u16::MAX)
+        } else {
+            1.0
+        };
+        let cubed = score
+            .iter()
+            .map(|&p| (cube(p) / cubed_unit).round().clamp(0.0, 65_535.0) as u16)
+            .collect();
+        let off_map = score_of(max_dist);
         Some(Self {
             origin: map.origin(),
             inv_res: 1.0 / res,
@@ -61,37 +79,50 @@ impl LikelihoodField {
             height,
             distance,
             score,
-            off_map: score_of(max_dist),
+            cubed,
+            cubed_unit,
+            cubed_off_map: cube(off_map),
+            off_map,
             max_dist,
         })
+    }
+
+    /// The row-major index of the cell holding `(x, y)`, `None` off the map.
+    #[inline]
+    fn cell(&self, x: Real, y: Real) -> Option<usize> {
+        let u = (x - self.origin[0]) * self.inv_res;
+        let v = (y - self.origin[1]) * self.inv_res;
+        if u >= 0.0 && v >= 0.0 {
+            let (i, j) = (u as usize, v as usize);
+            if i < self.width && j < self.height {
+                return Some(j * self.width + i);
+            }
+        }
+        None
     }
 
     /// The beam score of an end point at `(x, y)`.
     #[inline]
     pub fn score(&self, x: Real, y: Real) -> f32 {
-        let u = (x - self.origin[0]) * self.inv_res;
-        let v = (y - self.origin[1]) * self.inv_res;
-        if u >= 0.0 && v >= 0.0 {
-            let (i, j) = (u as usize, v as usize);
-            if i < self.width && j < self.height {
-                return self.score[j * self.width + i];
-            }
-        }
-        self.off_map
+        self.cell(x, y).map_or(self.off_map, |k| self.score[k])
+    }
+
+    /// The cube `p_z³` of the beam score of an end point at `(x, y)`, stored per cell in 65 535ths
+    /// of the largest cube (an absolute error below 10⁻⁵ per beam in a sum `1 + Σ p_z³`): two
+    /// bytes per cell keep the field half the size of [`Self::score`]'s floats, which is what the
+    /// filter's cache misses cost, and the cube is read rather than computed.
+    #[inline]
+    pub fn cubed_score(&self, x: Real, y: Real) -> Real {
+        self.cell(x, y).map_or(self.cubed_off_map, |k| {
+            Real::from(self.cubed[k]) * self.cubed_unit
+        })
     }
 
     /// The capped distance to the nearest occupied cell at `(x, y)`, metres (`max_dist` off the
     /// map).
     pub fn distance(&self, x: Real, y: Real) -> Real {
-        let u = (x - self.origin[0]) * self.inv_res;
-        let v = (y - self.origin[1]) * self.inv_res;
-        if u >= 0.0 && v >= 0.0 {
-            let (i, j) = (u as usize, v as usize);
-            if i < self.width && j < self.height {
-                return Real::from(self.distance[j * self.width + i]);
-            }
-        }
-        self.max_dist
+        self.cell(x, y)
+            .map_or(self.max_dist, |k| Real::from(self.distance[k]))
     }
 
     /// `(width, height)` in cells, the grid of [`Self::scores`].
@@ -134,6 +165,22 @@ mod tests {
             f.score(5.05, 0.5),
             "off the map = max_dist"
         );
+        for (x, y) in [
+            (0.05, 0.5),
+            (0.25, 0.5),
+            (0.33, 0.2),
+            (1.05, 0.5),
+            (5.05, 0.5),
+            (-1.0, 0.5),
+        ] {
+            let exact = f64::from(f.score(x, y)).powi(3);
+            let cubed = f.cubed_score(x, y);
+            assert!(
+                (cubed - exact).abs() < 1e-5,
+                "({x}, {y}): {cubed} vs {exact}"
+            );
+        }
+        assert!((f.cubed_score(-1.0, 0.5) - f.cubed_score(5.05, 0.5)).abs() < 1e-5);
         assert!(
             LikelihoodField::new(
                 &OccupancyMap::free([0.0, 0.0], 0.1, 4, 4).unwrap(),

@@ -7,8 +7,9 @@ use super::config::{AmclConfig, AmclInit, LaserModel};
 use super::kld::{BinSet, PoseBins, kld_limit};
 use super::likelihood_field::LikelihoodField;
 use super::odometry_motion::{decompose, noise_sigmas, sample};
+use super::recovery::LikelihoodAverages;
 use crate::metrics::chi_square::standard_normal_quantile;
-use crate::particle::effective_sample_size;
+use crate::particle::{Lineages, distinct_poses, effective_sample_size};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use nalgebra::Matrix3;
 use rand::Rng;
@@ -54,14 +55,18 @@ pub struct Amcl {
     bins: PoseBins,
     binset: BinSet,
     clusterer: Clusterer,
+    lineages: Lineages,
+    pose_bits: Vec<[u64; 3]>,
+    /// Per-particle sensor frames and scan scores of the current weighting.
+    frames: Vec<[Real; 4]>,
+    scores: Vec<Real>,
     kld_z: Real,
     rng: SimRng,
     odom: Pose2,
     odom_at_update: Pose2,
     updated_once: bool,
     updates: u64,
-    w_slow: Real,
-    w_fast: Real,
+    averages: LikelihoodAverages,
     injected: usize,
     filter_estimate: PoseEstimate,
     estimate: PoseEstimate,
@@ -128,14 +133,21 @@ impl Amcl {
             bins: PoseBins::new(config.kld_bin_xy, config.kld_bin_theta_deg.to_radians()),
             binset: BinSet::with_capacity(n),
             clusterer: Clusterer::default(),
+            lineages: Lineages::new(n),
+            pose_bits: Vec::with_capacity(n),
+            frames: Vec::with_capacity(n),
+            scores: Vec::with_capacity(n),
             kld_z: standard_normal_quantile(config.kld_z),
             rng: stream_rng(ctx.trial_seed, &ctx.id),
             odom: ctx.initial_pose,
             odom_at_update: ctx.initial_pose,
             updated_once: false,
             updates: 0,
-            w_slow: 0.0,
-            w_fast: 0.0,
+            averages: LikelihoodAverages::new(
+                config.recovery_alpha_slow,
+                config.recovery_alpha_fast,
+                config.recovery_bias_correction,
+            ),
             injected: 0,
             filter_estimate: PoseEstimate {
                 pose: ctx.initial_pose,
@@ -171,8 +183,13 @@ impl Amcl {
         }
         self.weights.clear();
         self.weights.resize(n, 1.0 / n as Real);
+        self.lineages.reset(n);
         self.refresh_estimate();
         self.diagnostics.particle_count = Some(n);
+        self.diagnostics.lineages = Some(n);
+        self.diagnostics.injected = Some(0);
+        self.diagnostics.distinct_poses =
+            Some(distinct_poses(&self.particles, &mut self.pose_bits));
     }
 
     /// The particle poses.
@@ -219,6 +236,9 @@ impl Amcl {
         }
         self.refresh_estimate();
         self.diagnostics.evaluations = self.weights.len() as u64;
+        self.diagnostics.injected = Some(self.injected);
+        self.diagnostics.distinct_poses =
+            Some(distinct_poses(&self.particles, &mut self.pose_bits));
     }
 
     /// Multiplies each weight by the laser model's score `1 + Σ_beams p_z³` (ROS's combination;
@@ -246,23 +266,23 @@ impl Amcl {
                 }
             }
         }
+        self.scores.clear();
+        match (&self.field, self.config.laser_model_type) {
+            (Some(field), LaserModel::LikelihoodField) => field_scores(
+                field,
+                &self.particles,
+                &self.offset,
+                &self.ends,
+                &mut self.frames,
+                &mut self.scores,
+            ),
+            _ => self.scores.extend(self.particles.iter().map(|p| {
+                let s = p.compose(&self.offset);
+                beam_score(&self.config, &self.map, &s, &self.ends, range_max)
+            })),
+        }
         let mut total = 0.0;
-        for (p, w) in self.particles.iter().zip(self.weights.iter_mut()) {
-            let s = p.compose(&self.offset);
-            let score = match (&self.field, self.config.laser_model_type) {
-                (Some(field), LaserModel::LikelihoodField) => {
-                    let (sn, cs) = s.theta.sin_cos();
-                    let mut q = 1.0;
-                    for &(ex, ey) in &self.ends {
-                        let pz = Real::from(
-                            field.score(s.x + cs * ex - sn * ey, s.y + sn * ex + cs * ey),
-                        );
-                        q += pz * pz * pz;
-                    }
-                    q
-                }
-                _ => beam_score(&self.config, &self.map, &s, &self.ends, range_max),
-            };
+        for (w, &score) in self.weights.iter_mut().zip(&self.scores) {
             *w *= score;
             total += *w;
         }
@@ -278,17 +298,7 @@ impl Amcl {
             // The weighted mean score is the filter's estimate of the scan's marginal likelihood
             // (Probabilistic Robotics Table 8.3's w_avg). Decision: ROS divides by the particle
             // count as well, which makes the averages jump when KLD changes the count.
-            let w_avg = total;
-            if self.w_slow == 0.0 {
-                self.w_slow = w_avg;
-            } else {
-                self.w_slow += self.config.recovery_alpha_slow * (w_avg - self.w_slow);
-            }
-            if self.w_fast == 0.0 {
-                self.w_fast = w_avg;
-            } else {
-                self.w_fast += self.config.recovery_alpha_fast * (w_avg - self.w_fast);
-            }
+            self.averages.update(total);
         }
     }
 
@@ -297,8 +307,8 @@ impl Amcl {
     /// free space) until the count reaches the KLD bound of the bins occupied so far.
     fn resample(&mut self) {
         let c = &self.config;
-        let w_diff = if c.recovery() && self.w_slow > 0.0 {
-            (1.0 - self.w_fast / self.w_slow).max(0.0)
+        let w_diff = if c.recovery() {
+            self.averages.injection_probability()
         } else {
             0.0
         };
@@ -311,13 +321,16 @@ impl Amcl {
         let last = self.particles.len() - 1;
         self.scratch.clear();
         self.binset.clear();
+        self.lineages.begin();
         while self.scratch.len() < c.max_particles {
             let p = if w_diff > 0.0 && self.rng.random::<Real>() < w_diff {
                 self.injected += 1;
+                self.lineages.push_new();
                 free_pose(&self.map, &mut self.rng)
             } else {
                 let r = self.rng.random::<Real>() * acc;
                 let i = self.cumulative.partition_point(|&x| x <= r).min(last);
+                self.lineages.push_copy(i);
                 self.particles[i]
             };
             self.scratch.push(p);
@@ -329,6 +342,9 @@ impl Amcl {
             }
         }
         std::mem::swap(&mut self.particles, &mut self.scratch);
+        self.lineages.finish();
+        self.diagnostics.resamplings += 1;
+        self.diagnostics.lineages = Some(self.lineages.surviving());
         let n = self.particles.len();
         self.weights.clear();
         self.weights.resize(n, 1.0 / n as Real);
@@ -343,6 +359,36 @@ impl Amcl {
             pose: stats.best.mean,
             cov: stats.best.cov,
         };
+    }
+}
+
+/// The likelihood-field score `1 + Σ_beams p_z³` of every particle into `scores`, with the
+/// sensor frames (position, cos, sin) of the particles in `frames`.
+///
+/// Beam-major: the end points of one beam for all particles lie close together when the set is
+/// concentrated, so consecutive lookups of the field can hit the same cache lines. (Sorting the
+/// particles by heading and position first was tried and measured no faster on the
+/// `amcl/500x60` bench.) Each particle sums its beams in order.
+fn field_scores(
+    field: &LikelihoodField,
+    particles: &[Pose2],
+    offset: &Pose2,
+    ends: &[(Real, Real)],
+    frames: &mut Vec<[Real; 4]>,
+    scores: &mut Vec<Real>,
+) {
+    frames.clear();
+    frames.extend(particles.iter().map(|p| {
+        let s = p.compose(offset);
+        let (sn, cs) = s.theta.sin_cos();
+        [s.x, s.y, cs, sn]
+    }));
+    scores.clear();
+    scores.resize(particles.len(), 1.0);
+    for &(ex, ey) in ends {
+        for (f, q) in frames.iter().zip(scores.iter_mut()) {
+            *q += field.cubed_score(f[0] + f[2] * ex - f[3] * ey, f[1] + f[3] * ex + f[2] * ey);
+        }
     }
 }
 

@@ -11,6 +11,7 @@ mod kld;
 mod likelihood_field;
 mod localiser;
 mod odometry_motion;
+mod recovery;
 
 pub use beam_model::expected_range;
 pub use clusters::{ClusterStats, Clusterer};
@@ -20,3 +21,4 @@ pub use kld::{BinSet, PoseBins, kld_limit};
 pub use likelihood_field::LikelihoodField;
 pub use localiser::Amcl;
 pub use odometry_motion::{decompose, noise_sigmas, sample};
+pub use recovery::LikelihoodAverages;
