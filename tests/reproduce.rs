@@ -110,8 +110,9 @@ fn p1_and_p2_shortened_have_their_tables() {
     check_common(&md, "p2");
     assert!(md.contains("| simple_fastslam |"), "{md}");
     assert!(
-        md.contains("**not measured**"),
-        "ancestry is not measured: {md}"
+        md.contains("| Ancestry: the surviving lineages shrink")
+            && md.contains("median surviving lineages at the end"),
+        "ancestry is measured from the particle-set health: {md}"
     );
 }
 
@@ -184,4 +185,32 @@ fn bad_input_is_one_error_line_with_exit_code_2_and_nothing_written() {
         err.contains("unknown paper `p5`") && err.contains("p0, p1"),
         "{err}"
     );
+}
+
+#[test]
+fn the_consistency_study_shortened_has_its_table_and_verdicts() {
+    let dir = tempfile::tempdir().unwrap();
+    let md = reproduce(
+        "consistency",
+        &["--trials", "2", "--max-time", "20"],
+        dir.path(),
+    );
+    assert!(md.contains("## Consistency study — "), "{md}");
+    assert!(!md.contains("NaN"), "NaN in\n{md}");
+    assert!(md.contains("**Reduced run:**"), "{md}");
+    for needle in [
+        "| ekf_slam |",
+        "| fastslam1_n10 |",
+        "| fastslam2_n1000 |",
+        "leaves the band for good at",
+        "More particles delay the departure from the band",
+    ] {
+        assert!(md.contains(needle), "{needle} missing in\n{md}");
+    }
+    let s = summary(dir.path(), "consistency");
+    let est = &s["runs"][0]["summary"]["estimators"];
+    assert_eq!(s["runs"][0]["trials"], 2);
+    // Every FastSLAM entry reports its particle set's health; EKF-SLAM has none.
+    assert!(est["fastslam1_n100"]["particle_health"]["final_lineages"].is_array());
+    assert!(est["ekf_slam"].get("particle_health").is_none());
 }

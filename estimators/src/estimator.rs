@@ -13,8 +13,8 @@ pub struct Diagnostics {
     pub evaluations: u64,
     /// How often the weights have collapsed and been reset to uniform (docs/estimators.md#particle-weights-and-resampling), cumulative.
     pub weight_collapse_events: u64,
-    /// Number of particles held after the last step, for filters whose set size adapts (KLD
-    /// sampling in `amcl`); `None` for fixed-size sets.
+    /// Number of particles held after the last step (particle filters; it adapts with `amcl`'s
+    /// KLD-sampling); `None` for estimators without a particle set.
     pub particle_count: Option<usize>,
     /// Distinct particle poses (bit-exact) of the set the last estimate came from; `None` for
     /// estimators without a particle set (docs/estimators.md#particle-set-health).
@@ -27,6 +27,9 @@ pub struct Diagnostics {
     /// Poses drawn afresh by the last resampling (`amcl`'s augmented MCL); `None` for filters
     /// without such a recovery.
     pub injected: Option<usize>,
+    /// Particles whose swarm-refined pose lies on a face of the shared search box after the
+    /// last step's refinement (0 on steps without one); `None` for filters without a swarm step.
+    pub on_box_face: Option<usize>,
 }
 
 /// An estimator run in the loop: one call to [`Estimator::step`] per control step.

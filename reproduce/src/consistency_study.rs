@@ -4,12 +4,16 @@
 //! the pose ANEES over time against its χ² band, and when each filter leaves the band for good.
 
 use super::protocol::{Protocol, estimator};
-use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
+use super::report_model::{Figure, Outcome, PaperReport, Section, Table, Verdict};
 use super::run_statistics::index_of;
 use super::table_cells::{num, percent, val};
 use super::{Measured, ReproduceError};
 use swarmslam_core::Real;
+use swarmslam_envs::output::render_nees_figure;
 use swarmslam_envs::runner::NeesSeries;
+
+/// Points per curve of the committed ANEES figure (of about 2 200 evaluation steps).
+const FIGURE_POINTS: usize = 600;
 
 /// Monte Carlo trials of the study (docs/protocols.md#consistency: at least 20).
 pub const TRIALS: u32 = 20;
@@ -41,13 +45,17 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let protocol = format!(
         "`bailey_example.toml` (Tim Bailey's example map `webmap`, bicycle, two loops, kinematic \
          truth, known association, the filters' Q and R equal to the simulated noise), {} \
-         trial{} ({TRIALS} in the study{}). EKF-SLAM and FastSLAM 1.0 and 2.0 with N = 10, 100 \
+         trial{}{}. EKF-SLAM and FastSLAM 1.0 and 2.0 with N = 10, 100 \
          and 1 000 particles run on the same controls and measurements in each trial; \
-         resampling at N_eff < 0.75 N as in Bailey's code. The figure is the run's report.svg \
-         (ANEES panel).",
+         resampling at N_eff < 0.75 N as in Bailey's code. The figure is the ANEES panel of the \
+         run's report.svg, {FIGURE_POINTS} points per curve.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
-        p.reduction_note(),
+        if p.trials_overridden() {
+            format!(" (the study's {TRIALS}{})", p.reduction_note())
+        } else {
+            String::new()
+        },
     );
     let rows = ids()
         .iter()
@@ -56,12 +64,28 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let mut s = Section::new("Pose ANEES against the χ² band, and when each filter leaves it");
     s.table(table(&rows, &m));
     s.verdicts(verdicts(&rows, &m));
+    let figures = render_nees_figure(&m.result, FIGURE_POINTS)
+        .map_err(|e| ReproduceError::Setup {
+            message: e.to_string(),
+        })?
+        .map(|svg| Figure {
+            file: "anees.svg".to_owned(),
+            caption: format!(
+                "Pose ANEES over time, averaged over {} trials, against the 95 % χ² band (grey), \
+                 log scale",
+                m.trials
+            ),
+            svg,
+        })
+        .into_iter()
+        .collect();
     Ok(PaperReport {
         paper: p.paper,
         protocol,
         sections: vec![s],
         runs: vec![m],
         extra: serde_json::Value::Null,
+        figures,
         wall_s: 0.0,
     })
 }

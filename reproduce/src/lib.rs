@@ -36,7 +36,7 @@ pub use markdown::{ReportHeader, render_report};
 pub use options::{ReproduceOptions, ReproduceProgress, TrialCounts};
 pub use paper::Paper;
 pub use protocol::Measured;
-pub use report_model::{Block, Outcome, PaperReport, Section, Table, Verdict};
+pub use report_model::{Block, Figure, Outcome, PaperReport, Section, Table, Verdict};
 pub use write::{paper_summary_json, run_dir_name, write_reproduction};
 
 use std::time::Instant;

@@ -83,6 +83,16 @@ fn render_paper(s: &mut String, p: &PaperReport) {
             links.join(" · ")
         );
     }
+    for f in &p.figures {
+        let _ = writeln!(
+            s,
+            "![{}]({}/{})\n\n*{}*\n",
+            f.caption,
+            p.paper.name(),
+            f.file,
+            f.caption
+        );
+    }
     for section in &p.sections {
         let _ = writeln!(s, "### {}\n", section.heading);
         for block in &section.blocks {
@@ -157,6 +167,7 @@ mod tests {
             sections: vec![section],
             runs: Vec::new(),
             extra: serde_json::Value::Null,
+            figures: Vec::new(),
             wall_s: 1.0,
         };
         let header = ReportHeader {

@@ -64,6 +64,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         sections,
         runs: vec![m],
         extra: serde_json::Value::Null,
+        figures: Vec::new(),
         wall_s: 0.0,
     })
 }

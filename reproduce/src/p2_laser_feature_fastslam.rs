@@ -3,6 +3,7 @@
 //! `pioneer_line.toml`, 20 trials.
 
 use super::protocol::{Protocol, estimator};
+use super::report_model::Verdict;
 use super::report_model::{PaperReport, Section, Table};
 use super::run_statistics::{duplicates, index_of, world_landmarks};
 use super::table_cells::{num, over_trials, pooled, val};
@@ -71,6 +72,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         sections,
         runs: vec![m],
         extra: serde_json::Value::Null,
+        figures: Vec::new(),
         wall_s: 0.0,
     })
 }
@@ -171,12 +173,7 @@ fn map_section(m: &Measured) -> Section {
             lm_rmse.is_some_and(|v| v <= LANDMARK_RMSE_TARGET),
             format!("pooled landmark RMSE {} m", num(lm_rmse, 3)),
         ),
-        not_measured(
-            "Ancestry: the surviving lineages shrink to one or a few initial ancestors well \
-             before the end",
-            "the runner records poses and maps, not particle lineages, so the number of \
-             surviving ancestors is not available here",
-        ),
+        ancestry(m),
         super::verdicts::combine(
             "Pose error: with uniform_box initialisation the unaligned RMSE contains the \
              surviving particle's initial offset (so exact initialisation has the lower \
@@ -185,4 +182,47 @@ fn map_section(m: &Measured) -> Section {
         ),
     ]);
     s
+}
+
+/// P2's ancestry expectation, from `simple_fastslam`'s particle-set health: at most 3 of the
+/// initial particles still have heirs at the end (median over trials), and at least half of the
+/// trials are down to one lineage within the first half of the run.
+fn ancestry(m: &Measured) -> Verdict {
+    let expectation = "Ancestry: the surviving lineages shrink to one or a few initial ancestors \
+                       well before the end";
+    let Some(h) = m
+        .summary
+        .estimator(IDS[0])
+        .and_then(|e| e.particle_health.as_ref())
+    else {
+        return not_measured(
+            expectation,
+            "simple_fastslam reported no particle-set health",
+        );
+    };
+    let mut last: Vec<u32> = h.final_lineages.iter().flatten().copied().collect();
+    last.sort_unstable();
+    let median = last.get(last.len() / 2).copied();
+    let ends: Vec<f64> = m
+        .result
+        .trials
+        .iter()
+        .map(|t| t.eval_t.last().copied().unwrap_or(0.0))
+        .collect();
+    let early = h
+        .single_lineage_t
+        .iter()
+        .zip(&ends)
+        .filter(|(t, end)| t.is_some_and(|t| t <= 0.5 * **end))
+        .count();
+    let trials = ends.len();
+    check(
+        expectation,
+        median.is_some_and(|n| n <= 3) && 2 * early >= trials,
+        format!(
+            "median surviving lineages at the end {} of {PARTICLES}; one lineage left within the \
+             first half of the run in {early} of {trials} trials",
+            median.map_or_else(|| "-".to_owned(), |n| n.to_string())
+        ),
+    )
 }

@@ -123,6 +123,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         sections,
         runs: vec![tr, t, sw],
         extra,
+        figures: Vec::new(),
         wall_s: 0.0,
     })
 }

@@ -111,6 +111,17 @@ impl Section {
     }
 }
 
+/// An SVG figure of a paper's section.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// File name inside the paper's folder (e.g. `anees.svg`).
+    pub file: String,
+    /// One line under the figure.
+    pub caption: String,
+    /// The SVG document.
+    pub svg: String,
+}
+
 /// Everything one paper's reproduction produced.
 #[derive(Clone, Debug)]
 pub struct PaperReport {
@@ -124,6 +135,8 @@ pub struct PaperReport {
     pub runs: Vec<Measured>,
     /// Further raw numbers for `summary.json` (e.g. the optimiser benchmark rows).
     pub extra: serde_json::Value,
+    /// Figures written into the paper's folder and shown in its section.
+    pub figures: Vec<Figure>,
     /// Wall-clock time of the whole paper, seconds.
     pub wall_s: f64,
 }

@@ -70,6 +70,11 @@ pub fn write_reproduction(
         let path = paper_dir.join("summary.json");
         write_file(&path, &paper_summary_json(r))?;
         written.push(path);
+        for f in &r.figures {
+            let path = paper_dir.join(&f.file);
+            write_file(&path, &f.svg)?;
+            written.push(path);
+        }
     }
     let path = dir.join("REPORT.md");
     write_file(&path, &render_report(header, reports))?;

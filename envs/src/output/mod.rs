@@ -15,6 +15,6 @@ pub use error::OutputError;
 pub use errors_csv::{ERRORS_CSV_HEADER, errors_csv};
 pub use landmarks_csv::{LANDMARKS_CSV_HEADER, has_map, landmarks_csv};
 pub use particles_csv::{PARTICLES_CSV_HEADER, particles_csv};
-pub use report::{ErrorBand, colour, hex, render_report};
+pub use report::{ErrorBand, colour, hex, render_nees_figure, render_report};
 pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};
 pub use write::{WrittenOutputs, render_outputs, trial_dir_name, write_outputs};

@@ -23,6 +23,10 @@ pub struct ParticleHealthSummary {
     /// Per trial, the first evaluation time at which one lineage was left, seconds (`None`:
     /// never, or not reported).
     pub single_lineage_t: Vec<Option<Real>>,
+    /// Swarm-refined filters: the mean over the evaluation steps of the fraction of particles on
+    /// a face of the swarm step's search box (0 at steps without a refinement).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub on_box_face_fraction: Option<Real>,
 }
 
 impl ParticleHealthSummary {
@@ -45,6 +49,15 @@ impl ParticleHealthSummary {
             .flat_map(|(_, h)| h.iter().map(|s| Real::from(s.distinct)))
             .collect();
         let single = distinct.iter().filter(|&&d| d <= 1.0).count();
+        let face: Vec<Real> = tracks
+            .iter()
+            .flat_map(|(_, h)| {
+                h.iter().filter_map(|s| {
+                    let n = s.particles.unwrap_or(1).max(1);
+                    s.on_box_face.map(|f| Real::from(f) / Real::from(n))
+                })
+            })
+            .collect();
         Some(Self {
             neff_median: finite_median(&neff),
             distinct_poses_median: finite_median(&distinct).unwrap_or(0.0),
@@ -65,6 +78,8 @@ impl ParticleHealthSummary {
                         .and_then(|k| t.get(k).copied())
                 })
                 .collect(),
+            on_box_face_fraction: (!face.is_empty())
+                .then(|| face.iter().sum::<Real>() / face.len() as Real),
         })
     }
 }

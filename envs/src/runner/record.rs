@@ -32,7 +32,7 @@ pub struct EstimatorTrack {
 /// (docs/estimators.md#particle-set-health), from [`swarmslam_estimators::Diagnostics`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ParticleHealth {
-    /// Particles held (adaptive sets: `amcl`'s KLD-sampling), else `None`.
+    /// Particles held (it adapts with `amcl`'s KLD-sampling).
     pub particles: Option<u32>,
     /// Effective sample size of the last weighting.
     pub neff: Option<Real>,
@@ -44,6 +44,8 @@ pub struct ParticleHealth {
     pub resamplings: u32,
     /// Poses drawn afresh by the last resampling (augmented MCL), else `None`.
     pub injected: Option<u32>,
+    /// Particles on a face of the swarm step's search box (swarm-refined FastSLAM), else `None`.
+    pub on_box_face: Option<u32>,
 }
 
 impl ParticleHealth {
@@ -59,6 +61,7 @@ impl ParticleHealth {
             resamplings: u32::try_from(d.resamplings.saturating_sub(resamplings_before))
                 .unwrap_or(u32::MAX),
             injected: d.injected.map(clamp),
+            on_box_face: d.on_box_face.map(clamp),
         })
     }
 }

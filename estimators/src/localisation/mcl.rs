@@ -288,6 +288,7 @@ impl Mcl {
     /// Distinct poses, surviving lineages and injections of the set after the scan's resampling
     /// (docs/estimators.md#particle-set-health).
     fn record_health(&mut self) {
+        self.diagnostics.particle_count = Some(self.particles.len());
         self.diagnostics.distinct_poses =
             Some(distinct_poses(&self.particles, &mut self.pose_bits));
         self.diagnostics.lineages = Some(self.lineages.surviving());

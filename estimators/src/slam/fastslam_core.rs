@@ -411,6 +411,7 @@ impl FastSlamCore {
             neff: Some(self.neff),
             evaluations: self.hook.as_ref().map_or(0, |h| h.evaluations()),
             weight_collapse_events: self.weights.collapse_events(),
+            particle_count: Some(self.particles.len()),
             distinct_poses: Some(self.distinct),
             lineages: Some(self.lineages.surviving()),
             resamplings: self.resamplings,

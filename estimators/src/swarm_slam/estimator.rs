@@ -86,6 +86,8 @@ impl Estimator for SwarmFastSlam {
         if !self.observed {
             d.evaluations = 0;
         }
+        let r = self.last_swarm_step();
+        d.on_box_face = Some(if self.observed && r.ran { r.on_face } else { 0 });
         d
     }
 

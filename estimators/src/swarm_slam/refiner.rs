@@ -35,6 +35,9 @@ pub struct SwarmStepReport {
     pub final_costs: Vec<Real>,
     /// Particles moved by LWPO in this step (empty if LWPO did not run), ascending.
     pub lwpo_moved: Vec<usize>,
+    /// Particles whose written-back position lies on a face of the search box (some component
+    /// at ±b, where the optimiser's clamp puts it).
+    pub on_face: usize,
     /// The swarm's world poses `x_ref ⊞ y_i` at the start and after each iteration, one block of
     /// N (agents in order) per iteration (empty if the swarm did not run), for the inspector.
     pub trace: Vec<Pose2>,
@@ -167,6 +170,7 @@ impl UpdateHook for SwarmRefiner {
         r.start_costs.clear();
         r.final_costs.clear();
         r.lwpo_moved.clear();
+        r.on_face = 0;
         r.trace.clear();
         if !assoc.iter().any(|a| has_terms(a)) {
             return;
@@ -229,6 +233,9 @@ impl UpdateHook for SwarmRefiner {
             };
             p.pose = boxplus(&x_ref, y);
             self.report.final_costs.push(c);
+            if y.iter().zip(&b).any(|(v, h)| v.abs() >= *h) {
+                self.report.on_face += 1;
+            }
         }
         self.report.ran = true;
         self.report.evaluations = pop.evaluations();

@@ -154,6 +154,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         sections,
         runs: Vec::new(),
         extra: serde_json::json!({ "replays": results.to_json(), "start_stride": stride, "rounds_per_condition": n }),
+        figures: Vec::new(),
         wall_s: 0.0,
     })
 }

@@ -13,4 +13,4 @@ mod render;
 
 pub use error_band::ErrorBand;
 pub use palette::{colour, hex};
-pub use render::render_report;
+pub use render::{render_nees_figure, render_report};

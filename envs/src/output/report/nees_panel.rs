@@ -9,8 +9,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_sim::debug_draw::DrawRole;
 
-/// Most points drawn per curve.
-const MAX_CURVE_POINTS: usize = 4000;
+/// Most points drawn per curve in `report.svg`.
+pub(super) const MAX_CURVE_POINTS: usize = 4000;
 /// The y range of the log axis; values beyond it are drawn at its edge (collapsed filters reach
 /// 10²⁸, which would squeeze the band into a line).
 const Y_RANGE: (f64, f64) = (1e-2, 1e8);
@@ -27,6 +27,7 @@ pub(super) fn draw_nees<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     result: &RunResult,
     series: &[(usize, NeesSeries)],
+    max_points: usize,
 ) -> Result<(), String> {
     let Some((_, first)) = series.first() else {
         return Ok(());
@@ -62,7 +63,7 @@ pub(super) fn draw_nees<DB: DrawingBackend>(
     for (i, s) in series {
         let colour = colour(DrawRole::Estimate(*i));
         let idx: Vec<usize> = (0..s.average.len().min(s.t.len())).collect();
-        let curve: Vec<(f64, f64)> = decimate(&idx, MAX_CURVE_POINTS)
+        let curve: Vec<(f64, f64)> = decimate(&idx, max_points)
             .into_iter()
             .map(|k| (s.t[k], s.average[k]))
             .filter(|p| p.1.is_finite())
