@@ -10,7 +10,7 @@
 //! | `eval_t` / `eval_truth` | `(n,)` s / `(n, 3)` x m, y m, θ rad |
 //! | `control_t` / `control_truth` | `(k,)` / `(k, 3)` (empty unless control tracks were kept) |
 //! | `seen_landmark_ids` / `seen_landmark_positions` | `(S,)` int64 / `(S, 2)` m |
-//! | `estimators` | `{id: {...}}` in scenario order, each with `eval_pose (n, 3)`, `eval_cov (n, 3, 3)`, `control (k, 3)`, `landmark_ids (L,)` int64 (−1: no id), `landmark_means (L, 2)`, `landmark_covs (L, 2, 2)`, `step_time_us`, `steps`, and the derived `position_error_m (n,)`, `heading_error_deg (n,)` |
+//! | `estimators` | `{id: {...}}` in scenario order, each with `eval_pose (n, 3)`, `eval_cov (n, 3, 3)`, `control (k, 3)`, `landmark_ids (L,)` int64 (−1: no id), `landmark_means (L, 2)`, `landmark_covs (L, 2, 2)`, `step_time_us`, `steps`, `health (h, 7)` (particle filters, one row per evaluation step: particles, N_eff, distinct poses, lineages, resamplings, injected, on a swarm box face; NaN where not reported; `h = 0` otherwise), and the derived `position_error_m (n,)`, `heading_error_deg (n,)` |
 
 use crate::errors::value_err;
 use nalgebra::{Matrix2, Matrix3};
@@ -18,7 +18,7 @@ use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmslam_core::{LandmarkEstimate, Point2, Pose2, PoseEstimate};
-use swarmslam_envs::runner::{EstimatorTrack, TrialRecord};
+use swarmslam_envs::runner::{EstimatorTrack, ParticleHealth, TrialRecord};
 use swarmslam_estimators::metrics::SeenLandmark;
 
 /// `record` as a dict; `ids` are the estimator ids in the order of `record.estimators`.
@@ -87,7 +87,62 @@ fn track_to_py<'py>(py: Python<'py>, track: &EstimatorTrack) -> PyResult<Bound<'
     )?;
     e.set_item("step_time_us", track.step_time_us)?;
     e.set_item("steps", track.steps)?;
+    let health: Vec<f64> = track.health.iter().flat_map(health_row).collect();
+    e.set_item(
+        "health",
+        shaped(py, health, &[track.health.len(), HEALTH_COLUMNS])?,
+    )?;
     Ok(e)
+}
+
+/// Columns of a track's `health` array: particles, N_eff, distinct poses, lineages, resamplings
+/// since the previous row, injected poses, particles on a swarm box face (NaN: not reported).
+const HEALTH_COLUMNS: usize = 7;
+
+fn health_row(h: &ParticleHealth) -> [f64; HEALTH_COLUMNS] {
+    let opt = |v: Option<u32>| v.map_or(f64::NAN, f64::from);
+    [
+        opt(h.particles),
+        h.neff.unwrap_or(f64::NAN),
+        f64::from(h.distinct),
+        opt(h.lineages),
+        f64::from(h.resamplings),
+        opt(h.injected),
+        opt(h.on_box_face),
+    ]
+}
+
+/// The health rows of a track's `health` array (absent in older records: none).
+fn health_from_py(e: &Bound<'_, PyDict>) -> PyResult<Vec<ParticleHealth>> {
+    let Some(obj) = e.get_item("health")? else {
+        return Ok(Vec::new());
+    };
+    let count = |v: f64, what: &str| -> PyResult<Option<u32>> {
+        if v.is_nan() {
+            return Ok(None);
+        }
+        if v >= 0.0 && v <= f64::from(u32::MAX) && v.fract() == 0.0 {
+            Ok(Some(v as u32))
+        } else {
+            Err(value_err(format!(
+                "health: {what} must be a count, got {v}"
+            )))
+        }
+    };
+    f64s(&obj, &[HEALTH_COLUMNS])?
+        .chunks_exact(HEALTH_COLUMNS)
+        .map(|c| {
+            Ok(ParticleHealth {
+                particles: count(c[0], "particles")?,
+                neff: (!c[1].is_nan()).then_some(c[1]),
+                distinct: count(c[2], "distinct poses")?.unwrap_or(0),
+                lineages: count(c[3], "lineages")?,
+                resamplings: count(c[4], "resamplings")?.unwrap_or(0),
+                injected: count(c[5], "injected")?,
+                on_box_face: count(c[6], "on_box_face")?,
+            })
+        })
+        .collect()
 }
 
 /// The record of dict `d` (as written by [`to_py`]); `ids` are the run's estimator ids.
@@ -192,6 +247,7 @@ fn track_from_py(e: &Bound<'_, PyDict>) -> PyResult<EstimatorTrack> {
         landmarks,
         step_time_us: item(e, "step_time_us")?.extract()?,
         steps: item(e, "steps")?.extract()?,
+        health: health_from_py(e)?,
         ..EstimatorTrack::default()
     })
 }
