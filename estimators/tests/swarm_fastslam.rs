@@ -304,3 +304,27 @@ fn config_rejects_foreign_tables_unknown_keys_and_bad_values() {
         assert!(cat.iter().any(|(k, _)| *k == v.kind_name()));
     }
 }
+
+/// With `swarm.box_centre = "particle"` every individual searches around its own particle, so the
+/// swarm step cannot gather the set onto one pose (the shared box does, docs/estimators.md#particle-set-health).
+#[test]
+fn per_particle_boxes_keep_every_particle_its_own_pose() {
+    let (p, run) = short_run(480, 5);
+    let mut est = build(
+        SwarmVariant::Pso,
+        "filter = { particles = 20 }\nswarm = { box_centre = \"particle\" }",
+        &p,
+        5,
+    );
+    let mut refined = 0;
+    for f in &run.frames {
+        est.step(f);
+        if f.landmarks.is_some() && est.last_swarm_step().ran {
+            refined += 1;
+            let d = est.diagnostics();
+            assert_eq!(d.distinct_poses, Some(20), "step {}", f.step);
+            assert!(d.on_box_face.is_some_and(|n| n <= 20));
+        }
+    }
+    assert!(refined > 10, "{refined} refinements");
+}

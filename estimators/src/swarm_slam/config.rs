@@ -85,6 +85,20 @@ pub enum SwarmBase {
     Fastslam2,
 }
 
+/// Where the swarm step's search box is centred (`swarm.box_centre`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoxCentre {
+    /// One box for all particles, centred on the weighted mean of the predicted particles, each
+    /// individual starting at its particle's offset from it (the papers' reading, default).
+    #[default]
+    Shared,
+    /// Each individual searches offsets from its own particle's predicted pose, all starting at
+    /// zero, in a box of `k_b` times the cloud's standard deviation (clamped as the shared one):
+    /// a particle can move by at most that much, so the swarm cannot gather the set on one pose.
+    Particle,
+}
+
 /// The `swarm` table: the framework of docs/estimators.md#swarm-refined-fastslam.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -112,6 +126,8 @@ pub struct SwarmParams {
     pub early_stop_tol: Real,
     /// Early-stop patience in iterations (default 3).
     pub early_stop_patience: usize,
+    /// Where the search box is centred (default `shared`, the papers' reading).
+    pub box_centre: BoxCentre,
 }
 
 impl Default for SwarmParams {
@@ -127,6 +143,7 @@ impl Default for SwarmParams {
             early_stop: None,
             early_stop_tol: 1e-3,
             early_stop_patience: 3,
+            box_centre: BoxCentre::Shared,
         }
     }
 }

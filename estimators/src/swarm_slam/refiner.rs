@@ -3,7 +3,7 @@
 //! write-back; plus LWPO for ISCSO-FastSLAM (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam). Plugged into the FastSLAM core as its
 //! update hook.
 
-use super::config::{FitnessCov, LwpoConfig, SwarmFastSlamConfig, SwarmVariant};
+use super::config::{BoxCentre, FitnessCov, LwpoConfig, SwarmFastSlamConfig, SwarmVariant};
 use super::fitness::{has_terms, log_likelihood};
 use super::lwpo::lwpo;
 use crate::EstimatorError;
@@ -45,11 +45,16 @@ pub struct SwarmStepReport {
 
 impl SwarmStepReport {
     /// Appends the world poses of every individual `y` of `positions` (N · 3 values), i.e. one
-    /// iteration's block of [`Self::trace`].
-    fn push_trace(&mut self, positions: &[f64]) {
+    /// iteration's block of [`Self::trace`]; `bases` holds each individual's own centre
+    /// (`swarm.box_centre = "particle"`), else all share `x_ref`.
+    fn push_trace(&mut self, positions: &[f64], bases: Option<&[Pose2]>) {
         let x_ref = self.x_ref;
-        self.trace
-            .extend(positions.chunks_exact(3).map(|y| boxplus(&x_ref, y)));
+        self.trace.extend(
+            positions
+                .chunks_exact(3)
+                .enumerate()
+                .map(|(i, y)| boxplus(bases.map_or(&x_ref, |b| &b[i]), y)),
+        );
     }
 }
 
@@ -64,6 +69,9 @@ pub(crate) struct SwarmRefiner {
     pbest_write_back: bool,
     early_stop: Option<(Real, usize)>,
     lwpo: Option<LwpoConfig>,
+    box_centre: BoxCentre,
+    /// The predicted particle poses, each individual's centre with `BoxCentre::Particle`.
+    bases: Vec<Pose2>,
     y0: Vec<f64>,
     poses: Vec<Pose2>,
     order: Vec<usize>,
@@ -96,6 +104,8 @@ impl SwarmRefiner {
                 .early_stop(variant)
                 .then_some((s.early_stop_tol, s.early_stop_patience)),
             lwpo: (variant == SwarmVariant::Iscso).then(|| cfg.lwpo.unwrap_or_default()),
+            box_centre: s.box_centre,
+            bases: Vec::with_capacity(n),
             y0: vec![0.0; 3 * n],
             poses: Vec::with_capacity(n),
             order: Vec::with_capacity(n),
@@ -115,7 +125,8 @@ impl SwarmRefiner {
     }
 
     /// Offset frame and box (docs/estimators.md#swarm-refined-fastslam decisions 4, 5): `x_ref`, `y_i^0 = x_i ⊟ x_ref` and
-    /// `b_d = clamp(max(k_b σ_d, max_i |y_i,d^0|), b_min,d, b_max,d)`.
+    /// `b_d = clamp(max(k_b σ_d, max_i |y_i,d^0|), b_min,d, b_max,d)` (per-particle boxes:
+    /// `clamp(k_b σ_d, b_min,d, b_max,d)`).
     fn frame(&mut self, particles: &[Particle], prev_weights: &[Real]) -> (Pose2, [Real; 3]) {
         let m = weighted_pose_moments(particles.iter().map(|p| (&p.pose, None)), prev_weights);
         let x_ref = m.mean;
@@ -131,7 +142,11 @@ impl SwarmRefiner {
         let mut b = [0.0; 3];
         for d in 0..3 {
             let sigma = m.cov[(d, d)].max(0.0).sqrt();
-            let v = (self.k_b * sigma).max(spread[d]);
+            // A shared box must hold every particle's start; a particle's own box starts at 0.
+            let v = match self.box_centre {
+                BoxCentre::Shared => (self.k_b * sigma).max(spread[d]),
+                BoxCentre::Particle => self.k_b * sigma,
+            };
             b[d] = if v.is_finite() {
                 v.clamp(self.b_min[d], self.b_max[d])
             } else {
@@ -179,15 +194,23 @@ impl UpdateHook for SwarmRefiner {
             return;
         };
         let (x_ref, b) = self.frame(particles, prev_weights);
+        let per_particle = self.box_centre == BoxCentre::Particle;
+        self.bases.clear();
+        if per_particle {
+            self.bases.extend(particles.iter().map(|p| p.pose));
+            self.y0.iter_mut().for_each(|v| *v = 0.0);
+        }
         let lo = [-b[0], -b[1], -b[2]];
         if self.optimiser.set_bounds(&lo, &b).is_err() {
             return;
         }
         let cov = self.cov;
         let parts: &[Particle] = particles;
+        let bases: &[Pose2] = &self.bases;
+        let centre = |i: usize| if per_particle { &bases[i] } else { &x_ref };
         let mut cost = PerAgent(|i: usize, y: &[f64]| {
             -log_likelihood(
-                &boxplus(&x_ref, y),
+                &boxplus(centre(i), y),
                 scan.mount,
                 &parts[i].map,
                 scan.zs,
@@ -207,7 +230,8 @@ impl UpdateHook for SwarmRefiner {
             .start_costs
             .extend_from_slice(o.population().costs());
         self.report.x_ref = x_ref;
-        self.report.push_trace(o.population().positions());
+        self.report
+            .push_trace(o.population().positions(), per_particle.then_some(bases));
         let mut stale = 0;
         while !o.is_finished() {
             let before = o.population().best_cost();
@@ -215,7 +239,8 @@ impl UpdateHook for SwarmRefiner {
                 break;
             }
             self.report.iterations += 1;
-            self.report.push_trace(o.population().positions());
+            self.report
+                .push_trace(o.population().positions(), per_particle.then_some(bases));
             if let Some((tol, patience)) = self.early_stop {
                 let gain = before - o.population().best_cost();
                 stale = if gain < tol { stale + 1 } else { 0 };
@@ -231,7 +256,7 @@ impl UpdateHook for SwarmRefiner {
             } else {
                 (pop.position(i), pop.costs()[i])
             };
-            p.pose = boxplus(&x_ref, y);
+            p.pose = boxplus(centre(i), y);
             self.report.final_costs.push(c);
             if y.iter().zip(&b).any(|(v, h)| v.abs() >= *h) {
                 self.report.on_face += 1;
