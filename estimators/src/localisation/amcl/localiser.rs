@@ -1,13 +1,13 @@
 //! [`Amcl`]: adaptive Monte Carlo localisation on the known floor plan, after ROS `amcl` and
 //! *Probabilistic Robotics* ch. 4–6 and 8 (docs/estimators.md#amcl).
 
-use super::beam_model::expected_range;
 use super::clusters::Clusterer;
 use super::config::{AmclConfig, AmclInit, LaserModel};
 use super::kld::{BinSet, PoseBins, kld_limit};
 use super::likelihood_field::LikelihoodField;
 use super::odometry_motion::{decompose, noise_sigmas, sample};
 use super::recovery::LikelihoodAverages;
+use super::scan_score::{beam_score, field_scores};
 use crate::metrics::chi_square::standard_normal_quantile;
 use crate::particle::{Lineages, distinct_poses, effective_sample_size};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
@@ -360,65 +360,6 @@ impl Amcl {
             cov: stats.best.cov,
         };
     }
-}
-
-/// The likelihood-field score `1 + Σ_beams p_z³` of every particle into `scores`, with the
-/// sensor frames (position, cos, sin) of the particles in `frames`.
-///
-/// Beam-major: the end points of one beam for all particles lie close together when the set is
-/// concentrated, so consecutive lookups of the field can hit the same cache lines. (Sorting the
-/// particles by heading and position first was tried and measured no faster on the
-/// `amcl/500x60` bench.) Each particle sums its beams in order.
-fn field_scores(
-    field: &LikelihoodField,
-    particles: &[Pose2],
-    offset: &Pose2,
-    ends: &[(Real, Real)],
-    frames: &mut Vec<[Real; 4]>,
-    scores: &mut Vec<Real>,
-) {
-    frames.clear();
-    frames.extend(particles.iter().map(|p| {
-        let s = p.compose(offset);
-        let (sn, cs) = s.theta.sin_cos();
-        [s.x, s.y, cs, sn]
-    }));
-    scores.clear();
-    scores.resize(particles.len(), 1.0);
-    for &(ex, ey) in ends {
-        for (f, q) in frames.iter().zip(scores.iter_mut()) {
-            *q += field.cubed_score(f[0] + f[2] * ex - f[3] * ey, f[1] + f[3] * ex + f[2] * ey);
-        }
-    }
-}
-
-/// The beam model's score of the sensor pose `s`: `1 + Σ p_z³` with ROS's mixture of a hit
-/// Gaussian around the expected range, an exponential for short readings, a max-range spike and
-/// a uniform part. `ends` holds `(bearing, measured range)` per beam.
-fn beam_score(
-    c: &AmclConfig,
-    map: &OccupancyMap,
-    s: &Pose2,
-    ends: &[(Real, Real)],
-    range_max: Real,
-) -> Real {
-    let denom = 2.0 * c.laser_sigma_hit * c.laser_sigma_hit;
-    let mut q = 1.0;
-    for &(a, obs) in ends {
-        let expected = expected_range(map, s.x, s.y, s.theta + a, range_max);
-        let z = obs - expected;
-        let mut pz = c.laser_z_hit * (-(z * z) / denom).exp();
-        if z < 0.0 {
-            pz += c.laser_z_short * c.laser_lambda_short * (-c.laser_lambda_short * obs).exp();
-        }
-        if obs >= range_max {
-            pz += c.laser_z_max;
-        } else {
-            pz += c.laser_z_rand / range_max;
-        }
-        q += pz * pz * pz;
-    }
-    q
 }
 
 /// `max_beams` beam indices spread evenly over `beams` (ROS: every `(beams − 1)/(max − 1)`-th),

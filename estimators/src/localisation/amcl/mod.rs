@@ -12,6 +12,7 @@ mod likelihood_field;
 mod localiser;
 mod odometry_motion;
 mod recovery;
+mod scan_score;
 
 pub use beam_model::expected_range;
 pub use clusters::{ClusterStats, Clusterer};
