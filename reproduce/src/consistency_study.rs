@@ -113,16 +113,11 @@ impl Row {
         let nees = e.nees.as_ref()?;
         let leaves = leaves_for_good(&series);
         let end = series.t.last().copied().unwrap_or(0.0);
-        let lineages = e.particle_health.as_ref().and_then(|h| {
-            let mut v: Vec<Real> = h
-                .final_lineages
-                .iter()
-                .flatten()
-                .map(|&n| Real::from(n))
-                .collect();
-            v.sort_by(Real::total_cmp);
-            (!v.is_empty()).then(|| v[v.len() / 2])
-        });
+        let lineages = e
+            .particle_health
+            .as_ref()
+            .and_then(|h| h.final_lineages_median())
+            .map(Real::from);
         Some(Self {
             id: id.to_owned(),
             median: nees.median,

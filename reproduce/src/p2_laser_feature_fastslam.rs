@@ -200,9 +200,7 @@ fn ancestry(m: &Measured) -> Verdict {
             "simple_fastslam reported no particle-set health",
         );
     };
-    let mut last: Vec<u32> = h.final_lineages.iter().flatten().copied().collect();
-    last.sort_unstable();
-    let median = last.get(last.len() / 2).copied();
+    let median = h.final_lineages_median();
     let ends: Vec<f64> = m
         .result
         .trials

@@ -30,6 +30,14 @@ pub struct ParticleHealthSummary {
 }
 
 impl ParticleHealthSummary {
+    /// The median over trials of [`Self::final_lineages`] (the upper of the two middle values
+    /// for an even count: a lineage count); `None` if no trial reported one.
+    pub fn final_lineages_median(&self) -> Option<u32> {
+        let mut v: Vec<u32> = self.final_lineages.iter().flatten().copied().collect();
+        v.sort_unstable();
+        v.get(v.len() / 2).copied()
+    }
+
     /// The summary of estimator `i`, or `None` if it recorded no health (no particle set).
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
         let tracks: Vec<_> = result

@@ -11,9 +11,8 @@ use swarmslam_core::{Pose2, Real};
 ///
 /// Decision (docs/DECISIONS.md): *Probabilistic Robotics* Table 8.4 leaves the bound at 0 until a
 /// second bin is occupied, so a set inside one bin keeps `min` particles; ROS's
-/// `pf_resample_limit` returns `max` there, which holds a filter converged into one bin at its
-/// largest set (5 000 particles at every update of `amcl_building_loop.toml`, about 0.7 ms per
-/// step).
+/// `pf_resample_limit` returns `max` there, which would hold a filter converged into one bin at
+/// its largest set.
 pub fn kld_limit(k: usize, err: Real, z: Real, min: usize, max: usize) -> usize {
     if k <= 1 {
         return min.min(max);

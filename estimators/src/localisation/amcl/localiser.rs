@@ -266,7 +266,6 @@ impl Amcl {
                 }
             }
         }
-        self.scores.clear();
         match (&self.field, self.config.laser_model_type) {
             (Some(field), LaserModel::LikelihoodField) => field_scores(
                 field,
@@ -276,10 +275,13 @@ impl Amcl {
                 &mut self.frames,
                 &mut self.scores,
             ),
-            _ => self.scores.extend(self.particles.iter().map(|p| {
-                let s = p.compose(&self.offset);
-                beam_score(&self.config, &self.map, &s, &self.ends, range_max)
-            })),
+            _ => {
+                self.scores.clear();
+                self.scores.extend(self.particles.iter().map(|p| {
+                    let s = p.compose(&self.offset);
+                    beam_score(&self.config, &self.map, &s, &self.ends, range_max)
+                }));
+            }
         }
         let mut total = 0.0;
         for (w, &score) in self.weights.iter_mut().zip(&self.scores) {

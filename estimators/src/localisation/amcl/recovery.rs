@@ -10,7 +10,8 @@ use swarmslam_core::Real;
 /// weighted mean `Σ_j α(1 − α)^(k−j) w_j / (1 − (1 − α)^k)` of the scores seen so far.
 ///
 /// Why the option (docs/estimators.md#amcl has the measurements): with α_slow = 0.001, ROS's `w_slow`
-/// stays near the first score for about a thousand updates. On `amcl_building_loop.toml` the start
+/// stays near the first score for about a thousand updates. On `amcl_building_loop.toml` with
+/// `laser_max_beams = 360` (one trial) the start
 /// cloud (ROS's σ of 0.5 m) scores 17.6 and the tracked filter 40–47; `w_slow` was still 19.7
 /// after 100 updates, so the kidnap's drop to 35–39 left `w_fast` far above it and not one pose
 /// was injected for 48 s. Corrected averages react to that drop; the cost is that the ratio
