@@ -2,10 +2,10 @@
 //! (`fastslam2`, D19) on `bailey_example.toml`, N = 100, 50 trials.
 
 use super::protocol::{Protocol, estimator};
-use super::report_model::{PaperReport, Section, Table};
+use super::report_model::{Outcome, PaperReport, Section, Table};
 use super::run_statistics::{index_of, map_counts, run_time_s};
-use super::table_cells::{nees_cell, num, over_trials, percent, pooled, val};
-use super::verdicts::{chain, check, combine, less};
+use super::table_cells::{nees_cell, nees_value, num, over_trials, pooled, val};
+use super::verdicts::{Part, chain, check, combine, less, nees_higher};
 use super::{Measured, ReproduceError};
 use swarmslam_envs::runner::NeesSummary;
 
@@ -83,14 +83,14 @@ fn accuracy(m: &Measured) -> Section {
             "landmark RMSE (m)",
             "map matched / missed / spurious",
             "median NEES",
+            "median of trial medians",
             "NEES steps inside / above band",
         ],
     );
-    let mut above = [0.0; 3];
-    for (k, (id, name, _)) in METHODS.iter().enumerate() {
+    let mut nees: Vec<Option<NeesSummary>> = Vec::new();
+    for (id, name, _) in &METHODS {
         let e = m.summary.estimator(id);
         let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
-        above[k] = st.as_ref().map_or(f64::NAN, |n| n.above);
         t.push(vec![
             (*id).to_owned(),
             (*name).to_owned(),
@@ -106,8 +106,12 @@ fn accuracy(m: &Measured) -> Section {
                 },
             ),
             num(st.as_ref().and_then(|n| n.median), 2),
+            st.as_ref()
+                .and_then(NeesSummary::trial_median)
+                .map_or_else(|| "n/a".to_owned(), nees_value),
             st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
         ]);
+        nees.push(st);
     }
     s.table(t);
     let get = |id: &str| m.summary.estimator(id);
@@ -121,33 +125,35 @@ fn accuracy(m: &Measured) -> Section {
         ("landmark", &lm),
         ("heading", &hd),
     ] {
-        for (o, r) in chain(&ids.map(|id| (id, f(id))), 3) {
-            full.push((o, format!("{metric}: {r}")));
-        }
+        full.extend(
+            chain(&ids.map(|id| (id, f(id))), 3)
+                .into_iter()
+                .map(|p| p.labelled(metric)),
+        );
     }
     let minimum = vec![
-        {
-            let (o, r) = less(
-                "pso_fastslam",
-                pos("pso_fastslam"),
-                "fastslam1",
-                pos("fastslam1"),
-                3,
-            );
-            (o, format!("position: {r}"))
-        },
-        {
-            let (o, r) = less(
-                "pso_fastslam",
-                lm("pso_fastslam"),
-                "fastslam1",
-                lm("fastslam1"),
-                3,
-            );
-            (o, format!("landmark: {r}"))
-        },
+        less(
+            "pso_fastslam",
+            pos("pso_fastslam"),
+            "fastslam1",
+            pos("fastslam1"),
+            3,
+        )
+        .labelled("position"),
+        less(
+            "pso_fastslam",
+            lm("pso_fastslam"),
+            "fastslam1",
+            lm("fastslam1"),
+            3,
+        )
+        .labelled("landmark"),
     ];
-    let nees_holds = above[2] > above[1];
+    // METHODS lists fastslam1, fastslam2, pso_fastslam.
+    let nees_part = match (&nees[2], &nees[1]) {
+        (Some(pso), Some(fs2)) => nees_higher("pso_fastslam", pso, "fastslam2", fs2),
+        _ => Part::new(Outcome::NotMeasured, "a NEES summary is missing"),
+    };
     s.verdicts(vec![
         combine(
             "P0's claim: pso_fastslam < fastslam2 < fastslam1 in position RMSE, also in landmark \
@@ -159,17 +165,10 @@ fn accuracy(m: &Measured) -> Section {
              RMSE",
             minimum,
         ),
-        check(
-            "Side effect to watch: pso_fastslam's NEES is above the χ² upper bound more often \
-             than fastslam2's",
-            nees_holds,
-            format!(
-                "steps of the trial-averaged NEES above the band: pso_fastslam {}, fastslam2 {}, \
-                 fastslam1 {}",
-                percent(above[2]),
-                percent(above[1]),
-                percent(above[0])
-            ),
+        combine(
+            "Side effect to watch: pso_fastslam's NEES is higher (more overconfident) than \
+             fastslam2's, judged per trial",
+            vec![nees_part],
         ),
     ]);
     s

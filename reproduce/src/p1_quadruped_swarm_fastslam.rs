@@ -7,8 +7,8 @@ use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
 use super::run_statistics::{
     fraction_above, index_of, key_landmark_errors, mean_std, pooled_position_errors, quantile,
 };
-use super::table_cells::{mean_sd, nees_cell, num, over_trials, percent, pooled, val};
-use super::verdicts::{chain, combine, less};
+use super::table_cells::{mean_sd, nees_cell, nees_value, num, over_trials, percent, pooled, val};
+use super::verdicts::{Part, chain, combine, less, nees_higher};
 use super::{Measured, ReproduceError};
 use swarmslam_envs::runner::NeesSummary;
 use swarmslam_envs::scenario::Scenario;
@@ -160,9 +160,11 @@ fn ordering(m: &Measured, what: &str) -> Verdict {
         ),
         ("landmark", &lm),
     ] {
-        for (o, r) in chain(&order.map(|id| (id, f(m, id))), 3) {
-            parts.push((o, format!("{name}: {r}")));
-        }
+        parts.extend(
+            chain(&order.map(|id| (id, f(m, id))), 3)
+                .into_iter()
+                .map(|p| p.labelled(name)),
+        );
     }
     combine(
         format!(
@@ -266,14 +268,16 @@ fn noncircular(nc: &[Measured]) -> Section {
     for (id, _) in &METHODS {
         for w in [(2usize, 1usize), (1, 0)] {
             let (a, b) = (&nc[w.0], &nc[w.1]);
-            let (o, r) = less(
-                &format!("{id}@{}", NONCIRCULAR_N[w.0]),
-                pos(a, id),
-                &format!("{id}@{}", NONCIRCULAR_N[w.1]),
-                pos(b, id),
-                4,
+            improve.push(
+                less(
+                    &format!("{id}@{}", NONCIRCULAR_N[w.0]),
+                    pos(a, id),
+                    &format!("{id}@{}", NONCIRCULAR_N[w.1]),
+                    pos(b, id),
+                    4,
+                )
+                .labelled("position"),
             );
-            improve.push((o, format!("position: {r}")));
         }
     }
     verdicts.push(combine(
@@ -281,43 +285,39 @@ fn noncircular(nc: &[Measured]) -> Section {
         improve,
     ));
     let beat = vec![
-        {
-            let (o, r) = less(
-                "iscso_fastslam@10",
-                pos(&nc[0], "iscso_fastslam"),
-                "fastslam1@100",
-                pos(&nc[2], "fastslam1"),
-                4,
-            );
-            (o, format!("position: {r}"))
-        },
-        {
-            let (o, r) = less(
-                "iscso_fastslam@10",
-                lm(&nc[0], "iscso_fastslam"),
-                "fastslam1@100",
-                lm(&nc[2], "fastslam1"),
-                4,
-            );
-            (o, format!("landmark: {r}"))
-        },
+        less(
+            "iscso_fastslam@10",
+            pos(&nc[0], "iscso_fastslam"),
+            "fastslam1@100",
+            pos(&nc[2], "fastslam1"),
+            4,
+        )
+        .labelled("position"),
+        less(
+            "iscso_fastslam@10",
+            lm(&nc[0], "iscso_fastslam"),
+            "fastslam1@100",
+            lm(&nc[2], "fastslam1"),
+            4,
+        )
+        .labelled("landmark"),
     ];
     verdicts.push(combine(
         "ISCSO-FastSLAM with N = 10 beats FastSLAM with N = 100",
         beat,
     ));
     verdicts.push(gap_verdict(&nc.iter().collect::<Vec<_>>()));
-    let iscso_scso: Vec<(Outcome, String)> = nc
+    let iscso_scso: Vec<Part> = nc
         .iter()
         .map(|m| {
-            let (o, r) = less(
+            less(
                 "iscso_fastslam",
                 pos(m, "iscso_fastslam"),
                 "scso_fastslam",
                 pos(m, "scso_fastslam"),
                 4,
-            );
-            (o, format!("{}: {r}", m.label))
+            )
+            .labelled(&m.label)
         })
         .collect();
     verdicts.push(combine(
@@ -497,46 +497,47 @@ fn sc_landmark(s: &Scenario, id: u32) -> String {
 fn consistency(c: &Measured, nc: &[Measured]) -> Section {
     let mut s = Section::new("Consistency (NEES; reported, not an acceptance criterion)");
     let mut t = Table::new(
-        "Average pose NEES (3 dof) per step over runs: its median over the steps, and the steps inside / above its 95 % χ² band",
+        "Average pose NEES (3 dof) per step over runs: its median over the steps, the median over \
+         the trials of each trial's median, and the steps inside / above its 95 % χ² band",
         &[
             "run",
             "estimator",
             "median NEES",
+            "median of trial medians",
             "steps inside / above band",
         ],
     );
     let mut parts = Vec::new();
     for m in std::iter::once(c).chain(nc) {
-        let mut above = Vec::new();
+        let mut nees = Vec::new();
         for (id, _) in &METHODS {
             let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
-            above.push(st.as_ref().map_or(f64::NAN, |n| n.above));
             t.push(vec![
                 m.label.clone(),
                 (*id).to_owned(),
                 num(st.as_ref().and_then(|n| n.median), 2),
+                st.as_ref()
+                    .and_then(NeesSummary::trial_median)
+                    .map_or_else(|| "n/a".to_owned(), nees_value),
                 st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
             ]);
+            nees.push(st);
         }
-        let holds = above[1..].iter().all(|a| *a > above[0]);
-        parts.push((
-            if holds { Outcome::Yes } else { Outcome::No },
-            format!(
-                "{}: above band fastslam1 {}, swarm variants {}",
-                m.label,
-                percent(above[0]),
-                above[1..]
-                    .iter()
-                    .map(|a| percent(*a))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        ));
+        // METHODS lists fastslam1 first, then the swarm variants.
+        for ((id, _), st) in METHODS.iter().zip(&nees).skip(1) {
+            parts.push(match (st, &nees[0]) {
+                (Some(a), Some(b)) => nees_higher(id, a, "fastslam1", b).labelled(&m.label),
+                _ => Part::new(
+                    Outcome::NotMeasured,
+                    format!("{}: {id} or fastslam1 has no NEES", m.label),
+                ),
+            });
+        }
     }
     s.table(t);
     s.verdicts(vec![combine(
-        "NEES: the swarm variants are likely overconfident (above the band more often than \
-         fastslam1)",
+        "NEES: the swarm variants are likely overconfident (a higher NEES than fastslam1's, \
+         judged per trial on the same data)",
         parts,
     )]);
     s

@@ -148,7 +148,7 @@ fn map_section(m: &Measured) -> Section {
     };
     let trials = m.result.trials.len();
     let pos = |id: &str| m.summary.estimator(id).map(|e| &e.position_rmse_m);
-    let (o, why) = less(IDS[1], pos(IDS[1]), IDS[0], pos(IDS[0]), 3);
+    let exact_first = less(IDS[1], pos(IDS[1]), IDS[0], pos(IDS[0]), 3);
     s.verdicts(vec![
         check(
             "Map size: the number of estimated landmarks equals the number of true objects \
@@ -178,7 +178,7 @@ fn map_section(m: &Measured) -> Section {
             "Pose error: with uniform_box initialisation the unaligned RMSE contains the \
              surviving particle's initial offset (so exact initialisation has the lower \
              unaligned RMSE); the aligned ATE is not computed",
-            vec![(o, why)],
+            vec![exact_first],
         ),
     ]);
     s

@@ -331,13 +331,14 @@ fn scan_matching(t: &Measured, tr: &Measured) -> Section {
             format!("{}: FA/PSO time per scan {}×", m.label, num(ratio, 1)),
         ));
         let pos = |id: &str| m.summary.estimator(id).map(|e| &e.position_rmse_m);
-        let (o, r) = less("grid_pso", pos("grid_pso"), "grid_fa", pos("grid_fa"), 4);
+        let p = less("grid_pso", pos("grid_pso"), "grid_fa", pos("grid_fa"), 4);
         acc.push(format!(
-            "{}: {r} — {}",
+            "{}: {} — {}",
             m.label,
-            match o {
+            p.reason,
+            match p.outcome {
                 Outcome::Yes => "PSO more accurate",
-                Outcome::No if r.contains("clearly") => "FA more accurate",
+                _ if p.clearly_reversed => "FA more accurate",
                 _ => "no clear difference",
             }
         ));

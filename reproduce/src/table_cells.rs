@@ -30,6 +30,18 @@ pub fn sci(v: Real) -> String {
     }
 }
 
+/// A NEES value: two decimals below 10⁴, scientific notation above (collapsed filters reach
+/// 10²⁸), or [`MISSING`].
+pub fn nees_value(v: Real) -> String {
+    if !v.is_finite() {
+        MISSING.to_owned()
+    } else if v.abs() < 1e4 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.1e}")
+    }
+}
+
 /// `mean ± sd` with `digits` decimals (`mean` alone for one trial), or [`MISSING`].
 pub fn mean_sd(mean: Option<Real>, sd: Option<Real>, digits: usize) -> String {
     match (mean, sd) {

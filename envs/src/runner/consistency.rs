@@ -96,6 +96,22 @@ impl NeesSummary {
             trials_inside,
         })
     }
+
+    /// The median over the trials of the per-trial median NEES (`None` without one).
+    pub fn trial_median(&self) -> Option<Real> {
+        let medians: Vec<Real> = self.per_trial_median.iter().flatten().copied().collect();
+        finite_median(&medians)
+    }
+
+    /// Fraction of the trials (with a finite median) whose median lies above the one-trial band
+    /// (overconfident); `None` if no trial has one.
+    pub fn trials_above(&self) -> Option<Real> {
+        let medians: Vec<Real> = self.per_trial_median.iter().flatten().copied().collect();
+        (!medians.is_empty()).then(|| {
+            medians.iter().filter(|m| **m > self.trial_upper).count() as Real
+                / medians.len() as Real
+        })
+    }
 }
 
 /// The pose NEES of one estimator at every evaluation step: per trial, and averaged over the
@@ -170,7 +186,6 @@ fn finite_mean(values: &[Real]) -> Option<Real> {
 
 /// Median of the finite values (the mean of the two middle ones for an even count), `None` if
 /// there are none.
-/// The median of the finite values of `values` (`None` if there is none).
 pub(crate) fn finite_median(values: &[Real]) -> Option<Real> {
     let mut v: Vec<Real> = values.iter().copied().filter(|v| v.is_finite()).collect();
     if v.is_empty() {

@@ -151,7 +151,7 @@ pub fn comparison(r: &Results, batch: &str, methods: &[Method]) -> Section {
             "no evaluation counts were recorded",
         ),
     }];
-    let (o, reason) = less(
+    let pf_first = less(
         "pf100",
         err(r, batch, "pf100").as_ref(),
         "pso80",
@@ -165,9 +165,14 @@ pub fn comparison(r: &Results, batch: &str, methods: &[Method]) -> Section {
         outcome: Outcome::Yes,
         reason: format!(
             "reported (pf100_randomwalk {} m); PF-100 with odometry beats PSO-80 clearly: {} \
-             ({reason})",
+             ({})",
             num(err(r, batch, "pf100_randomwalk").and_then(|e| e.mean), 2),
-            if o == Outcome::Yes { "yes" } else { "no" }
+            if pf_first.outcome == Outcome::Yes {
+                "yes"
+            } else {
+                "no"
+            },
+            pf_first.reason
         ),
     });
     s.verdicts(verdicts);
@@ -225,28 +230,29 @@ pub fn table4(r: &Results) -> Section {
     );
     let mut acc = Vec::new();
     for (label, _, _) in PAIRINGS {
-        let (o, why) = less(
-            "pso80",
-            err(r, label, "pso80").as_ref(),
-            "pf100",
-            err(r, label, "pf100").as_ref(),
-            2,
+        acc.push(
+            less(
+                "pso80",
+                err(r, label, "pso80").as_ref(),
+                "pf100",
+                err(r, label, "pf100").as_ref(),
+                2,
+            )
+            .labelled(label),
         );
-        acc.push((o, format!("{label}: {why}")));
-        let (o, why) = less(
+        let mut at_most = less(
             "pso80",
             err(r, label, "pso80").as_ref(),
             "pf300",
             err(r, label, "pf300").as_ref(),
             2,
-        );
+        )
+        .labelled(&format!("{label} (at most)"));
         // "At most PF-300's": a tie within the noise satisfies it.
-        let o = if o == Outcome::Partly {
-            Outcome::Yes
-        } else {
-            o
-        };
-        acc.push((o, format!("{label} (at most): {why}")));
+        if at_most.outcome == Outcome::Partly {
+            at_most.outcome = Outcome::Yes;
+        }
+        acc.push(at_most);
     }
     s.verdicts(vec![combine(
         "PSO-80's average error is at most PF-300's and clearly below PF-100's in every pairing",
@@ -313,14 +319,13 @@ pub fn sweeps(r: &Results, batch: &str) -> Section {
 
     let mut size = Vec::new();
     let e = |id: &str| err(r, batch, id);
-    let (o, why) = less(
+    size.push(less(
         "pso60",
         e("pso60").as_ref(),
         "pso30",
         e("pso30").as_ref(),
         2,
-    );
-    size.push((o, why));
+    ));
     let e60 = e("pso60").and_then(|x| x.mean);
     let flat = ["pso80", "pso100"]
         .iter()
@@ -328,16 +333,19 @@ pub fn sweeps(r: &Results, batch: &str) -> Section {
             (Some(x), Some(y)) => (x - y).abs() <= 0.15 * y,
             _ => false,
         });
-    size.push((
-        if flat { Outcome::Yes } else { Outcome::No },
-        format!(
-            "flat beyond 60 (pso80 {} m, pso100 {} m within 15 % of pso60 {} m): {}",
-            num(e("pso80").and_then(|x| x.mean), 2),
-            num(e("pso100").and_then(|x| x.mean), 2),
-            num(e60, 2),
-            if flat { "yes" } else { "no" }
-        ),
-    ));
+    size.push(
+        (
+            if flat { Outcome::Yes } else { Outcome::No },
+            format!(
+                "flat beyond 60 (pso80 {} m, pso100 {} m within 15 % of pso60 {} m): {}",
+                num(e("pso80").and_then(|x| x.mean), 2),
+                num(e("pso100").and_then(|x| x.mean), 2),
+                num(e60, 2),
+                if flat { "yes" } else { "no" }
+            ),
+        )
+            .into(),
+    );
     // The φ0 whose runs vary least, and whether it lies near 1 (0.64 … 1.6).
     let vars: Vec<(f64, Option<f64>)> = PHI0_SWEEP
         .iter()
@@ -394,13 +402,14 @@ pub fn sweeps(r: &Results, batch: &str) -> Section {
         ),
         _ => (Outcome::NotMeasured, format!("{batch}: no variances")),
     };
-    let (o_rec, r_rec) = less(
+    let mean_rec = less(
         "pso80",
         e("pso80").as_ref(),
         "pso80_norecovery",
         e("pso80_norecovery").as_ref(),
         2,
-    );
+    )
+    .labelled("mean error");
     let var_rec = match (
         variance(r, batch, "pso80"),
         variance(r, batch, "pso80_norecovery"),
@@ -439,7 +448,7 @@ pub fn sweeps(r: &Results, batch: &str) -> Section {
         combine(
             "Recovery: with recovery on, the mean error and especially the error variance are \
              lower (P3 Table 3: variance 0.39 vs 3.26)",
-            vec![(o_rec, format!("mean error: {r_rec}")), var_rec],
+            vec![mean_rec, var_rec.into()],
         ),
     ]);
     s
