@@ -86,6 +86,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         runs: vec![m],
         extra: serde_json::Value::Null,
         figures,
+        data_files: Vec::new(),
         wall_s: 0.0,
     })
 }

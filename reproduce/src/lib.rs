@@ -20,6 +20,7 @@ mod p1_quadruped_swarm_fastslam;
 mod p2_laser_feature_fastslam;
 mod p3_kidnap_tracking;
 mod p4_firefly_scan_matching;
+mod p4_objective_bias;
 mod p4_parameter_sweeps;
 mod paper;
 mod protocol;

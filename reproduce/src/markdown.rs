@@ -168,6 +168,7 @@ mod tests {
             runs: Vec::new(),
             extra: serde_json::Value::Null,
             figures: Vec::new(),
+            data_files: Vec::new(),
             wall_s: 1.0,
         };
         let header = ReportHeader {

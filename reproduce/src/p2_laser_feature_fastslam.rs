@@ -73,6 +73,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         runs: vec![m],
         extra: serde_json::Value::Null,
         figures: Vec::new(),
+        data_files: Vec::new(),
         wall_s: 0.0,
     })
 }

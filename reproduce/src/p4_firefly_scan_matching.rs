@@ -85,6 +85,8 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         }
     }
     let sw = p.run("case T sweeps", &s, sweep, p.trials(SWEEP_TRIALS), case_t)?;
+    let probe_trials = p.trials(SWEEP_TRIALS);
+    let objective_log = super::p4_objective_bias::run(p, &p.edited(&s, case_t)?, probe_trials)?;
     let protocol = format!(
         "Benchmarks: sphere, Matyas (a = 0.26, D25), Schaffer N.2 and Michalewicz on [0, 10]² \
          (D25), d = 2, m = {AGENTS} agents, K = {ITERATIONS} iterations, {runs} runs per optimiser \
@@ -97,7 +99,8 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          PSO and FA with m = {AGENTS}, K = {ITERATIONS}, {} trial{} per case (docs/protocols.md#p4: {TRIALS}{}); \
          sweeps on case T with {} trial{} per configuration (docs/protocols.md#p4: {SWEEP_TRIALS}{}) over the \
          docs/protocols.md#p4 grids: iterations {SWEEP_ITERATIONS:?} at 40 agents and agents {SWEEP_AGENTS:?} at \
-         500 iterations ({} distinct configurations per optimiser).",
+         500 iterations ({} distinct configurations per optimiser); the objective log on case T \
+         with the same trial count for {} settings.",
         p.reduction_note(),
         tr.trials,
         if tr.trials == 1 { "" } else { "s" },
@@ -106,6 +109,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         if sw.trials == 1 { "" } else { "s" },
         p.reduction_note(),
         sweep_configs().len(),
+        super::p4_objective_bias::CONFIGS.len(),
     );
     let extra = serde_json::json!({
         "benchmarks": rows.iter().flatten().collect::<Vec<_>>(),
@@ -116,6 +120,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         super::p4_parameter_sweeps::section(&pso_sweep, &fa_sweep),
         scan_matching(&t, &tr),
         sweeps(&sw),
+        super::p4_objective_bias::section(&objective_log, probe_trials),
     ];
     Ok(PaperReport {
         paper: p.paper,
@@ -124,6 +129,10 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         runs: vec![tr, t, sw],
         extra,
         figures: Vec::new(),
+        data_files: vec![(
+            "objective_log.csv".to_owned(),
+            super::p4_objective_bias::csv(&objective_log),
+        )],
         wall_s: 0.0,
     })
 }
@@ -428,7 +437,7 @@ fn sweeps(sw: &Measured) -> Section {
     s.table(tab);
     s.verdicts(vec![combine(
         "The pose error falls with iterations and with agents, and saturates (judged on the \
-             ends of each sweep; f(z*) per scan is not recorded by the runner)",
+             ends of each sweep; f(z*) against the objective at the true increment is in the next section)",
         parts,
     )]);
     s

@@ -137,6 +137,9 @@ pub struct PaperReport {
     pub extra: serde_json::Value,
     /// Figures written into the paper's folder and shown in its section.
     pub figures: Vec<Figure>,
+    /// Data files written into the paper's folder beside `summary.json` (e.g. a per-scan CSV
+    /// log): (file name, contents).
+    pub data_files: Vec<(String, String)>,
     /// Wall-clock time of the whole paper, seconds.
     pub wall_s: f64,
 }

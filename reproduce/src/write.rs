@@ -75,6 +75,11 @@ pub fn write_reproduction(
             write_file(&path, &f.svg)?;
             written.push(path);
         }
+        for (file, text) in &r.data_files {
+            let path = paper_dir.join(file);
+            write_file(&path, text)?;
+            written.push(path);
+        }
     }
     let path = dir.join("REPORT.md");
     write_file(&path, &render_report(header, reports))?;

@@ -114,6 +114,17 @@ impl Round {
         Ok(())
     }
 
+    /// What an estimator `id` starting before frame `start`, seeded `seed`, is told: the robot,
+    /// its sensors, and the true pose there as its initial pose. For studies that build an
+    /// estimator type directly to probe it (P4's objective at the true increment).
+    pub fn context(&self, start: usize, seed: u64, id: &str) -> EstimatorContext {
+        let mut ctx = self.context.clone();
+        ctx.initial_pose = self.truth_before(start);
+        ctx.trial_seed = seed;
+        id.clone_into(&mut ctx.id);
+        ctx
+    }
+
     /// Builds estimator `cfg` to start before frame `start` (the true pose there is the run's
     /// shared initial pose), seeded `seed`, with the training round's `reference_db` and, for a
     /// map-based localiser, this round's occupancy map ([`build_estimator`]).
@@ -128,10 +139,7 @@ impl Round {
         seed: u64,
         reference_db: Option<Arc<ReferenceDb>>,
     ) -> Result<Box<dyn Estimator>, SetupError> {
-        let mut ctx = self.context.clone();
-        ctx.initial_pose = self.truth_before(start);
-        ctx.trial_seed = seed;
-        cfg.id().clone_into(&mut ctx.id);
+        let ctx = self.context(start, seed, cfg.id());
         build_estimator(ctx, cfg, reference_db, |resolution| {
             self.maps
                 .built(resolution)

@@ -5,11 +5,13 @@
 //! ([`crate::EstimatorError::UnsupportedSensorOffset`]) rather than run biased.
 
 use super::{OccupancyGrid, ScanFitness};
-use crate::optim::{AnyOptimiser, Bounds, FaConfig, Optimiser, OptimiserConfig, PsoConfig, Start};
+use crate::optim::{
+    AnyOptimiser, Bounds, FaConfig, Fitness, Optimiser, OptimiserConfig, PsoConfig, Start,
+};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
-use swarmslam_core::{Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_angle};
+use swarmslam_core::{LidarScan, Pose2, PoseEstimate, SensorFrame, SimRng, stream_rng, wrap_angle};
 
 /// The swarm that minimises the scan-matching objective.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -235,6 +237,22 @@ impl GridScanMatchSlam {
         self.last_cost
     }
 
+    /// The objective `f(z)` of `scan` at the increment `z = (δx, δy, δθ)` from the current pose,
+    /// against the current map: what the swarm would score for `z` if `scan` were the next scan.
+    ///
+    /// A probe for studies of the objective (P4's f(z*) against f at the true increment); it
+    /// projects the scan's endpoints into a fresh vector, so it is not for hot loops.
+    pub fn cost_at(&self, scan: &LidarScan, z: [f64; 3]) -> f64 {
+        let mut points = Vec::with_capacity(scan.ranges.len());
+        push_endpoints(&self.config, scan, &mut points);
+        let mut f = ScanFitness {
+            grid: &self.grid,
+            pose: [self.pose.x, self.pose.y, self.pose.theta],
+            points: &points,
+        };
+        f.eval(&z)
+    }
+
     fn mark(&mut self) {
         let (x, y) = (self.pose.x, self.pose.y);
         let (s, c) = self.pose.theta.sin_cos();
@@ -289,6 +307,17 @@ impl GridScanMatchSlam {
     }
 }
 
+/// Appends the robot-frame endpoints of `scan`'s valid beams (range in
+/// `[range_min, range_max]`) to `out`.
+fn push_endpoints(config: &GridScanMatchConfig, scan: &LidarScan, out: &mut Vec<[f64; 2]>) {
+    let (lo, hi) = (config.range_min, config.range_max);
+    for (j, &d) in scan.ranges.iter().enumerate() {
+        if d.is_finite() && (lo..=hi).contains(&d) {
+            out.push(ScanFitness::beam_point(d, scan.layout.angle(j)));
+        }
+    }
+}
+
 impl Estimator for GridScanMatchSlam {
     fn step(&mut self, frame: &SensorFrame) {
         self.diagnostics.evaluations = 0;
@@ -296,13 +325,7 @@ impl Estimator for GridScanMatchSlam {
             return;
         };
         self.beams.clear();
-        let (lo, hi) = (self.config.range_min, self.config.range_max);
-        for (j, &d) in scan.ranges.iter().enumerate() {
-            if d.is_finite() && (lo..=hi).contains(&d) {
-                self.beams
-                    .push(ScanFitness::beam_point(d, scan.layout.angle(j)));
-            }
-        }
+        push_endpoints(&self.config, scan, &mut self.beams);
         if self.started {
             self.match_scan();
         }

@@ -155,6 +155,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
         runs: Vec::new(),
         extra: serde_json::json!({ "replays": results.to_json(), "start_stride": stride, "rounds_per_condition": n }),
         figures: Vec::new(),
+        data_files: Vec::new(),
         wall_s: 0.0,
     })
 }
