@@ -69,6 +69,10 @@ fn p0_with_two_trials_reports_accuracy_runtime_and_verdicts() {
         "| fastslam1 | PF SLAM |",
         "| pso_fastslam | PSO-FastSLAM |",
         "Minimum acceptable result",
+        "### The swarm step's options against the papers' reading (ablation)",
+        "| pso_fastslam.box |",
+        "| pso_fastslam.laplace |",
+        "median of trial medians",
     ] {
         assert!(md.contains(needle), "{needle} missing in\n{md}");
     }
@@ -98,6 +102,8 @@ fn p1_and_p2_shortened_have_their_tables() {
         "| iscso_fastslam | ISCSO-FastSLAM |",
         "0.2088",
         "Key landmarks",
+        "| scso_fastslam.prior |",
+        "| iscso_fastslam.laplace |",
     ] {
         assert!(md.contains(needle), "{needle} missing in\n{md}");
     }
@@ -152,9 +158,17 @@ fn p3_and_p4_shortened_have_their_tables() {
         "| michalewicz | fa |",
         "Grid scan-matching SLAM",
         "time/run [s]",
+        "The objective at the optimum and at the truth (case T)",
+        "f(z*) < f(z_true)",
     ] {
         assert!(md.contains(needle), "{needle} missing in\n{md}");
     }
+    let log = std::fs::read_to_string(dir.path().join("p4/objective_log.csv")).unwrap();
+    assert!(log.starts_with("optimizer,agents,iterations,trial,scan,f_best,f_true,"));
+    assert!(
+        log.lines().count() > 6,
+        "one row per matched scan and setting:\n{log}"
+    );
     let rows = &summary(dir.path(), "p4")["extra"]["benchmarks"];
     assert_eq!(rows.as_array().unwrap().len(), 8);
 }

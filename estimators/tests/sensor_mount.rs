@@ -8,7 +8,7 @@ use fastslam_support::*;
 use nalgebra::Matrix2;
 use swarmslam_core::{LandmarkEstimate, Point2, Pose2, PoseEstimate, RangeBearing, range_bearing};
 use swarmslam_estimators::slam::{Association, Chol2, Landmark, LandmarkMap, SensorMount};
-use swarmslam_estimators::swarm_slam::{FitnessCov, log_likelihood};
+use swarmslam_estimators::swarm_slam::{FitnessCov, FitnessTerms};
 use swarmslam_estimators::{Estimator, EstimatorConfig};
 
 /// A mount ahead, to the right and turned left of the vehicle origin.
@@ -104,7 +104,15 @@ fn swarm_fitness_peaks_at_the_true_pose_only_with_the_mount() {
         zs.push(z);
     }
     let f = |x: &Pose2, mnt: &SensorMount, cov| {
-        log_likelihood(x, mnt, &map, &zs, &assoc, &r, cov, &r_chol)
+        FitnessTerms {
+            mount: mnt,
+            map: &map,
+            zs: &zs,
+            assoc: &assoc,
+            r: &r,
+            cov,
+        }
+        .log_likelihood(x, &r_chol)
     };
     for cov in [FitnessCov::S, FitnessCov::R] {
         let best = f(&pose, &mount, cov);

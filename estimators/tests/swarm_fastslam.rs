@@ -273,6 +273,15 @@ fn config_rejects_foreign_tables_unknown_keys_and_bad_values() {
         assert!(e.contains(field), "{src}: {e}");
     };
     bad("kind = \"pso_fastslam\"\nwoa = {}", "woa");
+    bad(
+        "kind = \"pso_fastslam\"\nswarm = { proposal = \"laplace\" }",
+        "swarm.proposal",
+    );
+    bad(
+        "kind = \"pso_fastslam\"\nswarm = { proposal = \"laplace\", fitness_prior = true, \
+         base = \"fastslam2\" }",
+        "swarm.proposal",
+    );
     bad("kind = \"woa_fastslam\"\nlwpo = {}", "lwpo");
     bad(
         "kind = \"scso_fastslam\"\nswarm = { iterations = 0 }",
@@ -327,4 +336,46 @@ fn per_particle_boxes_keep_every_particle_its_own_pose() {
         }
     }
     assert!(refined > 10, "{refined} refinements");
+}
+
+/// The motion-prior fitness and the Laplace proposal (docs/estimators.md#particle-set-health):
+/// every particle draws its own pose around its mode, so the set keeps N distinct poses; the
+/// weights stay normalised and finite, the run is deterministic, and it tracks the truth at
+/// least as well as dead reckoning's metre-scale drift would allow.
+#[test]
+fn the_laplace_proposal_keeps_the_set_distinct_and_weighted() {
+    let (p, run) = short_run(960, 6);
+    let src =
+        "filter = { particles = 20 }\nswarm = { fitness_prior = true, proposal = \"laplace\" }";
+    let mut a = build(SwarmVariant::Pso, src, &p, 6);
+    let mut b = build(SwarmVariant::Pso, src, &p, 6);
+    let mut mode_only = build(
+        SwarmVariant::Pso,
+        "filter = { particles = 20 }\nswarm = { fitness_prior = true }",
+        &p,
+        6,
+    );
+    let (mut refined, mut err2, mut buf) = (0, 0.0, Vec::new());
+    for (f, truth) in run.frames.iter().zip(&run.truth) {
+        a.step(f);
+        b.step(f);
+        mode_only.step(f);
+        assert_eq!(a.pose(), b.pose(), "same seed, same estimate");
+        if f.landmarks.is_some() && a.last_swarm_step().ran {
+            refined += 1;
+            assert_eq!(a.diagnostics().distinct_poses, Some(20), "step {}", f.step);
+            buf.clear();
+            a.particles(&mut buf);
+            let s: f64 = buf.iter().map(|(_, w)| w).sum();
+            assert!((s - 1.0).abs() < 1e-9 && buf.iter().all(|(_, w)| w.is_finite()));
+        }
+        let e = a.pose().pose;
+        err2 += (e.x - truth.x).powi(2) + (e.y - truth.y).powi(2);
+        assert!(mode_only.pose().pose.x.is_finite());
+    }
+    assert!(refined > 20, "{refined} refinements");
+    let rmse = (err2 / run.frames.len() as f64).sqrt();
+    assert!(rmse < 2.0, "position RMSE {rmse} m");
+    // The prior-weighted fitness alone changes the swarm's result.
+    assert_ne!(a.pose(), mode_only.pose());
 }

@@ -26,6 +26,7 @@ mod paper;
 mod protocol;
 mod report_model;
 mod run_statistics;
+mod swarm_ablation;
 mod table_cells;
 #[cfg(test)]
 mod testdata;

@@ -6,7 +6,7 @@ use super::report_model::{Outcome, PaperReport, Section, Table};
 use super::run_statistics::{index_of, map_counts, run_time_s};
 use super::table_cells::{nees_cell, nees_value, num, over_trials, pooled, val};
 use super::verdicts::{Part, chain, check, combine, less, nees_higher};
-use super::{Measured, ReproduceError};
+use super::{Measured, ReproduceError, swarm_ablation};
 use swarmslam_envs::runner::NeesSummary;
 
 /// P0's Monte Carlo trials (docs/protocols.md#p0).
@@ -24,7 +24,8 @@ const METHODS: [(&str, &str, f64); 3] = [
 /// Runs the P0 protocol.
 pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let scenario = p.load("bailey_example.toml")?;
-    let estimators = vec![
+    let pso = format!("kind = \"pso_fastslam\"\n[filter]\nparticles = {PARTICLES}");
+    let mut estimators = vec![
         estimator(
             &scenario,
             "fastslam1",
@@ -35,12 +36,9 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
             "fastslam2",
             &format!("kind = \"fastslam2\"\nparticles = {PARTICLES}"),
         )?,
-        estimator(
-            &scenario,
-            "pso_fastslam",
-            &format!("kind = \"pso_fastslam\"\n[filter]\nparticles = {PARTICLES}"),
-        )?,
+        estimator(&scenario, "pso_fastslam", &pso)?,
     ];
+    estimators.extend(swarm_ablation::estimators(&scenario, "pso_fastslam", &pso)?);
     let m = p.run("bailey N=100", &scenario, estimators, TRIALS, |_| {})?;
     let protocol = format!(
         "`bailey_example.toml` (bicycle, two loops of the 35-landmark map, kinematic truth, known \
@@ -52,12 +50,22 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          (`scenarios/data/bailey_example_webmap.toml`: the landmark and waypoint arrays of \
          `example_webmap.mat` in OpenSLAM-org/openslam_bailey-slam, whose repository states no \
          licence, so only the numbers are copied, no code), so that the run can be compared with \
-         Bailey's simulators.",
+         Bailey's simulators. The ablation runs `pso_fastslam` with each option of \
+         docs/estimators.md#particle-set-health beside it in the same trials.",
         m.trials,
         if m.trials == 1 { "" } else { "s" },
         p.reduction_note(),
     );
-    let sections = vec![accuracy(&m), runtime(&m)];
+    let sections = vec![
+        accuracy(&m),
+        runtime(&m),
+        swarm_ablation::section(
+            "The swarm step's options against the papers' reading (ablation)",
+            &m,
+            &["fastslam1", "fastslam2"],
+            &["pso_fastslam"],
+        ),
+    ];
     Ok(PaperReport {
         paper: p.paper,
         protocol,
@@ -106,7 +114,9 @@ fn accuracy(m: &Measured) -> Section {
                     format!("{matched:.1} / {missed:.1} / {spurious:.1}")
                 },
             ),
-            num(st.as_ref().and_then(|n| n.median), 2),
+            st.as_ref()
+                .and_then(|n| n.median)
+                .map_or_else(|| "n/a".to_owned(), nees_value),
             st.as_ref()
                 .and_then(NeesSummary::trial_median)
                 .map_or_else(|| "n/a".to_owned(), nees_value),

@@ -9,7 +9,7 @@ use super::run_statistics::{
 };
 use super::table_cells::{mean_sd, nees_cell, nees_value, num, over_trials, percent, pooled, val};
 use super::verdicts::{Part, chain, combine, less, nees_higher};
-use super::{Measured, ReproduceError};
+use super::{Measured, ReproduceError, swarm_ablation};
 use swarmslam_envs::runner::NeesSummary;
 use swarmslam_envs::scenario::Scenario;
 use swarmslam_estimators::EstimatorConfig;
@@ -74,13 +74,29 @@ fn estimators(s: &Scenario, n: usize) -> Result<Vec<EstimatorConfig>, ReproduceE
             let snippet = if *id == "fastslam1" {
                 format!("kind = \"fastslam1\"\nparticles = {n}\nq_sigma_v = {qv}\nq_sigma_w = {qw}")
             } else {
-                format!(
-                    "kind = \"{id}\"\n[filter]\nparticles = {n}\nq_sigma_v = {qv}\nq_sigma_w = {qw}"
-                )
+                swarm_snippet(id, n)
             };
             estimator(s, id, &snippet)
         })
         .collect()
+}
+
+/// The non-circular particle number whose run also carries the swarm options' ablation.
+pub const ABLATION_N: usize = 50;
+
+/// The entry of swarm estimator `id` with `n` particles and the docs/protocols.md#p1 filter Q.
+fn swarm_snippet(id: &str, n: usize) -> String {
+    let (qv, qw) = FILTER_Q;
+    format!("kind = \"{id}\"\n[filter]\nparticles = {n}\nq_sigma_v = {qv}\nq_sigma_w = {qw}")
+}
+
+/// Every option of [`swarm_ablation::OPTIONS`] for the three swarm variants.
+fn ablation_estimators(s: &Scenario, n: usize) -> Result<Vec<EstimatorConfig>, ReproduceError> {
+    let mut out = Vec::new();
+    for (id, _) in &METHODS[1..] {
+        out.extend(swarm_ablation::estimators(s, id, &swarm_snippet(id, n))?);
+    }
+    Ok(out)
 }
 
 /// Runs the P1 protocol.
@@ -96,13 +112,11 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     )?;
     let mut nc = Vec::new();
     for n in NONCIRCULAR_N {
-        nc.push(p.run(
-            &format!("non-circular N={n}"),
-            &non,
-            estimators(&non, n)?,
-            TRIALS,
-            |_| {},
-        )?);
+        let mut list = estimators(&non, n)?;
+        if n == ABLATION_N {
+            list.extend(ablation_estimators(&non, n)?);
+        }
+        nc.push(p.run(&format!("non-circular N={n}"), &non, list, TRIALS, |_| {})?);
     }
     let protocol = format!(
         "`pipeline_circular.toml` with N = {CIRCULAR_N} and `pipeline_noncircular.toml` with \
@@ -111,7 +125,9 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          FastSLAM 1.0 base with filter Q σ_v = {} m/s, σ_ω = {} rad/s (docs/protocols.md#p1, D), T = 10 swarm \
          iterations, fitness covariance R (D20); only ISCSO-FastSLAM replaces resampling by LWPO. \
          The four estimators of a configuration see the same data in each run (D1), and the three \
-         non-circular configurations use the same seeds, so they see the same data too.",
+         non-circular configurations use the same seeds, so they see the same data too. The \
+         non-circular N = 50 run also carries each swarm variant with each option of \
+         docs/estimators.md#particle-set-health (the ablation).",
         c.trials,
         if c.trials == 1 { "" } else { "s" },
         p.reduction_note(),
@@ -121,6 +137,17 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let mut sections = vec![circular(&c), noncircular(&nc), profile(&nc)];
     sections.push(key_landmarks(&c, &circ, &nc, &non));
     sections.push(consistency(&c, &nc));
+    if let Some(m) = nc
+        .iter()
+        .find(|m| m.label.ends_with(&format!("N={ABLATION_N}")))
+    {
+        sections.push(swarm_ablation::section(
+            "The swarm step's options against the papers' reading (ablation)",
+            m,
+            &["fastslam1"],
+            &["woa_fastslam", "scso_fastslam", "iscso_fastslam"],
+        ));
+    }
     let mut runs = vec![c];
     runs.extend(nc);
     Ok(PaperReport {
@@ -516,7 +543,9 @@ fn consistency(c: &Measured, nc: &[Measured]) -> Section {
             t.push(vec![
                 m.label.clone(),
                 (*id).to_owned(),
-                num(st.as_ref().and_then(|n| n.median), 2),
+                st.as_ref()
+                    .and_then(|n| n.median)
+                    .map_or_else(|| "n/a".to_owned(), nees_value),
                 st.as_ref()
                     .and_then(NeesSummary::trial_median)
                     .map_or_else(|| "n/a".to_owned(), nees_value),

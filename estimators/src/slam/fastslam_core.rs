@@ -68,6 +68,8 @@ pub(crate) struct FastSlamCore {
     snapshot: Vec<(Real, LandmarkMap<Landmark>)>,
     neff: Real,
     hook: Option<Box<dyn UpdateHook>>,
+    /// Track each particle's motion prior for the hook ([`UpdateHook::wants_motion_prior`]).
+    track_prior: bool,
     lineages: Lineages,
     resamplings: u64,
     /// Distinct poses of the weighted set the last estimate came from.
@@ -110,6 +112,7 @@ impl FastSlamCore {
                 Particle {
                     pose,
                     pv: Matrix3::zeros(),
+                    prior: pose,
                     map: LandmarkMap::new(),
                 }
             })
@@ -147,6 +150,7 @@ impl FastSlamCore {
             best_map: LandmarkMap::new(),
             snapshot: Vec::with_capacity(n),
             hook: None,
+            track_prior: false,
             lineages: Lineages::new(n),
             resamplings: 0,
             distinct: 0,
@@ -165,6 +169,7 @@ impl FastSlamCore {
         hook: Box<dyn UpdateHook>,
     ) -> Result<Self, EstimatorError> {
         let mut core = Self::new(cfg, ctx, variant)?;
+        core.track_prior = hook.wants_motion_prior();
         core.hook = Some(hook);
         Ok(core)
     }
@@ -214,6 +219,15 @@ impl FastSlamCore {
                 p.pv = 0.5 * (pv + pv.transpose());
             }
             p.pose = self.motion.predict(&p.pose, &ui, dt);
+            if self.track_prior {
+                if !v2 {
+                    let gx = self.motion.jacobian_state(&p.prior, u, dt);
+                    let gu = self.motion.jacobian_control(&p.prior, u, dt);
+                    let pv = gx * p.pv * gx.transpose() + gu * q * gu.transpose();
+                    p.pv = 0.5 * (pv + pv.transpose());
+                }
+                p.prior = self.motion.predict(&p.prior, u, dt);
+            }
         }
     }
 
@@ -266,6 +280,16 @@ impl FastSlamCore {
         }
         if resample && !deferred {
             self.resample();
+        }
+        if self.track_prior {
+            // The next prior starts at the posterior pose (FastSLAM 2.0 resets P_v itself).
+            let v1 = !self.variant.is_v2();
+            for p in &mut self.particles {
+                p.prior = p.pose;
+                if v1 {
+                    p.pv = Matrix3::zeros();
+                }
+            }
         }
     }
 
@@ -320,6 +344,11 @@ impl FastSlamCore {
         }
         if let Some(h) = hook {
             h.refine(particles, weights.normalised(), assoc, &scan, rng);
+            if let Some(c) = h.log_weight_corrections() {
+                for (lw, c) in weights.log_mut().iter_mut().zip(c) {
+                    *lw += c;
+                }
+            }
         }
         let logw = weights.log_mut();
         for ((p, lw), a) in particles.iter_mut().zip(logw.iter_mut()).zip(assoc.iter()) {

@@ -42,6 +42,20 @@ pub(crate) trait UpdateHook: Send {
     ) {
     }
 
+    /// Whether the core should track each particle's motion prior: the noise-free prediction
+    /// `Particle::prior` and, in FastSLAM 1.0, the propagated covariance in `Particle::pv`, both
+    /// restarted from the posterior pose after every observation step. Default: no.
+    fn wants_motion_prior(&self) -> bool {
+        false
+    }
+
+    /// Per-particle terms the core adds to the log-weights after [`UpdateHook::refine`] (e.g.
+    /// `ln p(x | prior) − ln q(x)` for a hook that draws the poses from its own proposal), or
+    /// `None`. Default: none.
+    fn log_weight_corrections(&self) -> Option<&[Real]> {
+        None
+    }
+
     /// Objective evaluations of the last observation step.
     fn evaluations(&self) -> u64;
 

@@ -12,11 +12,16 @@ use nalgebra::{Matrix2, Matrix3};
 use swarmslam_core::{Pose2, RangeBearing, Real, wrap_angle};
 
 /// One particle: the latest pose of its sampled path, FastSLAM 2.0's predicted pose covariance
-/// `P_v` (zero right after sampling, always zero in FastSLAM 1.0) and its shared map.
+/// `P_v` (zero right after sampling; zero in FastSLAM 1.0 unless a hook asks for the motion
+/// prior), the motion prior's mean and its shared map.
 #[derive(Clone, Debug)]
 pub(crate) struct Particle {
     pub pose: Pose2,
     pub pv: Matrix3<Real>,
+    /// The noise-free prediction from the pose after the last observation step: the motion
+    /// prior's mean, tracked only for a hook that asks
+    /// ([`super::fastslam_hook::UpdateHook::wants_motion_prior`]); else the initial pose.
+    pub prior: Pose2,
     pub map: LandmarkMap<Landmark>,
 }
 

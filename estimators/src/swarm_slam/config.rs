@@ -99,6 +99,21 @@ pub enum BoxCentre {
     Particle,
 }
 
+/// How a particle's new pose is drawn after the swarm step (`swarm.proposal`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Proposal {
+    /// The individual's personal best is written back as the particle's pose, and the weight is
+    /// the likelihood there (the papers' reading, default).
+    #[default]
+    Mode,
+    /// A draw from the Laplace approximation around the personal best,
+    /// `N(x*, (P⁻¹ + Σ_j H_jᵀ C_j⁻¹ H_j)⁻¹)`, as FastSLAM 2.0 draws around its refined pose, with
+    /// the importance weight `p(z | x) p(x | x̄, P) / q(x)`. Needs `fitness_prior = true` and the
+    /// FastSLAM 1.0 base.
+    Laplace,
+}
+
 /// The `swarm` table: the framework of docs/estimators.md#swarm-refined-fastslam.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -128,6 +143,14 @@ pub struct SwarmParams {
     pub early_stop_patience: usize,
     /// Where the search box is centred (default `shared`, the papers' reading).
     pub box_centre: BoxCentre,
+    /// Add the motion prior's log-density `ln N(x; x̄_i, P_i)` to each individual's fitness, so
+    /// that it seeks the mode of the optimal proposal `p(z | x) p(x | x_{k−1}, u)` rather than of
+    /// the scan alone (default false, the papers' reading). `x̄_i` is the noise-free prediction
+    /// since the particle's last observation step and `P_i` the motion covariance propagated
+    /// since then.
+    pub fitness_prior: bool,
+    /// How the new pose is drawn (default `mode`, the papers' reading).
+    pub proposal: Proposal,
 }
 
 impl Default for SwarmParams {
@@ -144,6 +167,8 @@ impl Default for SwarmParams {
             early_stop_tol: 1e-3,
             early_stop_patience: 3,
             box_centre: BoxCentre::Shared,
+            fitness_prior: false,
+            proposal: Proposal::Mode,
         }
     }
 }
@@ -253,6 +278,22 @@ impl SwarmFastSlamConfig {
         }
         if s.early_stop_patience == 0 {
             return Err(invalid("swarm.early_stop_patience", "must be at least 1"));
+        }
+        if s.proposal == Proposal::Laplace {
+            if !s.fitness_prior {
+                return Err(invalid(
+                    "swarm.proposal",
+                    "\"laplace\" draws around the mode of the optimal proposal: it needs \
+                     swarm.fitness_prior = true",
+                ));
+            }
+            if s.base != SwarmBase::Fastslam1 {
+                return Err(invalid(
+                    "swarm.proposal",
+                    "\"laplace\" needs swarm.base = \"fastslam1\" (FastSLAM 2.0 draws its own \
+                     proposal)",
+                ));
+            }
         }
         let tables = [
             ("pso", self.pso.is_some(), SwarmVariant::Pso),

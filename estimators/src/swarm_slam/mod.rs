@@ -6,12 +6,14 @@ mod config;
 mod estimator;
 mod fitness;
 mod lwpo;
+mod motion_prior;
 mod refiner;
 
 pub use config::{
-    FitnessCov, LwpoConfig, SwarmBase, SwarmFastSlamConfig, SwarmParams, SwarmVariant,
+    BoxCentre, FitnessCov, LwpoConfig, Proposal, SwarmBase, SwarmFastSlamConfig, SwarmParams,
+    SwarmVariant,
 };
 pub use estimator::SwarmFastSlam;
-pub use fitness::{has_terms, log_likelihood};
+pub use fitness::{FitnessTerms, has_terms};
 pub use lwpo::lwpo;
 pub use refiner::SwarmStepReport;

@@ -3,9 +3,12 @@
 //! write-back; plus LWPO for ISCSO-FastSLAM (docs/estimators.md#woa_fastslam-scso_fastslam-iscso_fastslam). Plugged into the FastSLAM core as its
 //! update hook.
 
-use super::config::{BoxCentre, FitnessCov, LwpoConfig, SwarmFastSlamConfig, SwarmVariant};
-use super::fitness::{has_terms, log_likelihood};
+use super::config::{
+    BoxCentre, FitnessCov, LwpoConfig, Proposal, SwarmFastSlamConfig, SwarmVariant,
+};
+use super::fitness::{FitnessTerms, has_terms};
 use super::lwpo::lwpo;
+use super::motion_prior::{PoseGaussian, laplace_draw};
 use crate::EstimatorError;
 use crate::optim::{AnyOptimiser, Bounds, Optimiser, PerAgent, Start};
 use crate::particle::{Lineages, weighted_pose_moments};
@@ -70,6 +73,13 @@ pub(crate) struct SwarmRefiner {
     early_stop: Option<(Real, usize)>,
     lwpo: Option<LwpoConfig>,
     box_centre: BoxCentre,
+    /// Add the motion prior's log-density to the fitness (`swarm.fitness_prior`).
+    fitness_prior: bool,
+    proposal: Proposal,
+    /// Each particle's motion prior at this step (`None` where its covariance is unusable).
+    priors: Vec<Option<PoseGaussian>>,
+    /// The log-weight corrections of the Laplace proposal (empty otherwise).
+    corrections: Vec<Real>,
     /// The predicted particle poses, each individual's centre with `BoxCentre::Particle`.
     bases: Vec<Pose2>,
     y0: Vec<f64>,
@@ -105,6 +115,10 @@ impl SwarmRefiner {
                 .then_some((s.early_stop_tol, s.early_stop_patience)),
             lwpo: (variant == SwarmVariant::Iscso).then(|| cfg.lwpo.unwrap_or_default()),
             box_centre: s.box_centre,
+            fitness_prior: s.fitness_prior,
+            proposal: s.proposal,
+            priors: Vec::with_capacity(n),
+            corrections: Vec::with_capacity(n),
             bases: Vec::with_capacity(n),
             y0: vec![0.0; 3 * n],
             poses: Vec::with_capacity(n),
@@ -157,6 +171,43 @@ impl SwarmRefiner {
     }
 }
 
+impl SwarmRefiner {
+    /// `swarm.proposal = "laplace"`: each particle's pose, now at the mode its individual found,
+    /// is drawn from the Laplace approximation there, and its log-weight correction
+    /// `ln p(x | prior) − ln q(x)` recorded. A particle without a usable prior or information
+    /// keeps the mode with no correction.
+    fn draw_from_laplace(
+        &mut self,
+        particles: &mut [Particle],
+        assoc: &[Vec<Association>],
+        scan: &Scan<'_>,
+        rng: &mut SimRng,
+    ) {
+        for (i, p) in particles.iter_mut().enumerate() {
+            let drawn = self.priors[i].as_ref().and_then(|prior| {
+                let terms = FitnessTerms {
+                    mount: scan.mount,
+                    map: &p.map,
+                    zs: scan.zs,
+                    assoc: &assoc[i],
+                    r: scan.r,
+                    cov: self.cov,
+                };
+                let info = terms.information(&p.pose)?;
+                laplace_draw(prior, &p.pose, &info, rng)
+            });
+            let c = match drawn {
+                Some((x, c)) => {
+                    p.pose = x;
+                    c
+                }
+                None => 0.0,
+            };
+            self.corrections.push(c);
+        }
+    }
+}
+
 fn invalid(field: &str, e: impl std::fmt::Display) -> EstimatorError {
     EstimatorError::InvalidParameter {
         field: field.to_string(),
@@ -187,6 +238,7 @@ impl UpdateHook for SwarmRefiner {
         r.lwpo_moved.clear();
         r.on_face = 0;
         r.trace.clear();
+        self.corrections.clear();
         if !assoc.iter().any(|a| has_terms(a)) {
             return;
         }
@@ -204,21 +256,34 @@ impl UpdateHook for SwarmRefiner {
         if self.optimiser.set_bounds(&lo, &b).is_err() {
             return;
         }
+        self.priors.clear();
+        if self.fitness_prior {
+            self.priors.extend(
+                particles
+                    .iter()
+                    .map(|p| PoseGaussian::regularised(p.prior, &p.pv)),
+            );
+        }
         let cov = self.cov;
         let parts: &[Particle] = particles;
         let bases: &[Pose2] = &self.bases;
+        let priors: &[Option<PoseGaussian>] = &self.priors;
         let centre = |i: usize| if per_particle { &bases[i] } else { &x_ref };
+        let terms = |i: usize| FitnessTerms {
+            mount: scan.mount,
+            map: &parts[i].map,
+            zs: scan.zs,
+            assoc: &assoc[i],
+            r: scan.r,
+            cov,
+        };
         let mut cost = PerAgent(|i: usize, y: &[f64]| {
-            -log_likelihood(
-                &boxplus(centre(i), y),
-                scan.mount,
-                &parts[i].map,
-                scan.zs,
-                &assoc[i],
-                scan.r,
-                cov,
-                &r_chol,
-            )
+            let x = boxplus(centre(i), y);
+            let prior = priors
+                .get(i)
+                .and_then(Option::as_ref)
+                .map_or(0.0, |g| g.log_density(&x));
+            -terms(i).log_likelihood(&x, &r_chol) - prior
         });
         let o = &mut self.optimiser;
         if o.start(Start::Positions(&self.y0), self.iterations, &mut cost, rng)
@@ -266,10 +331,21 @@ impl UpdateHook for SwarmRefiner {
         self.report.evaluations = pop.evaluations();
         self.report.x_ref = x_ref;
         self.report.half_widths = b;
+        if self.proposal == Proposal::Laplace {
+            self.draw_from_laplace(particles, assoc, scan, rng);
+        }
     }
 
     fn replaces_resampling(&self) -> bool {
         self.lwpo.is_some()
+    }
+
+    fn wants_motion_prior(&self) -> bool {
+        self.fitness_prior
+    }
+
+    fn log_weight_corrections(&self) -> Option<&[Real]> {
+        (!self.corrections.is_empty()).then_some(self.corrections.as_slice())
     }
 
     fn replace_resampling(
