@@ -34,7 +34,9 @@ pub fn render_report(header: &ReportHeader, papers: &[PaperReport]) -> String {
          only within the trial-to-trial noise), **no** (it does not), **not measured**. Orderings \
          are judged on the pooled value and on the per-trial paired differences (all estimators of \
          a trial see the same data, D1): a difference counts as clear when its mean is more than \
-         two standard errors from zero. Nothing was tuned toward a paper's number. Timings depend \
+         two standard errors from zero. A verdict of several parts is **no** when any part is \
+         clearly reversed or fewer than half of them hold, and NEES comparisons are judged trial by \
+         trial on per-trial medians. Nothing was tuned toward a paper's number. Timings depend \
          on the machine and its load; compare them as ratios within one run.\n\n",
     );
     s.push_str("Contents: ");
