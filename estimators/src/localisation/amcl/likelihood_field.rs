@@ -94,32 +94,31 @@ impl LikelihoodField {
         })
     }
 
-    /// The row-major index of the cell holding `(x, y)`, `None` off the map.
-    /// The index into the tiled `cubed` of the cell holding `(x, y)`, `None` off the map.
+    /// The column and row of the cell holding `(x, y)`, `None` off the map.
     #[inline]
-    fn tiled(&self, x: Real, y: Real) -> Option<usize> {
+    fn cell_ij(&self, x: Real, y: Real) -> Option<(usize, usize)> {
         let u = (x - self.origin[0]) * self.inv_res;
         let v = (y - self.origin[1]) * self.inv_res;
         if u >= 0.0 && v >= 0.0 {
             let (i, j) = (u as usize, v as usize);
             if i < self.width && j < self.height {
-                return Some(tiled_index(self.tiles_x, i, j));
+                return Some((i, j));
             }
         }
         None
     }
 
+    /// The index into the tiled `cubed` of the cell holding `(x, y)`, `None` off the map.
+    #[inline]
+    fn tiled(&self, x: Real, y: Real) -> Option<usize> {
+        self.cell_ij(x, y)
+            .map(|(i, j)| tiled_index(self.tiles_x, i, j))
+    }
+
+    /// The row-major index of the cell holding `(x, y)`, `None` off the map.
     #[inline]
     fn cell(&self, x: Real, y: Real) -> Option<usize> {
-        let u = (x - self.origin[0]) * self.inv_res;
-        let v = (y - self.origin[1]) * self.inv_res;
-        if u >= 0.0 && v >= 0.0 {
-            let (i, j) = (u as usize, v as usize);
-            if i < self.width && j < self.height {
-                return Some(j * self.width + i);
-            }
-        }
-        None
+        self.cell_ij(x, y).map(|(i, j)| j * self.width + i)
     }
 
     /// The beam score of an end point at `(x, y)`.
