@@ -4,7 +4,7 @@
 use super::protocol::{Protocol, estimator};
 use super::report_model::{Outcome, PaperReport, Section, Table};
 use super::run_statistics::{index_of, map_counts, run_time_s};
-use super::table_cells::{nees_cell, nees_value, num, over_trials, pooled, val};
+use super::table_cells::{nees_cells, num, over_trials, pooled, val};
 use super::verdicts::{Part, chain, check, combine, less, nees_higher};
 use super::{Measured, ReproduceError, swarm_ablation};
 use swarmslam_envs::runner::NeesSummary;
@@ -100,7 +100,7 @@ fn accuracy(m: &Measured) -> Section {
     for (id, name, _) in &METHODS {
         let e = m.summary.estimator(id);
         let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
-        t.push(vec![
+        let mut row = vec![
             (*id).to_owned(),
             (*name).to_owned(),
             pooled(e.map(|e| &e.position_rmse_m), 3),
@@ -114,14 +114,9 @@ fn accuracy(m: &Measured) -> Section {
                     format!("{matched:.1} / {missed:.1} / {spurious:.1}")
                 },
             ),
-            st.as_ref()
-                .and_then(|n| n.median)
-                .map_or_else(|| "n/a".to_owned(), nees_value),
-            st.as_ref()
-                .and_then(NeesSummary::trial_median)
-                .map_or_else(|| "n/a".to_owned(), nees_value),
-            st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
-        ]);
+        ];
+        row.extend(nees_cells(st.as_ref()));
+        t.push(row);
         nees.push(st);
     }
     s.table(t);

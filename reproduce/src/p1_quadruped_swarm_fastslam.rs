@@ -7,10 +7,9 @@ use super::report_model::{Outcome, PaperReport, Section, Table, Verdict};
 use super::run_statistics::{
     fraction_above, index_of, key_landmark_errors, mean_std, pooled_position_errors, quantile,
 };
-use super::table_cells::{mean_sd, nees_cell, nees_value, num, over_trials, percent, pooled, val};
-use super::verdicts::{Part, chain, combine, less, nees_higher};
+use super::table_cells::{mean_sd, num, over_trials, percent, pooled, val};
+use super::verdicts::{Part, chain, combine, less};
 use super::{Measured, ReproduceError, swarm_ablation};
-use swarmslam_envs::runner::NeesSummary;
 use swarmslam_envs::scenario::Scenario;
 use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::MetricSummary;
@@ -26,7 +25,7 @@ pub const NONCIRCULAR_N: [usize; 3] = [10, 50, 100];
 pub const FILTER_Q: (f64, f64) = (0.10, 0.08);
 
 /// The four estimators, in P1's table order, with P1's names.
-const METHODS: [(&str, &str); 4] = [
+pub(super) const METHODS: [(&str, &str); 4] = [
     ("fastslam1", "FastSLAM"),
     ("woa_fastslam", "WOA-FastSLAM"),
     ("scso_fastslam", "SCSO-FastSLAM"),
@@ -136,7 +135,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     );
     let mut sections = vec![circular(&c), noncircular(&nc), profile(&nc)];
     sections.push(key_landmarks(&c, &circ, &nc, &non));
-    sections.push(consistency(&c, &nc));
+    sections.push(super::p1_consistency::consistency(&c, &nc));
     if let Some(m) = nc
         .iter()
         .find(|m| m.label.ends_with(&format!("N={ABLATION_N}")))
@@ -520,55 +519,4 @@ fn sc_landmark(s: &Scenario, id: u32) -> String {
             .unwrap_or_default(),
         _ => String::new(),
     }
-}
-
-fn consistency(c: &Measured, nc: &[Measured]) -> Section {
-    let mut s = Section::new("Consistency (NEES; reported, not an acceptance criterion)");
-    let mut t = Table::new(
-        "Average pose NEES (3 dof) per step over runs: its median over the steps, the median over \
-         the trials of each trial's median, and the steps inside / above its 95 % χ² band",
-        &[
-            "run",
-            "estimator",
-            "median NEES",
-            "median of trial medians",
-            "steps inside / above band",
-        ],
-    );
-    let mut parts = Vec::new();
-    for m in std::iter::once(c).chain(nc) {
-        let mut nees = Vec::new();
-        for (id, _) in &METHODS {
-            let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
-            t.push(vec![
-                m.label.clone(),
-                (*id).to_owned(),
-                st.as_ref()
-                    .and_then(|n| n.median)
-                    .map_or_else(|| "n/a".to_owned(), nees_value),
-                st.as_ref()
-                    .and_then(NeesSummary::trial_median)
-                    .map_or_else(|| "n/a".to_owned(), nees_value),
-                st.as_ref().map_or_else(|| "n/a".to_owned(), nees_cell),
-            ]);
-            nees.push(st);
-        }
-        // METHODS lists fastslam1 first, then the swarm variants.
-        for ((id, _), st) in METHODS.iter().zip(&nees).skip(1) {
-            parts.push(match (st, &nees[0]) {
-                (Some(a), Some(b)) => nees_higher(id, a, "fastslam1", b).labelled(&m.label),
-                _ => Part::new(
-                    Outcome::NotMeasured,
-                    format!("{}: {id} or fastslam1 has no NEES", m.label),
-                ),
-            });
-        }
-    }
-    s.table(t);
-    s.verdicts(vec![combine(
-        "NEES: the swarm variants are likely overconfident (a higher NEES than fastslam1's, \
-         judged per trial on the same data)",
-        parts,
-    )]);
-    s
 }

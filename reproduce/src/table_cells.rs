@@ -42,6 +42,19 @@ pub fn nees_value(v: Real) -> String {
     }
 }
 
+/// The three NEES cells of a table row: the median of the trial-averaged series, the median over
+/// the trials of the per-trial medians, and [`nees_cell`]'s band fractions; `n/a` without a
+/// summary.
+pub fn nees_cells(st: Option<&NeesSummary>) -> [String; 3] {
+    let na = || "n/a".to_owned();
+    [
+        st.and_then(|n| n.median).map_or_else(na, nees_value),
+        st.and_then(NeesSummary::trial_median)
+            .map_or_else(na, nees_value),
+        st.map_or_else(na, nees_cell),
+    ]
+}
+
 /// `mean ± sd` with `digits` decimals (`mean` alone for one trial), or [`MISSING`].
 pub fn mean_sd(mean: Option<Real>, sd: Option<Real>, digits: usize) -> String {
     match (mean, sd) {
