@@ -21,11 +21,8 @@ pub struct LikelihoodField {
     distance: Vec<f32>,
     /// The beam score per cell (display and [`Self::score`]).
     score: Vec<f32>,
-    /// `p_z³` per cell in units of `cubed_unit` (what the filter sums), two bytes a cell, in
-    /// [`TILE`] × [`TILE`] tiles (see [`Self::tiled`]) so that nearby end points share cache lines.
+    /// `p_z³` per cell in units of `cubed_unit` (what the filter sums), two bytes a cell.
     cubed: Vec<u16>,
-    /// Tiles per row of `cubed`.
-    tiles_x: usize,
     /// The value of one unit of `cubed`: the largest `p_z³` over 65 535.
     cubed_unit: Real,
     /// `p_z³` off the map.
@@ -70,13 +67,10 @@ impl LikelihoodField {
         } else {
             1.0
         };
-        let tiles_x = width.div_ceil(TILE);
-        let mut cubed = vec![0u16; tiles_x * height.div_ceil(TILE) * TILE * TILE];
-        for (k, &p) in score.iter().enumerate() {
-            let (i, j) = (k % width, k / width);
-            cubed[tiled_index(tiles_x, i, j)] =
-                (cube(p) / cubed_unit).round().clamp(0.0, 65_535.0) as u16;
-        }
+        let cubed = score
+            .iter()
+            .map(|&p| (cube(p) / cubed_unit).round().clamp(0.0, 65_535.0) as u16)
+            .collect();
         let off_map = score_of(max_dist);
         Some(Self {
             origin: map.origin(),
@@ -86,7 +80,6 @@ impl LikelihoodField {
             distance,
             score,
             cubed,
-            tiles_x,
             cubed_unit,
             cubed_off_map: cube(off_map),
             off_map,
@@ -94,31 +87,18 @@ impl LikelihoodField {
         })
     }
 
-    /// The column and row of the cell holding `(x, y)`, `None` off the map.
+    /// The row-major index of the cell holding `(x, y)`, `None` off the map.
     #[inline]
-    fn cell_ij(&self, x: Real, y: Real) -> Option<(usize, usize)> {
+    fn cell(&self, x: Real, y: Real) -> Option<usize> {
         let u = (x - self.origin[0]) * self.inv_res;
         let v = (y - self.origin[1]) * self.inv_res;
         if u >= 0.0 && v >= 0.0 {
             let (i, j) = (u as usize, v as usize);
             if i < self.width && j < self.height {
-                return Some((i, j));
+                return Some(j * self.width + i);
             }
         }
         None
-    }
-
-    /// The index into the tiled `cubed` of the cell holding `(x, y)`, `None` off the map.
-    #[inline]
-    fn tiled(&self, x: Real, y: Real) -> Option<usize> {
-        self.cell_ij(x, y)
-            .map(|(i, j)| tiled_index(self.tiles_x, i, j))
-    }
-
-    /// The row-major index of the cell holding `(x, y)`, `None` off the map.
-    #[inline]
-    fn cell(&self, x: Real, y: Real) -> Option<usize> {
-        self.cell_ij(x, y).map(|(i, j)| j * self.width + i)
     }
 
     /// The beam score of an end point at `(x, y)`.
@@ -133,7 +113,7 @@ impl LikelihoodField {
     /// filter's cache misses cost, and the cube is read rather than computed.
     #[inline]
     pub fn cubed_score(&self, x: Real, y: Real) -> Real {
-        self.tiled(x, y).map_or(self.cubed_off_map, |k| {
+        self.cell(x, y).map_or(self.cubed_off_map, |k| {
             Real::from(self.cubed[k]) * self.cubed_unit
         })
     }
@@ -159,17 +139,6 @@ impl LikelihoodField {
     pub fn geometry(&self) -> ([Real; 2], Real) {
         (self.origin, 1.0 / self.inv_res)
     }
-}
-
-/// Side of the square tiles of the filter's `p_z³` table, cells (8 × 8 × 2 bytes = two cache
-/// lines).
-const TILE: usize = 8;
-
-/// Cell `(i, j)`'s index in a table of [`TILE`]-square tiles, `tiles_x` to a row, each tile
-/// row-major.
-#[inline]
-fn tiled_index(tiles_x: usize, i: usize, j: usize) -> usize {
-    ((j / TILE) * tiles_x + i / TILE) * TILE * TILE + (j % TILE) * TILE + i % TILE
 }
 
 #[cfg(test)]
