@@ -18,11 +18,6 @@ use swarmslam_core::{Pose2, Real, SimRng, wrap_angle};
 /// sideways), so the prior would otherwise be degenerate.
 pub const PRIOR_FLOOR: [Real; 3] = [1e-6, 1e-6, 1e-8];
 
-/// `x ⊟ m`: the difference of two poses, heading wrapped.
-pub fn pose_diff(x: &Pose2, m: &Pose2) -> Vector3<Real> {
-    Vector3::new(x.x - m.x, x.y - m.y, wrap_angle(x.theta - m.theta))
-}
-
 /// A Gaussian over poses in information form: its mean, `Σ⁻¹` and `−½ ln det(2πΣ)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoseGaussian {
@@ -51,7 +46,7 @@ impl PoseGaussian {
 
     /// `ln N(x; mean, Σ)`.
     pub fn log_density(&self, x: &Pose2) -> Real {
-        let d = pose_diff(x, &self.mean);
+        let d = Vector3::from(x.diff(&self.mean));
         self.log_norm - 0.5 * d.dot(&(self.information * d))
     }
 }
