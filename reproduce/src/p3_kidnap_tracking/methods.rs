@@ -26,6 +26,10 @@ pub const TABLE1: [(f64, f64); 8] = [
 const AMCL: &str = "kind = \"amcl\"\nodom_alpha1 = 0.02\nodom_alpha2 = 0.02\nodom_alpha3 = 0.02\n\
                     odom_alpha4 = 0.02\nrecovery_alpha_slow = 0.001\nrecovery_alpha_fast = 0.1";
 
+/// Free-space candidates per injected pose of `amcl_guided` (`recovery_candidates`): each
+/// injected pose is the best of this many on the current scan (docs/estimators.md#amcl).
+const GUIDED_CANDIDATES: usize = 100;
+
 /// One estimator of the protocol.
 pub struct Method {
     /// Estimator id (the report's row name).
@@ -113,6 +117,11 @@ pub fn all(s: &Scenario) -> Result<Vec<Method>, ReproduceError> {
         "amcl, told the start pose (not in P3)".to_owned(),
         format!("{AMCL}\ninit = \"local\""),
     ));
+    out.push((
+        "amcl_guided".to_owned(),
+        "amcl_local with sensor-guided injection (not in P3)".to_owned(),
+        format!("{AMCL}\ninit = \"local\"\nrecovery_candidates = {GUIDED_CANDIDATES}"),
+    ));
     out.into_iter()
         .map(|(id, paper, snippet)| {
             Ok(Method {
@@ -144,7 +153,7 @@ mod tests {
         );
         let s = Scenario::load(path).unwrap();
         let methods = all(&s).unwrap();
-        assert_eq!(methods.len(), 4 + PHI0_SWEEP.len() + 2 + 3 + 2);
+        assert_eq!(methods.len(), 4 + PHI0_SWEEP.len() + 2 + 3 + 3);
         let mut ids: Vec<&str> = methods.iter().map(|m| m.id.as_str()).collect();
         ids.sort_unstable();
         ids.dedup();

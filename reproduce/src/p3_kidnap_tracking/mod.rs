@@ -37,13 +37,14 @@ const PAIRINGS: [(&str, Condition, Condition); 3] = [
 /// The methods of P3 Table 4, and `amcl_local`.
 const TABLE4_IDS: [&str; 5] = ["pf100", "pf300", "pso80_phi0.005", "pso80", "amcl_local"];
 /// The methods of the kidnap runs.
-const KIDNAP_IDS: [&str; 6] = [
+const KIDNAP_IDS: [&str; 7] = [
     "pso80",
     "pso80_norecovery",
     "pso80_phi0.005",
     "pf100",
     "pf300",
     "amcl_local",
+    "amcl_guided",
 ];
 
 fn no_events(f: &mut ScenarioFile) {
@@ -80,9 +81,16 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     exemplary_ids.extend(PHI0_SWEEP.iter().map(|&v| pso80_id(v, true)));
     exemplary_ids.extend([pso80_id(1.0, false), pso80_id(0.005, false)]);
     exemplary_ids.extend(
-        ["pf100", "pf300", "pf100_randomwalk", "amcl", "amcl_local"]
-            .iter()
-            .map(|s| (*s).to_owned()),
+        [
+            "pf100",
+            "pf300",
+            "pf100_randomwalk",
+            "amcl",
+            "amcl_local",
+            "amcl_guided",
+        ]
+        .iter()
+        .map(|s| (*s).to_owned()),
     );
     let exemplary = experiment::Pair {
         train: (Condition::S, 0),
@@ -120,7 +128,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
          run pairs a training round, whose scans at their true poses form the reference \
          database, with a different test round, and localises on the test round once round the \
          loop from a fresh estimator (global initialisation for the PSO trackers, `mcl` and \
-         `amcl`; `amcl_local` is told the start pose); this is repeated from every {stride}th \
+         `amcl`; `amcl_local` and `amcl_guided` are told the start pose); this is repeated from every {stride}th \
          scan of the test round ({starts} starts of k = {k} scans{stride_note}; P3 starts at \
          every scan). The error of a run is its mean position error over the k scans; a \
          method's error is the mean over runs and its error variance the variance over runs. \

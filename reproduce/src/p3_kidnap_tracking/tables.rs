@@ -110,6 +110,7 @@ pub fn comparison(r: &Results, batch: &str, methods: &[Method]) -> Section {
         "pf100_randomwalk",
         "amcl",
         "amcl_local",
+        "amcl_guided",
     ] {
         let paper = methods
             .iter()

@@ -76,6 +76,10 @@ pub struct AmclConfig {
     /// exponentially weighted mean of the scores seen so far and carries no trace of the start
     /// cloud. Not a ROS parameter. Default: false.
     pub recovery_bias_correction: bool,
+    /// Free-space candidates scored on the current scan for each injected pose; the best one is
+    /// injected (sensor-guided injection, docs/estimators.md#amcl). `1` is ROS: one uniform draw.
+    /// Not a ROS parameter. Default: 1.
+    pub recovery_candidates: usize,
     /// Rotation noise from rotation (odometry model α1). Default: 0.2.
     pub odom_alpha1: f64,
     /// Rotation noise from translation (α2). Default: 0.2.
@@ -124,6 +128,7 @@ impl Default for AmclConfig {
             recovery_alpha_slow: 0.0,
             recovery_alpha_fast: 0.0,
             recovery_bias_correction: false,
+            recovery_candidates: 1,
             odom_alpha1: 0.2,
             odom_alpha2: 0.2,
             odom_alpha3: 0.2,
@@ -147,6 +152,9 @@ pub const MAX_MAP_CELLS: usize = 200_000_000;
 
 /// Most particles one filter may hold.
 pub const MAX_AMCL_PARTICLES: usize = 1_000_000;
+
+/// Most free-space candidates scored per injected pose (`recovery_candidates`).
+pub const MAX_RECOVERY_CANDIDATES: usize = 10_000;
 
 impl AmclConfig {
     /// Checks every parameter; the error names the key.
@@ -236,6 +244,15 @@ impl AmclConfig {
                 format!(
                     "must be in min_particles..={MAX_AMCL_PARTICLES} (min_particles = {}), got {}",
                     self.min_particles, self.max_particles
+                ),
+            );
+        }
+        if !(1..=MAX_RECOVERY_CANDIDATES).contains(&self.recovery_candidates) {
+            return bad(
+                "recovery_candidates",
+                format!(
+                    "must be in 1..={MAX_RECOVERY_CANDIDATES}, got {}",
+                    self.recovery_candidates
                 ),
             );
         }
@@ -363,6 +380,15 @@ mod tests {
             }),
             "laser_z_hit"
         );
+        for recovery_candidates in [0, MAX_RECOVERY_CANDIDATES + 1] {
+            assert_eq!(
+                field_of(AmclConfig {
+                    recovery_candidates,
+                    ..d()
+                }),
+                "recovery_candidates"
+            );
+        }
         let recovering = AmclConfig {
             recovery_alpha_slow: 0.001,
             recovery_alpha_fast: 0.1,

@@ -7,7 +7,7 @@ use super::kld::{BinSet, PoseBins, kld_limit};
 use super::likelihood_field::LikelihoodField;
 use super::odometry_motion::{decompose, noise_sigmas, sample};
 use super::recovery::LikelihoodAverages;
-use super::scan_score::{beam_score, field_scores};
+use super::scan_score::{beam_score, field_scores, pose_score};
 use crate::metrics::chi_square::standard_normal_quantile;
 use crate::particle::{Lineages, distinct_poses, effective_sample_size};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
@@ -328,7 +328,26 @@ impl Amcl {
             let p = if w_diff > 0.0 && self.rng.random::<Real>() < w_diff {
                 self.injected += 1;
                 self.lineages.push_new();
-                free_pose(&self.map, &mut self.rng)
+                let field = match c.laser_model_type {
+                    LaserModel::LikelihoodField => self.field.as_deref(),
+                    LaserModel::Beam => None,
+                };
+                let mut best = free_pose(&self.map, &mut self.rng);
+                if c.recovery_candidates > 1 {
+                    let range_max = self.layout.range_max;
+                    let score = |p: &Pose2| {
+                        pose_score(field, c, &self.map, &self.offset, &self.ends, range_max, p)
+                    };
+                    let mut best_score = score(&best);
+                    for _ in 1..c.recovery_candidates {
+                        let q = free_pose(&self.map, &mut self.rng);
+                        let s = score(&q);
+                        if s > best_score {
+                            (best, best_score) = (q, s);
+                        }
+                    }
+                }
+                best
             } else {
                 let r = self.rng.random::<Real>() * acc;
                 let i = self.cumulative.partition_point(|&x| x <= r).min(last);

@@ -64,3 +64,26 @@ pub(super) fn beam_score(
     }
     q
 }
+
+/// The score `1 + Σ_beams p_z³` of one particle `p` under the configured laser model: the same
+/// sum as [`field_scores`] (given the field) or [`beam_score`] (without it) give for it in a set.
+pub(super) fn pose_score(
+    field: Option<&LikelihoodField>,
+    c: &AmclConfig,
+    map: &OccupancyMap,
+    offset: &Pose2,
+    ends: &[(Real, Real)],
+    range_max: Real,
+    p: &Pose2,
+) -> Real {
+    let s = p.compose(offset);
+    match field {
+        Some(field) => {
+            let (sn, cs) = s.theta.sin_cos();
+            ends.iter().fold(1.0, |q, &(ex, ey)| {
+                q + field.cubed_score(s.x + cs * ex - sn * ey, s.y + sn * ex + cs * ey)
+            })
+        }
+        None => beam_score(c, map, &s, ends, range_max),
+    }
+}
