@@ -34,6 +34,17 @@ const PAIRINGS: [(&str, Condition, Condition); 3] = [
     ("C vs C", Condition::C, Condition::C),
     ("S vs C", Condition::S, Condition::C),
 ];
+/// The PSO trackers of P3's swarm-size experiment (Table 1's N and Table 2's rows).
+const SWARM_SIZE_IDS: [&str; 4] = ["pso30", "pso60", "pso80", "pso100"];
+/// The particle filters beside the PSO trackers on the exemplary pair (Table 2's other rows).
+const BASELINE_IDS: [&str; 6] = [
+    "pf100",
+    "pf300",
+    "pf100_randomwalk",
+    "amcl",
+    "amcl_local",
+    "amcl_guided",
+];
 /// The methods of P3 Table 4, and `amcl_local`.
 const TABLE4_IDS: [&str; 5] = ["pf100", "pf300", "pso80_phi0.005", "pso80", "amcl_local"];
 /// The methods of the kidnap runs.
@@ -74,24 +85,10 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let stride = p.start_stride(START_STRIDE);
     let rounds = Rounds::record(p, &sunny, &overcast, n, &methods)?;
 
-    let mut exemplary_ids: Vec<String> = ["pso30", "pso60", "pso80", "pso100"]
-        .iter()
-        .map(|s| (*s).to_owned())
-        .collect();
+    let mut exemplary_ids: Vec<String> = SWARM_SIZE_IDS.iter().map(|s| (*s).to_owned()).collect();
     exemplary_ids.extend(PHI0_SWEEP.iter().map(|&v| pso80_id(v, true)));
     exemplary_ids.extend([pso80_id(1.0, false), pso80_id(0.005, false)]);
-    exemplary_ids.extend(
-        [
-            "pf100",
-            "pf300",
-            "pf100_randomwalk",
-            "amcl",
-            "amcl_local",
-            "amcl_guided",
-        ]
-        .iter()
-        .map(|s| (*s).to_owned()),
-    );
+    exemplary_ids.extend(BASELINE_IDS.iter().map(|s| (*s).to_owned()));
     let exemplary = experiment::Pair {
         train: (Condition::S, 0),
         test: (Condition::C, 0),

@@ -3,7 +3,7 @@
 
 use super::experiment::{Cell, Results};
 use super::methods::{Method, PHI0_SWEEP, TABLE1, pso80_id};
-use super::{PAIRINGS, TABLE4_IDS};
+use super::{BASELINE_IDS, PAIRINGS, SWARM_SIZE_IDS, TABLE4_IDS};
 use crate::report_model::{Outcome, Section, Table, Verdict};
 use crate::run_statistics::{Paired, mean_std};
 use crate::table_cells::{MISSING, mean_sd, num, val};
@@ -100,18 +100,7 @@ pub fn comparison(r: &Results, batch: &str, methods: &[Method]) -> Section {
             "P3 comparisons / image",
         ],
     );
-    for id in [
-        "pso30",
-        "pso60",
-        "pso80",
-        "pso100",
-        "pf100",
-        "pf300",
-        "pf100_randomwalk",
-        "amcl",
-        "amcl_local",
-        "amcl_guided",
-    ] {
+    for id in SWARM_SIZE_IDS.into_iter().chain(BASELINE_IDS) {
         let paper = methods
             .iter()
             .find(|m| m.id == id)
