@@ -1,5 +1,5 @@
-//! End-to-end tests of `swarmslam run / validate / list`: the files a run writes, their
-//! agreement with the summary, and the one-line errors with exit code 2.
+//! End-to-end tests of `swarmslam run / validate / list / export`: the files a run or an export
+//! writes, their agreement with the summary, and the one-line errors with exit code 2.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -19,12 +19,13 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8(bytes.to_vec()).unwrap()
 }
 
-/// Runs the fixture with two trials into a fresh folder and returns it with the parsed summary.
-fn run_fixture() -> (tempfile::TempDir, PathBuf, serde_json::Value) {
+/// `swarmslam COMMAND` (`run` or `export`) of the fixture with two trials into a fresh folder,
+/// which must succeed: the temporary folder, the output folder and the output.
+fn fixture_into(command: &str) -> (tempfile::TempDir, PathBuf, Output) {
     let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("run");
+    let out = tmp.path().join(command);
     let o = swarmslam(&[
-        "run",
+        command,
         FIXTURE,
         "--trials",
         "2",
@@ -33,6 +34,12 @@ fn run_fixture() -> (tempfile::TempDir, PathBuf, serde_json::Value) {
         "--quiet",
     ]);
     assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    (tmp, out, o)
+}
+
+/// Runs the fixture with two trials into a fresh folder and returns it with the parsed summary.
+fn run_fixture() -> (tempfile::TempDir, PathBuf, serde_json::Value) {
+    let (tmp, out, o) = fixture_into("run");
     let stdout = text(&o.stdout);
     for id in IDS {
         assert!(
@@ -318,4 +325,90 @@ fn the_default_scenario_path_points_into_the_source_tree() {
         let o = swarmslam(&["validate", default.to_str().unwrap()]);
         assert!(o.status.success(), "{}", text(&o.stderr));
     }
+}
+
+#[test]
+fn export_writes_the_log_and_one_archive_per_trial() {
+    let (_tmp, out, o) = fixture_into("export");
+    assert!(
+        text(&o.stdout).starts_with("wrote 5 files to "),
+        "{}",
+        text(&o.stdout)
+    );
+    assert!(
+        o.stderr.is_empty(),
+        "--quiet prints nothing: {}",
+        text(&o.stderr)
+    );
+    let log: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("log.json")).unwrap()).unwrap();
+    assert_eq!(log["format"], "swarmslam-log");
+    assert_eq!(log["trials"].as_array().unwrap().len(), 2);
+    for m in 0..2 {
+        let file = out.join(format!("trial-{m:03}.npz"));
+        let bytes = std::fs::read(&file).unwrap();
+        assert_eq!(
+            &bytes[..4],
+            b"PK\x03\x04",
+            "{} is a zip archive",
+            file.display()
+        );
+    }
+    let graph = std::fs::read_to_string(out.join("trial-000.g2o")).unwrap();
+    assert!(graph.starts_with("VERTEX_SE2 0 ") && graph.contains("\nFIX 0\n"));
+    assert!(graph.contains("\nEDGE_SE2 0 1 ") && graph.contains("\nEDGE_SE2_XY "));
+    assert!(
+        !std::fs::read_dir(&out).unwrap().any(|e| e
+            .unwrap()
+            .path()
+            .extension()
+            .is_some_and(|x| x == "tmp")),
+        "no temporary file is left"
+    );
+}
+
+#[test]
+fn export_errors_are_one_line() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("x");
+    let o = swarmslam(&[
+        "export",
+        FIXTURE,
+        "--trials",
+        "0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(
+        err.starts_with("error: trials:") && err.lines().count() == 1,
+        "{err}"
+    );
+    assert!(!Path::new(&out).exists());
+
+    let file = tmp.path().join("a_file");
+    std::fs::write(&file, "not a folder").unwrap();
+    let o = swarmslam(&[
+        "export",
+        FIXTURE,
+        "--out",
+        file.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(
+        err.contains("cannot write") && err.lines().count() == 1,
+        "{err}"
+    );
+
+    let o = swarmslam(&[
+        "export",
+        "no/such/scenario.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(text(&o.stderr).lines().count(), 1, "{}", text(&o.stderr));
 }

@@ -3,6 +3,7 @@
 //! Loads and validates scenario files, runs trials (simulator + estimators on the same data),
 //! computes the metrics and writes the outputs; the Gym-style core lives here too.
 
+pub mod export;
 pub mod gym;
 pub mod output;
 pub mod rounds;

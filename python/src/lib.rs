@@ -17,6 +17,7 @@
 mod action;
 mod env;
 mod errors;
+mod export;
 mod info;
 mod obs;
 mod options;
@@ -42,5 +43,6 @@ fn _swarmslam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_trial, m)?)?;
     m.add_function(wrap_pyfunction!(run::summarize, m)?)?;
+    m.add_function(wrap_pyfunction!(export::export, m)?)?;
     Ok(())
 }

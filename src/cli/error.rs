@@ -1,5 +1,6 @@
 //! [`CliError`]: every way a command can fail, each displayed as one line.
 
+use swarmslam_envs::export::ExportError;
 use swarmslam_envs::output::OutputError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
@@ -15,6 +16,9 @@ pub enum CliError {
     /// The run failed.
     #[error("{0}")]
     Run(#[from] RunError),
+    /// The export failed.
+    #[error("{0}")]
+    Export(#[from] ExportError),
     /// The outputs could not be written.
     #[error("{0}")]
     Output(#[from] OutputError),

@@ -1,6 +1,7 @@
 //! The command line: argument parsing, dispatch to the subcommands, and error reporting.
 
 mod error;
+mod export;
 mod list;
 mod optimize;
 mod reproduce;
@@ -44,6 +45,8 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Open the interactive inspector on a scenario (one trial, step by step).
     View(view::ViewArgs),
+    /// Write each trial's complete measurement log (numpy `.npz` and `log.json`) for other tools.
+    Export(export::ExportArgs),
     /// Run the source papers' protocols (p0 … p4), the consistency study, or all, and write REPORT.md.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -62,6 +65,7 @@ pub fn main() -> ExitCode {
         Some(Command::Optimize(args)) => optimize::run(args).map_err(CliError::Optimize),
         Some(Command::View(args)) => view::view(args),
         Some(Command::Reproduce(args)) => reproduce::run(&args),
+        Some(Command::Export(args)) => export::export(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

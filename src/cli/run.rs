@@ -14,11 +14,9 @@ use swarmslam_envs::scenario::Scenario;
 /// The scenario run without arguments: `scenarios/default.toml` of this source tree.
 const BUILT_IN_DEFAULT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/default.toml");
 
-/// Arguments of `swarmslam run`.
-#[derive(Debug, Args)]
-pub struct RunArgs {
-    /// The scenario file (`scenarios/*.toml`).
-    pub scenario: PathBuf,
+/// What a command may change about a scenario's trials (`run`, `export`).
+#[derive(Debug, Default, Args)]
+pub struct TrialArgs {
     /// Number of Monte Carlo trials (default: the scenario's `trials`).
     #[arg(long, value_name = "N")]
     pub trials: Option<u32>,
@@ -28,6 +26,28 @@ pub struct RunArgs {
     /// Time limit of each trial, seconds (default: the scenario's `timing.max_time`).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub max_time: Option<f64>,
+}
+
+impl TrialArgs {
+    /// The run options these arguments set (the rest default).
+    pub fn options(&self) -> RunOptions {
+        RunOptions {
+            trials: self.trials,
+            seed: self.seed,
+            max_time_override: self.max_time,
+            ..RunOptions::default()
+        }
+    }
+}
+
+/// Arguments of `swarmslam run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file (`scenarios/*.toml`).
+    pub scenario: PathBuf,
+    /// Trials, seed and time limit.
+    #[command(flatten)]
+    pub trials: TrialArgs,
     /// Output folder (default: `runs/<scenario name>/`).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -51,9 +71,7 @@ impl RunArgs {
         };
         Self {
             scenario,
-            trials: None,
-            seed: None,
-            max_time: None,
+            trials: TrialArgs::default(),
             out: None,
             quiet: false,
             threads: None,
@@ -68,18 +86,15 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("runs").join(scenario.name()));
-    let trials = args.trials.unwrap_or(scenario.trials());
+    let trials = args.trials.trials.unwrap_or(scenario.trials());
     let bar = progress_bar(u64::from(trials), args.quiet);
     let on_trial = bar.clone();
     let options = RunOptions {
-        trials: args.trials,
-        seed: args.seed,
-        max_time_override: args.max_time,
         threads: args.threads,
         progress: Some(Arc::new(move |done, _total| {
             on_trial.set_position(done as u64)
         })),
-        ..RunOptions::default()
+        ..args.trials.options()
     };
     let result = run_scenario(&scenario, options);
     bar.finish_and_clear();

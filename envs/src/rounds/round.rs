@@ -6,7 +6,7 @@ use swarmslam_core::{Pose2, SensorFrame};
 use swarmslam_estimators::localisation::ReferenceDb;
 use swarmslam_estimators::{Estimator, EstimatorConfig, EstimatorContext};
 use swarmslam_sim::config::SimConfig;
-use swarmslam_sim::{Simulation, WorldLayout};
+use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
 /// One round: every frame of a simulation driven to its end, the true pose after each, and what
 /// an estimator is told about the robot and its sensors on it.
@@ -18,6 +18,7 @@ pub struct Round {
     context: EstimatorContext,
     layout: WorldLayout,
     maps: OccupancyMaps,
+    route_complete: bool,
 }
 
 impl Round {
@@ -31,8 +32,9 @@ impl Round {
         let context = estimator_context(&simulation, seed, "");
         let initial_truth = simulation.truth();
         let (mut frames, mut truth, mut scans) = (Vec::new(), Vec::new(), Vec::new());
+        let mut status = StepStatus::Running;
         while !simulation.is_done() {
-            simulation.step(None);
+            status = simulation.step(None);
             let frame = simulation.frame();
             if frame.lidar.is_some() {
                 scans.push(frames.len());
@@ -48,7 +50,24 @@ impl Round {
             context,
             layout: simulation.world().layout.clone(),
             maps: OccupancyMaps::default(),
+            route_complete: status == StepStatus::RouteComplete,
         })
+    }
+
+    /// True if the round ended because the route was complete (else at the time limit).
+    pub fn route_complete(&self) -> bool {
+        self.route_complete
+    }
+
+    /// The world the round was driven in (static geometry, landmarks).
+    pub fn layout(&self) -> &WorldLayout {
+        &self.layout
+    }
+
+    /// What the simulation told an estimator at the start of the round, exactly (the start pose
+    /// as the simulation reports it; trial seed 0 and an empty id).
+    pub fn recorded_context(&self) -> &EstimatorContext {
+        &self.context
     }
 
     /// The frames, in time order.

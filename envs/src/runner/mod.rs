@@ -34,4 +34,5 @@ pub use recovery::{
 };
 pub use result::RunResult;
 pub use run::run_scenario;
+pub(crate) use run::{apply_overrides, map_trials};
 pub use summary::{EstimatorSummary, RunSummary};

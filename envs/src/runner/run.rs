@@ -45,24 +45,8 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
         }
         r
     };
-    let results: Vec<Result<(TrialRecord, Option<WorldLayout>), RunError>> = match options.threads {
-        Some(0) => {
-            return Err(RunError::Option {
-                option: "threads",
-                message: "must be at least 1".to_owned(),
-            });
-        }
-        Some(1) => (0..trials).map(one).collect(),
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map_err(|e| RunError::ThreadPool {
-                threads: n,
-                message: e.to_string(),
-            })?
-            .install(|| (0..trials).into_par_iter().map(one).collect()),
-        None => (0..trials).into_par_iter().map(one).collect(),
-    };
+    let results: Vec<Result<(TrialRecord, Option<WorldLayout>), RunError>> =
+        map_trials(trials, options.threads, one)?;
     let mut records = Vec::with_capacity(results.len());
     let mut world = None;
     for r in results {
@@ -77,9 +61,43 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
     ))
 }
 
+/// `one(m)` for every trial `m < trials`, in trial order, on the worker threads `threads` asks
+/// for ([`RunOptions::threads`]): `None` rayon's current pool, `Some(1)` serially in the calling
+/// thread, `Some(n)` a new pool of `n` threads.
+///
+/// # Errors
+/// [`RunError::Option`] for `Some(0)`, [`RunError::ThreadPool`] if the pool cannot start.
+pub(crate) fn map_trials<T: Send>(
+    trials: u32,
+    threads: Option<usize>,
+    one: impl Fn(u32) -> T + Sync + Send,
+) -> Result<Vec<T>, RunError> {
+    Ok(match threads {
+        Some(0) => {
+            return Err(RunError::Option {
+                option: "threads",
+                message: "must be at least 1".to_owned(),
+            });
+        }
+        Some(1) => (0..trials).map(one).collect(),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| RunError::ThreadPool {
+                threads: n,
+                message: e.to_string(),
+            })?
+            .install(|| (0..trials).into_par_iter().map(&one).collect()),
+        None => (0..trials).into_par_iter().map(one).collect(),
+    })
+}
+
 /// The scenario with the run's overrides applied and re-validated (so an override such as a
 /// time limit shorter than a scripted event is reported like a bad value in the file).
-fn apply_overrides(scenario: &Scenario, options: &RunOptions) -> Result<Scenario, RunError> {
+pub(crate) fn apply_overrides(
+    scenario: &Scenario,
+    options: &RunOptions,
+) -> Result<Scenario, RunError> {
     if let Some(trials) = options.trials {
         check_trials(trials).map_err(|message| RunError::Option {
             option: "trials",

@@ -21,7 +21,8 @@ Registered ids (:func:`registered_tasks` lists them with their documentation):
 * ``swarmslam/Scenario-v0`` -- any scenario file: ``gymnasium.make(..., scenario="path.toml")``.
 
 Batch experiments: :func:`run_scenario` (the CLI's ``swarmslam run``) and :func:`sweep` (a grid
-of overrides, locally or on Ray). Errors: see :mod:`swarmslam.errors`.
+of overrides, locally or on Ray). Data out: :func:`export` writes each trial's measurement log
+(numpy ``.npz`` and ``log.json``) and :func:`read_log` reads it. Errors: see :mod:`swarmslam.errors`.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ from swarmslam.errors import (
     ScenarioNotFoundError,
     SwarmslamError,
 )
+from swarmslam.log import Log, Trial, export, read_log
 from swarmslam.sweep import SweepPoint, run_scenario, sweep
 from swarmslam.vector import (
     LandmarkFieldVectorEnv,
@@ -59,6 +61,7 @@ __version__: str = _swarmslam.__version__
 
 __all__ = [
     "InvalidAction",
+    "Log",
     "InvalidArgument",
     "LandmarkFieldEnv",
     "LandmarkFieldVectorEnv",
@@ -75,10 +78,13 @@ __all__ = [
     "SwarmslamVectorEnv",
     "SweepPoint",
     "TaskInfo",
+    "Trial",
     "TransformerTankEnv",
     "TransformerTankVectorEnv",
     "__version__",
+    "export",
     "register_envs",
+    "read_log",
     "registered_tasks",
     "run_scenario",
     "sweep",

@@ -201,6 +201,17 @@ def run_scenario(
 ) -> tuple[str, list[dict[str, Any]] | None]:
     """Every trial of a scenario: ``(summary_json, per-trial records or None)``."""
 
+def export(
+    path: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    *,
+    trials: int | None = None,
+    seed: int | None = None,
+    max_time: float | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> list[str]:
+    """Writes each trial's measurement log into ``out``; the paths written, ``log.json`` first."""
+
 def run_trial(
     path: str | os.PathLike[str],
     trial: int,

@@ -1,0 +1,226 @@
+//! The export against the live trial it records: same frames, bit for bit, and the same bytes
+//! twice.
+
+use super::*;
+use crate::TrialSetup;
+use std::io::Read;
+use swarmslam_core::Pose2;
+
+/// The `.npy` member `name` of an archive: its header text and its data bytes.
+fn member(path: &Path, name: &str) -> (String, Vec<u8>) {
+    let file = std::fs::File::open(path).unwrap();
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut bytes = Vec::new();
+    zip.by_name(&format!("{name}.npy"))
+        .unwrap()
+        .read_to_end(&mut bytes)
+        .unwrap();
+    let len = usize::from(u16::from_le_bytes([bytes[8], bytes[9]]));
+    let header = String::from_utf8(bytes[10..10 + len].to_vec()).unwrap();
+    (header, bytes[10 + len..].to_vec())
+}
+
+fn f64s(bytes: &[u8]) -> Vec<f64> {
+    bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect()
+}
+
+fn scenario() -> Scenario {
+    let text = swarmslam_testkit::bicycle_field(
+        "export_test",
+        3,
+        "[sensors.landmarks]\nmax_range = 30.0\n[[estimators]]\nkind = \"dead_reckoning\"",
+    );
+    Scenario::from_str(&text, "export_test.toml").unwrap()
+}
+
+#[test]
+fn the_log_holds_the_frames_the_live_trial_steps_on() {
+    let s = scenario();
+    let tmp = tempfile::tempdir().unwrap();
+    let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
+    assert_eq!(
+        summary.files.len(),
+        1 + 2 * 2,
+        "log.json, two archives and two g2o graphs"
+    );
+
+    let mut live = TrialSetup::for_trial(&s, 1).unwrap();
+    let (mut t, mut v, mut truth, mut ranges, mut obs_steps) =
+        (vec![], vec![], vec![], vec![], vec![]);
+    let mut step = 0u64;
+    while !live.sim.is_done() {
+        live.sim.step(None);
+        let f = live.sim.frame();
+        t.push(f.t);
+        v.extend([f.control.v, f.control.w]);
+        let p = live.sim.truth();
+        truth.extend([p.x, p.y, p.theta]);
+        if let Some(o) = &f.landmarks {
+            obs_steps.push(step);
+            ranges.extend(o.z.iter().map(|z| z.range));
+        }
+        step += 1;
+    }
+    let file = tmp.path().join(trial_file_name(1));
+    let (header, data) = member(&file, "t");
+    assert!(
+        header.contains(&format!("'shape': ({},)", t.len())),
+        "{header}"
+    );
+    assert_eq!(f64s(&data), t);
+    assert_eq!(f64s(&member(&file, "control").1), v);
+    assert_eq!(f64s(&member(&file, "truth").1), truth);
+    assert_eq!(f64s(&member(&file, "landmark_range").1), ranges);
+    assert!(!ranges.is_empty(), "the detector saw landmarks");
+    let frames: Vec<u64> = member(&file, "landmark_frames")
+        .1
+        .chunks_exact(8)
+        .map(|c| u64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    assert_eq!(frames, obs_steps);
+
+    let log: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("log.json")).unwrap())
+            .unwrap();
+    assert_eq!(log["format"], LOG_FORMAT);
+    assert_eq!(log["version"], LOG_VERSION);
+    assert_eq!(log["trials"][1]["steps"], t.len());
+    assert_eq!(log["trials"][1]["seed"], trial_seed(3, 1));
+    assert_eq!(log["robot"]["motion_model"]["kind"], "bicycle");
+    assert_eq!(log["landmarks"].as_array().unwrap().len(), 3);
+    assert_eq!(log["arrays"].as_array().unwrap().len(), ARRAYS.len());
+    assert!(log["lidar"].is_null() && log["occupancy"].is_null());
+}
+
+#[test]
+fn the_same_seed_writes_the_same_bytes() {
+    let s = scenario();
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let one = RunOptions {
+        threads: Some(1),
+        ..RunOptions::default()
+    };
+    export_scenario(&s, &one, a.path()).unwrap();
+    export_scenario(&s, &RunOptions::default(), b.path()).unwrap();
+    for name in [
+        "log.json",
+        "trial-000.npz",
+        "trial-001.npz",
+        "trial-001.g2o",
+    ] {
+        let (x, y) = (
+            std::fs::read(a.path().join(name)).unwrap(),
+            std::fs::read(b.path().join(name)).unwrap(),
+        );
+        assert!(x == y, "{name} differs between one thread and the pool");
+    }
+}
+
+#[test]
+fn bad_options_are_errors_before_anything_is_written() {
+    let s = scenario();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("never");
+    let e = export_scenario(
+        &s,
+        &RunOptions {
+            trials: Some(0),
+            ..RunOptions::default()
+        },
+        &dir,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("trials"), "{e}");
+    assert!(!dir.exists());
+}
+
+#[test]
+fn every_array_is_documented() {
+    let doc = include_str!("../../../docs/log_format.md");
+    for a in ARRAYS {
+        assert!(
+            doc.contains(&format!("| `{}` | {} | {} |", a.name, a.dtype, a.shape)),
+            "docs/log_format.md lacks the row of `{}` ({} {})",
+            a.name,
+            a.dtype,
+            a.shape
+        );
+    }
+}
+
+#[test]
+fn the_g2o_graph_chains_the_odometry_and_holds_every_true_observation() {
+    let s = scenario();
+    let tmp = tempfile::tempdir().unwrap();
+    export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
+    let text = std::fs::read_to_string(tmp.path().join(g2o_file_name(0))).unwrap();
+    let round = Round::record(&s.sim_config(), trial_seed(3, 0)).unwrap();
+    let obs_steps: Vec<usize> = (0..round.frames().len())
+        .filter(|&i| round.frames()[i].landmarks.is_some())
+        .collect();
+    let observations: usize = obs_steps
+        .iter()
+        .map(|&i| round.frames()[i].landmarks.as_ref().unwrap().z.len())
+        .sum();
+    let nums = |l: &str| -> Vec<f64> { l.split(' ').skip(1).map(|x| x.parse().unwrap()).collect() };
+    let lines: Vec<&str> = text.lines().collect();
+    let vertices: Vec<Vec<f64>> = lines
+        .iter()
+        .filter(|l| l.starts_with("VERTEX_SE2 "))
+        .map(|l| nums(l))
+        .collect();
+    let odometry: Vec<Vec<f64>> = lines
+        .iter()
+        .filter(|l| l.starts_with("EDGE_SE2 "))
+        .map(|l| nums(l))
+        .collect();
+    let landmark_edges: Vec<Vec<f64>> = lines
+        .iter()
+        .filter(|l| l.starts_with("EDGE_SE2_XY "))
+        .map(|l| nums(l))
+        .collect();
+    assert_eq!(vertices.len(), obs_steps.len() + 1);
+    assert_eq!(odometry.len(), obs_steps.len());
+    assert_eq!(
+        landmark_edges.len(),
+        observations,
+        "no clutter in this world"
+    );
+    assert!(lines.contains(&"FIX 0"));
+    // Composing the odometry edges from the start gives the pose vertices.
+    let mut pose = Pose2::default();
+    for (e, v) in odometry.iter().zip(&vertices[1..]) {
+        pose = pose.compose(&Pose2::new(e[2], e[3], e[4]));
+        assert!((pose.x - v[1]).abs() < 1e-9 && (pose.y - v[2]).abs() < 1e-9);
+        // Information: positive diagonal, and a positive-definite 2x2 leading block.
+        let i = &e[5..11];
+        assert!(
+            i[0] > 0.0 && i[3] > 0.0 && i[5] > 0.0 && i[0] * i[3] > i[1] * i[1],
+            "{i:?}"
+        );
+    }
+    // A landmark edge's measurement is the observation in the robot frame (no mount here).
+    let frame = &round.frames()[obs_steps[0]];
+    let z = &frame.landmarks.as_ref().unwrap().z[0];
+    let e = &landmark_edges[0];
+    assert_eq!(e[0], 1.0);
+    assert!((e[2] - z.range * z.bearing.cos()).abs() < 1e-12);
+    assert!((e[3] - z.range * z.bearing.sin()).abs() < 1e-12);
+}
+
+#[test]
+fn no_graph_without_a_landmark_detector() {
+    let text = swarmslam_testkit::bicycle_field(
+        "export_no_detector",
+        3,
+        "[[estimators]]\nkind = \"dead_reckoning\"",
+    );
+    let s = Scenario::from_str(&text, "export_no_detector.toml").unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
+    assert_eq!(summary.files.len(), 3);
+    assert!(!tmp.path().join(g2o_file_name(0)).exists());
+}

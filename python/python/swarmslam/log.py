@@ -1,0 +1,145 @@
+"""Exported measurement logs: :func:`export` writes one, :func:`read_log` reads it with numpy alone.
+
+An export folder holds ``log.json`` (format, scenario, robot and sensor metadata, the world's
+landmarks, the trials, the description of every array) and one ``trial-NNN.npz`` per trial.
+``docs/log_format.md`` in the repository documents every field with its unit. The files need
+nothing of this package to read: ``numpy.load("trial-000.npz")`` and ``json.load`` suffice;
+:func:`read_log` only adds the checks and the per-step views.
+
+Arrays marked TRUTH in ``log.json`` (``truth``, ``truth_initial``, and the landmark map in
+``meta["landmarks"]``) are for evaluation; an estimator that reads them is no longer comparable.
+``landmark_id`` is for known-association estimators only.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from swarmslam import _swarmslam
+
+#: The format name and the versions this reader understands.
+LOG_FORMAT = "swarmslam-log"
+LOG_VERSIONS = (1,)
+
+
+def export(
+    path: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    *,
+    trials: int | None = None,
+    seed: int | None = None,
+    max_time: float | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> Log:
+    """Record the scenario's trials and write their logs into ``out`` (``swarmslam export``).
+
+    Trial ``m`` is the simulation ``swarmslam run`` drives for that trial and seed, so the data is
+    exactly what the built-in estimators see.
+
+    Args:
+        path: The scenario file.
+        out: The output folder (created if needed).
+        trials: Number of trials (default: the scenario's).
+        seed: Base seed (default: the scenario's).
+        max_time: Time limit per trial, seconds (default: the scenario's).
+        overrides: ``{"dotted.key": value}`` written into the scenario before it is parsed.
+
+    Returns:
+        The export, read back with :func:`read_log`.
+
+    Raises:
+        swarmslam.ScenarioError: A bad scenario or override.
+        swarmslam.InvalidArgument: A bad trial count or time limit.
+        swarmslam.RunError: A file could not be written.
+    """
+    _swarmslam.export(
+        os.fspath(path),
+        os.fspath(out),
+        trials=trials,
+        seed=seed,
+        max_time=max_time,
+        overrides=dict(overrides) if overrides is not None else None,
+    )
+    return read_log(out)
+
+
+@dataclass(frozen=True)
+class Trial(Mapping[str, np.ndarray]):
+    """One trial's arrays (a read-only mapping name -> numpy array) and its ``log.json`` entry."""
+
+    arrays: Mapping[str, np.ndarray]
+    info: Mapping[str, Any]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.arrays[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.arrays)
+
+    def __len__(self) -> int:
+        return len(self.arrays)
+
+    def landmarks_at(self, step: int) -> dict[str, np.ndarray] | None:
+        """The landmark observations of control step ``step``: ``{"range", "bearing", "id"}``
+        arrays, or ``None`` if the step carries no observation set."""
+        frames = self.arrays["landmark_frames"]
+        if not np.any(frames == step):
+            return None
+        sel = self.arrays["landmark_frame"] == step
+        return {
+            "range": self.arrays["landmark_range"][sel],
+            "bearing": self.arrays["landmark_bearing"][sel],
+            "id": self.arrays["landmark_id"][sel],
+        }
+
+    def scan_at(self, step: int) -> np.ndarray | None:
+        """The lidar ranges of control step ``step`` (``inf`` = no return), or ``None``."""
+        hits = np.flatnonzero(self.arrays["scan_frame"] == step)
+        return self.arrays["scan_ranges"][hits[0]] if hits.size else None
+
+
+@dataclass(frozen=True)
+class Log:
+    """An export folder: ``meta`` is ``log.json``; ``trials`` are read when first asked for."""
+
+    path: Path
+    meta: Mapping[str, Any]
+
+    def __len__(self) -> int:
+        return len(self.meta["trials"])
+
+    def trial(self, m: int) -> Trial:
+        """Trial ``m``'s arrays, loaded into memory."""
+        info = self.meta["trials"][m]
+        with np.load(self.path / info["file"], allow_pickle=False) as z:
+            arrays = {name: z[name] for name in z.files}
+        return Trial(arrays=arrays, info=info)
+
+    def __iter__(self) -> Iterator[Trial]:
+        return (self.trial(m) for m in range(len(self)))
+
+
+def read_log(path: str | os.PathLike[str]) -> Log:
+    """Read an export folder's ``log.json`` (trials load on demand).
+
+    Raises:
+        FileNotFoundError: No ``log.json`` in ``path``.
+        ValueError: Not a swarmslam log, or a version this reader does not know.
+    """
+    root = Path(path)
+    with open(root / "log.json", encoding="utf-8") as f:
+        meta = json.load(f)
+    if meta.get("format") != LOG_FORMAT:
+        raise ValueError(f"{root}: not a swarmslam log (format {meta.get('format')!r})")
+    if meta.get("version") not in LOG_VERSIONS:
+        raise ValueError(
+            f"{root}: log version {meta.get('version')!r}; this reader knows {LOG_VERSIONS}"
+        )
+    return Log(path=root, meta=meta)
