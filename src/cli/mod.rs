@@ -143,9 +143,12 @@ mod tests {
             panic!("not a run command");
         };
         assert_eq!(a.scenario, PathBuf::from("x.toml"));
-        assert_eq!((a.trials, a.seed, a.threads), (Some(3), Some(9), Some(2)));
         assert_eq!(
-            (a.out, a.quiet, a.max_time),
+            (a.trials.trials, a.trials.seed, a.threads),
+            (Some(3), Some(9), Some(2))
+        );
+        assert_eq!(
+            (a.out, a.quiet, a.trials.max_time),
             (Some(PathBuf::from("o")), true, Some(5.5))
         );
         assert!(Cli::try_parse_from(["swarmslam", "run", "x.toml", "--trials", "-1"]).is_err());
