@@ -65,17 +65,24 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> ExportError + '_ {
     }
 }
 
-/// Writes `bytes` (by `write`) to `path` through a temporary file renamed into place, so a reader
-/// never sees a half-written file.
+/// Writes `path` with `write` through the temporary file `<path>.tmp`, renamed into place, so a
+/// reader never sees a half-written file; on an error the temporary file is removed.
 fn write_atomically(
     path: &Path,
     write: impl FnOnce(BufWriter<std::fs::File>) -> std::io::Result<BufWriter<std::fs::File>>,
 ) -> Result<(), ExportError> {
-    let tmp = path.with_extension("tmp");
-    let file = std::fs::File::create(&tmp).map_err(io_error(&tmp))?;
-    let mut w = write(BufWriter::new(file)).map_err(io_error(&tmp))?;
-    w.flush().map_err(io_error(&tmp))?;
-    std::fs::rename(&tmp, path).map_err(io_error(path))
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    let written = std::fs::File::create(&tmp)
+        .and_then(|file| write(BufWriter::new(file)))
+        .and_then(|mut w| w.flush())
+        .map_err(io_error(&tmp))
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(io_error(path)));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }
 
 /// The file name of trial `m`.

@@ -23,6 +23,7 @@ __all__ = [
     "run_scenario",
     "run_trial",
     "summarize",
+    "export",
 ]
 
 __version__: str
