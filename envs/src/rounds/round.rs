@@ -65,7 +65,7 @@ impl Round {
     }
 
     /// What the simulation told an estimator at the start of the round, exactly (the start pose
-    /// as the simulation reports it; trial seed 0 and an empty id).
+    /// as the simulation reports it; the round's seed and an empty id).
     pub fn recorded_context(&self) -> &EstimatorContext {
         &self.context
     }
