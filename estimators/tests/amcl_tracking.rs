@@ -185,7 +185,8 @@ fn converges_from_a_global_start_within_a_minute_in_every_trial() {
 
 /// Kidnap recovery on the loop world: carried 14 m at 30 s (after tracking from the start), the
 /// filter with augmented MCL is back below 1 m for 5 scans within 60 s in at least one of three
-/// trials (measured: one, 15 s after the kidnap), the same filter without recovery in none.
+/// trials (measured with this commit: three, 15.8–23.2 s after the kidnap; an earlier build
+/// recovered in one), the same filter without recovery in none.
 /// The target (2 of 3) is measured on the shipped scenarios, not asserted here.
 #[test]
 fn recovers_from_a_kidnap_only_with_augmented_mcl() {
@@ -212,10 +213,11 @@ fn recovers_from_a_kidnap_only_with_augmented_mcl() {
     );
 }
 
-/// Sensor-guided injection on the same kidnap: each injected pose is the best of 200 free-space
-/// candidates scored on the scan (100 here), so a pose near the truth is injected within a few
-/// resamplings. Measured on this world: recovered in 3 of 3 trials, 12–15 s after the kidnap,
-/// where one uniform draw per injected pose recovers in one (the test above).
+/// Sensor-guided injection on the same kidnap: each injected pose is the best of K free-space
+/// candidates scored on the scan (K = 100 here), so a pose near the truth is injected within a
+/// few resamplings. Measured on this world: recovered in 3 of 3 trials, 12.2–14.8 s after the
+/// kidnap; one uniform draw per injected pose also recovers in 3 of 3 (the test above), but
+/// later, at 15.8–23.2 s.
 #[test]
 fn sensor_guided_injection_recovers_from_the_kidnap() {
     let runs = trials(

@@ -4,9 +4,9 @@
 //! - **Poses.** `VERTEX_SE2` 0 is the start pose (fixed, `FIX 0`); then one vertex per step that
 //!   carries a landmark observation set, numbered in time order. Their values are dead reckoning:
 //!   the noise-free motion model applied to the odometry readings.
-//! - **Odometry.** `EDGE_SE2` between consecutive pose vertices: the motion model integrated over
-//!   the steps between them from the identity, so the increment and its covariance are in the
-//!   frame of the first pose. The covariance is propagated step by step as the filters do,
+//! - **Odometry.** `EDGE_SE2` between consecutive pose vertices: `dead_reckoning` run over the
+//!   steps between them from the identity, so the increment and its covariance are in the frame
+//!   of the first pose. The covariance is its first-order propagation
 //!   `P ← G_x P G_xᵀ + G_u Q(u) G_uᵀ` with the scenario's odometry noise `Q(u) = diag(σ_v², σ_w²)`,
 //!   plus a floor of `diag(1e-9 m², 1e-9 m², 1e-12 rad²)`: one control step has only two noise
 //!   inputs, so its covariance alone is singular.
@@ -20,17 +20,11 @@ use crate::rounds::Round;
 use nalgebra::{Matrix2, Matrix3};
 use std::io::{self, Write};
 use swarmslam_core::range_bearing::inverse_mounted;
-use swarmslam_core::{Pose2, RangeBearing, SensorFrame, TrueIds};
+use swarmslam_core::{Pose2, PoseEstimate, RangeBearing, SensorFrame, TrueIds};
+use swarmslam_estimators::{DeadReckoning, Estimator};
 
 /// The floor added to an odometry edge's covariance (x, y in m², θ in rad²).
 const ODOMETRY_FLOOR: [f64; 3] = [1e-9, 1e-9, 1e-12];
-
-/// Why a trial has no g2o graph.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum NoGraph {
-    /// The scenario has no landmark detector.
-    NoLandmarkSensor,
-}
 
 fn info3(cov: &Matrix3<f64>) -> [f64; 6] {
     let i = cov
@@ -70,17 +64,26 @@ fn true_observations<'a>(
     })
 }
 
-/// Writes the factor graph of `round` into `out`.
+/// True if `round` has the landmark detector a graph is made of.
+pub(crate) fn has_graph(round: &Round) -> bool {
+    round.recorded_context().landmark_sensor.is_some()
+}
+
+/// Writes the factor graph of `round` into `out` (nothing if it has no landmark detector, see
+/// [`has_graph`]).
 ///
 /// # Errors
-/// [`NoGraph`] (inside `Ok(Err(..))`) if the round has no landmark detector; an I/O error of `out`.
-pub(crate) fn write_g2o<W: Write>(out: &mut W, round: &Round) -> io::Result<Result<(), NoGraph>> {
+/// An I/O error of `out`.
+pub(crate) fn write_g2o<W: Write>(out: &mut W, round: &Round) -> io::Result<()> {
     let ctx = round.recorded_context();
     let Some(sensor) = ctx.landmark_sensor else {
-        return Ok(Err(NoGraph::NoLandmarkSensor));
+        return Ok(());
     };
     let r = Matrix2::new(sensor.sigma_r.powi(2), 0.0, 0.0, sensor.sigma_b.powi(2));
-    let n = &ctx.control_noise;
+    // Each interval is dead reckoning from the identity: its pose is the increment and its
+    // covariance is in the frame of the interval's first pose.
+    let mut from_identity = ctx.clone();
+    from_identity.initial_pose = Pose2::default();
     let frames = round.frames();
     let observation_steps: Vec<usize> = frames
         .iter()
@@ -94,21 +97,14 @@ pub(crate) fn write_g2o<W: Write>(out: &mut W, round: &Round) -> io::Result<Resu
     let mut edges = Vec::with_capacity(observation_steps.len());
     let mut from = 0;
     for &k in &observation_steps {
-        let (mut rel, mut cov) = (Pose2::default(), Matrix3::zeros());
+        let mut odometry = DeadReckoning::new(&from_identity);
         for f in &frames[from..=k] {
-            let u = f.control;
-            let gx = ctx.motion.jacobian_state(&rel, &u, f.dt);
-            let gu = ctx.motion.jacobian_control(&rel, &u, f.dt);
-            let sv = n.sigma_v + n.k_v * u.v.abs();
-            let sw = n.sigma_w + n.k_w * u.w.abs() + n.k_wv * u.v.abs();
-            let q = Matrix2::new(sv * sv, 0.0, 0.0, sw * sw);
-            cov = gx * cov * gx.transpose() + gu * q * gu.transpose();
-            rel = ctx.motion.predict(&rel, &u, f.dt);
+            odometry.step(f);
         }
+        let PoseEstimate { pose: rel, mut cov } = odometry.pose();
         for (d, floor) in ODOMETRY_FLOOR.iter().enumerate() {
             cov[(d, d)] += floor;
         }
-        let cov = 0.5 * (cov + cov.transpose());
         let last = *vertex.last().unwrap_or(&ctx.initial_pose);
         vertex.push(last.compose(&rel));
         edges.push((rel, info3(&cov)));
@@ -158,5 +154,5 @@ pub(crate) fn write_g2o<W: Write>(out: &mut W, round: &Round) -> io::Result<Resu
         }
         writeln!(out)?;
     }
-    Ok(Ok(()))
+    Ok(())
 }

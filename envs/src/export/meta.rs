@@ -3,9 +3,8 @@
 use super::{ARRAYS, LOG_FORMAT, LOG_VERSION};
 use crate::rounds::Round;
 use crate::scenario::Scenario;
-use crate::trial_setup::OccupancyMaps;
 use serde_json::{Value, json};
-use swarmslam_core::{MotionModel, Pose2};
+use swarmslam_core::{MotionModel, OccupancyMap, Pose2};
 
 /// One trial's entry in `log.json`.
 pub(crate) struct TrialMeta {
@@ -30,12 +29,12 @@ fn pose(p: Pose2) -> Value {
 }
 
 /// The whole `log.json` of an export of `scenario` (overrides applied) with `trials`, described by
-/// trial 0's `first` round; `resolution` is the occupancy map's, if the files hold one.
+/// trial 0's `first` round and its occupancy map, if the files hold one.
 pub(crate) fn log_json(
     scenario: &Scenario,
     trials: &[TrialMeta],
     first: Option<&Round>,
-    resolution: Option<f64>,
+    occupancy: Option<&OccupancyMap>,
 ) -> Value {
     let ctx = first.map(Round::recorded_context);
     let motion = ctx.map(|c| match c.motion {
@@ -66,12 +65,9 @@ pub(crate) fn log_json(
             "range_max": l.range_max,
         })
     });
-    let occupancy = first.zip(resolution).and_then(|(round, r)| {
-        let map = OccupancyMaps::default()
-            .get(round.layout(), r, "export")
-            .ok()?;
+    let occupancy = occupancy.map(|map| {
         let (w, h) = map.dims();
-        Some(json!({"resolution": map.resolution(), "origin": map.origin(), "width": w, "height": h}))
+        json!({"resolution": map.resolution(), "origin": map.origin(), "width": w, "height": h})
     });
     let landmarks: Vec<Value> = first
         .map(|r| {

@@ -23,8 +23,9 @@ use crate::scenario::Scenario;
 use crate::trial_setup::{OccupancyMaps, SetupError, needs_reference_db, record_reference_db};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use swarmslam_core::trial_seed;
+use swarmslam_core::{OccupancyMap, trial_seed};
 
 /// Name of the format in `log.json`.
 pub const LOG_FORMAT: &str = "swarmslam-log";
@@ -113,7 +114,8 @@ pub fn export_scenario(
     std::fs::create_dir_all(dir).map_err(io_error(dir))?;
     let done = AtomicUsize::new(0);
     let total = scenario.trials() as usize;
-    let one = |m: u32| -> Result<(meta::TrialMeta, Option<Round>), ExportError> {
+    type First = (Round, Option<Arc<OccupancyMap>>);
+    let one = |m: u32| -> Result<(meta::TrialMeta, Option<First>), ExportError> {
         let seed = trial_seed(scenario.seed(), u64::from(m));
         let setup = |e: SetupError| -> ExportError {
             match e {
@@ -144,14 +146,12 @@ pub fn export_scenario(
         write_atomically(&path, |w| {
             trial_file::write_trial(w, &round, reference.as_ref(), occupancy.as_deref())
         })?;
-        let g2o_path = dir.join(g2o_file_name(m));
-        let mut has_graph = false;
-        write_atomically(&g2o_path, |mut w| {
-            has_graph = g2o::write_g2o(&mut w, &round)?.is_ok();
-            Ok(w)
-        })?;
-        if !has_graph {
-            std::fs::remove_file(&g2o_path).map_err(io_error(&g2o_path))?;
+        let has_graph = g2o::has_graph(&round);
+        if has_graph {
+            write_atomically(&dir.join(g2o_file_name(m)), |mut w| {
+                g2o::write_g2o(&mut w, &round)?;
+                Ok(w)
+            })?;
         }
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
         if let Some(progress) = &options.progress {
@@ -167,7 +167,7 @@ pub fn export_scenario(
             g2o: has_graph.then(|| g2o_file_name(m)),
         };
         // Trial 0's round describes the robot, its sensors and the world for log.json.
-        Ok((trial, (m == 0).then_some(round)))
+        Ok((trial, (m == 0).then_some((round, occupancy))))
     };
     let trials = scenario.trials();
     let results = map_trials(trials, options.threads, one)?;
@@ -179,7 +179,12 @@ pub fn export_scenario(
         first = first.or(round);
     }
     let steps = metas.iter().map(|m| m.steps).collect();
-    let log = meta::log_json(&scenario, &metas, first.as_ref(), resolution);
+    let log = meta::log_json(
+        &scenario,
+        &metas,
+        first.as_ref().map(|f| &f.0),
+        first.as_ref().and_then(|f| f.1.as_deref()),
+    );
     let log_path = dir.join("log.json");
     write_atomically(&log_path, |mut w| {
         serde_json::to_writer_pretty(&mut w, &log)?;

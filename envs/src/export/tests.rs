@@ -65,6 +65,15 @@ fn the_log_holds_the_frames_the_live_trial_steps_on() {
         step += 1;
     }
     let file = tmp.path().join(trial_file_name(1));
+    // The archive holds exactly the described arrays, in order (no reference scans or map here).
+    let zip = zip::ZipArchive::new(std::fs::File::open(&file).unwrap()).unwrap();
+    let names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
+    let described: Vec<String> = ARRAYS
+        .iter()
+        .map(|a| format!("{}.npy", a.name))
+        .filter(|n| !n.starts_with("reference_") && n != "occupancy.npy")
+        .collect();
+    assert_eq!(names, described);
     let (header, data) = member(&file, "t");
     assert!(
         header.contains(&format!("'shape': ({},)", t.len())),

@@ -321,6 +321,14 @@ impl Amcl {
             self.cumulative.push(acc);
         }
         let last = self.particles.len() - 1;
+        let field = match c.laser_model_type {
+            LaserModel::LikelihoodField => self.field.as_deref(),
+            LaserModel::Beam => None,
+        };
+        let range_max = self.layout.range_max;
+        // The scan score of a sensor-guided injection candidate (`recovery_candidates`).
+        let score =
+            |p: &Pose2| pose_score(field, c, &self.map, &self.offset, &self.ends, range_max, p);
         self.scratch.clear();
         self.binset.clear();
         self.lineages.begin();
@@ -328,16 +336,8 @@ impl Amcl {
             let p = if w_diff > 0.0 && self.rng.random::<Real>() < w_diff {
                 self.injected += 1;
                 self.lineages.push_new();
-                let field = match c.laser_model_type {
-                    LaserModel::LikelihoodField => self.field.as_deref(),
-                    LaserModel::Beam => None,
-                };
                 let mut best = free_pose(&self.map, &mut self.rng);
                 if c.recovery_candidates > 1 {
-                    let range_max = self.layout.range_max;
-                    let score = |p: &Pose2| {
-                        pose_score(field, c, &self.map, &self.offset, &self.ends, range_max, p)
-                    };
                     let mut best_score = score(&best);
                     for _ in 1..c.recovery_candidates {
                         let q = free_pose(&self.map, &mut self.rng);
