@@ -6,6 +6,7 @@ use crate::slam::{
     EkfSlam, EkfSlamConfig, FastSlam1, FastSlam2, FastSlamConfig, SimpleFastSlam,
     SimpleFastSlamConfig,
 };
+use crate::smoother::{Smoother, SmootherConfig};
 use crate::swarm_slam::{SwarmFastSlam, SwarmFastSlamConfig, SwarmVariant};
 use crate::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
 use serde::{Deserialize, Serialize};
@@ -56,6 +57,9 @@ pub enum EstimatorKind {
     IscsoFastslam(SwarmFastSlamConfig),
     /// Simple feature-based FastSLAM (docs/estimators.md#simple_fastslam, P2): FastSLAM 1.0 preset on lidar-extracted landmarks.
     SimpleFastslam(SimpleFastSlamConfig),
+    /// The batch-optimal reference (docs/estimators.md#smoother): full-SLAM least squares after the
+    /// run, known association; offline.
+    Smoother(SmootherConfig),
 }
 
 /// `kind = "dead_reckoning"`: no parameters.
@@ -80,6 +84,7 @@ impl EstimatorKind {
             EstimatorKind::ScsoFastslam(_) => "scso_fastslam",
             EstimatorKind::IscsoFastslam(_) => "iscso_fastslam",
             EstimatorKind::SimpleFastslam(_) => "simple_fastslam",
+            EstimatorKind::Smoother(_) => "smoother",
         }
     }
 
@@ -96,6 +101,12 @@ impl EstimatorKind {
     /// (`mcl`, `dpso_tracker`).
     pub fn needs_reference_db(&self) -> bool {
         matches!(self, EstimatorKind::Mcl(_) | EstimatorKind::DpsoTracker(_))
+    }
+
+    /// Whether the kind is offline: it revises its estimates after the run
+    /// ([`crate::Estimator::finish`]), so tables mark it as a reference, not a filter.
+    pub fn is_offline(&self) -> bool {
+        matches!(self, EstimatorKind::Smoother(_))
     }
 
     /// Whether the kind works on lidar scans (and so needs `[sensors.lidar]`).
@@ -165,6 +176,10 @@ impl EstimatorKind {
                 "simple_fastslam",
                 "FastSLAM 1.0 preset with ML association on landmarks extracted from lidar scans (P2)",
             ),
+            (
+                "smoother",
+                "offline reference: full-SLAM least squares (LM, sparse Cholesky) after the run",
+            ),
         ]
     }
 }
@@ -202,6 +217,7 @@ impl EstimatorConfig {
             EstimatorKind::ScsoFastslam(c) => c.validate(SwarmVariant::Scso),
             EstimatorKind::IscsoFastslam(c) => c.validate(SwarmVariant::Iscso),
             EstimatorKind::SimpleFastslam(c) => c.validate(),
+            EstimatorKind::Smoother(c) => c.validate(),
         }
     }
 
@@ -233,6 +249,7 @@ impl EstimatorConfig {
                 Box::new(SwarmFastSlam::new(c, SwarmVariant::Iscso, ctx)?)
             }
             EstimatorKind::SimpleFastslam(c) => Box::new(SimpleFastSlam::new(c, ctx)?),
+            EstimatorKind::Smoother(c) => Box::new(Smoother::new(c, ctx)?),
         })
     }
 }

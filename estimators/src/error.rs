@@ -1,8 +1,8 @@
-//! Errors of building an estimator.
+//! Errors of building an estimator, or of an offline estimator's solve.
 
 use thiserror::Error;
 
-/// Why an estimator could not be built from its configuration.
+/// Why an estimator could not be built from its configuration, or an offline estimator failed.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum EstimatorError {
     /// A parameter is out of its valid range; `field` names it relative to the estimator entry.
@@ -31,5 +31,13 @@ pub enum EstimatorError {
         estimator: String,
         /// Estimator kind, e.g. `mcl`.
         kind: String,
+    },
+    /// An offline estimator's solve after the run failed ([`crate::Estimator::finish`]).
+    #[error("estimator `{estimator}` failed after the run: {message}")]
+    Failed {
+        /// Estimator id.
+        estimator: String,
+        /// What went wrong.
+        message: String,
     },
 }

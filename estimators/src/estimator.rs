@@ -1,5 +1,6 @@
 //! The [`Estimator`] trait every estimator implements.
 
+use crate::EstimatorError;
 use crate::grid_slam::OccupancyGrid;
 use crate::localisation::amcl::LikelihoodField;
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, SensorFrame};
@@ -66,6 +67,17 @@ pub trait Estimator: Send {
     /// The occupancy grid the estimator maps into, if it builds one (grid SLAM). Default: none.
     fn occupancy(&self) -> Option<&OccupancyGrid> {
         None
+    }
+
+    /// Offline estimators only (the `smoother`): called once after the last step, returns the
+    /// revised estimate at every evaluation step of the run (the steps with an observation, in
+    /// order), which replace the ones [`Self::pose`] reported during the run. Default: `None`, an
+    /// online estimator.
+    ///
+    /// # Errors
+    /// [`EstimatorError::Failed`] if the solve fails.
+    fn finish(&mut self) -> Result<Option<Vec<PoseEstimate>>, EstimatorError> {
+        Ok(None)
     }
 
     /// The likelihood field the estimator scores scans with, if it has one (`amcl`). Default:

@@ -28,6 +28,7 @@ pub mod metrics;
 pub mod optim;
 pub mod particle;
 pub mod slam;
+pub mod smoother;
 pub mod swarm_slam;
 
 pub use config::{DeadReckoningConfig, EstimatorConfig, EstimatorKind};

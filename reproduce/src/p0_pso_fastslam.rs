@@ -37,6 +37,8 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
             &format!("kind = \"fastslam2\"\nparticles = {PARTICLES}"),
         )?,
         estimator(&scenario, "pso_fastslam", &pso)?,
+        // The offline reference the filters' errors are read against (no verdict uses it).
+        estimator(&scenario, "smoother", "kind = \"smoother\"")?,
     ];
     estimators.extend(swarm_ablation::estimators(&scenario, "pso_fastslam", &pso)?);
     let m = p.run("bailey N=100", &scenario, estimators, TRIALS, |_| {})?;
@@ -97,7 +99,8 @@ fn accuracy(m: &Measured) -> Section {
         ],
     );
     let mut nees: Vec<Option<NeesSummary>> = Vec::new();
-    for (id, name, _) in &METHODS {
+    let reference = [("smoother", "offline reference (not in P0)", 0.0)];
+    for (id, name, _) in METHODS.iter().chain(&reference) {
         let e = m.summary.estimator(id);
         let st = index_of(&m.result, id).and_then(|i| NeesSummary::of(&m.result, i));
         let mut row = vec![
@@ -120,6 +123,11 @@ fn accuracy(m: &Measured) -> Section {
         nees.push(st);
     }
     s.table(t);
+    s.text(
+        "`smoother` is the batch-optimal reference (docs/estimators.md#smoother): full-SLAM least \
+         squares over the whole run, after it, on the same data. It is offline, so it bounds what \
+         an online filter could reach on these trials rather than competing with them.",
+    );
     let get = |id: &str| m.summary.estimator(id);
     let pos = |id: &str| get(id).map(|e| &e.position_rmse_m);
     let lm = |id: &str| get(id).and_then(|e| e.landmark_rmse_m.as_ref());

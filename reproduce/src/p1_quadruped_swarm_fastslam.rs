@@ -64,10 +64,11 @@ const TABLE3: [(&str, [f64; 3]); 3] = [
     ("valve well #3", [1.58, 1.24, 1.18]),
 ];
 
-/// The four P1 estimators with `n` particles and the docs/protocols.md#p1 filter Q.
+/// The four P1 estimators with `n` particles and the docs/protocols.md#p1 filter Q, and the
+/// offline `smoother` (docs/estimators.md#smoother) as the reference they are read against.
 fn estimators(s: &Scenario, n: usize) -> Result<Vec<EstimatorConfig>, ReproduceError> {
     let (qv, qw) = FILTER_Q;
-    METHODS
+    let mut list = METHODS
         .iter()
         .map(|(id, _)| {
             let snippet = if *id == "fastslam1" {
@@ -77,7 +78,9 @@ fn estimators(s: &Scenario, n: usize) -> Result<Vec<EstimatorConfig>, ReproduceE
             };
             estimator(s, id, &snippet)
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    list.push(estimator(s, "smoother", "kind = \"smoother\"")?);
+    Ok(list)
 }
 
 /// The non-circular particle number whose run also carries the swarm options' ablation.
@@ -235,6 +238,17 @@ fn accuracy_table(caption: &str, m: &Measured, paper: &[(f64, f64); 4]) -> Table
             format!("{} % / {:.0} %", num(ours, 0), theirs),
         ]);
     }
+    let ours = rel(pos(m, "smoother"), pos(m, "fastslam1"));
+    t.push(vec![
+        "smoother".to_owned(),
+        "offline reference (not in P1)".to_owned(),
+        pooled(pos(m, "smoother"), 4),
+        over_trials(pos(m, "smoother"), 4),
+        "–".to_owned(),
+        pooled(lm(m, "smoother"), 4),
+        "–".to_owned(),
+        format!("{} % / –", num(ours, 0)),
+    ]);
     t
 }
 

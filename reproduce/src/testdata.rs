@@ -69,6 +69,7 @@ pub(crate) fn two_trial_result() -> RunResult {
         scenario: "two-trial".to_owned(),
         seed: 0,
         estimator_ids: vec!["loc".to_owned(), "slam".to_owned()],
+        offline: vec![false; 2],
         d_gate: 3.0,
         trials,
         world: WorldLayout::default(),

@@ -109,7 +109,11 @@ pub fn summary_table(summary: &RunSummary) -> String {
         .estimators
         .iter()
         .map(|(id, s)| {
-            let mut row = vec![id.clone()];
+            let mut row = vec![if s.offline {
+                format!("{id} (offline)")
+            } else {
+                id.clone()
+            }];
             row.extend(
                 shown
                     .iter()
@@ -201,6 +205,7 @@ mod tests {
         time: MetricSummary,
     ) -> EstimatorSummary {
         EstimatorSummary {
+            offline: false,
             position_rmse_m: position,
             heading_rmse_deg: heading,
             landmark_rmse_m: None,

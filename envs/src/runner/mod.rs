@@ -10,6 +10,7 @@ mod health_summary;
 mod map_counts;
 #[cfg(test)]
 mod metric_tests;
+mod offline;
 mod options;
 mod record;
 mod recovery;

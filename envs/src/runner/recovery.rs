@@ -237,6 +237,7 @@ mod tests {
             scenario: "kidnap".into(),
             seed: 0,
             estimator_ids: vec!["x".into()],
+            offline: vec![false],
             d_gate: 1.0,
             trials: vec![good, slow, never],
             world: Default::default(),

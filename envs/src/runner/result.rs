@@ -16,6 +16,9 @@ pub struct RunResult {
     pub seed: u64,
     /// Estimator ids, in scenario order (the order of [`TrialRecord::estimators`]).
     pub estimator_ids: Vec<String>,
+    /// Per estimator (same order), whether it is offline and revised its estimates after the run
+    /// (the `smoother`: a reference, not a filter).
+    pub offline: Vec<bool>,
     /// Landmark association gate `d_gate` of the scenario's `[evaluation]`, metres.
     pub d_gate: Real,
     /// One record per trial, in trial order.
@@ -34,6 +37,11 @@ impl RunResult {
                 .estimators()
                 .iter()
                 .map(|e| e.id().to_owned())
+                .collect(),
+            offline: scenario
+                .estimators()
+                .iter()
+                .map(|e| e.kind.is_offline())
                 .collect(),
             d_gate: scenario.file().evaluation.d_gate,
             trials,

@@ -28,6 +28,10 @@ pub struct RunSummary {
 /// The metrics of one estimator over the trials of a run (docs/estimators.md#metrics).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct EstimatorSummary {
+    /// True for an offline estimator (the `smoother`), which saw the whole run before it answered:
+    /// a reference to read the filters against, not a filter.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub offline: bool,
     /// Position RMSE over the evaluation steps, metres.
     pub position_rmse_m: MetricSummary,
     /// Wrapped heading RMSE over the evaluation steps, degrees.
@@ -135,6 +139,7 @@ impl EstimatorSummary {
             MetricSummary::from_sums(&per_trial)
         });
         Self {
+            offline: result.offline.get(i).copied().unwrap_or(false),
             position_rmse_m: MetricSummary::from_squared_errors(&position),
             heading_rmse_deg: MetricSummary::from_squared_errors(&heading),
             landmark_rmse_m,

@@ -105,6 +105,7 @@ pub(crate) fn synthetic_result() -> RunResult {
         scenario: "synthetic".into(),
         seed: 7,
         estimator_ids: vec!["dr".into(), "slam".into()],
+        offline: vec![false; 2],
         d_gate: 3.0,
         trials,
         world: WorldLayout {

@@ -1,5 +1,6 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
+use super::offline::finish_estimator;
 use super::{ControlTracks, EstimatorTrack, ParticleHealth, RunError, TrialRecord};
 use crate::trial_setup::{SetupError, TrialSetup};
 use std::time::{Duration, Instant};
@@ -134,11 +135,22 @@ pub(crate) fn run_trial(
     }
 
     record.route_complete = status == StepStatus::RouteComplete;
-    for ((est, track), spent) in estimators
-        .iter()
+    for (((est, track), spent), cfg) in estimators
+        .iter_mut()
         .zip(&mut record.estimators)
-        .zip(time_in_step)
+        .zip(&mut time_in_step)
+        .zip(plan.estimators)
     {
+        let start = Instant::now();
+        finish_estimator(
+            est.as_mut(),
+            cfg.id(),
+            trial,
+            &record.eval_t,
+            &record.control_t,
+            track,
+        )?;
+        *spent += start.elapsed();
         track.landmarks = est.landmarks();
         track.step_time_us = spent.as_secs_f64() * 1e6;
         track.steps = usize::try_from(record.steps).unwrap_or(usize::MAX);
