@@ -331,7 +331,7 @@ fn the_default_scenario_path_points_into_the_source_tree() {
 fn export_writes_the_log_and_one_archive_per_trial() {
     let (_tmp, out, o) = fixture_into("export");
     assert!(
-        text(&o.stdout).starts_with("wrote 5 files to "),
+        text(&o.stdout).starts_with("wrote 6 files to "),
         "{}",
         text(&o.stdout)
     );

@@ -6,6 +6,7 @@
 pub mod export;
 pub mod gym;
 pub mod output;
+pub mod replay;
 pub mod rounds;
 pub mod runner;
 pub mod scenario;

@@ -35,7 +35,7 @@ pub fn export<'py>(
         .detach(|| export_scenario(&scenario, &options, &out))
         .map_err(|e| match &e {
             ExportError::Run(r) => run_err(py, r),
-            ExportError::Io { .. } => Kind::Run.err(py, e.to_string()),
+            ExportError::Io { .. } | ExportError::Scenario(_) => Kind::Run.err(py, e.to_string()),
         })?;
     Ok(summary
         .files

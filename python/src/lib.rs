@@ -23,6 +23,7 @@ mod obs;
 mod options;
 mod overrides;
 mod records;
+mod replay;
 mod run;
 mod tasks;
 mod vec_env;
@@ -44,5 +45,6 @@ fn _swarmslam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run_trial, m)?)?;
     m.add_function(wrap_pyfunction!(run::summarize, m)?)?;
     m.add_function(wrap_pyfunction!(export::export, m)?)?;
+    m.add_function(wrap_pyfunction!(replay::replay, m)?)?;
     Ok(())
 }

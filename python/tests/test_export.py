@@ -42,7 +42,7 @@ def test_numpy_reads_the_log_without_the_package(tmp_path: Path) -> None:
     log = swarmslam.export(REPO / "scenarios" / "bailey_example.toml", out, trials=2, max_time=30.0)
     # Nothing of swarmslam is needed to read it.
     meta = json.loads((out / "log.json").read_text())
-    assert meta["format"] == "swarmslam-log" and meta["version"] == 1
+    assert meta["format"] == "swarmslam-log" and meta["version"] == 2
     assert [t["file"] for t in meta["trials"]] == ["trial-000.npz", "trial-001.npz"]
     with np.load(out / "trial-000.npz", allow_pickle=False) as z:
         _check_shapes(meta, z)

@@ -2,6 +2,7 @@
 
 use swarmslam_envs::export::ExportError;
 use swarmslam_envs::output::OutputError;
+use swarmslam_envs::replay::ReplayError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
 use swarmslam_reproduce::ReproduceError;
@@ -19,6 +20,9 @@ pub enum CliError {
     /// The export failed.
     #[error("{0}")]
     Export(#[from] ExportError),
+    /// The replay failed.
+    #[error("{0}")]
+    Replay(#[from] ReplayError),
     /// The outputs could not be written.
     #[error("{0}")]
     Output(#[from] OutputError),

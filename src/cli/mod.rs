@@ -4,6 +4,7 @@ mod error;
 mod export;
 mod list;
 mod optimize;
+mod replay;
 mod reproduce;
 mod run;
 mod table;
@@ -47,6 +48,8 @@ enum Command {
     View(view::ViewArgs),
     /// Write each trial's complete measurement log (numpy `.npz` and `log.json`) for other tools.
     Export(export::ExportArgs),
+    /// Run estimators on an exported log instead of the simulator, with the outputs of `run`.
+    Replay(replay::ReplayArgs),
     /// Run the source papers' protocols (p0 … p4), the consistency study, or all, and write REPORT.md.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -66,6 +69,7 @@ pub fn main() -> ExitCode {
         Some(Command::View(args)) => view::view(args),
         Some(Command::Reproduce(args)) => reproduce::run(&args),
         Some(Command::Export(args)) => export::export(&args),
+        Some(Command::Replay(args)) => replay::replay(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -8,7 +8,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use swarmslam_envs::output::write_outputs;
-use swarmslam_envs::runner::{RunOptions, run_scenario};
+use swarmslam_envs::runner::{RunOptions, RunResult, run_scenario};
 use swarmslam_envs::scenario::Scenario;
 
 /// The scenario run without arguments: `scenarios/default.toml` of this source tree.
@@ -98,8 +98,13 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     };
     let result = run_scenario(&scenario, options);
     bar.finish_and_clear();
-    let result = result?;
-    let written = write_outputs(&result, &out)?;
+    write_and_print(&result?, &out)
+}
+
+/// Writes the outputs of `result` into `out` and prints the summary table: what `run` and
+/// `replay` end with.
+pub fn write_and_print(result: &RunResult, out: &Path) -> Result<(), CliError> {
+    let written = write_outputs(result, out)?;
     let summary = result.summary();
     let mut text = format!(
         "{} — {} trial{}, seed {}\n\n",

@@ -1,6 +1,6 @@
 //! `log.json`: what a reader needs besides the arrays (docs/log_format.md).
 
-use super::{ARRAYS, LOG_FORMAT, LOG_VERSION};
+use super::{ARRAYS, LOG_FORMAT, LOG_VERSION, SCENARIO_FILE};
 use crate::rounds::Round;
 use crate::scenario::Scenario;
 use serde_json::{Value, json};
@@ -122,5 +122,6 @@ pub(crate) fn log_json(
         "trials": trials,
         "arrays": arrays,
         "scenario": serde_json::to_value(scenario.file()).unwrap_or(Value::Null),
+        "scenario_file": SCENARIO_FILE,
     })
 }

@@ -11,11 +11,18 @@
 
 mod arrays;
 mod g2o;
+mod log_read;
 mod meta;
 mod npz;
+mod npz_read;
+mod read_error;
 mod trial_file;
+mod trial_read;
 
 pub use arrays::{ARRAYS, ArraySpec};
+pub use log_read::{ExportedLog, LoggedTrial, read_log};
+pub use read_error::LogError;
+pub use trial_read::{TrialLog, read_trial};
 
 use crate::rounds::Round;
 use crate::runner::{RunError, RunOptions, apply_overrides, map_trials};
@@ -29,8 +36,12 @@ use swarmslam_core::{OccupancyMap, trial_seed};
 
 /// Name of the format in `log.json`.
 pub const LOG_FORMAT: &str = "swarmslam-log";
-/// Version of the format; a reader refuses a version it does not know.
-pub const LOG_VERSION: u32 = 1;
+/// Version of the format; a reader refuses a version it does not know. Version 2 added the
+/// stored scenario ([`SCENARIO_FILE`]), which `swarmslam replay` needs.
+pub const LOG_VERSION: u32 = 2;
+/// The file, beside `log.json`, holding the scenario as exported (overrides applied) in the
+/// scenario-file format: what `swarmslam replay` rebuilds the trials' context and estimators from.
+pub const SCENARIO_FILE: &str = "scenario.toml";
 
 /// Why an export failed.
 #[derive(Debug, thiserror::Error)]
@@ -38,6 +49,9 @@ pub enum ExportError {
     /// A bad option, or a trial that cannot be built (as for `swarmslam run`).
     #[error(transparent)]
     Run(#[from] RunError),
+    /// The scenario could not be written in the scenario-file format.
+    #[error("cannot store the scenario as TOML: {0}")]
+    Scenario(String),
     /// A file could not be written.
     #[error("cannot write {path}: {source}")]
     Io {
@@ -53,7 +67,7 @@ pub enum ExportError {
 pub struct ExportSummary {
     /// The folder.
     pub dir: PathBuf,
-    /// The files written, `log.json` first.
+    /// The files written, `log.json` and the scenario first.
     pub files: Vec<PathBuf>,
     /// Control steps per trial.
     pub steps: Vec<usize>,
@@ -108,6 +122,9 @@ pub fn export_scenario(
     dir: &Path,
 ) -> Result<ExportSummary, ExportError> {
     let scenario = apply_overrides(scenario, options)?;
+    // Before anything is written: a scenario that cannot be stored fails the export at once.
+    let scenario_text =
+        toml::to_string(scenario.file()).map_err(|e| ExportError::Scenario(e.to_string()))?;
     let sim = scenario.sim_config();
     let estimators = scenario.estimators();
     let resolution = estimators.iter().find_map(|e| e.kind.map_resolution());
@@ -185,13 +202,18 @@ pub fn export_scenario(
         first.as_ref().map(|f| &f.0),
         first.as_ref().and_then(|f| f.1.as_deref()),
     );
+    let scenario_path = dir.join(SCENARIO_FILE);
+    write_atomically(&scenario_path, |mut w| {
+        w.write_all(scenario_text.as_bytes())?;
+        Ok(w)
+    })?;
     let log_path = dir.join("log.json");
     write_atomically(&log_path, |mut w| {
         serde_json::to_writer_pretty(&mut w, &log)?;
         w.write_all(b"\n")?;
         Ok(w)
     })?;
-    let mut files = vec![log_path];
+    let mut files = vec![log_path, scenario_path];
     for m in &metas {
         files.push(dir.join(&m.file));
         if let Some(g) = &m.g2o {
@@ -205,5 +227,7 @@ pub fn export_scenario(
     })
 }
 
+#[cfg(test)]
+mod read_tests;
 #[cfg(test)]
 mod tests;

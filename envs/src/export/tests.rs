@@ -43,8 +43,8 @@ fn the_log_holds_the_frames_the_live_trial_steps_on() {
     let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
     assert_eq!(
         summary.files.len(),
-        1 + 2 * 2,
-        "log.json, two archives and two g2o graphs"
+        2 + 2 * 2,
+        "log.json, scenario.toml, two archives and two g2o graphs"
     );
 
     let mut live = TrialSetup::for_trial(&s, 1).unwrap();
@@ -102,6 +102,7 @@ fn the_log_holds_the_frames_the_live_trial_steps_on() {
     assert_eq!(log["landmarks"].as_array().unwrap().len(), 3);
     assert_eq!(log["arrays"].as_array().unwrap().len(), ARRAYS.len());
     assert!(log["lidar"].is_null() && log["occupancy"].is_null());
+    assert_eq!(log["scenario_file"], SCENARIO_FILE);
 }
 
 #[test]
@@ -116,6 +117,7 @@ fn the_same_seed_writes_the_same_bytes() {
     export_scenario(&s, &RunOptions::default(), b.path()).unwrap();
     for name in [
         "log.json",
+        SCENARIO_FILE,
         "trial-000.npz",
         "trial-001.npz",
         "trial-001.g2o",
@@ -158,6 +160,10 @@ fn every_array_is_documented() {
             a.shape
         );
     }
+    // The version, the stored scenario and what a replay reads are documented too.
+    assert!(doc.contains(&format!("`\"version\": {LOG_VERSION}`")));
+    assert!(doc.contains(&format!("| `scenario_file` | – | `\"{SCENARIO_FILE}\"`")));
+    assert!(doc.contains("## Replay"));
 }
 
 #[test]
@@ -230,6 +236,10 @@ fn no_graph_without_a_landmark_detector() {
     let s = Scenario::from_str(&text, "export_no_detector.toml").unwrap();
     let tmp = tempfile::tempdir().unwrap();
     let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
-    assert_eq!(summary.files.len(), 3);
+    assert_eq!(
+        summary.files.len(),
+        4,
+        "log.json, scenario.toml, two archives"
+    );
     assert!(!tmp.path().join(g2o_file_name(0)).exists());
 }

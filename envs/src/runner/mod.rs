@@ -6,6 +6,7 @@
 
 mod consistency;
 mod error;
+mod frame_source;
 mod health_summary;
 mod map_counts;
 #[cfg(test)]
@@ -24,6 +25,7 @@ mod trial;
 
 pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSeries, NeesSummary};
 pub use error::RunError;
+pub(crate) use frame_source::FrameSource;
 pub use health_summary::ParticleHealthSummary;
 pub use map_counts::{MapCounts, final_map_scores};
 pub use options::{ControlTracks, ProgressFn, RunOptions};
@@ -36,3 +38,4 @@ pub use result::RunResult;
 pub use run::run_scenario;
 pub(crate) use run::{apply_overrides, map_trials};
 pub use summary::{EstimatorSummary, RunSummary};
+pub(crate) use trial::{TrialPlan, drive_trial, setup_trial};

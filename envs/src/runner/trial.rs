@@ -1,13 +1,15 @@
-//! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
+//! One Monte Carlo trial: every estimator stepped on the same frames (D1), from the simulation
+//! or from an exported log ([`FrameSource`]).
 
+use super::frame_source::{FrameSource, SimFrames};
 use super::{ControlTracks, EstimatorTrack, ParticleHealth, RunError, TrialRecord};
-use crate::trial_setup::{SetupError, TrialSetup};
+use crate::trial_setup::{ReferenceScans, SetupError, TrialSetup};
 use std::time::{Duration, Instant};
-use swarmslam_core::{ScanLayout, TrueIds, trial_seed, wrap_angle};
-use swarmslam_estimators::EstimatorConfig;
+use swarmslam_core::{Pose2, ScanLayout, TrueIds, trial_seed, wrap_angle};
 use swarmslam_estimators::metrics::SeenLandmark;
+use swarmslam_estimators::{Estimator, EstimatorConfig};
+use swarmslam_sim::WorldLayout;
 use swarmslam_sim::config::{EventConfig, SimConfig};
-use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
 /// What every trial of a run shares.
 pub(crate) struct TrialPlan<'a> {
@@ -37,36 +39,69 @@ impl TrialPlan<'_> {
     }
 }
 
-/// Runs trial `trial` with seed `trial_seed(plan.seed, trial)` to its end; trial 0 also returns
-/// its world layout (for drawing).
+/// Builds trial `trial` of `plan` (seed `trial_seed(plan.seed, trial)`): its simulation at t = 0
+/// and every estimator, with the reference-scan database `reference` says. The one place a
+/// trial's estimators are built, for a live run and a replay alike.
 ///
-/// Single-threaded: the estimators are stepped one after the other on the simulation's frame,
-/// and only their `step` calls are timed (docs/estimators.md#numerics-truth-separation-and-timing, "Timing").
+/// # Errors
+/// [`RunError::Simulation`] / [`RunError::Estimator`] naming the trial.
+pub(crate) fn setup_trial(
+    plan: &TrialPlan<'_>,
+    trial: u32,
+    reference: ReferenceScans,
+) -> Result<TrialSetup, RunError> {
+    let seed = trial_seed(plan.seed, u64::from(trial));
+    TrialSetup::with_reference(plan.sim, plan.estimators, seed, reference).map_err(|e| match e {
+        SetupError::Simulation(source) => RunError::Simulation { trial, source },
+        SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
+    })
+}
+
+/// Runs trial `trial` with seed `trial_seed(plan.seed, trial)` on the simulation to its end;
+/// trial 0 also returns its world layout (for drawing).
 pub(crate) fn run_trial(
     plan: &TrialPlan<'_>,
     trial: u32,
 ) -> Result<(TrialRecord, Option<WorldLayout>), RunError> {
-    let seed = trial_seed(plan.seed, u64::from(trial));
     let TrialSetup {
-        mut sim,
-        mut estimators,
-        ..
-    } = TrialSetup::new(plan.sim, plan.estimators, seed).map_err(|e| match e {
-        SetupError::Simulation(source) => RunError::Simulation { trial, source },
-        SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
-    })?;
+        seed,
+        sim,
+        estimators,
+    } = setup_trial(plan, trial, ReferenceScans::Record)?;
+    Ok(drive_trial(
+        plan,
+        trial,
+        seed,
+        &mut SimFrames::new(sim),
+        estimators,
+    ))
+}
+
+/// Steps every estimator of trial `trial` (seeded `seed`) on the frames of `source` to the end
+/// and records the evaluation steps; trial 0 also returns its world layout (for drawing).
+///
+/// Single-threaded: the estimators are stepped one after the other on each frame, and only their
+/// `step` calls are timed (docs/estimators.md#numerics-truth-separation-and-timing, "Timing").
+pub(crate) fn drive_trial(
+    plan: &TrialPlan<'_>,
+    trial: u32,
+    seed: u64,
+    source: &mut impl FrameSource,
+    mut estimators: Vec<Box<dyn Estimator>>,
+) -> (TrialRecord, Option<WorldLayout>) {
     let keep_control = plan.keeps_control_track(trial);
     let eval_every_step = !plan.has_observation_sensor();
-    let n_landmarks = sim.world().layout.landmarks.len();
+    let n_landmarks = source.layout().landmarks.len();
     // Without a landmark detector, landmarks (e.g. object centres, P2) are seen through the lidar.
     let lidar_only = plan.sim.sensors.landmarks.is_none() && n_landmarks > 0;
+    let dt = plan.sim.timing.dt_controls;
 
     let mut record = TrialRecord {
         trial,
         seed,
         estimators: vec![EstimatorTrack::default(); estimators.len()],
-        dt_controls: sim.dt(),
-        kidnap_t: kidnap_times(plan.sim, sim.dt()),
+        dt_controls: dt,
+        kidnap_t: kidnap_times(plan.sim, dt),
         ..TrialRecord::default()
     };
     let mut time_in_step = vec![Duration::ZERO; estimators.len()];
@@ -75,16 +110,14 @@ pub(crate) fn run_trial(
     let mut seen = vec![false; n_landmarks];
     if keep_control {
         record.control_t.push(0.0);
-        record.control_truth.push(sim.truth());
+        record.control_truth.push(source.truth());
         for (est, track) in estimators.iter().zip(&mut record.estimators) {
             track.control.push(est.pose().pose);
         }
     }
 
-    let mut status = StepStatus::Running;
-    while !sim.is_done() {
-        status = sim.step(None);
-        let frame = sim.frame();
+    while source.advance() {
+        let frame = source.frame();
         for ((est, spent), track) in estimators
             .iter_mut()
             .zip(&mut time_in_step)
@@ -104,9 +137,14 @@ pub(crate) fn run_trial(
                 }
             }
         } else if lidar_only && let Some(scan) = &frame.lidar {
-            mark_in_scan_footprint(&sim, &scan.layout, &mut seen);
+            mark_in_scan_footprint(
+                source.sensor_pose(),
+                source.layout(),
+                &scan.layout,
+                &mut seen,
+            );
         }
-        let truth = sim.truth();
+        let truth = source.truth();
         if eval_every_step || frame.has_observation() {
             record.eval_t.push(frame.t);
             record.eval_truth.push(truth);
@@ -132,8 +170,27 @@ pub(crate) fn run_trial(
         }
         record.steps += 1;
     }
+    record.route_complete = source.route_complete();
+    finish_trial(
+        &mut record,
+        &estimators,
+        &time_in_step,
+        source.layout(),
+        &seen,
+    );
+    let layout = (trial == 0).then(|| source.layout().clone());
+    (record, layout)
+}
 
-    record.route_complete = status == StepStatus::RouteComplete;
+/// The end of a trial: each estimator's final map, step time and step count, and the landmarks
+/// seen (sorted by id) from `seen`, indexed by landmark id.
+fn finish_trial(
+    record: &mut TrialRecord,
+    estimators: &[Box<dyn Estimator>],
+    time_in_step: &[Duration],
+    layout: &WorldLayout,
+    seen: &[bool],
+) {
     for ((est, track), spent) in estimators
         .iter()
         .zip(&mut record.estimators)
@@ -143,9 +200,7 @@ pub(crate) fn run_trial(
         track.step_time_us = spent.as_secs_f64() * 1e6;
         track.steps = usize::try_from(record.steps).unwrap_or(usize::MAX);
     }
-    record.seen_landmarks = sim
-        .world()
-        .layout
+    record.seen_landmarks = layout
         .landmarks
         .iter()
         .filter(|l| seen.get(l.id as usize).copied().unwrap_or(false))
@@ -155,8 +210,6 @@ pub(crate) fn run_trial(
         })
         .collect();
     record.seen_landmarks.sort_by_key(|l| l.id);
-    let layout = (trial == 0).then(|| sim.world().layout.clone());
-    Ok((record, layout))
 }
 
 /// Marks as seen every world landmark inside the footprint of a scan taken from the true sensor
@@ -168,8 +221,12 @@ pub(crate) fn run_trial(
 /// seen when it was inside the scanned region at some scan. Occlusion is not checked: a landmark
 /// hidden behind another object all the time counts as seen, so it shows as missed if the
 /// estimator never mapped it (a conservative count).
-fn mark_in_scan_footprint(sim: &Simulation, layout: &ScanLayout, seen: &mut [bool]) {
-    let pose = sim.sensor_pose();
+fn mark_in_scan_footprint(
+    pose: Pose2,
+    world: &WorldLayout,
+    layout: &ScanLayout,
+    seen: &mut [bool],
+) {
     let half = 0.5 * layout.angle_increment.abs();
     let (a0, a1) = {
         let last = layout.angle(layout.beams.saturating_sub(1));
@@ -179,7 +236,7 @@ fn mark_in_scan_footprint(sim: &Simulation, layout: &ScanLayout, seen: &mut [boo
         )
     };
     let full_circle = a1 - a0 >= std::f64::consts::TAU - 1e-9;
-    for l in &sim.world().layout.landmarks {
+    for l in &world.landmarks {
         let Some(s) = seen.get_mut(l.id as usize) else {
             continue;
         };

@@ -15,7 +15,7 @@ mod training;
 pub use context::estimator_context;
 pub use error::SetupError;
 pub use occupancy_maps::OccupancyMaps;
-pub use setup::{TrialSetup, build_estimator};
+pub use setup::{ReferenceScans, TrialSetup, build_estimator};
 pub use training::{
     TRAINING_STREAM, needs_reference_db, record_reference_db, training_config, training_seed,
 };

@@ -80,11 +80,27 @@ impl TrialSetup {
         estimators: &[EstimatorConfig],
         seed: u64,
     ) -> Result<Self, SetupError> {
+        Self::with_reference(sim, estimators, seed, ReferenceScans::Record)
+    }
+
+    /// As [`Self::new`], with the reference-scan database `reference` says: recorded on the
+    /// trial's training round, or given (a replay hands over the one its log holds).
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn with_reference(
+        sim: &SimConfig,
+        estimators: &[EstimatorConfig],
+        seed: u64,
+        reference: ReferenceScans,
+    ) -> Result<Self, SetupError> {
         let simulation = Simulation::new(sim, seed).map_err(SetupError::Simulation)?;
-        let reference_db = if needs_reference_db(estimators) {
-            record_reference_db(sim, seed)?.map(Arc::new)
-        } else {
-            None
+        let reference_db = match reference {
+            ReferenceScans::Record if needs_reference_db(estimators) => {
+                record_reference_db(sim, seed)?.map(Arc::new)
+            }
+            ReferenceScans::Record => None,
+            ReferenceScans::Given(db) => db,
         };
         let mut maps = OccupancyMaps::default();
         let estimators = estimators
@@ -104,6 +120,15 @@ impl TrialSetup {
             estimators,
         })
     }
+}
+
+/// Where the reference-scan database of a trial's localisers (`mcl`, `dpso_tracker`) comes from.
+#[derive(Clone, Debug)]
+pub enum ReferenceScans {
+    /// Recorded on the trial's training round, when an estimator needs one.
+    Record,
+    /// This one (an exported log's), or none.
+    Given(Option<Arc<ReferenceDb>>),
 }
 
 /// Builds estimator `cfg` on `ctx` (the robot, sensors, start pose, seed and id already filled),

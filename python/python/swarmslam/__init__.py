@@ -22,7 +22,8 @@ Registered ids (:func:`registered_tasks` lists them with their documentation):
 
 Batch experiments: :func:`run_scenario` (the CLI's ``swarmslam run``) and :func:`sweep` (a grid
 of overrides, locally or on Ray). Data out: :func:`export` writes each trial's measurement log
-(numpy ``.npz`` and ``log.json``) and :func:`read_log` reads it. Errors: see :mod:`swarmslam.errors`.
+(numpy ``.npz`` and ``log.json``), :func:`read_log` reads it and :func:`replay` runs estimators on
+it instead of the simulator. Errors: see :mod:`swarmslam.errors`.
 """
 
 from __future__ import annotations
@@ -47,7 +48,7 @@ from swarmslam.errors import (
     ScenarioNotFoundError,
     SwarmslamError,
 )
-from swarmslam.log import Log, Trial, export, read_log
+from swarmslam.log import Log, Trial, export, read_log, replay
 from swarmslam.sweep import SweepPoint, run_scenario, sweep
 from swarmslam.vector import (
     LandmarkFieldVectorEnv,
@@ -86,6 +87,7 @@ __all__ = [
     "register_envs",
     "read_log",
     "registered_tasks",
+    "replay",
     "run_scenario",
     "sweep",
 ]

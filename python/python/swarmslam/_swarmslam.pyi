@@ -24,6 +24,7 @@ __all__ = [
     "run_trial",
     "summarize",
     "export",
+    "replay",
 ]
 
 __version__: str
@@ -212,6 +213,16 @@ def export(
     overrides: Mapping[str, Any] | None = None,
 ) -> list[str]:
     """Writes each trial's measurement log into ``out``; the paths written, ``log.json`` first."""
+
+def replay(
+    log_dir: str | os.PathLike[str],
+    *,
+    scenario: str | os.PathLike[str] | None = None,
+    out: str | os.PathLike[str] | None = None,
+    threads: int | None = None,
+    records: bool = False,
+) -> tuple[str, list[dict[str, Any]] | None]:
+    """Estimators on an exported log: ``(summary_json, per-trial records or None)``."""
 
 def run_trial(
     path: str | os.PathLike[str],

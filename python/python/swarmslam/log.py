@@ -23,10 +23,11 @@ from typing import Any
 import numpy as np
 
 from swarmslam import _swarmslam
+from swarmslam.sweep import summary_from_json
 
 #: The format name and the versions this reader understands.
 LOG_FORMAT = "swarmslam-log"
-LOG_VERSIONS = (1,)
+LOG_VERSIONS = (1, 2)
 
 
 def export(
@@ -68,6 +69,48 @@ def export(
         overrides=dict(overrides) if overrides is not None else None,
     )
     return read_log(out)
+
+
+def replay(
+    log_dir: str | os.PathLike[str],
+    scenario: str | os.PathLike[str] | None = None,
+    out: str | os.PathLike[str] | None = None,
+    *,
+    threads: int | None = None,
+    records: bool = False,
+) -> dict[str, Any]:
+    """Run estimators on an exported log instead of the simulator (``swarmslam replay``).
+
+    The estimators see the frames and context of the live run, bit for bit, so the result is the
+    one :func:`swarmslam.run_scenario` returns for the exported scenario and seed (timings aside).
+
+    Args:
+        log_dir: The export folder (written by :func:`export` or ``swarmslam export``).
+        scenario: A scenario file whose ``[[estimators]]`` and ``[evaluation]`` replace the log's
+            own; the rest of the file is ignored (the log fixes world, robot, sensors, trials).
+        out: Write the files ``swarmslam run`` writes (summary, TUM, CSV, SVG) into this folder.
+        threads: Worker threads (``None``: all cores; the result does not depend on it).
+        records: Also return each trial's record under ``"records"``, as :func:`run_scenario`.
+
+    Returns:
+        The ``summary.json`` structure, as :func:`swarmslam.run_scenario` returns it.
+
+    Raises:
+        swarmslam.RunError: The log is missing, of another version, or malformed.
+        swarmslam.ScenarioError: ``scenario`` is invalid, or an estimator needs what the log lacks
+            (a lidar, a reference-scan database).
+    """
+    text, recs = _swarmslam.replay(
+        os.fspath(log_dir),
+        scenario=os.fspath(scenario) if scenario is not None else None,
+        out=os.fspath(out) if out is not None else None,
+        threads=threads,
+        records=records,
+    )
+    summary = summary_from_json(text)
+    if records:
+        summary["records"] = recs
+    return summary
 
 
 @dataclass(frozen=True)
