@@ -17,7 +17,8 @@ pub use error::ReplayError;
 
 use crate::export::{ExportedLog, LoggedTrial, read_log, read_trial};
 use crate::runner::{
-    RunError, RunOptions, RunResult, TrialPlan, TrialRecord, drive_trial, map_trials, setup_trial,
+    RunError, RunOptions, RunResult, TrialPlan, TrialRecord, collect_trials, drive_trial,
+    map_trials, setup_trial,
 };
 use crate::scenario::Scenario;
 use crate::trial_setup::{ReferenceScans, needs_reference_db};
@@ -108,18 +109,7 @@ pub fn replay_log(
     };
     let trials = u32::try_from(total).unwrap_or(u32::MAX);
     let results = map_trials(trials, options.threads, one)?;
-    let mut records = Vec::with_capacity(results.len());
-    let mut world = None;
-    for r in results {
-        let (record, layout) = r?;
-        world = world.or(layout);
-        records.push(record);
-    }
-    Ok(RunResult::new(
-        &scenario,
-        records,
-        world.unwrap_or_default(),
-    ))
+    collect_trials(&scenario, results)
 }
 
 /// Replays one logged trial through the live trial loop.

@@ -36,6 +36,6 @@ pub use recovery::{
 };
 pub use result::RunResult;
 pub use run::run_scenario;
-pub(crate) use run::{apply_overrides, map_trials};
+pub(crate) use run::{apply_overrides, collect_trials, map_trials};
 pub use summary::{EstimatorSummary, RunSummary};
 pub(crate) use trial::{TrialPlan, drive_trial, setup_trial};

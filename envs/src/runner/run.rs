@@ -45,8 +45,16 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
         }
         r
     };
-    let results: Vec<Result<(TrialRecord, Option<WorldLayout>), RunError>> =
-        map_trials(trials, options.threads, one)?;
+    let results = map_trials(trials, options.threads, one)?;
+    collect_trials(&scenario, results)
+}
+
+/// The result of a run of `scenario` from its trials' outcomes, in trial order: the first
+/// failing trial's error, or the records with trial 0's world.
+pub(crate) fn collect_trials<E>(
+    scenario: &Scenario,
+    results: Vec<Result<(TrialRecord, Option<WorldLayout>), E>>,
+) -> Result<RunResult, E> {
     let mut records = Vec::with_capacity(results.len());
     let mut world = None;
     for r in results {
@@ -54,11 +62,7 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
         world = world.or(layout);
         records.push(record);
     }
-    Ok(RunResult::new(
-        &scenario,
-        records,
-        world.unwrap_or_default(),
-    ))
+    Ok(RunResult::new(scenario, records, world.unwrap_or_default()))
 }
 
 /// `one(m)` for every trial `m < trials`, in trial order, on the worker threads `threads` asks
