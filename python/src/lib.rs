@@ -22,6 +22,7 @@ mod info;
 mod obs;
 mod options;
 mod overrides;
+mod py_estimator;
 mod records;
 mod run;
 mod tasks;
@@ -39,6 +40,8 @@ fn _swarmslam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tasks::registered_tasks, m)?)?;
     m.add_class::<env::Env>()?;
     m.add_class::<vec_env::VecEnv>()?;
+    m.add_class::<py_estimator::Context>()?;
+    m.add_class::<py_estimator::Frame>()?;
     m.add_function(wrap_pyfunction!(run::scenario_info, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(run::run_trial, m)?)?;

@@ -4,12 +4,14 @@
 //!
 //! All three release the GIL while simulating.
 
-use crate::errors::{run_err, scenario_err, value_err};
+use crate::errors::{Kind, run_err, scenario_err, value_err};
+use crate::py_estimator::{PyEstimators, drop_failed};
 use crate::{overrides, records};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::{Path, PathBuf};
 use swarmslam_core::trial_seed;
+use swarmslam_envs::output::write_outputs;
 use swarmslam_envs::runner::{self, ControlTracks, RunOptions, RunResult, TrialRecord};
 use swarmslam_envs::scenario::{Override, Scenario, check_trials};
 use swarmslam_sim::WorldLayout;
@@ -54,13 +56,18 @@ pub fn scenario_info<'py>(
     Ok(d)
 }
 
-/// Runs every trial of a scenario and returns `(summary_json, records)`.
+/// Runs every trial of a scenario and returns `(summary_json, records, failures)`.
 ///
 /// `summary_json` is byte for byte what `swarmslam run` writes to `summary.json` (timings
 /// aside, which depend on the machine); `records` is one dict per trial when `records` is true.
+/// `estimators` are `(id, object)` pairs of Python estimators run beside the scenario's (then
+/// the trials run serially on this thread, holding the GIL); `failures` lists the first failure
+/// of each that raised or returned an unusable value, as dicts, and those estimators are left
+/// out of the summary, the records and the files. With `out`, the files of `swarmslam run
+/// --out` are written there.
 #[pyfunction]
 #[pyo3(signature = (path, *, trials=None, seed=None, max_time=None, overrides=None, threads=None,
-                    records=false))]
+                    records=false, estimators=None, out=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn run_scenario<'py>(
     py: Python<'py>,
@@ -71,20 +78,34 @@ pub fn run_scenario<'py>(
     overrides: Option<&Bound<'py, PyAny>>,
     threads: Option<usize>,
     records: bool,
-) -> PyResult<(String, Option<Bound<'py, PyList>>)> {
+    estimators: Option<&Bound<'py, PyAny>>,
+    out: Option<PathBuf>,
+) -> PyResult<(String, Option<Bound<'py, PyList>>, Bound<'py, PyList>)> {
     let overrides = overrides::from_py(overrides)?;
     let scenario = load(py, &path, &overrides)?;
+    let python = PyEstimators::from_py(estimators)?;
     let options = RunOptions {
         trials,
         seed,
         max_time_override: max_time,
-        threads,
+        threads: if python.is_empty() { threads } else { Some(1) },
         control_tracks: ControlTracks::FirstTrial,
+        extra_estimators: python.extra(seed.unwrap_or_else(|| scenario.seed())),
         ..RunOptions::default()
     };
-    let result = py
-        .detach(|| runner::run_scenario(&scenario, options))
-        .map_err(|e| run_err(py, &e))?;
+    let mut result = if python.is_empty() {
+        py.detach(|| runner::run_scenario(&scenario, options))
+    } else {
+        // The Python estimators are called from this thread, which keeps the GIL.
+        runner::run_scenario(&scenario, options)
+    }
+    .map_err(|e| run_err(py, &e))?;
+    let failures = python.failures();
+    drop_failed(&mut result, &failures);
+    if let Some(dir) = out {
+        py.detach(|| write_outputs(&result, &dir))
+            .map_err(|e| Kind::Run.err(py, e.to_string()))?;
+    }
     let list = if records {
         let dicts = result
             .trials
@@ -95,7 +116,11 @@ pub fn run_scenario<'py>(
     } else {
         None
     };
-    Ok((result.summary_json(), list))
+    let failures = failures
+        .iter()
+        .map(|f| f.to_py(py))
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok((result.summary_json(), list, PyList::new(py, failures)?))
 }
 
 /// Runs trial `trial` of a scenario alone and returns its record (a dict of NumPy arrays).

@@ -82,7 +82,7 @@ def test_run_scenario_equals_the_cli_summary_json(small_field, swarmslam_bin, tm
     ours = swarmslam.run_scenario(small_field, trials=3, seed=9)
     assert_same(ours, cli)
     # The native text is the CLI's format itself (same keys in the same order).
-    text, _ = _swarmslam.run_scenario(str(small_field), trials=3, seed=9)
+    text, _, _ = _swarmslam.run_scenario(str(small_field), trials=3, seed=9)
     assert list(json.loads(text)) == list(json.loads((out / "summary.json").read_text()))
 
 

@@ -6,6 +6,7 @@
 
 mod consistency;
 mod error;
+mod extra;
 mod health_summary;
 mod map_counts;
 #[cfg(test)]
@@ -24,6 +25,7 @@ mod trial;
 
 pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSeries, NeesSummary};
 pub use error::RunError;
+pub use extra::{BuildFn, ExtraEstimator};
 pub use health_summary::ParticleHealthSummary;
 pub use map_counts::{MapCounts, final_map_scores};
 pub use options::{ControlTracks, ProgressFn, RunOptions};

@@ -1,5 +1,6 @@
 //! [`RunOptions`]: what a caller may change about a run without editing the scenario file.
 
+use super::ExtraEstimator;
 use std::fmt;
 use std::sync::Arc;
 
@@ -38,6 +39,11 @@ pub struct RunOptions {
     pub control_tracks: ControlTracks,
     /// Progress callback (e.g. a progress bar), called after each trial.
     pub progress: Option<ProgressFn>,
+    /// Estimators added beside the scenario's, built for every trial and stepped on the same
+    /// frames; their tracks follow the scenario's in every record and in
+    /// [`crate::runner::RunResult::estimator_ids`]. Estimators that are not thread-safe in
+    /// practice (e.g. holding Python objects shared by all trials) need `threads: Some(1)`.
+    pub extra_estimators: Vec<ExtraEstimator>,
 }
 
 impl fmt::Debug for RunOptions {
@@ -49,6 +55,7 @@ impl fmt::Debug for RunOptions {
             .field("threads", &self.threads)
             .field("control_tracks", &self.control_tracks)
             .field("progress", &self.progress.as_ref().map(|_| "callback"))
+            .field("extra_estimators", &self.extra_estimators)
             .finish()
     }
 }

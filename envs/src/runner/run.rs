@@ -23,14 +23,16 @@ use swarmslam_sim::WorldLayout;
 ///
 /// # Errors
 /// [`RunError::Scenario`] if an override makes the scenario invalid, [`RunError::Option`] for a
-/// bad thread count, [`RunError::Simulation`] / [`RunError::Estimator`] if a trial cannot be
-/// built (the lowest failing trial is reported), [`RunError::ThreadPool`].
+/// bad thread count or a bad or repeated id of an extra estimator, [`RunError::Simulation`] /
+/// [`RunError::Estimator`] if a trial cannot be built (the lowest failing trial is reported),
+/// [`RunError::ThreadPool`].
 pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResult, RunError> {
     let scenario = apply_overrides(scenario, &options)?;
     let sim = scenario.sim_config();
     let plan = TrialPlan {
         sim: &sim,
         estimators: scenario.estimators(),
+        extra: &options.extra_estimators,
         seed: scenario.seed(),
         control_tracks: options.control_tracks,
     };
@@ -54,11 +56,11 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
         world = world.or(layout);
         records.push(record);
     }
-    Ok(RunResult::new(
-        &scenario,
-        records,
-        world.unwrap_or_default(),
-    ))
+    let mut result = RunResult::new(&scenario, records, world.unwrap_or_default());
+    result
+        .estimator_ids
+        .extend(options.extra_estimators.iter().map(|e| e.id.clone()));
+    Ok(result)
 }
 
 /// `one(m)` for every trial `m < trials`, in trial order, on the worker threads `threads` asks
@@ -112,6 +114,14 @@ pub(crate) fn apply_overrides(
             message: format!("must be a positive number of seconds, got {t}"),
         });
     }
+    super::extra::check_extra_ids(
+        scenario.estimators().iter().map(|e| e.id()),
+        &options.extra_estimators,
+    )
+    .map_err(|message| RunError::Option {
+        option: "extra_estimators",
+        message,
+    })?;
     if options.trials.is_none() && options.seed.is_none() && options.max_time_override.is_none() {
         return Ok(scenario.clone());
     }

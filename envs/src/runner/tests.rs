@@ -231,3 +231,79 @@ fn every_shipped_scenario_runs_its_estimators_briefly() {
         }
     }
 }
+
+#[test]
+fn extra_estimators_run_beside_the_scenarios_on_the_same_frames() {
+    use super::ExtraEstimator;
+    use std::sync::Mutex;
+    use swarmslam_estimators::{DeadReckoning, Estimator, EstimatorContext, EstimatorError};
+
+    let s = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\""
+    ));
+    let built = Arc::new(Mutex::new(Vec::new()));
+    let log = Arc::clone(&built);
+    let extra = ExtraEstimator {
+        id: "mine".to_owned(),
+        build: Arc::new(
+            move |ctx: &EstimatorContext| -> Result<Box<dyn Estimator>, EstimatorError> {
+                log.lock().unwrap().push((ctx.id.clone(), ctx.trial_seed));
+                Ok(Box::new(DeadReckoning::new(ctx)))
+            },
+        ),
+    };
+    let options = |extra: Vec<ExtraEstimator>| RunOptions {
+        trials: Some(2),
+        seed: Some(4),
+        threads: Some(1),
+        extra_estimators: extra,
+        ..RunOptions::default()
+    };
+    let r = run(&s, options(vec![extra.clone()]));
+    assert_eq!(r.estimator_ids, ["dead_reckoning", "mine"]);
+    // Built once per trial, in trial order, on the trial's context under its own id.
+    assert_eq!(
+        *built.lock().unwrap(),
+        [("mine".to_owned(), 4), ("mine".to_owned(), 5)]
+    );
+    for t in &r.trials {
+        assert_eq!(t.estimators.len(), 2);
+        assert_eq!(t.estimators[0].eval, t.estimators[1].eval);
+        assert_eq!(t.estimators[0].control, t.estimators[1].control);
+    }
+    // The scenario's own estimators are untouched by the extra one.
+    let alone = run(&s, options(Vec::new()));
+    let (a, b) = (&alone.trials[1].estimators[0], &r.trials[1].estimators[0]);
+    assert_eq!((&a.eval, &a.control), (&b.eval, &b.control));
+    let summary = r.summary();
+    assert_eq!(
+        summary.estimator("mine").unwrap().position_rmse_m.per_trial,
+        summary
+            .estimator("dead_reckoning")
+            .unwrap()
+            .position_rmse_m
+            .per_trial
+    );
+    for (id, expected) in [
+        ("dead_reckoning", "used twice"),
+        ("truth", "reserved"),
+        ("a b", "file names"),
+    ] {
+        let bad = ExtraEstimator {
+            id: id.to_owned(),
+            ..extra.clone()
+        };
+        let e = run_scenario(&s, options(vec![bad])).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                RunError::Option {
+                    option: "extra_estimators",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains(expected), "{e}");
+    }
+}

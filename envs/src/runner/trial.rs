@@ -1,11 +1,11 @@
 //! One Monte Carlo trial: the simulation and every estimator stepped on the same frames (D1).
 
-use super::{ControlTracks, EstimatorTrack, ParticleHealth, RunError, TrialRecord};
-use crate::trial_setup::{SetupError, TrialSetup};
+use super::{ControlTracks, EstimatorTrack, ExtraEstimator, ParticleHealth, RunError, TrialRecord};
+use crate::trial_setup::{SetupError, TrialSetup, estimator_context};
 use std::time::{Duration, Instant};
 use swarmslam_core::{ScanLayout, TrueIds, trial_seed, wrap_angle};
-use swarmslam_estimators::EstimatorConfig;
 use swarmslam_estimators::metrics::SeenLandmark;
+use swarmslam_estimators::{Estimator, EstimatorConfig};
 use swarmslam_sim::config::{EventConfig, SimConfig};
 use swarmslam_sim::{Simulation, StepStatus, WorldLayout};
 
@@ -15,6 +15,8 @@ pub(crate) struct TrialPlan<'a> {
     pub sim: &'a SimConfig,
     /// The estimators to compare, in scenario order.
     pub estimators: &'a [EstimatorConfig],
+    /// The caller's estimators, built after the scenario's ([`TrialPlan::build_extra`]).
+    pub extra: &'a [ExtraEstimator],
     /// Base seed.
     pub seed: u64,
     /// Which trials keep per-control-step tracks.
@@ -26,6 +28,28 @@ impl TrialPlan<'_> {
     /// evaluation steps are the observation steps (D12), else every control step.
     fn has_observation_sensor(&self) -> bool {
         self.sim.sensors.landmarks.is_some() || self.sim.sensors.lidar.is_some()
+    }
+
+    /// Appends trial `trial`'s instances of the caller's extra estimators to `estimators`, each
+    /// built on the context the scenario's get from `sim` (its own id).
+    fn build_extra(
+        &self,
+        sim: &Simulation,
+        seed: u64,
+        trial: u32,
+        estimators: &mut Vec<Box<dyn Estimator>>,
+    ) -> Result<(), RunError> {
+        for e in self.extra {
+            let est = (e.build)(&estimator_context(sim, seed, &e.id)).map_err(|source| {
+                RunError::Estimator {
+                    trial,
+                    id: e.id.clone(),
+                    source,
+                }
+            })?;
+            estimators.push(est);
+        }
+        Ok(())
     }
 
     fn keeps_control_track(&self, trial: u32) -> bool {
@@ -55,6 +79,7 @@ pub(crate) fn run_trial(
         SetupError::Simulation(source) => RunError::Simulation { trial, source },
         SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
     })?;
+    plan.build_extra(&sim, seed, trial, &mut estimators)?;
     let keep_control = plan.keeps_control_track(trial);
     let eval_every_step = !plan.has_observation_sensor();
     let n_landmarks = sim.world().layout.landmarks.len();

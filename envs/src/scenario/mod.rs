@@ -21,4 +21,6 @@ pub use load::{MAX_FILE_BYTES, Scenario};
 pub use overrides::{Override, apply_overrides};
 pub use schema::{EvaluationConfig, SCHEMA_VERSION, ScenarioFile};
 pub use source_map::SourceMap;
-pub use validate::{MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS, RESERVED_IDS, check_trials};
+pub use validate::{
+    MAX_ESTIMATORS, MAX_PARTICLES, MAX_TRIALS, RESERVED_IDS, check_estimator_id, check_trials,
+};

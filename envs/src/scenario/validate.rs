@@ -23,6 +23,30 @@ pub const MAX_ESTIMATORS: usize = 1_000;
 /// Largest number of particles of any estimator entry.
 pub const MAX_PARTICLES: i64 = 1_000_000;
 
+/// `Ok` if `id` may name an estimator: non-empty, only ASCII letters, digits, `_`, `-` and `.`
+/// (it names output files), and not reserved ([`RESERVED_IDS`]); else what is wrong with it.
+///
+/// # Errors
+/// The message, e.g. `"a b" is not usable in file names: use letters, digits, ...`.
+pub fn check_estimator_id(id: &str) -> Result<(), String> {
+    if id.is_empty()
+        || !id
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    {
+        return Err(format!(
+            "{id:?} is not usable in file names: use letters, digits, `_`, `-`, `.`"
+        ));
+    }
+    if RESERVED_IDS.contains(&id) {
+        return Err(format!(
+            "the id {id:?} is reserved (a run writes the ground truth to {id}.tum); give this \
+             estimator another `id`"
+        ));
+    }
+    Ok(())
+}
+
 /// One validation problem: the key path and what is wrong with its value.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Issue {
@@ -119,25 +143,7 @@ fn estimators(file: &ScenarioFile) -> Result<(), Issue> {
         } else {
             format!("estimators[{i}].kind")
         };
-        if id.is_empty()
-            || !id
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
-        {
-            return Err(Issue::new(
-                format!("estimators[{i}].id"),
-                format!("{id:?} is not usable in file names: use letters, digits, `_`, `-`, `.`"),
-            ));
-        }
-        if RESERVED_IDS.contains(&id) {
-            return Err(Issue::new(
-                id_field,
-                format!(
-                    "the id {id:?} is reserved (a run writes the ground truth to {id}.tum); give \
-                     this estimator another `id`"
-                ),
-            ));
-        }
+        check_estimator_id(id).map_err(|m| Issue::new(id_field.clone(), m))?;
         if !seen.insert(id) {
             return Err(Issue::new(
                 id_field,

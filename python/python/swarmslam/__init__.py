@@ -22,7 +22,8 @@ Registered ids (:func:`registered_tasks` lists them with their documentation):
 
 Batch experiments: :func:`run_scenario` (the CLI's ``swarmslam run``) and :func:`sweep` (a grid
 of overrides, locally or on Ray). Data out: :func:`export` writes each trial's measurement log
-(numpy ``.npz`` and ``log.json``) and :func:`read_log` reads it. Errors: see :mod:`swarmslam.errors`.
+(numpy ``.npz`` and ``log.json``) and :func:`read_log` reads it. Estimators in: subclass
+:class:`Estimator` and pass instances to ``run_scenario(path, estimators=[...])``. Errors: see :mod:`swarmslam.errors`.
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ from swarmslam.envs import (
     TransformerTankEnv,
 )
 from swarmslam.errors import (
+    EstimatorFailed,
     InvalidAction,
     InvalidArgument,
     ResetNeeded,
@@ -47,6 +49,7 @@ from swarmslam.errors import (
     ScenarioNotFoundError,
     SwarmslamError,
 )
+from swarmslam.estimator import Estimate, Estimator, EstimatorProtocol
 from swarmslam.log import Log, Trial, export, read_log
 from swarmslam.sweep import SweepPoint, run_scenario, sweep
 from swarmslam.vector import (
@@ -60,6 +63,10 @@ from swarmslam.vector import (
 __version__: str = _swarmslam.__version__
 
 __all__ = [
+    "Estimate",
+    "Estimator",
+    "EstimatorFailed",
+    "EstimatorProtocol",
     "InvalidAction",
     "Log",
     "InvalidArgument",

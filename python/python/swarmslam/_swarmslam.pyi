@@ -19,6 +19,8 @@ __all__ = [
     "registered_tasks",
     "Env",
     "VecEnv",
+    "Context",
+    "Frame",
     "scenario_info",
     "run_scenario",
     "run_trial",
@@ -181,6 +183,56 @@ class VecEnv:
     def render(self, index: int) -> npt.NDArray[np.uint8]:
         """Sub-env ``index``'s current frame, shape ``(height, width, 3)``."""
 
+@final
+class Context:
+    """What ``reset(context)`` of a Python estimator is told (docs/python_estimators.md)."""
+
+    @property
+    def id(self) -> str: ...
+    @property
+    def trial(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def initial_pose(self) -> tuple[float, float, float]: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def motion_model(self) -> str: ...
+    @property
+    def wheelbase(self) -> float | None: ...
+    @property
+    def control_noise(self) -> dict[str, float]: ...
+    @property
+    def landmark_sensor(self) -> dict[str, float] | None: ...
+    @property
+    def lidar(self) -> dict[str, float] | None: ...
+    @property
+    def sensor_offset(self) -> tuple[float, float, float]: ...
+
+@final
+class Frame:
+    """One control step's measurements, as ``update(frame)`` receives them."""
+
+    @property
+    def step(self) -> int: ...
+    @property
+    def t(self) -> float: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def control(self) -> tuple[float, float]: ...
+    @property
+    def landmark_ranges(self) -> npt.NDArray[np.float64] | None: ...
+    @property
+    def landmark_bearings(self) -> npt.NDArray[np.float64] | None: ...
+    @property
+    def landmark_ids(self) -> npt.NDArray[np.int64] | None: ...
+    @property
+    def lidar_ranges(self) -> npt.NDArray[np.float64] | None: ...
+    @property
+    def methane(self) -> float | None: ...
+
 def scenario_info(
     path: str | os.PathLike[str],
     *,
@@ -199,8 +251,10 @@ def run_scenario(
     overrides: Mapping[str, Any] | None = None,
     threads: int | None = None,
     records: bool = False,
-) -> tuple[str, list[dict[str, Any]] | None]:
-    """Every trial of a scenario: ``(summary_json, per-trial records or None)``."""
+    estimators: Iterable[tuple[str, Any]] | None = None,
+    out: str | os.PathLike[str] | None = None,
+) -> tuple[str, list[dict[str, Any]] | None, list[dict[str, Any]]]:
+    """Every trial of a scenario: ``(summary_json, records or None, Python estimator failures)``."""
 
 def export(
     path: str | os.PathLike[str],

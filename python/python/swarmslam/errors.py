@@ -12,6 +12,7 @@ convention names a built-in exception, the swarmslam class derives from that too
     ├── InvalidArgument(SwarmslamError, ValueError)       a bad argument (num_envs=0, a bad seed)
     ├── ResetNeeded(SwarmslamError, gymnasium.error.ResetNeeded)   step() before reset()
     └── RunError(SwarmslamError)                          a trial failed while running
+        └── EstimatorFailed(RunError)                     a Python estimator raised or returned junk
 
 Plain argument-type problems (an action that is not numeric, a scenario path that is not a
 string) raise the built-in ``TypeError``; a wrongly shaped action raises the built-in
@@ -21,9 +22,12 @@ error variants onto them), so a Rust panic never reaches Python as a normal erro
 
 from __future__ import annotations
 
+from typing import Any
+
 import gymnasium.error
 
 __all__ = [
+    "EstimatorFailed",
     "InvalidAction",
     "InvalidArgument",
     "ResetNeeded",
@@ -73,3 +77,33 @@ class ResetNeeded(SwarmslamError, gymnasium.error.ResetNeeded):
 
 class RunError(SwarmslamError):
     """A scenario run failed after it started (for example an estimator diverged fatally)."""
+
+
+class EstimatorFailed(RunError):
+    """One or more Python estimators of :func:`swarmslam.run_scenario` raised, or returned a
+    value of the wrong shape or with NaN or infinity.
+
+    Raised after the run: the other estimators ran to the end, and the summary (and the files,
+    with ``out=``) hold their results without the failed ones. The message lists, per failed
+    estimator, its id, the trial, the control step, the callback and the traceback.
+
+    Attributes:
+        failures: One dict per failed estimator: ``id``, ``trial``, ``step`` (``None`` in
+            ``reset`` or before the first step), ``callback``, ``message``, ``traceback``
+            (``None`` when the value was refused rather than raised) and ``summary``.
+        summary: The run's summary without the failed estimators, as ``run_scenario`` returns.
+    """
+
+    def __init__(self, failures: list[dict[str, Any]], summary: dict[str, Any]) -> None:
+        parts = []
+        for f in failures:
+            part = f["summary"]
+            if f["traceback"]:
+                part += "\n" + f["traceback"].rstrip()
+            parts.append(part)
+        super().__init__(
+            f"{len(failures)} Python estimator(s) failed; the others' results were kept:\n"
+            + "\n".join(parts)
+        )
+        self.failures = failures
+        self.summary = summary

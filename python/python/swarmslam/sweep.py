@@ -22,7 +22,8 @@ import numpy as np
 
 from swarmslam import _swarmslam
 from swarmslam._spaces import check_seed
-from swarmslam.errors import InvalidArgument
+from swarmslam.errors import EstimatorFailed, InvalidArgument
+from swarmslam.estimator import estimator_ids
 
 __all__ = ["SweepPoint", "grid_points", "run_scenario", "summary_from_json", "sweep"]
 
@@ -56,6 +57,8 @@ def run_scenario(
     overrides: Mapping[str, Any] | None = None,
     threads: int | None = None,
     records: bool = False,
+    estimators: Sequence[Any] | None = None,
+    out: PathLike | None = None,
 ) -> dict[str, Any]:
     """Run every trial of a scenario, as ``swarmslam run`` does, and return its summary.
 
@@ -69,6 +72,13 @@ def run_scenario(
         threads: Worker threads (``None``: all cores; the result does not depend on it).
         records: Also return each trial's record (truth and estimates at the evaluation steps,
             errors, final maps) under the key ``"records"``: a list of dicts of NumPy arrays.
+        estimators: Python estimators (:class:`swarmslam.Estimator` or any object with its
+            four methods) run beside the scenario's own on the same frames, with the same
+            metrics and files; their rows follow the scenario's. The same objects serve every
+            trial (``reset(context)`` starts each), so the trials then run one after the other
+            on this thread, holding the GIL, whatever ``threads`` says.
+        out: Write the files of ``swarmslam run --out`` (``summary.json``, ``errors.csv``,
+            ``report.svg``, ``trial-NNN/<id>.tum``...) into this folder.
 
     Returns:
         The ``summary.json`` structure (``scenario``, ``seed``, ``trials``, ``estimators`` →
@@ -77,9 +87,14 @@ def run_scenario(
     Raises:
         swarmslam.ScenarioNotFoundError: the file does not exist.
         swarmslam.ScenarioError: the scenario (with its overrides) is invalid.
-        swarmslam.InvalidArgument: ``trials`` or ``threads`` is out of range.
+        swarmslam.InvalidArgument: ``trials`` or ``threads`` is out of range, or an
+            estimator id is invalid or used twice.
+        TypeError: an estimator lacks one of the four methods.
+        swarmslam.EstimatorFailed: a Python estimator raised or returned an unusable value;
+            raised after the run, once the other estimators' results (and files) are complete.
     """
-    text, recs = _swarmslam.run_scenario(
+    pairs = estimator_ids(list(estimators)) if estimators is not None else None
+    text, recs, failures = _swarmslam.run_scenario(
         os.fspath(path),
         trials=trials,
         seed=check_seed(seed),
@@ -87,10 +102,14 @@ def run_scenario(
         overrides=overrides,
         threads=threads,
         records=records,
+        estimators=pairs,
+        out=None if out is None else os.fspath(out),
     )
     summary = summary_from_json(text)
     if records:
         summary["records"] = recs
+    if failures:
+        raise EstimatorFailed(failures, summary)
     return summary
 
 
