@@ -17,8 +17,8 @@ pub use error::ReplayError;
 
 use crate::export::{ExportedLog, LoggedTrial, read_log, read_trial};
 use crate::runner::{
-    RunError, RunOptions, RunResult, TrialPlan, TrialRecord, collect_trials, drive_trial,
-    map_trials, setup_trial,
+    RunError, RunOptions, RunResult, TrialPlan, TrialRecord, check_extra, collect_trials,
+    drive_trial, map_trials, setup_trial,
 };
 use crate::scenario::Scenario;
 use crate::trial_setup::{ReferenceScans, needs_reference_db};
@@ -90,10 +90,12 @@ pub fn replay_log(
     }
     let log = read_log(dir)?;
     let scenario = replay_scenario(&log, scenario)?;
+    check_extra(&scenario, &options.extra_estimators)?;
     let sim = scenario.sim_config();
     let plan = TrialPlan {
         sim: &sim,
         estimators: scenario.estimators(),
+        extra: &options.extra_estimators,
         seed: scenario.seed(),
         control_tracks: options.control_tracks,
     };
@@ -109,7 +111,7 @@ pub fn replay_log(
     };
     let trials = u32::try_from(total).unwrap_or(u32::MAX);
     let results = map_trials(trials, options.threads, one)?;
-    collect_trials(&scenario, results)
+    collect_trials(&scenario, &options.extra_estimators, results)
 }
 
 /// Replays one logged trial through the live trial loop.
@@ -184,7 +186,13 @@ fn replay_trial(
         setup.sim.world().layout.clone(),
         logged.route_complete,
     );
-    Ok(drive_trial(plan, m, setup.seed, &mut frames, setup.estimators)?)
+    Ok(drive_trial(
+        plan,
+        m,
+        setup.seed,
+        &mut frames,
+        setup.estimators,
+    )?)
 }
 
 #[cfg(test)]

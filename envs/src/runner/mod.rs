@@ -6,6 +6,7 @@
 
 mod consistency;
 mod error;
+mod extra;
 mod frame_source;
 mod health_summary;
 mod map_counts;
@@ -26,6 +27,7 @@ mod trial;
 
 pub use consistency::{NEES_CONFIDENCE, NEES_DOF, NeesSeries, NeesSummary};
 pub use error::RunError;
+pub use extra::{BuildFn, ExtraEstimator};
 pub(crate) use frame_source::FrameSource;
 pub use health_summary::ParticleHealthSummary;
 pub use map_counts::{MapCounts, final_map_scores};
@@ -37,6 +39,6 @@ pub use recovery::{
 };
 pub use result::RunResult;
 pub use run::run_scenario;
-pub(crate) use run::{apply_overrides, collect_trials, map_trials};
+pub(crate) use run::{apply_overrides, check_extra, collect_trials, map_trials};
 pub use summary::{EstimatorSummary, RunSummary};
 pub(crate) use trial::{TrialPlan, drive_trial, setup_trial};

@@ -1,7 +1,7 @@
 //! [`run_scenario`]: every trial of a scenario, in parallel, collected in trial order.
 
 use super::trial::{TrialPlan, run_trial};
-use super::{RunError, RunOptions, RunResult, TrialRecord};
+use super::{ExtraEstimator, RunError, RunOptions, RunResult, TrialRecord};
 use crate::scenario::{Scenario, check_trials};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -23,14 +23,16 @@ use swarmslam_sim::WorldLayout;
 ///
 /// # Errors
 /// [`RunError::Scenario`] if an override makes the scenario invalid, [`RunError::Option`] for a
-/// bad thread count, [`RunError::Simulation`] / [`RunError::Estimator`] if a trial cannot be
-/// built (the lowest failing trial is reported), [`RunError::ThreadPool`].
+/// bad thread count or a bad or repeated id of an extra estimator, [`RunError::Simulation`] /
+/// [`RunError::Estimator`] if a trial cannot be built (the lowest failing trial is reported),
+/// [`RunError::ThreadPool`].
 pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResult, RunError> {
     let scenario = apply_overrides(scenario, &options)?;
     let sim = scenario.sim_config();
     let plan = TrialPlan {
         sim: &sim,
         estimators: scenario.estimators(),
+        extra: &options.extra_estimators,
         seed: scenario.seed(),
         control_tracks: options.control_tracks,
     };
@@ -46,13 +48,14 @@ pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResul
         r
     };
     let results = map_trials(trials, options.threads, one)?;
-    collect_trials(&scenario, results)
+    collect_trials(&scenario, &options.extra_estimators, results)
 }
 
-/// The result of a run of `scenario` from its trials' outcomes, in trial order: the first
-/// failing trial's error, or the records with trial 0's world.
+/// The result of a run of `scenario` with the caller's `extra` estimators from its trials'
+/// outcomes, in trial order: the first failing trial's error, or the records with trial 0's world.
 pub(crate) fn collect_trials<E>(
     scenario: &Scenario,
+    extra: &[ExtraEstimator],
     results: Vec<Result<(TrialRecord, Option<WorldLayout>), E>>,
 ) -> Result<RunResult, E> {
     let mut records = Vec::with_capacity(results.len());
@@ -62,7 +65,25 @@ pub(crate) fn collect_trials<E>(
         world = world.or(layout);
         records.push(record);
     }
-    Ok(RunResult::new(scenario, records, world.unwrap_or_default()))
+    let mut result = RunResult::new(scenario, records, world.unwrap_or_default());
+    result
+        .estimator_ids
+        .extend(extra.iter().map(|e| e.id.clone()));
+    result.offline.extend(extra.iter().map(|_| false));
+    Ok(result)
+}
+
+/// Checks the ids of the caller's extra estimators against the scenario's and each other.
+///
+/// # Errors
+/// [`RunError::Option`] naming the first bad or repeated id.
+pub(crate) fn check_extra(scenario: &Scenario, extra: &[ExtraEstimator]) -> Result<(), RunError> {
+    super::extra::check_extra_ids(scenario.estimators().iter().map(|e| e.id()), extra).map_err(
+        |message| RunError::Option {
+            option: "extra_estimators",
+            message,
+        },
+    )
 }
 
 /// `one(m)` for every trial `m < trials`, in trial order, on the worker threads `threads` asks
@@ -116,6 +137,7 @@ pub(crate) fn apply_overrides(
             message: format!("must be a positive number of seconds, got {t}"),
         });
     }
+    check_extra(scenario, &options.extra_estimators)?;
     if options.trials.is_none() && options.seed.is_none() && options.max_time_override.is_none() {
         return Ok(scenario.clone());
     }

@@ -3,14 +3,14 @@
 
 use super::frame_source::{FrameSource, SimFrames};
 use super::offline::finish_estimator;
-use super::{ControlTracks, EstimatorTrack, ParticleHealth, RunError, TrialRecord};
-use crate::trial_setup::{ReferenceScans, SetupError, TrialSetup};
+use super::{ControlTracks, EstimatorTrack, ExtraEstimator, ParticleHealth, RunError, TrialRecord};
+use crate::trial_setup::{ReferenceScans, SetupError, TrialSetup, estimator_context};
 use std::time::{Duration, Instant};
 use swarmslam_core::{Pose2, ScanLayout, TrueIds, trial_seed, wrap_angle};
 use swarmslam_estimators::metrics::SeenLandmark;
 use swarmslam_estimators::{Estimator, EstimatorConfig};
-use swarmslam_sim::WorldLayout;
 use swarmslam_sim::config::{EventConfig, SimConfig};
+use swarmslam_sim::{Simulation, WorldLayout};
 
 /// What every trial of a run shares.
 pub(crate) struct TrialPlan<'a> {
@@ -18,6 +18,8 @@ pub(crate) struct TrialPlan<'a> {
     pub sim: &'a SimConfig,
     /// The estimators to compare, in scenario order.
     pub estimators: &'a [EstimatorConfig],
+    /// The caller's estimators, built after the scenario's ([`TrialPlan::build_extra`]).
+    pub extra: &'a [ExtraEstimator],
     /// Base seed.
     pub seed: u64,
     /// Which trials keep per-control-step tracks.
@@ -31,6 +33,37 @@ impl TrialPlan<'_> {
         self.sim.sensors.landmarks.is_some() || self.sim.sensors.lidar.is_some()
     }
 
+    /// Appends trial `trial`'s instances of the caller's extra estimators to `estimators`, each
+    /// built on the context the scenario's get from `sim` (its own id).
+    fn build_extra(
+        &self,
+        sim: &Simulation,
+        seed: u64,
+        trial: u32,
+        estimators: &mut Vec<Box<dyn Estimator>>,
+    ) -> Result<(), RunError> {
+        for e in self.extra {
+            let est = (e.build)(&estimator_context(sim, seed, &e.id)).map_err(|source| {
+                RunError::Estimator {
+                    trial,
+                    id: e.id.clone(),
+                    source,
+                }
+            })?;
+            estimators.push(est);
+        }
+        Ok(())
+    }
+
+    /// The ids of the trial's estimators in stepping order: the scenario's, then the extra ones.
+    fn ids(&self) -> Vec<&str> {
+        self.estimators
+            .iter()
+            .map(EstimatorConfig::id)
+            .chain(self.extra.iter().map(|e| e.id.as_str()))
+            .collect()
+    }
+
     fn keeps_control_track(&self, trial: u32) -> bool {
         match self.control_tracks {
             ControlTracks::None => false,
@@ -41,8 +74,9 @@ impl TrialPlan<'_> {
 }
 
 /// Builds trial `trial` of `plan` (seed `trial_seed(plan.seed, trial)`): its simulation at t = 0
-/// and every estimator, with the reference-scan database `reference` says. The one place a
-/// trial's estimators are built, for a live run and a replay alike.
+/// and every estimator, with the reference-scan database `reference` says, then the caller's
+/// extra estimators. The one place a trial's estimators are built, for a live run and a replay
+/// alike.
 ///
 /// # Errors
 /// [`RunError::Simulation`] / [`RunError::Estimator`] naming the trial.
@@ -52,10 +86,13 @@ pub(crate) fn setup_trial(
     reference: ReferenceScans,
 ) -> Result<TrialSetup, RunError> {
     let seed = trial_seed(plan.seed, u64::from(trial));
-    TrialSetup::with_reference(plan.sim, plan.estimators, seed, reference).map_err(|e| match e {
-        SetupError::Simulation(source) => RunError::Simulation { trial, source },
-        SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
-    })
+    let mut setup = TrialSetup::with_reference(plan.sim, plan.estimators, seed, reference)
+        .map_err(|e| match e {
+            SetupError::Simulation(source) => RunError::Simulation { trial, source },
+            SetupError::Estimator { id, source } => RunError::Estimator { trial, id, source },
+        })?;
+    plan.build_extra(&setup.sim, seed, trial, &mut setup.estimators)?;
+    Ok(setup)
 }
 
 /// Runs trial `trial` with seed `trial_seed(plan.seed, trial)` on the simulation to its end;
@@ -170,7 +207,7 @@ pub(crate) fn drive_trial(
         record.steps += 1;
     }
     record.route_complete = source.route_complete();
-    let ids: Vec<&str> = plan.estimators.iter().map(EstimatorConfig::id).collect();
+    let ids = plan.ids();
     finish_trial(
         &mut record,
         &mut estimators,
