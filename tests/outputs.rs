@@ -331,7 +331,7 @@ fn the_default_scenario_path_points_into_the_source_tree() {
 fn export_writes_the_log_and_one_archive_per_trial() {
     let (_tmp, out, o) = fixture_into("export");
     assert!(
-        text(&o.stdout).starts_with("wrote 5 files to "),
+        text(&o.stdout).starts_with("wrote 7 files to "),
         "{}",
         text(&o.stdout)
     );
@@ -354,6 +354,9 @@ fn export_writes_the_log_and_one_archive_per_trial() {
             file.display()
         );
     }
+    for m in 0..2 {
+        assert_is_mcap(&out.join(format!("trial-{m:03}.mcap")));
+    }
     let graph = std::fs::read_to_string(out.join("trial-000.g2o")).unwrap();
     assert!(graph.starts_with("VERTEX_SE2 0 ") && graph.contains("\nFIX 0\n"));
     assert!(graph.contains("\nEDGE_SE2 0 1 ") && graph.contains("\nEDGE_SE2_XY "));
@@ -365,6 +368,51 @@ fn export_writes_the_log_and_one_archive_per_trial() {
             .is_some_and(|x| x == "tmp")),
         "no temporary file is left"
     );
+}
+
+/// The MCAP magic opens and closes the file.
+fn assert_is_mcap(file: &Path) {
+    let bytes = std::fs::read(file).unwrap();
+    let magic = b"\x89MCAP0\r\n";
+    assert!(
+        bytes.starts_with(magic) && bytes.ends_with(magic),
+        "{} is an MCAP file",
+        file.display()
+    );
+}
+
+#[test]
+fn run_with_mcap_writes_one_file_per_trial_and_the_same_results() {
+    let (tmp, plain, _) = fixture_into("run");
+    let out = tmp.path().join("with_mcap");
+    let o = swarmslam(&[
+        "run",
+        FIXTURE,
+        "--trials",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--mcap",
+    ]);
+    assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains(", trial-*/run.mcap)"),
+        "{}",
+        text(&o.stdout)
+    );
+    for m in 0..2 {
+        assert_is_mcap(&out.join(format!("trial-{m:03}/run.mcap")));
+    }
+    assert!(!plain.join("trial-000/run.mcap").exists());
+    // Keeping every trial's control track changes no result.
+    for file in ["summary.json", "errors.csv", "trial-001/fastslam1.tum"] {
+        assert_eq!(
+            std::fs::read(plain.join(file)).unwrap(),
+            std::fs::read(out.join(file)).unwrap(),
+            "{file}"
+        );
+    }
 }
 
 #[test]

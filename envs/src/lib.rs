@@ -4,6 +4,7 @@
 //! computes the metrics and writes the outputs; the Gym-style core lives here too.
 
 pub mod export;
+pub mod foxglove;
 pub mod gym;
 pub mod output;
 pub mod rounds;

@@ -14,7 +14,7 @@ use swarmslam_envs::scenario::Scenario;
 pub struct ExportArgs {
     /// The scenario file (`scenarios/*.toml`).
     pub scenario: PathBuf,
-    /// Output folder: `log.json` and one `trial-NNN.npz` per trial.
+    /// Output folder: `log.json` and one `trial-NNN.npz` and `trial-NNN.mcap` per trial.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Trials, seed and time limit, as for `swarmslam run` (trial m is the trial `run` drives).
@@ -40,7 +40,7 @@ pub fn export(args: &ExportArgs) -> Result<(), CliError> {
     let summary = export_scenario(&scenario, &options, &args.out)?;
     let steps: usize = summary.steps.iter().sum();
     print_out(&format!(
-        "wrote {} files to {} (log.json, trial-*.npz, trial-*.g2o with a landmark detector): {} trial{}, {} control steps\n",
+        "wrote {} files to {} (log.json, trial-*.npz, trial-*.mcap, trial-*.g2o with a landmark detector): {} trial{}, {} control steps\n",
         summary.files.len(),
         summary.dir.display(),
         summary.steps.len(),

@@ -7,8 +7,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use swarmslam_envs::output::write_outputs;
-use swarmslam_envs::runner::{RunOptions, run_scenario};
+use swarmslam_envs::output::{write_mcaps, write_outputs};
+use swarmslam_envs::runner::{ControlTracks, RunOptions, run_scenario};
 use swarmslam_envs::scenario::Scenario;
 
 /// The scenario run without arguments: `scenarios/default.toml` of this source tree.
@@ -57,6 +57,10 @@ pub struct RunArgs {
     /// Worker threads for the trials (default: one per core). Results do not depend on it.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// Also write `trial-NNN/run.mcap` per trial (truth, every estimator's poses and final map,
+    /// for Foxglove); keeps every trial's per-control-step track.
+    #[arg(long)]
+    pub mcap: bool,
 }
 
 impl RunArgs {
@@ -75,6 +79,7 @@ impl RunArgs {
             out: None,
             quiet: false,
             threads: None,
+            mcap: false,
         }
     }
 }
@@ -91,6 +96,11 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let on_trial = bar.clone();
     let options = RunOptions {
         threads: args.threads,
+        control_tracks: if args.mcap {
+            ControlTracks::All
+        } else {
+            ControlTracks::default()
+        },
         progress: Some(Arc::new(move |done, _total| {
             on_trial.set_position(done as u64)
         })),
@@ -99,7 +109,10 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let result = run_scenario(&scenario, options);
     bar.finish_and_clear();
     let result = result?;
-    let written = write_outputs(&result, &out)?;
+    let mut written = write_outputs(&result, &out)?;
+    if args.mcap {
+        written.files.extend(write_mcaps(&result, &out)?);
+    }
     let summary = result.summary();
     let mut text = format!(
         "{} — {} trial{}, seed {}\n\n",
@@ -110,9 +123,10 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     );
     text.push_str(&summary_table(&summary));
     text.push_str(&format!(
-        "\nwrote {} files to {} (summary.json, errors.csv, report.svg, trial-*/*.tum)\n",
+        "\nwrote {} files to {} (summary.json, errors.csv, report.svg, trial-*/*.tum{})\n",
         written.files.len(),
-        written.dir.display()
+        written.dir.display(),
+        if args.mcap { ", trial-*/run.mcap" } else { "" }
     ));
     print_out(&text)
 }

@@ -14,6 +14,8 @@ pub(crate) struct TrialMeta {
     pub seed: u64,
     /// Its file name.
     pub file: String,
+    /// Its MCAP file name.
+    pub mcap: String,
     /// Control steps recorded.
     pub steps: usize,
     /// True if the route was complete (else the time limit ended it).
@@ -87,6 +89,7 @@ pub(crate) fn log_json(
                 "trial": t.trial,
                 "seed": t.seed,
                 "file": t.file,
+                "mcap": t.mcap,
                 "steps": t.steps,
                 "route_complete": t.route_complete,
                 "reference_db": t.has_reference,

@@ -3,7 +3,8 @@
 //!
 //! An export folder holds `log.json` (format, scenario, what an estimator is told about the robot
 //! and its sensors, the world's landmarks, the trials, and the description of every array) and one
-//! `trial-NNN.npz` per trial, which numpy reads without this package (`numpy.load`), and, for a
+//! `trial-NNN.npz` per trial, which numpy reads without this package (`numpy.load`),
+//! `trial-NNN.mcap`, the same frames as messages Foxglove opens, and, for a
 //! scenario with a landmark detector, `trial-NNN.g2o`: the landmark-SLAM factor graph in g2o's
 //! format. Trial `m` is
 //! recorded from the simulation seeded `trial_seed(seed, m)`, the one a `swarmslam run` of the
@@ -11,11 +12,13 @@
 
 mod arrays;
 mod g2o;
+mod mcap_log;
 mod meta;
 mod npz;
 mod trial_file;
 
 pub use arrays::{ARRAYS, ArraySpec};
+pub use mcap_log::ODOMETRY_FRAME;
 
 use crate::rounds::Round;
 use crate::runner::{RunError, RunOptions, apply_overrides, map_trials};
@@ -91,6 +94,11 @@ pub fn trial_file_name(m: u32) -> String {
     format!("trial-{m:03}.npz")
 }
 
+/// The file name of trial `m`'s MCAP log.
+pub fn mcap_file_name(m: u32) -> String {
+    format!("trial-{m:03}.mcap")
+}
+
 /// The file name of trial `m`'s g2o graph.
 pub fn g2o_file_name(m: u32) -> String {
     format!("trial-{m:03}.g2o")
@@ -146,6 +154,9 @@ pub fn export_scenario(
         write_atomically(&path, |w| {
             trial_file::write_trial(w, &round, reference.as_ref(), occupancy.as_deref())
         })?;
+        write_atomically(&dir.join(mcap_file_name(m)), |w| {
+            mcap_log::write_mcap(w, &round)
+        })?;
         let has_graph = g2o::has_graph(&round);
         if has_graph {
             write_atomically(&dir.join(g2o_file_name(m)), |mut w| {
@@ -161,6 +172,7 @@ pub fn export_scenario(
             trial: m,
             seed,
             file: trial_file_name(m),
+            mcap: mcap_file_name(m),
             steps: round.frames().len(),
             route_complete: round.route_complete(),
             has_reference: reference.is_some(),
@@ -194,6 +206,7 @@ pub fn export_scenario(
     let mut files = vec![log_path];
     for m in &metas {
         files.push(dir.join(&m.file));
+        files.push(dir.join(&m.mcap));
         if let Some(g) = &m.g2o {
             files.push(dir.join(g));
         }

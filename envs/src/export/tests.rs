@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::TrialSetup;
+use crate::foxglove::read_back::{self, assert_close};
 use std::io::Read;
 use swarmslam_core::Pose2;
 
@@ -43,8 +44,8 @@ fn the_log_holds_the_frames_the_live_trial_steps_on() {
     let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
     assert_eq!(
         summary.files.len(),
-        1 + 2 * 2,
-        "log.json, two archives and two g2o graphs"
+        1 + 2 * 3,
+        "log.json, two archives, two MCAP logs and two g2o graphs"
     );
 
     let mut live = TrialSetup::for_trial(&s, 1).unwrap();
@@ -119,6 +120,8 @@ fn the_same_seed_writes_the_same_bytes() {
         "trial-000.npz",
         "trial-001.npz",
         "trial-001.g2o",
+        "trial-000.mcap",
+        "trial-001.mcap",
     ] {
         let (x, y) = (
             std::fs::read(a.path().join(name)).unwrap(),
@@ -230,6 +233,108 @@ fn no_graph_without_a_landmark_detector() {
     let s = Scenario::from_str(&text, "export_no_detector.toml").unwrap();
     let tmp = tempfile::tempdir().unwrap();
     let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
-    assert_eq!(summary.files.len(), 3);
+    assert_eq!(
+        summary.files.len(),
+        5,
+        "log.json, two archives, two MCAP logs"
+    );
     assert!(!tmp.path().join(g2o_file_name(0)).exists());
+}
+
+#[test]
+fn the_mcap_log_holds_the_trial_as_foxglove_messages() {
+    let text = swarmslam_testkit::bicycle_field(
+        "export_mcap",
+        5,
+        "[sensors.landmarks]\nmax_range = 30.0\n\
+         [sensors.lidar]\npreset = \"generic360\"\nbeams = 36\nfov_deg = 360.0\nrange_max = 6.0\n\
+         [[estimators]]\nkind = \"dead_reckoning\"",
+    );
+    let s = Scenario::from_str(&text, "export_mcap.toml").unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let summary = export_scenario(&s, &RunOptions::default(), tmp.path()).unwrap();
+    assert!(summary.files.contains(&tmp.path().join(mcap_file_name(0))));
+    let log: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("log.json")).unwrap())
+            .unwrap();
+    assert_eq!(log["trials"][1]["mcap"], mcap_file_name(1));
+
+    let round = Round::record(&s.sim_config(), trial_seed(5, 1)).unwrap();
+    let frames = round.frames();
+    let topics = read_back::topics(&std::fs::read(tmp.path().join(mcap_file_name(1))).unwrap());
+    let names: Vec<&str> = topics.keys().map(String::as_str).collect();
+    assert_eq!(
+        names,
+        [
+            "/landmarks/observations",
+            "/landmarks/truth",
+            "/lidar/scan",
+            "/odometry/tf",
+            "/truth/tf"
+        ],
+        "no methane sensor, no methane topic"
+    );
+    let count = |t: &str| topics[t].len();
+    assert_eq!(count("/truth/tf"), frames.len());
+    assert_eq!(count("/odometry/tf"), frames.len());
+    assert_eq!(count("/lidar/scan"), round.scans().len());
+    assert!(!round.scans().is_empty());
+    let observation_steps: Vec<usize> = (0..frames.len())
+        .filter(|&i| frames[i].landmarks.is_some())
+        .collect();
+    assert_eq!(count("/landmarks/observations"), observation_steps.len());
+    assert_eq!(count("/landmarks/truth"), 1);
+
+    // The truth at step 10, at the step's simulated time.
+    let (schema, ns, tf) = &topics["/truth/tf"][10];
+    assert_eq!(schema, "foxglove.FrameTransform");
+    assert_eq!(*ns, (frames[10].t * 1e9).round() as u64);
+    let truth = round.truth()[10];
+    assert_close(&tf["translation"]["x"], truth.x);
+    assert_close(&tf["translation"]["y"], truth.y);
+    assert_eq!(
+        (
+            tf["parent_frame_id"].as_str(),
+            tf["child_frame_id"].as_str()
+        ),
+        (Some("world"), Some("base"))
+    );
+    // Odometry: dead reckoning from the start pose told to the estimators.
+    use swarmslam_estimators::Estimator;
+    let mut dr = swarmslam_estimators::DeadReckoning::new(round.recorded_context());
+    for f in &frames[..=10] {
+        dr.step(f);
+    }
+    let odometry = &topics["/odometry/tf"][10].2;
+    assert_close(&odometry["translation"]["x"], dr.pose().pose.x);
+    assert_eq!(odometry["child_frame_id"], ODOMETRY_FRAME);
+    // The first scan: its ranges, with no return written as 0.
+    let (schema, ns, scan) = &topics["/lidar/scan"][0];
+    let first = round.scans()[0];
+    assert_eq!(schema, "foxglove.LaserScan");
+    assert_eq!(*ns, (frames[first].t * 1e9).round() as u64);
+    let ranges: Vec<f64> = frames[first].lidar.as_ref().unwrap().ranges.clone();
+    let written = scan["ranges"].as_array().unwrap();
+    assert_eq!(written.len(), 36);
+    for (w, r) in written.iter().zip(&ranges) {
+        assert_close(w, if r.is_finite() { *r } else { 0.0 });
+    }
+    assert_eq!(scan["frame_id"], "base");
+    // Three true landmarks, labelled by id.
+    let truth_update = &topics["/landmarks/truth"][0].2;
+    let entity = &truth_update["entities"][0];
+    assert_eq!(entity["spheres"].as_array().unwrap().len(), 3);
+    assert_eq!(entity["spheres"][1]["pose"]["position"]["x"], 8.0);
+    assert_eq!(entity["texts"][2]["text"], "2");
+    // An observation set: one sphere per observation, in the robot frame.
+    let k = observation_steps[0];
+    let obs = frames[k].landmarks.as_ref().unwrap();
+    let update = &topics["/landmarks/observations"][0].2["entities"][0];
+    assert_eq!(update["spheres"].as_array().unwrap().len(), obs.z.len());
+    if let Some(z) = obs.z.first() {
+        assert_close(
+            &update["spheres"][0]["pose"]["position"]["x"],
+            z.range * z.bearing.cos(),
+        );
+    }
 }

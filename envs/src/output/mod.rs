@@ -1,11 +1,13 @@
 //! The files a run writes: `summary.json`, `errors.csv`, `report.svg`, per-trial TUM
 //! trajectories (`evo_ape tum truth.tum <id>.tum` reproduces the trial's position RMSE) and
 //! per-trial final maps (`<id>_landmarks.csv`) and particle counts of adaptive particle filters
-//! (`<id>_particles.csv`).
+//! (`<id>_particles.csv`); on request, per-trial MCAP files of the truth and the estimates
+//! (`run.mcap`, [`write_mcaps`]).
 
 mod error;
 mod errors_csv;
 mod landmarks_csv;
+mod mcap_run;
 mod particles_csv;
 mod report;
 mod tum;
@@ -14,6 +16,7 @@ mod write;
 pub use error::OutputError;
 pub use errors_csv::{ERRORS_CSV_HEADER, errors_csv};
 pub use landmarks_csv::{LANDMARKS_CSV_HEADER, has_map, landmarks_csv};
+pub use mcap_run::{RUN_MCAP, trial_mcap, write_mcaps};
 pub use particles_csv::{PARTICLES_CSV_HEADER, particles_csv};
 pub use report::{ErrorBand, colour, hex, render_nees_figure, render_report};
 pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};

@@ -1,10 +1,11 @@
 """Exported measurement logs: :func:`export` writes one, :func:`read_log` reads it with numpy alone.
 
 An export folder holds ``log.json`` (format, scenario, robot and sensor metadata, the world's
-landmarks, the trials, the description of every array) and one ``trial-NNN.npz`` per trial.
-``docs/log_format.md`` in the repository documents every field with its unit. The files need
-nothing of this package to read: ``numpy.load("trial-000.npz")`` and ``json.load`` suffice;
-:func:`read_log` only adds the checks and the per-step views.
+landmarks, the trials, the description of every array) and one ``trial-NNN.npz`` per trial,
+with ``trial-NNN.mcap`` beside it: the same trial as JSON messages Foxglove opens and the
+``mcap`` package reads. ``docs/log_format.md`` in the repository documents every field with its
+unit. The files need nothing of this package to read: ``numpy.load("trial-000.npz")`` and
+``json.load`` suffice; :func:`read_log` only adds the checks and the per-step views.
 
 Arrays marked TRUTH in ``log.json`` (``truth``, ``truth_initial``, and the landmark map in
 ``meta["landmarks"]``) are for evaluation; an estimator that reads them is no longer comparable.
