@@ -52,5 +52,5 @@ pub fn replay(args: &ReplayArgs) -> Result<(), CliError> {
         ..RunOptions::default()
     };
     let result = replay_log(&args.log_dir, estimators.as_ref(), options)?;
-    write_and_print(&result, &out)
+    write_and_print(&result, &out, false)
 }
