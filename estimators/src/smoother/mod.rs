@@ -94,6 +94,17 @@ impl Smoother {
                 estimator: ctx.id.clone(),
                 sensor: "sensors.landmarks".into(),
             })?;
+        for (field, sigma) in [("sigma_r", sensor.sigma_r), ("sigma_b", sensor.sigma_b)] {
+            if !(sigma.is_finite() && sigma > 0.0) {
+                return Err(EstimatorError::InvalidParameter {
+                    field: format!("sensors.landmarks.{field}"),
+                    message: format!(
+                        "the smoother weights each observation by 1/σ², so it needs a noisy \
+                         detector (σ > 0), got {sigma}"
+                    ),
+                });
+            }
+        }
         Ok(Self {
             id: ctx.id.clone(),
             config: config.clone(),

@@ -1,5 +1,5 @@
 //! [`solve`]: Levenberg–Marquardt on a [`FactorGraph`], the normal equations factored by a sparse
-//! Cholesky decomposition (`nalgebra-sparse`) in the order of [`Layout`].
+//! Cholesky decomposition (`nalgebra-sparse`) in the smoother's elimination order (`layout.rs`).
 
 use super::graph::FactorGraph;
 use super::layout::{BlockPair, Layout};
@@ -182,7 +182,8 @@ fn retract(
 
 /// Solves `graph` from its initial values by Levenberg–Marquardt: each iteration linearises
 /// every factor, factors `JᵀΩJ + λ·diag(JᵀΩJ)` by sparse Cholesky (symbolic analysis once, in the
-/// elimination order of [`Layout`]), and accepts the step if it lowers the cost (then λ ÷ 10),
+/// smoother's elimination order: pose nodes in time order, each landmark after the last node
+/// that sees it), and accepts the step if it lowers the cost (then λ ÷ 10),
 /// else retries it with λ × 10. Node 0 is fixed.
 ///
 /// # Errors

@@ -213,6 +213,14 @@ fn a_run_without_observations_keeps_dead_reckoning_and_bad_settings_are_refused(
         Smoother::new(&bad, &context()),
         Err(EstimatorError::InvalidParameter { field, .. }) if field == "max_iterations"
     ));
+    let mut noise_free = context();
+    if let Some(sensor) = noise_free.landmark_sensor.as_mut() {
+        sensor.sigma_b = 0.0;
+    }
+    assert!(matches!(
+        Smoother::new(&SmootherConfig::default(), &noise_free),
+        Err(EstimatorError::InvalidParameter { field, .. }) if field == "sensors.landmarks.sigma_b"
+    ));
     let no_sensor = EstimatorContext {
         landmark_sensor: None,
         ..context()
