@@ -405,8 +405,9 @@ fn run_with_mcap_writes_one_file_per_trial_and_the_same_results() {
         assert_is_mcap(&out.join(format!("trial-{m:03}/run.mcap")));
     }
     assert!(!plain.join("trial-000/run.mcap").exists());
-    // Keeping every trial's control track changes no result.
-    for file in ["summary.json", "errors.csv", "trial-001/fastslam1.tum"] {
+    // Keeping every trial's control track changes no result (summary.json differs only in its
+    // timings, so the results are compared through the error table and a trajectory).
+    for file in ["errors.csv", "trial-001/fastslam1.tum"] {
         assert_eq!(
             std::fs::read(plain.join(file)).unwrap(),
             std::fs::read(out.join(file)).unwrap(),

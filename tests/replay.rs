@@ -136,7 +136,8 @@ fn landmark_slam_replays_to_the_same_bytes() {
     live_equals_replay(
         "bailey_example.toml",
         &["--trials", "2", "--max-time", "15"],
-        2 * 6,
+        // truth and six estimators (the smoother included) per trial
+        2 * 7,
     );
 }
 
@@ -149,13 +150,14 @@ fn lidar_localisation_with_map_reference_scans_and_a_kidnap_replays_to_the_same_
         &["--trials", "1", "--max-time", "92"],
         5,
     );
-    // The log's own estimators replaced by another file's: its physical part is ignored.
+    // The log's own estimators replaced by another file's (a valid scenario of its own: the
+    // shipped file with its [[estimators]] swapped for one mcl entry).
     let other = tmp.path().join("other.toml");
+    let text = std::fs::read_to_string(scenario("amcl_building_loop.toml")).unwrap();
+    let physical = &text[..text.find("[[estimators]]").unwrap()];
     std::fs::write(
         &other,
-        "schema_version = 1\n[world]\nkind = \"landmark_field\"\nlandmarks = [[1.0, 1.0]]\n\
-         [robot]\nkind = \"bicycle\"\n[route]\nkind = \"waypoints\"\npoints = [[5.0, 0.0]]\n\
-         [[estimators]]\nid = \"only_mcl\"\nkind = \"mcl\"\nn_particles = 50\n",
+        format!("{physical}[[estimators]]\nid = \"only_mcl\"\nkind = \"mcl\"\n"),
     )
     .unwrap();
     let out = tmp.path().join("other_out");
@@ -230,6 +232,7 @@ fn estimators_the_log_cannot_feed_are_one_line_errors() {
     ]);
     let o = swarmslam(&[
         "replay",
+        "--quiet",
         log.to_str().unwrap(),
         "--scenario",
         &scenario("amcl_building_loop.toml"),
@@ -252,6 +255,7 @@ fn estimators_the_log_cannot_feed_are_one_line_errors() {
     ]);
     let o = swarmslam(&[
         "replay",
+        "--quiet",
         lidar_log.to_str().unwrap(),
         "--scenario",
         &scenario("district_kidnap.toml"),
