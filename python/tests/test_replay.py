@@ -27,12 +27,9 @@ def test_a_replay_of_an_export_matches_the_live_run(tmp_path: Path) -> None:
     assert replayed.keys() == live.keys()
     assert replayed["trials"] == live["trials"] == 2
     a, b = _without_timings(live), _without_timings(replayed)
-    assert a.keys() == b.keys() and len(a) == 5
-    for eid in a:
-        for metric in a[eid]:
-            np.testing.assert_array_equal(
-                a[eid][metric]["per_trial"], b[eid][metric]["per_trial"], err_msg=eid
-            )
+    assert a.keys() == b.keys() and len(a) == 6  # bailey_example: five filters and the smoother
+    # Every metric of every estimator, nested dicts and per-trial arrays alike.
+    np.testing.assert_equal(a, b)
     for r_live, r_replay in zip(live["records"], replayed["records"], strict=True):
         for key, value in r_live.items():
             if isinstance(value, np.ndarray):
