@@ -1,21 +1,25 @@
 //! `replay`: estimators on an exported log instead of the simulator, what `swarmslam replay`
-//! does (docs/log_format.md#replay).
+//! does (docs/log_format.md#replay), with Python estimators beside the log's own if given.
 
 use crate::errors::{Kind, run_err, scenario_err};
-use crate::records;
+use crate::py_estimator::PyEstimators;
+use crate::run::deliver;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
 use std::path::PathBuf;
-use swarmslam_envs::output::write_outputs;
+use swarmslam_envs::export::read_log;
 use swarmslam_envs::replay::{ReplayError, replay_log};
 use swarmslam_envs::runner::{ControlTracks, RunOptions};
 use swarmslam_envs::scenario::Scenario;
 
 /// Replays the export in `log_dir` with the estimators stored with it, or those of the scenario
-/// file `scenario`; writes the outputs of `swarmslam run` into `out` when given. Returns
-/// `(summary_json, records)` as `run_scenario` does. Releases the GIL while replaying.
+/// file `scenario`, and the Python `estimators` (`(id, object)` pairs, as in `run_scenario`)
+/// beside them; writes the outputs of `swarmslam run` into `out` when given. Returns
+/// `(summary_json, records, failures)` as `run_scenario` does. Releases the GIL while replaying
+/// unless Python estimators run (then the trials run on this thread, holding it).
 #[pyfunction]
-#[pyo3(signature = (log_dir, *, scenario=None, out=None, threads=None, records=false))]
+#[pyo3(signature = (log_dir, *, scenario=None, out=None, threads=None, records=false,
+                    estimators=None))]
 pub fn replay<'py>(
     py: Python<'py>,
     log_dir: PathBuf,
@@ -23,37 +27,36 @@ pub fn replay<'py>(
     out: Option<PathBuf>,
     threads: Option<usize>,
     records: bool,
-) -> PyResult<(String, Option<Bound<'py, PyList>>)> {
-    let estimators = scenario
+    estimators: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(String, Option<Bound<'py, PyList>>, Bound<'py, PyList>)> {
+    let scenario = scenario
         .as_deref()
         .map(Scenario::load)
         .transpose()
         .map_err(|e| scenario_err(py, &e))?;
-    let options = RunOptions {
+    let python = PyEstimators::from_py(estimators)?;
+    let mut options = RunOptions {
         threads,
         control_tracks: ControlTracks::FirstTrial,
         ..RunOptions::default()
     };
-    let result = py
-        .detach(|| replay_log(&log_dir, estimators.as_ref(), options))
-        .map_err(|e| match &e {
-            ReplayError::Run(r) => run_err(py, r),
-            ReplayError::Scenario(s) => scenario_err(py, s),
-            ReplayError::Missing { .. } => Kind::Scenario.err(py, e.to_string()),
-            ReplayError::Log(_) | ReplayError::Mismatch { .. } => Kind::Run.err(py, e.to_string()),
-        })?;
-    if let Some(out) = &out {
-        write_outputs(&result, out).map_err(|e| Kind::Run.err(py, e.to_string()))?;
+    if !python.is_empty() {
+        // The trial number a Python estimator is told is its seed's offset from the log's seed.
+        let log = read_log(&log_dir).map_err(|e| Kind::Run.err(py, e.to_string()))?;
+        options.extra_estimators = python.extra(log.scenario.seed());
+        options.threads = Some(1);
     }
-    let list = if records {
-        let dicts = result
-            .trials
-            .iter()
-            .map(|r| records::to_py(py, r, &result.estimator_ids))
-            .collect::<PyResult<Vec<_>>>()?;
-        Some(PyList::new(py, dicts)?)
+    let replayed = if python.is_empty() {
+        py.detach(|| replay_log(&log_dir, scenario.as_ref(), options))
     } else {
-        None
+        // The Python estimators are called from this thread, which keeps the GIL.
+        replay_log(&log_dir, scenario.as_ref(), options)
     };
-    Ok((result.summary_json(), list))
+    let result = replayed.map_err(|e| match &e {
+        ReplayError::Run(r) => run_err(py, r),
+        ReplayError::Scenario(s) => scenario_err(py, s),
+        ReplayError::Missing { .. } => Kind::Scenario.err(py, e.to_string()),
+        ReplayError::Log(_) | ReplayError::Mismatch { .. } => Kind::Run.err(py, e.to_string()),
+    })?;
+    deliver(py, result, &python, out, records)
 }

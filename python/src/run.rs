@@ -93,13 +93,26 @@ pub fn run_scenario<'py>(
         extra_estimators: python.extra(seed.unwrap_or_else(|| scenario.seed())),
         ..RunOptions::default()
     };
-    let mut result = if python.is_empty() {
+    let result = if python.is_empty() {
         py.detach(|| runner::run_scenario(&scenario, options))
     } else {
         // The Python estimators are called from this thread, which keeps the GIL.
         runner::run_scenario(&scenario, options)
     }
     .map_err(|e| run_err(py, &e))?;
+    deliver(py, result, &python, out, records)
+}
+
+/// What `run_scenario` and `replay` return for a finished run: the estimators in `python` that
+/// failed are dropped from `result` (and listed as failures), the files of `swarmslam run --out`
+/// are written into `out` if given, and the records are converted if asked for.
+pub(crate) fn deliver<'py>(
+    py: Python<'py>,
+    mut result: RunResult,
+    python: &PyEstimators,
+    out: Option<PathBuf>,
+    records: bool,
+) -> PyResult<(String, Option<Bound<'py, PyList>>, Bound<'py, PyList>)> {
     let failures = python.failures();
     drop_failed(&mut result, &failures);
     if let Some(dir) = out {

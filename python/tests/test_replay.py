@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 import swarmslam
-from conftest import REPO
+from conftest import REPO, SMALL_FIELD
+from test_python_estimator_failures import RaisesInUpdate
+from test_python_estimators import PyDeadReckoning
 
 BAILEY = REPO / "scenarios" / "bailey_example.toml"
 
@@ -55,3 +57,32 @@ def test_other_estimators_run_on_the_log(tmp_path: Path) -> None:
 def test_a_missing_log_is_a_run_error(tmp_path: Path) -> None:
     with pytest.raises(swarmslam.RunError, match="log.json"):
         swarmslam.replay(tmp_path / "nothing")
+
+
+def test_python_estimators_run_on_the_log_as_in_the_live_run(tmp_path: Path) -> None:
+    swarmslam.export(SMALL_FIELD, tmp_path / "log", trials=2)
+    live = swarmslam.run_scenario(SMALL_FIELD, trials=2, estimators=[PyDeadReckoning()])
+    replayed = swarmslam.replay(tmp_path / "log", estimators=[PyDeadReckoning()],
+                                out=tmp_path / "out")
+    assert list(replayed["estimators"]) == list(live["estimators"])
+    assert list(replayed["estimators"])[-1] == "py_dead_reckoning"
+    np.testing.assert_equal(_without_timings(live), _without_timings(replayed))
+    # The Python dead reckoning integrates the logged controls as the built-in one does.
+    py = replayed["estimators"]["py_dead_reckoning"]["position_rmse_m"]["per_trial"]
+    dr = replayed["estimators"]["dead_reckoning"]["position_rmse_m"]["per_trial"]
+    np.testing.assert_allclose(py, dr, rtol=1e-9)
+    assert (tmp_path / "out" / "trial-001" / "py_dead_reckoning.tum").is_file()
+
+
+def test_a_failing_python_estimator_on_a_log_is_reported_and_the_others_kept(
+    tmp_path: Path,
+) -> None:
+    swarmslam.export(SMALL_FIELD, tmp_path / "log", trials=2)
+    with pytest.raises(swarmslam.EstimatorFailed) as info:
+        swarmslam.replay(tmp_path / "log", estimators=[RaisesInUpdate()], out=tmp_path / "out")
+    [failure] = info.value.failures
+    assert (failure["id"], failure["trial"], failure["step"]) == ("raises_in_update", 0, 5)
+    assert "raises_in_update" not in info.value.summary["estimators"]
+    assert "dead_reckoning" in info.value.summary["estimators"]
+    assert (tmp_path / "out" / "trial-001" / "dead_reckoning.tum").is_file()
+    assert not (tmp_path / "out" / "trial-001" / "raises_in_update.tum").exists()

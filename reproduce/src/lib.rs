@@ -17,6 +17,7 @@ mod markdown;
 mod options;
 mod p0_pso_fastslam;
 mod p1_consistency;
+mod p1_key_landmarks;
 mod p1_quadruped_swarm_fastslam;
 mod p2_laser_feature_fastslam;
 mod p3_kidnap_tracking;

@@ -275,8 +275,9 @@ def replay(
     out: str | os.PathLike[str] | None = None,
     threads: int | None = None,
     records: bool = False,
-) -> tuple[str, list[dict[str, Any]] | None]:
-    """Estimators on an exported log: ``(summary_json, per-trial records or None)``."""
+    estimators: Iterable[tuple[str, Any]] | None = None,
+) -> tuple[str, list[dict[str, Any]] | None, list[dict[str, Any]]]:
+    """Estimators on an exported log: ``(summary_json, records or None, Python estimator failures)``."""
 
 def run_trial(
     path: str | os.PathLike[str],

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,8 @@ from typing import Any
 import numpy as np
 
 from swarmslam import _swarmslam
+from swarmslam.errors import EstimatorFailed
+from swarmslam.estimator import estimator_ids
 from swarmslam.sweep import summary_from_json
 
 #: The format name and the versions this reader understands.
@@ -79,6 +81,7 @@ def replay(
     *,
     threads: int | None = None,
     records: bool = False,
+    estimators: Sequence[Any] | None = None,
 ) -> dict[str, Any]:
     """Run estimators on an exported log instead of the simulator (``swarmslam replay``).
 
@@ -92,6 +95,9 @@ def replay(
         out: Write the files ``swarmslam run`` writes (summary, TUM, CSV, SVG) into this folder.
         threads: Worker threads (``None``: all cores; the result does not depend on it).
         records: Also return each trial's record under ``"records"``, as :func:`run_scenario`.
+        estimators: Python estimators (:class:`swarmslam.Estimator` or any object with its four
+            methods) run beside the log's (or ``scenario``'s) estimators on the logged frames, as
+            in :func:`run_scenario`: the trials then run one after the other on this thread.
 
     Returns:
         The ``summary.json`` structure, as :func:`swarmslam.run_scenario` returns it.
@@ -100,17 +106,25 @@ def replay(
         swarmslam.RunError: The log is missing, of another version, or malformed.
         swarmslam.ScenarioError: ``scenario`` is invalid, or an estimator needs what the log lacks
             (a lidar, a reference-scan database).
+        swarmslam.InvalidArgument: a Python estimator's id is invalid or clashes with another.
+        TypeError: a Python estimator lacks one of the four methods.
+        swarmslam.EstimatorFailed: a Python estimator raised or returned an unusable value;
+            raised after the replay, once the other estimators' results (and files) are complete.
     """
-    text, recs = _swarmslam.replay(
+    pairs = estimator_ids(list(estimators)) if estimators is not None else None
+    text, recs, failures = _swarmslam.replay(
         os.fspath(log_dir),
         scenario=os.fspath(scenario) if scenario is not None else None,
         out=os.fspath(out) if out is not None else None,
         threads=threads,
         records=records,
+        estimators=pairs,
     )
     summary = summary_from_json(text)
     if records:
         summary["records"] = recs
+    if failures:
+        raise EstimatorFailed(failures, summary)
     return summary
 
 
