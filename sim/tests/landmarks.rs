@@ -2,7 +2,7 @@
 
 use swarmslam_core::{LandmarkObservations, Point2, Pose2, TrueIds, stream_rng, wrap_angle};
 use swarmslam_sim::config::*;
-use swarmslam_sim::{LandmarkDetector, SimError, World, build_layout};
+use swarmslam_sim::{LandmarkDetector, Mover, SimError, World, build_layout};
 
 fn field(landmarks: Vec<[f64; 2]>, objects: Vec<ObstacleConfig>) -> World {
     let cfg = FieldConfig {
@@ -64,22 +64,24 @@ fn occluded_landmarks_are_hidden_only_with_occlusion_on() {
     let pose = Pose2::new(0.0, 0.0, 0.7);
     let mut rng = stream_rng(1, "lm");
     let mut out = LandmarkObservations::default();
-    LandmarkDetector::new(&noiseless(), true).observe(&world, &pose, &mut rng, &mut out);
+    LandmarkDetector::new(&noiseless(), true).observe(&world, &pose, None, &mut rng, &mut out);
     assert_eq!(ids(&out), [1, 2, 5]);
     assert!((out.z[0].range - 5.0).abs() < 1e-12);
     assert!((out.z[0].bearing - wrap_angle(std::f64::consts::FRAC_PI_2 - 0.7)).abs() < 1e-12);
-    LandmarkDetector::new(&noiseless(), false).observe(&world, &pose, &mut rng, &mut out);
+    LandmarkDetector::new(&noiseless(), false).observe(&world, &pose, None, &mut rng, &mut out);
     assert_eq!(ids(&out), [0, 1, 2, 3, 4, 5]);
     let p = pose.position();
     assert!(LandmarkDetector::occluded(
         &world,
         &p,
-        &Point2::new(5.0, 0.0)
+        &Point2::new(5.0, 0.0),
+        None
     ));
     assert!(!LandmarkDetector::occluded(
         &world,
         &p,
-        &Point2::new(0.0, 5.0)
+        &Point2::new(0.0, 5.0),
+        None
     ));
 }
 
@@ -104,6 +106,7 @@ fn range_and_field_of_view() {
     LandmarkDetector::new(&cfg, true).observe(
         &world,
         &Pose2::new(0.0, 0.0, 0.0),
+        None,
         &mut stream_rng(2, "lm"),
         &mut out,
     );
@@ -131,7 +134,7 @@ fn noise_statistics_and_bearing_wrap() {
     let n = 40_000;
     let (mut r, mut b, mut back) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..n {
-        det.observe(&world, &pose, &mut rng, &mut out);
+        det.observe(&world, &pose, None, &mut rng, &mut out);
         assert_eq!(ids(&out), [0, 1]);
         r.push(out.z[0].range);
         b.push(out.z[0].bearing);
@@ -177,7 +180,7 @@ fn clutter_is_poisson_uniform_and_last() {
     let (mut n_clutter, steps) = (0usize, 4000);
     for k in 0..steps {
         let pose = Pose2::new(0.0, 0.0, 0.01 * f64::from(k));
-        det.observe(&world, &pose, &mut rng, &mut out);
+        det.observe(&world, &pose, None, &mut rng, &mut out);
         let ids = ids(&out);
         let first_clutter = ids
             .iter()
@@ -308,7 +311,7 @@ fn prefiltered_occlusion_equals_the_exhaustive_test_in_every_world() {
                     o.shape.intersects_segment(&from, &m)
                         && o.shape.distance(&m) > swarmslam_sim::sensor::OWN_OBJECT_TOLERANCE
                 });
-                assert_eq!(LandmarkDetector::occluded(&w, &from, &m), exhaustive);
+                assert_eq!(LandmarkDetector::occluded(&w, &from, &m, None), exhaustive);
                 blocked += usize::from(exhaustive);
                 total += 1;
             }
@@ -318,4 +321,51 @@ fn prefiltered_occlusion_equals_the_exhaustive_test_in_every_world() {
             "{cfg:?}: {blocked} of {total}"
         );
     }
+}
+
+/// A pedestrian (a mover: a kinematic Rapier body) standing on the sight line hides the landmark
+/// behind it; the same landmark is seen once it has walked off the line, and the observer's own
+/// body never hides anything.
+#[test]
+fn a_pedestrian_between_robot_and_landmark_hides_it() {
+    let cfg = FieldConfig {
+        landmarks: vec![[6.0, 0.0], [0.0, 6.0]],
+        ..FieldConfig::default()
+    };
+    let mut layout = build_layout(&WorldConfig::LandmarkField(cfg)).unwrap();
+    // 0.3 m radius, walking along y through (3, 0) at 1 m/s, on the line at t = 0.
+    layout.movers.push(Mover {
+        radius: 0.3,
+        half_width: None,
+        from: Point2::new(3.0, 0.0),
+        to: Point2::new(3.0, 20.0),
+        speed: 1.0,
+        offset: 0.0,
+    });
+    let mut world = World::new(layout, 100.0);
+    let det = LandmarkDetector::new(&noiseless(), true);
+    let pose = Pose2::new(0.0, 0.0, 0.0);
+    let mut rng = stream_rng(3, "lm");
+    let mut out = LandmarkObservations::default();
+    det.observe(&world, &pose, None, &mut rng, &mut out);
+    assert_eq!(ids(&out), [1], "the pedestrian at (3, 0) hides landmark 0");
+    assert!(LandmarkDetector::occluded(
+        &world,
+        &pose.position(),
+        &Point2::new(6.0, 0.0),
+        None
+    ));
+    // Its own body: excluding the pedestrian's body (as the robot's own is) shows landmark 0.
+    let walker = world.mover_bodies[0];
+    det.observe(&world, &pose, Some(walker), &mut rng, &mut out);
+    assert_eq!(ids(&out), [0, 1]);
+    // Without occlusion the pedestrian hides nothing.
+    LandmarkDetector::new(&noiseless(), false).observe(&world, &pose, None, &mut rng, &mut out);
+    assert_eq!(ids(&out), [0, 1]);
+    // One second later it is at (3, 1), off the line: landmark 0 is seen again.
+    for _ in 0..100 {
+        world.step();
+    }
+    det.observe(&world, &pose, None, &mut rng, &mut out);
+    assert_eq!(ids(&out), [0, 1]);
 }

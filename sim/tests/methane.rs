@@ -6,7 +6,8 @@ use swarmslam_sim::{MethaneSensor, Plume};
 
 #[test]
 fn readings_follow_the_plume_with_noise_and_floor() {
-    let plume = Plume::from_config(&LeakConfig::default(), Point2::new(0.0, 0.0)).unwrap();
+    let plume =
+        Plume::from_config(&LeakConfig::default(), Point2::new(0.0, 0.0), Vec::new()).unwrap();
     let cfg = MethaneConfig {
         sigma: 0.5,
         floor: 1.0,

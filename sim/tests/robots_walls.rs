@@ -134,3 +134,82 @@ fn the_sphere_stops_at_the_transformer_tank_wall() {
         &ys[ys.len() - 20..]
     );
 }
+
+/// A robot driven at `speed` m/s (`None`: its top speed) with `physics_hz` physics steps per
+/// second into `wall` (a TOML object) for `max_time` s: the largest x its body reaches and the x
+/// it ends at.
+fn fast_run(
+    robot: &str,
+    speed: Option<f64>,
+    physics_hz: f64,
+    wall: &str,
+    max_time: f64,
+) -> (f64, f64) {
+    let cfg: SimConfig = toml::from_str(&format!(
+        r#"
+        [timing]
+        physics_hz = {physics_hz}
+        dt_controls = 0.1
+        max_time = {max_time}
+        [robot]
+        {robot}
+        [world]
+        kind = "landmark_field"
+        objects = [{wall}]
+        [route]
+        kind = "external"
+        "#
+    ))
+    .unwrap();
+    let mut s = Simulation::new(&cfg, 5).unwrap();
+    let speed = speed.unwrap_or(s.command_limits().0);
+    let drive = s.robot().drive().clone();
+    let mut worst = f64::NEG_INFINITY;
+    let mut last = f64::NEG_INFINITY;
+    while !s.step(Some(Control::new(speed, 0.0))).is_terminal() {
+        last = reach_x(&drive, &s.robot().pose(s.world()));
+        worst = worst.max(last);
+    }
+    (worst, last)
+}
+
+/// Rapier's contacts hold far beyond the shipped rates without continuous collision detection:
+/// a Pioneer at 5, 20 and 40 m/s with only 10 physics steps per second (4 m per step at 40 m/s,
+/// 16 times its radius) stops at a zero-thickness wall 150 m ahead, as at the shipped 100 Hz.
+#[test]
+fn a_pioneer_at_40_m_s_and_10_hz_physics_stops_at_a_zero_thickness_wall() {
+    let wall = r#"{ shape = "segment", a = [150.0, -60.0], b = [150.0, 60.0] }"#;
+    for speed in [5.0, 20.0, 40.0] {
+        let robot = format!(
+            "kind = \"diff_drive\"\npreset = \"pioneer3dx\"\nspeed = {speed}\nmax_wheel_speed = {speed}"
+        );
+        let (worst, last) = fast_run(&robot, Some(speed), 10.0, wall, 150.0 / speed + 20.0);
+        assert!(worst <= 150.0 + 0.01, "{speed} m/s: reaches {worst}");
+        assert!(
+            last > 150.0 - 0.02,
+            "{speed} m/s: ends at {last}, never got there"
+        );
+    }
+}
+
+/// The 1 500 kg bicycle at its top speed (3 m/s) into a box 2 cm thick. At the shipped 100 Hz it
+/// stops at the box's face. At 10 Hz it travels 0.3 m per physics step, 15 times the box's
+/// thickness: it overlaps the box for at most one step's travel on impact (0.19 m measured),
+/// then the contact pushes it back and it rests at the face, on the near side; it never passes
+/// through. (Rapier's CCD, tried on the robot bodies, measured the same overlap: it acts only on
+/// motion larger than the body, so it is not enabled.)
+#[test]
+fn the_bicycle_at_top_speed_stops_at_a_thin_box() {
+    let wall = r#"{ shape = "box", center = [20.01, 0.0], size = [0.02, 30.0] }"#;
+    for (hz, overlap) in [(100.0, 0.01), (10.0, 3.0 / 10.0)] {
+        let (worst, last) = fast_run("kind = \"bicycle\"", None, hz, wall, 20.0);
+        assert!(
+            worst <= 20.0 + overlap,
+            "{hz} Hz: reaches {worst}, the box's face is at 20 m"
+        );
+        assert!(
+            (20.0 - 0.02..=20.0 + 0.01).contains(&last),
+            "{hz} Hz: ends at {last}, not resting at the box's face"
+        );
+    }
+}

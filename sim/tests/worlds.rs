@@ -185,9 +185,38 @@ fn district_streets_are_drivable_and_key_landmarks_named() {
             );
         }
     }
-    // The leak sits at regulator box #2 and its plume reaches the loop downwind.
+    // The leak sits on the downwind face of regulator box #2 (wind towards +x), not inside it,
+    // and its plume reaches the loop downwind.
     let plume = layout.plume.as_ref().unwrap();
-    assert_eq!(plume.source, layout.landmarks[1].position);
+    let centre = layout.landmarks[1].position;
+    assert!((plume.source - Point2::new(centre.x + 0.4, centre.y)).norm() < 1e-12);
+    let regulator = layout
+        .obstacles
+        .iter()
+        .find(|o| o.label == "regulator box #2")
+        .unwrap();
+    assert!(
+        regulator.shape.distance(&plume.source).abs() < 1e-12,
+        "on the surface"
+    );
+    // No gas inside the solid box, nor inside any building; gas just outside the box's face.
+    assert_eq!(
+        plume.concentration(Point2::new(centre.x + 0.3, centre.y)),
+        0.0
+    );
+    assert!(plume.concentration(Point2::new(centre.x + 0.5, centre.y)) > 100.0);
+    let buildings: Vec<_> = layout
+        .obstacles
+        .iter()
+        .filter(|o| o.kind == ObstacleKind::Building)
+        .collect();
+    assert!(!buildings.is_empty());
+    for b in buildings {
+        let Primitive::Box { center, .. } = b.shape else {
+            continue;
+        };
+        assert_eq!(plume.concentration(center), 0.0, "{}", b.label);
+    }
     let best = along(&route, 0.05)
         .iter()
         .map(|p| plume.concentration(*p))

@@ -2,9 +2,11 @@
 
 use crate::World;
 use crate::config::LandmarkSensorConfig;
+use crate::convert::f32_of;
 use crate::geometry::segment_may_touch_aabb;
 use rand::Rng;
 use rand_distr::{Distribution, Poisson, StandardNormal};
+use rapier2d::prelude::{QueryFilter, Ray, RigidBodyHandle, Vector};
 use std::f64::consts::{PI, TAU};
 use swarmslam_core::{
     LandmarkObservations, Point2, Pose2, RangeBearing, SimRng, TrueIds, wrap_angle,
@@ -26,8 +28,10 @@ pub const OCCLUSION_PREFILTER_MARGIN: f64 = 1e-6;
 /// 2. **Occlusion** (if on): `m` is hidden if the segment from the sensor to `m` touches a static
 ///    primitive (wall, circle, box) that does not contain `m`. A primitive within
 ///    [`OWN_OBJECT_TOLERANCE`] of `m` is `m`'s own object and ignored: the tree whose centre the
-///    landmark is, the regulator box round it, the wall a bolt is mounted on. Movers do not
-///    occlude.
+///    landmark is, the regulator box round it, the wall a bolt is mounted on. The bodies that
+///    are not fixed (pedestrians, moving cars, other robots), where the last physics step left
+///    them, occlude too: a Rapier ray cast on the world's query pipeline, as the lidar sees them,
+///    stopping [`OWN_OBJECT_TOLERANCE`] short of `m`. The observing robot's own body is left out.
 /// 3. **Noise:** `z = (d + N(0, σ_r²), wrap(b + N(0, σ_b²)))`, range then bearing draw. As in
 ///    Bailey's simulator the range is not clipped at zero.
 ///
@@ -77,12 +81,24 @@ impl LandmarkDetector {
     }
 
     /// Whether the line of sight from `from` to landmark `m` is blocked by a static obstacle
-    /// that is not `m`'s own (see the type doc).
+    /// that is not `m`'s own, or by a body that is not fixed other than `exclude` (the
+    /// observer's own; see the type doc).
     ///
     /// Obstacles whose bounding box the sight line cannot touch ([`segment_may_touch_aabb`] with
     /// [`OCCLUSION_PREFILTER_MARGIN`]) are skipped before the exact test, which leaves the answer
-    /// unchanged.
-    pub fn occluded(world: &World, from: &Point2, m: &Point2) -> bool {
+    /// unchanged. The static test is exact in f64; the bodies' is Rapier's, in f32.
+    pub fn occluded(
+        world: &World,
+        from: &Point2,
+        m: &Point2,
+        exclude: Option<RigidBodyHandle>,
+    ) -> bool {
+        Self::occluded_by_obstacles(world, from, m)
+            || Self::occluded_by_bodies(world, from, m, exclude)
+    }
+
+    /// The static half of [`Self::occluded`].
+    fn occluded_by_obstacles(world: &World, from: &Point2, m: &Point2) -> bool {
         let bounds = world.obstacle_bounds();
         debug_assert_eq!(bounds.len(), world.layout.obstacles.len());
         world
@@ -97,12 +113,47 @@ impl LandmarkDetector {
             })
     }
 
+    /// The moving half of [`Self::occluded`]: a solid ray cast from `from` towards `m` through
+    /// the colliders of non-fixed bodies (sensors and `exclude` left out). Static obstacles are
+    /// colliders without a body, so a world whose only body is the observer casts nothing.
+    fn occluded_by_bodies(
+        world: &World,
+        from: &Point2,
+        m: &Point2,
+        exclude: Option<RigidBodyHandle>,
+    ) -> bool {
+        let own = exclude.is_some_and(|h| world.physics.bodies.contains(h));
+        if world.physics.bodies.len() <= usize::from(own) {
+            return false;
+        }
+        let d = m - from;
+        let dist = d.norm();
+        if dist.is_nan() || dist <= OWN_OBJECT_TOLERANCE {
+            return false;
+        }
+        let mut filter = QueryFilter::exclude_fixed().exclude_sensors();
+        if let Some(h) = exclude {
+            filter = filter.exclude_rigid_body(h);
+        }
+        let ray = Ray::new(
+            Vector::new(f32_of(from.x), f32_of(from.y)),
+            Vector::new(f32_of(d.x / dist), f32_of(d.y / dist)),
+        );
+        world
+            .physics
+            .query_pipeline_with_filter(filter)
+            .cast_ray(&ray, f32_of(dist - OWN_OBJECT_TOLERANCE), true)
+            .is_some()
+    }
+
     /// Fills `out` (cleared first) with this step's noisy observations from `pose`, ordered by
-    /// increasing true id, clutter last.
+    /// increasing true id, clutter last. `exclude` is the observer's own body (it does not hide
+    /// landmarks from itself).
     pub fn observe(
         &self,
         world: &World,
         pose: &Pose2,
+        exclude: Option<RigidBodyHandle>,
         rng: &mut SimRng,
         out: &mut LandmarkObservations,
     ) {
@@ -115,7 +166,7 @@ impl LandmarkDetector {
         let p = pose.position();
         for lm in &world.layout.landmarks {
             if !self.in_view(pose, &lm.position)
-                || (self.occlusion && Self::occluded(world, &p, &lm.position))
+                || (self.occlusion && Self::occluded(world, &p, &lm.position, exclude))
             {
                 continue;
             }

@@ -1,6 +1,7 @@
 //! A steady Gaussian gas plume from a ground-level point source.
 
 use crate::config::LeakConfig;
+use crate::geometry::Primitive;
 use swarmslam_core::Point2;
 
 /// Downwind distance below which σ_y and σ_z stop shrinking, metres: the size of the leaking
@@ -24,13 +25,21 @@ pub struct Plume {
     pub diffusion_b: f64,
     /// Background concentration, mg/m³.
     pub background: f64,
+    /// The solids the gas cannot be inside (the district's buildings and the leaking regulator
+    /// box): the concentration is zero in them.
+    pub solids: Vec<Primitive>,
 }
 
 impl Plume {
     /// The plume of a validated `[world.leak]` ([`LeakConfig::validate`]), or `None` if the leak
     /// is disabled. `default_source` is used when `leak.source` is absent (the district puts it
-    /// at regulator box #2).
-    pub fn from_config(cfg: &LeakConfig, default_source: Point2) -> Option<Plume> {
+    /// on the downwind face of regulator box #2); `solids` are the obstacles the gas is not in
+    /// ([`Plume::solids`]).
+    pub fn from_config(
+        cfg: &LeakConfig,
+        default_source: Point2,
+        solids: Vec<Primitive>,
+    ) -> Option<Plume> {
         if !cfg.enabled {
             return None;
         }
@@ -45,6 +54,7 @@ impl Plume {
             diffusion_a: cfg.diffusion_a,
             diffusion_b: cfg.diffusion_b,
             background: cfg.background,
+            solids,
         })
     }
 
@@ -63,8 +73,11 @@ impl Plume {
     /// with Q in mg/s and u in m/s, so C is in mg/m³. Choice: σ_z follows the same power law as
     /// σ_y (the configuration gives one law; near the ground over tens of metres the two are of
     /// the same order), and both stop shrinking at d₀ so that C stays finite next to the source.
-    /// Obstacles do not deflect the plume.
+    /// Obstacles do not deflect the plume; inside one of [`Plume::solids`] C is zero.
     pub fn concentration(&self, p: Point2) -> f64 {
+        if self.solids.iter().any(|s| s.distance(&p) < 0.0) {
+            return 0.0;
+        }
         let r = p - self.source;
         let (s, c) = self.wind_direction.sin_cos();
         let d = c * r.x + s * r.y;
@@ -83,7 +96,7 @@ mod tests {
     use super::*;
 
     fn plume() -> Plume {
-        Plume::from_config(&LeakConfig::default(), Point2::new(2.0, 3.0)).unwrap()
+        Plume::from_config(&LeakConfig::default(), Point2::new(2.0, 3.0), Vec::new()).unwrap()
     }
 
     #[test]
@@ -112,7 +125,7 @@ mod tests {
             background: 0.5,
             ..LeakConfig::default()
         };
-        let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0)).unwrap();
+        let p = Plume::from_config(&cfg, Point2::new(0.0, 0.0), Vec::new()).unwrap();
         // Crosswind at zero downwind distance: background only.
         assert_eq!(p.concentration(Point2::new(3.0, 0.0)), 0.5);
         assert!(p.concentration(Point2::new(0.0, 3.0)) > 10.0);
@@ -125,6 +138,6 @@ mod tests {
             enabled: false,
             ..LeakConfig::default()
         };
-        assert_eq!(Plume::from_config(&cfg, Point2::zeros()), None);
+        assert_eq!(Plume::from_config(&cfg, Point2::zeros(), Vec::new()), None);
     }
 }

@@ -108,7 +108,7 @@ impl SensorSuite {
 
     /// Fills the measurements of control step `k` (0-based) into `frame` from sensor pose `pose`:
     /// each sensor due at `k` puts its reading in, the others leave `None`. `exclude` is the
-    /// robot's own body (not seen by its lidar).
+    /// robot's own body (not seen by its lidar, hiding no landmark).
     pub fn fill(
         &mut self,
         frame: &mut SensorFrame,
@@ -124,7 +124,7 @@ impl SensorSuite {
             && schedule.is_due(k)
         {
             let mut obs = self.spare_landmarks.take().unwrap_or_default();
-            det.observe(world, pose, rng, &mut obs);
+            det.observe(world, pose, exclude, rng, &mut obs);
             frame.landmarks = Some(obs);
         }
 

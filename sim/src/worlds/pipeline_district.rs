@@ -22,9 +22,11 @@
 //! features without obstacles), for the P1 routes that cross the whole block.
 //!
 //! **Overrides**: `landmarks` replaces the landmark list (obstacles stay); `key_landmarks` then
-//! indexes into it, and defaults to none. The leak source defaults to regulator box #2 at
-//! (6.25, 8.0), so that with the default wind (towards +x) the plume runs east along the
-//! pavement south of the middle east–west street and reaches the loop on that street.
+//! indexes into it, and defaults to none. The leak source defaults to the surface of regulator
+//! box #2 (centre (6.25, 8.0)) on its downwind side, (6.65, 8.0) with the default wind (towards
+//! +x), so that the plume runs east along the pavement south of the middle east–west street and
+//! reaches the loop on that street. The concentration is zero inside the buildings and the box
+//! (in the open layout, without obstacles, the source is the box's centre point).
 
 use super::parts::{aligned_box, circle, landmarks, obstacle, points, rect_walls, segment};
 use crate::config::{DistrictConfig, DistrictLayout};
@@ -114,9 +116,44 @@ pub fn build(cfg: &DistrictConfig) -> WorldLayout {
         // Inside the landmark list (validated).
         layout.key_landmarks = keys.iter().map(|&k| k as u32).collect();
     }
-    let [cx, cy] = REGULATOR_BOXES[1].0;
-    layout.plume = Plume::from_config(&cfg.leak, Point2::new(cx, cy));
+    let (centre, half) = REGULATOR_BOXES[1];
+    let (source, solids) = if cfg.layout == DistrictLayout::Full {
+        // The gas is not inside the buildings, nor inside the box it leaks from.
+        let solids = layout
+            .obstacles
+            .iter()
+            .filter(|o| o.kind == ObstacleKind::Building)
+            .map(|o| o.shape.clone())
+            .chain(std::iter::once(Primitive::Box {
+                center: Point2::new(centre[0], centre[1]),
+                half_extents: half,
+                yaw: 0.0,
+            }))
+            .collect();
+        let wind = cfg.leak.wind_direction_deg.to_radians();
+        (leak_on_box_face(centre, half, wind), solids)
+    } else {
+        // The open layout has no box: the leak is the bare point.
+        (Point2::new(centre[0], centre[1]), Vec::new())
+    };
+    layout.plume = Plume::from_config(&cfg.leak, source, solids);
     layout
+}
+
+/// Where a leak from an axis-aligned box of `centre` and `half` extents starts: the point of the
+/// box's surface the ray from its centre in the wind direction `wind` (radians) leaves it at, so
+/// the gas is released from the box's downwind side, not from inside the solid.
+fn leak_on_box_face(centre: [f64; 2], half: [f64; 2], wind: f64) -> Point2 {
+    let (s, c) = wind.sin_cos();
+    let reach = |h: f64, d: f64| {
+        if d.abs() > 1e-12 {
+            h / d.abs()
+        } else {
+            f64::INFINITY
+        }
+    };
+    let t = reach(half[0], c).min(reach(half[1], s));
+    Point2::new(centre[0] + t * c, centre[1] + t * s)
 }
 
 /// Buildings, the garage, the yard fence and the kerbs.
