@@ -62,6 +62,19 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   # extension itself compile here (workspace-hack/Cargo.toml keeps the features equal).
   (cd python && maturin develop --locked --quiet)
   python -m pytest -q python/tests
+  deactivate
+
+  # The lowest Gymnasium python/pyproject.toml allows, in a second venv: the Gym-facing test files
+  # only (the rest of the suite does not touch Gymnasium's API and needs Ray, GTSAM and MCAP). The
+  # extension `maturin develop` built above sits in python/python/swarmslam, so PYTHONPATH is enough.
+  floor=$(sed -n 's/^dependencies = \["gymnasium>=\([0-9.]*\),.*/\1/p' python/pyproject.toml)
+  step "Python: the Gym-facing tests against gymnasium==$floor (the floor of pyproject.toml)"
+  python3 -m venv "$root/.venv-gym-floor"
+  "$root/.venv-gym-floor/bin/python" -m pip install --quiet "gymnasium==$floor" "numpy>=1.24" "pytest>=8"
+  PYTHONPATH="$root/python/python" "$root/.venv-gym-floor/bin/python" -m pytest -q -p no:cacheprovider \
+    python/tests/test_env_checker.py python/tests/test_vector.py python/tests/test_seeding.py \
+    python/tests/test_spaces.py python/tests/test_smoke.py python/tests/test_conventions.py \
+    python/tests/test_vector_modes.py
 fi
 
 step "all tests passed"

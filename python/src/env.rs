@@ -8,7 +8,7 @@ use crate::info::info_dict;
 use crate::obs::ObsLayout;
 use crate::options::EnvArgs;
 use crate::tasks::ObsField;
-use numpy::{PyArray1, PyArrayMethods, PyReadwriteArray1};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadwriteArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use std::path::PathBuf;
@@ -75,7 +75,7 @@ pub fn out_slice<'a, T: numpy::Element>(
 impl Env {
     #[new]
     #[pyo3(signature = (task, *, scenario=None, overrides=None, estimator=None, params=None,
-                        render_size=None, max_episode_steps=None))]
+                        render_size=None, max_episode_steps=None, clip_actions=false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -86,6 +86,7 @@ impl Env {
         params: Option<&Bound<'_, PyAny>>,
         render_size: Option<(i64, i64)>,
         max_episode_steps: Option<u32>,
+        clip_actions: bool,
     ) -> PyResult<Self> {
         let args = EnvArgs {
             task,
@@ -95,6 +96,7 @@ impl Env {
             params,
             render_size,
             max_episode_steps,
+            clip_actions,
         };
         let env = args.build(py, gym::Env::new)?;
         let spec = env.obs_spec();
@@ -202,6 +204,71 @@ impl Env {
         let outcome = self.run(py, |env| env.step(a))?;
         out.copy_from_slice(&self.flat);
         Ok((outcome.reward, outcome.terminated, outcome.truncated))
+    }
+
+    /// The seed stream and the current episode, as `(origin, pending, draws, episode_seed,
+    /// actions)`: plain values for pickling (`episode_seed` and the `(k, 2)` float64 `actions`
+    /// are `None` before the first reset).
+    #[allow(clippy::type_complexity)]
+    fn snapshot<'py>(
+        &mut self,
+        py: Python<'py>,
+    ) -> PyResult<(
+        u64,
+        bool,
+        u64,
+        Option<u64>,
+        Option<Bound<'py, PyArray2<f64>>>,
+    )> {
+        let snap = self.env().snapshot();
+        let (seed, actions) = match snap.episode {
+            Some((seed, actions)) => {
+                let k = actions.len();
+                let arr = PyArray1::from_vec(py, actions.into_flattened()).reshape([k, 2])?;
+                (Some(seed), Some(arr))
+            }
+            None => (None, None),
+        };
+        Ok((
+            snap.seeds.origin,
+            snap.seeds.pending,
+            snap.seeds.draws,
+            seed,
+            actions,
+        ))
+    }
+
+    /// Rebuilds the state a `snapshot()` describes (reset with the episode seed, then the
+    /// actions replayed, with the GIL released).
+    #[pyo3(signature = (origin, pending, draws, episode_seed, actions))]
+    fn restore(
+        &mut self,
+        py: Python<'_>,
+        origin: u64,
+        pending: bool,
+        draws: u64,
+        episode_seed: Option<u64>,
+        actions: Option<PyReadonlyArray2<'_, f64>>,
+    ) -> PyResult<()> {
+        let actions: Vec<[f64; 2]> = match &actions {
+            Some(a) => {
+                let view = a.as_array();
+                if view.ncols() != 2 {
+                    return Err(value_err("restore: actions must have shape (k, 2)"));
+                }
+                view.rows().into_iter().map(|r| [r[0], r[1]]).collect()
+            }
+            None => Vec::new(),
+        };
+        let snapshot = gym::EnvSnapshot {
+            seeds: gym::SeedState {
+                origin,
+                pending,
+                draws,
+            },
+            episode: episode_seed.map(|s| (s, actions)),
+        };
+        self.run(py, |env| env.restore(&snapshot))
     }
 
     /// The info dict of the current state (new objects on every call).

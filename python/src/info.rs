@@ -2,8 +2,8 @@
 //!
 //! Single env keys: `true_pose` (array `[x m, y m, θ rad]`), `estimate` (same, or `None`
 //! without an estimator), `position_error` (m or `None`), `heading_error` (rad or `None`),
-//! `collisions`, `collisions_step`, `steps`, `t` (s), `episode_seed`, `success`,
-//! `episode_return`. The vector env returns one array per key, with Gymnasium's `_key` boolean
+//! `collisions`, `collisions_step`, `steps`, `t` (s), `episode_seed`, `success` (and the same
+//! value as `is_success`, the key Stable-Baselines3's callbacks read), `episode_return`. The vector env returns one array per key, with Gymnasium's `_key` boolean
 //! mask beside it (false where a sub-env has no value; missing values are NaN; the masks are
 //! read-only and shared between steps).
 
@@ -34,6 +34,7 @@ pub fn info_dict<'py>(py: Python<'py>, info: &Info) -> PyResult<Bound<'py, PyDic
     d.set_item(intern!(py, "t"), info.t)?;
     d.set_item(intern!(py, "episode_seed"), info.episode_seed)?;
     d.set_item(intern!(py, "success"), info.success)?;
+    d.set_item(intern!(py, "is_success"), info.success)?;
     d.set_item(intern!(py, "episode_return"), info.episode_return)?;
     Ok(d)
 }
@@ -146,6 +147,11 @@ pub fn batched_info_dict<'py>(
         (
             intern!(py, "success"),
             intern!(py, "_success"),
+            PyArray1::from_iter(py, infos.iter().map(|i| i.success)).into_any(),
+        ),
+        (
+            intern!(py, "is_success"),
+            intern!(py, "_is_success"),
             PyArray1::from_iter(py, infos.iter().map(|i| i.success)).into_any(),
         ),
     ];

@@ -26,6 +26,8 @@ pub struct EnvArgs<'a, 'py> {
     pub render_size: Option<(i64, i64)>,
     /// Time limit in control steps.
     pub max_episode_steps: Option<u32>,
+    /// Clip out-of-range action components instead of rejecting them.
+    pub clip_actions: bool,
 }
 
 impl EnvArgs<'_, '_> {
@@ -43,6 +45,7 @@ impl EnvArgs<'_, '_> {
             estimator: self.estimator,
             params: params_from_py(self.params)?,
             max_episode_steps: self.max_episode_steps,
+            clip_actions: self.clip_actions,
             ..EnvOptions::default()
         };
         if let Some((w, h)) = self.render_size {

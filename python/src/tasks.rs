@@ -63,6 +63,9 @@ pub struct TaskInfo {
     pub doc: String,
     /// The task's numeric parameters with their defaults.
     pub params: Vec<TaskParam>,
+    /// Gymnasium's `reward_threshold` (the bonuses of a completed episode at the defaults), or
+    /// `None` where the task has none.
+    pub reward_threshold: Option<f64>,
 }
 
 #[pymethods]
@@ -127,6 +130,7 @@ pub fn registered_tasks() -> Vec<TaskInfo> {
             max_episode_steps: t.max_episode_steps,
             doc: t.doc.to_owned(),
             params: t.params.iter().map(TaskParam::from).collect(),
+            reward_threshold: t.reward_threshold,
         })
         .collect()
 }

@@ -1,13 +1,13 @@
 //! `VecEnv`: `num_envs` native environments stepped in parallel with the GIL released,
-//! writing into batch arrays the caller preallocates (Gymnasium `NEXT_STEP` autoreset).
+//! writing into batch arrays the caller preallocates (Gymnasium's three autoreset modes).
 
 use crate::errors::{env_err, value_err};
 use crate::info::{InfoMasks, batched_info_dict};
 use crate::options::EnvArgs;
 use crate::tasks::ObsField;
 use numpy::{
-    PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArray1, PyReadwriteArrayDyn,
-    PyUntypedArrayMethods,
+    PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn, PyReadwriteArray1,
+    PyReadwriteArrayDyn, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -70,7 +70,8 @@ fn column<'a, T: numpy::Element>(
 impl VecEnv {
     #[new]
     #[pyo3(signature = (task, num_envs, *, scenario=None, overrides=None, estimator=None,
-                        params=None, render_size=None, max_episode_steps=None))]
+                        params=None, render_size=None, max_episode_steps=None,
+                        clip_actions=false, autoreset_mode="NEXT_STEP"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -82,7 +83,10 @@ impl VecEnv {
         params: Option<&Bound<'_, PyAny>>,
         render_size: Option<(i64, i64)>,
         max_episode_steps: Option<u32>,
+        clip_actions: bool,
+        autoreset_mode: &str,
     ) -> PyResult<Self> {
+        let mode = gym::AutoresetMode::from_name(autoreset_mode).map_err(|e| env_err(py, &e))?;
         let args = EnvArgs {
             task,
             scenario,
@@ -91,8 +95,11 @@ impl VecEnv {
             params,
             render_size,
             max_episode_steps,
+            clip_actions,
         };
-        let envs = args.build(py, |kind, opts| gym::VecEnv::new(kind, opts, num_envs))?;
+        let envs = args.build(py, |kind, opts| {
+            gym::VecEnv::with_autoreset(kind, opts, num_envs, mode)
+        })?;
         let spec = envs.obs_spec();
         let (task, action_meaning, dt) = envs
             .with_env(0, |e| (e.task().name(), e.action_meaning(), e.dt()))
@@ -147,22 +154,67 @@ impl VecEnv {
         1.0 / self.dt
     }
 
-    /// Resets every sub-env (sub-env i with `seed + i`; `None`: each continues its stream) and
-    /// writes the `(num_envs, flat_len)` observations into `obs`.
-    #[pyo3(signature = (seed, obs))]
+    /// Resets sub-env `i` with `seeds[i]` (`None`: it continues its stream), only where
+    /// `mask[i]` when a mask is given, and writes the `(num_envs, flat_len)` observations into
+    /// `obs` (the rows of sub-envs left out hold their current observation).
+    #[pyo3(signature = (seeds, obs, mask=None))]
     fn reset(
         &mut self,
         py: Python<'_>,
-        seed: Option<u64>,
+        seeds: Vec<Option<u64>>,
         mut obs: PyReadwriteArrayDyn<'_, f32>,
+        mask: Option<PyReadonlyArray1<'_, bool>>,
     ) -> PyResult<()> {
         let out = batch_slice(&mut obs, self.num_envs * self.flat_len, "obs")?;
+        let mask = match &mask {
+            Some(m) => Some(
+                m.as_slice()
+                    .map_err(|_| value_err("reset_mask must be a C-contiguous array"))?,
+            ),
+            None => None,
+        };
         let envs = self.envs();
         py.detach(|| {
-            envs.reset(seed)?;
+            envs.reset_each(&seeds, mask)?;
             envs.write_obs(out)
         })
         .map_err(|e| env_err(py, &e))
+    }
+
+    /// The autoreset mode's Gymnasium name (`"NEXT_STEP"`, `"SAME_STEP"` or `"DISABLED"`).
+    #[getter]
+    fn autoreset_mode(&mut self) -> &'static str {
+        self.envs().autoreset_mode().name()
+    }
+
+    /// `SAME_STEP`: a new bool array, true for the sub-envs whose episode ended on the last step.
+    fn ended<'py>(&mut self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_vec(py, self.envs().ended())
+    }
+
+    /// `SAME_STEP`: writes the ended episodes' last observations into their rows of `out`.
+    fn final_obs(&mut self, py: Python<'_>, mut out: PyReadwriteArrayDyn<'_, f32>) -> PyResult<()> {
+        let out = batch_slice(&mut out, self.num_envs * self.flat_len, "final_obs")?;
+        self.envs()
+            .write_final_obs(out)
+            .map_err(|e| env_err(py, &e))
+    }
+
+    /// `SAME_STEP`: the ended episodes' final infos in the batched form (rows of sub-envs whose
+    /// episode did not end hold default values; the caller masks them).
+    fn final_infos<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let infos: Vec<gym::Info> = self
+            .envs()
+            .final_infos()
+            .into_iter()
+            .map(Option::unwrap_or_default)
+            .collect();
+        batched_info_dict(py, &infos, &mut InfoMasks::default())
+    }
+
+    /// Gives back the shared worker threads (joined when no vector env holds them any more).
+    fn close(&mut self) {
+        self.envs().close();
     }
 
     /// Steps every sub-env with its row of `actions` (`(num_envs, 2)` float64), writing the

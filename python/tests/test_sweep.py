@@ -69,3 +69,31 @@ def test_ray_backend_equals_local(small_field):
     assert [p.overrides for p in remote] == [p.overrides for p in local]
     for r, loc in zip(remote, local, strict=True):
         assert_same(r.summary, loc.summary)
+
+
+@pytest.mark.skipif(
+    not ray_installed(),
+    reason="Ray is not installed (pip install 'swarmslam[ray]'); the Ray backend is untested",
+)
+def test_ray_workers_get_the_scenario_path_made_absolute(small_field, tmp_path, monkeypatch):
+    import ray
+
+    # The driver names the scenario relative to its own working directory; the workers start in
+    # another one (an empty runtime_env working_dir), where that relative path names nothing.
+    monkeypatch.chdir(small_field.parent.parent)
+    relative = f"{small_field.parent.name}/{small_field.name}"
+    elsewhere = tmp_path / "worker_dir"
+    elsewhere.mkdir()
+    ray.init(
+        num_cpus=2,
+        include_dashboard=False,
+        log_to_driver=False,
+        runtime_env={"working_dir": str(elsewhere)},
+    )
+    try:
+        grid = {"estimators.1.particles": [5]}
+        remote = swarmslam.sweep(relative, grid, trials=1, seed=3, backend="ray")
+    finally:
+        ray.shutdown()
+    local = swarmslam.sweep(small_field, grid, trials=1, seed=3, backend="local")
+    assert_same(remote[0].summary, local[0].summary)

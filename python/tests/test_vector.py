@@ -87,8 +87,8 @@ def test_seed_lists(task_id):
     b, _ = envs.reset(seed=4)
     for k in a:
         np.testing.assert_array_equal(a[k], b[k])
-    with pytest.raises(swarmslam.InvalidArgument, match="consecutive"):
-        envs.reset(seed=[4, 9])
+    _, infos = envs.reset(seed=[4, 9])  # any list (test_vector_modes.py checks the values)
+    assert infos["episode_seed"].tolist() == [4, 9]
     with pytest.raises(swarmslam.InvalidArgument, match="2 seeds"):
         envs.reset(seed=[4])
 

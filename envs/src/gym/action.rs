@@ -14,31 +14,35 @@ pub(crate) struct ActionMap {
     pub v_max: f64,
     /// Yaw-rate limit (rad/s) or steering limit (rad).
     pub w_max: f64,
+    /// Clip finite out-of-range components into `[-1, 1]` instead of rejecting them.
+    pub clip: bool,
 }
 
 impl ActionMap {
-    /// Checks `a` and returns the command.
+    /// Checks `a` and returns it clamped into `[-1, 1]²`.
     ///
     /// # Errors
-    /// [`EnvError::InvalidAction`] if a component is not finite or lies outside
-    /// `[-1 − ACTION_TOLERANCE, 1 + ACTION_TOLERANCE]`.
-    pub(crate) fn command(&self, a: &[f64; 2]) -> Result<Control, EnvError> {
+    /// [`EnvError::InvalidAction`] if a component is not finite or, unless [`Self::clip`], lies
+    /// outside `[-1 − ACTION_TOLERANCE, 1 + ACTION_TOLERANCE]`.
+    pub(crate) fn normalise(&self, a: &[f64; 2]) -> Result<[f64; 2], EnvError> {
         for (i, x) in a.iter().enumerate() {
             if !x.is_finite() {
                 return Err(EnvError::InvalidAction(format!(
                     "component {i} is {x}; actions must be finite numbers in [-1, 1]"
                 )));
             }
-            if x.abs() > 1.0 + ACTION_TOLERANCE {
+            if !self.clip && x.abs() > 1.0 + ACTION_TOLERANCE {
                 return Err(EnvError::InvalidAction(format!(
-                    "component {i} is {x}, outside [-1, 1]"
+                    "component {i} is {x}, outside [-1, 1] (clip_actions=True clips it instead)"
                 )));
             }
         }
-        Ok(Control::new(
-            a[0].clamp(-1.0, 1.0) * self.v_max,
-            a[1].clamp(-1.0, 1.0) * self.w_max,
-        ))
+        Ok([a[0].clamp(-1.0, 1.0), a[1].clamp(-1.0, 1.0)])
+    }
+
+    /// The command of a [`Self::normalise`]d action.
+    pub(crate) fn command(&self, a: &[f64; 2]) -> Control {
+        Control::new(a[0] * self.v_max, a[1] * self.w_max)
     }
 }
 
@@ -67,12 +71,11 @@ mod tests {
         let m = ActionMap {
             v_max: 0.5,
             w_max: 2.0,
+            clip: false,
         };
-        assert_eq!(m.command(&[1.0, -0.5]).unwrap(), Control::new(0.5, -1.0));
-        assert_eq!(
-            m.command(&[1.0 + 1e-7, 0.0]).unwrap(),
-            Control::new(0.5, 0.0)
-        );
+        let command = |a: [f64; 2]| m.normalise(&a).map(|a| m.command(&a));
+        assert_eq!(command([1.0, -0.5]).unwrap(), Control::new(0.5, -1.0));
+        assert_eq!(command([1.0 + 1e-7, 0.0]).unwrap(), Control::new(0.5, 0.0));
         for bad in [
             [f64::NAN, 0.0],
             [0.0, f64::INFINITY],
@@ -80,7 +83,24 @@ mod tests {
             [0.0, -2.0],
         ] {
             assert!(
-                matches!(m.command(&bad), Err(EnvError::InvalidAction(_))),
+                matches!(command(bad), Err(EnvError::InvalidAction(_))),
+                "{bad:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn clipping_clamps_finite_components_and_still_rejects_nan() {
+        let m = ActionMap {
+            v_max: 0.5,
+            w_max: 2.0,
+            clip: true,
+        };
+        assert_eq!(m.normalise(&[3.0, -1.5]).unwrap(), [1.0, -1.0]);
+        assert_eq!(m.normalise(&[0.25, -0.5]).unwrap(), [0.25, -0.5]);
+        for bad in [[f64::NAN, 0.0], [0.0, f64::NEG_INFINITY]] {
+            assert!(
+                matches!(m.normalise(&bad), Err(EnvError::InvalidAction(_))),
                 "{bad:?}"
             );
         }

@@ -5,7 +5,7 @@ use crate::gym::episode::{Episode, EpisodeConfig};
 use crate::gym::initial::InitialSensors;
 use crate::gym::obs::{ObsInput, ObsLayout, ObsShape, ObsSpec};
 use crate::gym::registry::TaskParams;
-use crate::gym::seeding::SeedStream;
+use crate::gym::seeding::{SeedState, SeedStream};
 use crate::gym::{EnvError, EnvOptions, Info, TaskKind, render};
 use crate::scenario::Scenario;
 use std::path::PathBuf;
@@ -23,6 +23,16 @@ pub struct StepOutcome {
     pub terminated: bool,
     /// The episode was cut short: `max_episode_steps` reached or the scenario's `max_time` passed.
     pub truncated: bool,
+}
+
+/// What [`Env::restore`] needs to rebuild an environment exactly: its seed stream and the
+/// current episode as its seed and actions (a pickled environment in Python).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvSnapshot {
+    /// Where the environment's seed stream stands.
+    pub seeds: SeedState,
+    /// The current episode, if one was started: its seed and the (clamped) actions taken.
+    pub episode: Option<(u64, Vec<[f64; 2]>)>,
 }
 
 /// One environment: a scenario's simulation with an estimator in the loop, scored by a task.
@@ -130,7 +140,11 @@ impl Env {
             estimator,
             max_episode_steps,
             layout,
-            actions: ActionMap { v_max, w_max },
+            actions: ActionMap {
+                v_max,
+                w_max,
+                clip: opts.clip_actions,
+            },
             render_size: opts.render_size,
             seeds: SeedStream::new(default_seed),
             initial,
@@ -171,8 +185,9 @@ impl Env {
             Some(ep) if !ep.done => ep,
             _ => return Err(EnvError::NotReset),
         };
-        let command = self.actions.command(&action)?;
-        let (verdict, status) = ep.step(command);
+        let action = self.actions.normalise(&action)?;
+        ep.actions.push(action);
+        let (verdict, status) = ep.step(self.actions.command(&action));
         let terminated = verdict.terminated;
         let truncated =
             !terminated && (ep.steps >= self.max_episode_steps || status == StepStatus::TimeLimit);
@@ -190,7 +205,45 @@ impl Env {
     /// # Errors
     /// [`EnvError::InvalidAction`] as [`Self::step`] would return it.
     pub fn check_action(&self, action: &[f64; 2]) -> Result<(), EnvError> {
-        self.actions.command(action).map(|_| ())
+        self.actions.normalise(action).map(|_| ())
+    }
+
+    /// The seed stream's position and the current episode (see [`EnvSnapshot`]).
+    pub fn snapshot(&self) -> EnvSnapshot {
+        EnvSnapshot {
+            seeds: self.seeds.state(),
+            episode: self
+                .episode
+                .as_ref()
+                .map(|ep| (ep.seed, ep.actions.clone())),
+        }
+    }
+
+    /// Brings this environment to the state `snapshot` was taken in, by resetting with the
+    /// episode's seed and replaying its actions (bit-identical, as every episode is a pure
+    /// function of its seed and actions). The environment must have been built with the same
+    /// scenario and options as the one the snapshot came from.
+    ///
+    /// # Errors
+    /// As [`Self::reset`] and [`Self::step`]; [`EnvError::InvalidArgument`] if the episode ends
+    /// before all its actions are replayed (a snapshot of a differently configured env).
+    pub fn restore(&mut self, snapshot: &EnvSnapshot) -> Result<(), EnvError> {
+        self.episode = None;
+        if let Some((seed, actions)) = &snapshot.episode {
+            self.reset(Some(*seed))?;
+            for (k, a) in actions.iter().enumerate() {
+                if !self.is_running() {
+                    return Err(EnvError::argument(format!(
+                        "the snapshot's episode has {} actions but this env ended it after {k}: \
+                         it was taken from a differently configured env",
+                        actions.len()
+                    )));
+                }
+                self.step(*a)?;
+            }
+        }
+        self.seeds = SeedStream::from_state(snapshot.seeds);
+        Ok(())
     }
 
     /// The observation's fields, bounds and units.

@@ -78,6 +78,9 @@ pub(crate) struct Episode {
     pub trail: Vec<Point2>,
     /// Estimated positions from the start on, when an estimator runs (decimated likewise).
     pub estimate_trail: Vec<Point2>,
+    /// The (clamped) actions of the episode so far, in order: replaying them after a reset with
+    /// [`Self::seed`] rebuilds the episode exactly (`Env::snapshot`).
+    pub actions: Vec<[f64; 2]>,
     /// The picture's static layer (floor, plume, obstacles, landmarks), drawn on first render.
     pub background: OnceLock<Vec<u8>>,
 }
@@ -149,6 +152,7 @@ impl Episode {
             success: false,
             trail,
             estimate_trail,
+            actions: Vec::with_capacity(cfg.trail_capacity.min(MAX_TRAIL)),
             background: OnceLock::new(),
         })
     }

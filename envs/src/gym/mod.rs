@@ -9,7 +9,7 @@
 //!   [`Env::write_obs`] into a flat `f32` buffer laid out by [`Env::obs_spec`], [`Env::info`],
 //!   [`Env::render_rgb`].
 //! - [`VecEnv`] steps `n` of them in parallel into preallocated batches, with Gymnasium 1.x's
-//!   `NEXT_STEP` autoreset.
+//!   autoreset modes ([`AutoresetMode`]).
 //!
 //! Determinism: an episode is a pure function of the scenario, the options and the episode seed;
 //! sub-env `i` of a [`VecEnv`] seeded `s` equals an [`Env`] seeded `s + i`.
@@ -41,12 +41,14 @@ mod seeding;
 mod step_team;
 mod tasks;
 mod vec_env;
+mod worker_pool;
 
 pub use action::ACTION_TOLERANCE;
-pub use env::{Env, StepOutcome};
+pub use env::{Env, EnvSnapshot, StepOutcome};
 pub use error::EnvError;
 pub use info::Info;
 pub use obs::{COV_BOUND, METHANE_SATURATION, ObsField, ObsSpec};
 pub use options::EnvOptions;
 pub use registry::{TaskInfo, TaskKind, TaskParam, registered_tasks};
-pub use vec_env::VecEnv;
+pub use seeding::SeedState;
+pub use vec_env::{AutoresetMode, VecEnv};

@@ -33,6 +33,10 @@ pub struct EnvOptions {
     /// Episode length limit in control steps (truncation). `None`: the task's
     /// [`crate::gym::TaskInfo::max_episode_steps`].
     pub max_episode_steps: Option<u32>,
+    /// Clip finite action components outside `[-1, 1]` into it instead of rejecting them with
+    /// [`crate::gym::EnvError::InvalidAction`] (NaN and infinite components are still rejected).
+    /// Default `false`.
+    pub clip_actions: bool,
 }
 
 impl Default for EnvOptions {
@@ -44,6 +48,7 @@ impl Default for EnvOptions {
             render_size: (400, 400),
             params: Vec::new(),
             max_episode_steps: None,
+            clip_actions: false,
         }
     }
 }

@@ -76,6 +76,10 @@ pub struct TaskInfo {
     pub doc: &'static str,
     /// The task's parameters with their defaults.
     pub params: &'static [TaskParam],
+    /// Gymnasium's `reward_threshold`: the return of a solved episode. Here the bonuses a
+    /// completed episode earns with the default parameters and scenario (its docstring's
+    /// Rewards section); `None` where no such figure exists (`Scenario-v0`, any scenario).
+    pub reward_threshold: Option<f64>,
 }
 
 impl TaskInfo {

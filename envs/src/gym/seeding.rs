@@ -16,6 +16,19 @@ const STREAM: &str = "gym/episode_seeds";
 pub(crate) struct SeedStream {
     rng: SimRng,
     pending: Option<u64>,
+    state: SeedState,
+}
+
+/// Where a [`SeedStream`] stands, enough to rebuild it exactly (pickling an environment).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SeedState {
+    /// The seed the stream was last (re)started from.
+    pub origin: u64,
+    /// Whether the stream's first unseeded episode (`origin` itself) is still to come: true
+    /// only for a stream that was never seeded explicitly and has not handed out a seed yet.
+    pub pending: bool,
+    /// How many seeds have been drawn from the stream since it was started.
+    pub draws: u64,
 }
 
 impl SeedStream {
@@ -24,6 +37,11 @@ impl SeedStream {
         Self {
             rng: stream_rng(default_seed, STREAM),
             pending: Some(default_seed),
+            state: SeedState {
+                origin: default_seed,
+                pending: true,
+                draws: 0,
+            },
         }
     }
 
@@ -33,10 +51,43 @@ impl SeedStream {
             Some(s) => {
                 self.rng = stream_rng(s, STREAM);
                 self.pending = None;
+                self.state = SeedState {
+                    origin: s,
+                    pending: false,
+                    draws: 0,
+                };
                 s
             }
-            None => self.pending.take().unwrap_or_else(|| self.rng.next_u64()),
+            None => match self.pending.take() {
+                Some(s) => {
+                    self.state.pending = false;
+                    s
+                }
+                None => {
+                    self.state.draws += 1;
+                    self.rng.next_u64()
+                }
+            },
         }
+    }
+
+    /// Where the stream stands.
+    pub(crate) fn state(&self) -> SeedState {
+        self.state
+    }
+
+    /// The stream at `state` (the same future seeds as the stream `state` was taken from).
+    pub(crate) fn from_state(state: SeedState) -> Self {
+        let mut s = Self::new(state.origin);
+        if !state.pending {
+            s.pending = None;
+            s.state.pending = false;
+        }
+        for _ in 0..state.draws {
+            s.rng.next_u64();
+        }
+        s.state.draws = state.draws;
+        s
     }
 }
 
@@ -63,5 +114,25 @@ mod tests {
         let mut c = SeedStream::new(0);
         c.next(Some(7));
         assert_eq!(c.next(None), a3);
+    }
+
+    #[test]
+    fn a_stream_rebuilt_from_its_state_hands_out_the_same_seeds() {
+        for explicit in [None, Some(11)] {
+            for draws in 0..4 {
+                let mut a = SeedStream::new(3);
+                if let Some(s) = explicit {
+                    a.next(Some(s));
+                }
+                for _ in 0..draws {
+                    a.next(None);
+                }
+                let mut b = SeedStream::from_state(a.state());
+                assert_eq!(b.state(), a.state());
+                let ahead: Vec<_> = (0..3).map(|_| a.next(None)).collect();
+                let rebuilt: Vec<_> = (0..3).map(|_| b.next(None)).collect();
+                assert_eq!(ahead, rebuilt, "explicit {explicit:?}, {draws} draws");
+            }
+        }
     }
 }

@@ -1,5 +1,5 @@
-//! [`StepTeam`]: the sub-environments of a [`super::VecEnv`] and the persistent worker threads
-//! that step them.
+//! [`StepTeam`]: the sub-environments of a [`super::VecEnv`] and how a batch of them is stepped on
+//! the calling thread and the process's shared workers (`worker_pool`).
 //!
 //! **Why not rayon here.** One batch step of 16 district sub-envs is about 400 µs of work, and on
 //! the 2-core VMs this project runs on, handing each batch to rayon's pool cost about 90 µs:
@@ -8,10 +8,10 @@
 //! loop, one run of a throwaway probe while a low-priority job used both cores). Here
 //!
 //! * the calling thread works too, claiming sub-envs one at a time from a shared ticket
-//!   counter, so a worker that is asleep or descheduled only means the caller steps more of
-//!   them itself (never slower than a plain loop, apart from the wake-up call);
-//! * idle workers spin for [`SPIN`] before they sleep on a condition variable, so a training
-//!   loop that steps again within that time pays no wake-up at all;
+//!   counter, so a worker that is asleep, descheduled or busy with another team only means the
+//!   caller steps more of them itself (never slower than a plain loop, apart from the wake-up);
+//! * idle workers spin for `worker_pool::SPIN` before they sleep on a condition variable, so a
+//!   training loop that steps again within that time pays no wake-up at all;
 //! * the caller waits only for sub-envs already claimed by a worker, spinning (then yielding).
 //!
 //! Which thread steps which sub-env does not matter: each sub-env owns its state and its seed
@@ -19,20 +19,16 @@
 //! batch of `n` sub-envs is the tickets `[limit, limit + n)`), so a worker that wakes late can
 //! never claim a ticket of a finished batch.
 
-use crate::gym::{Env, EnvError};
+use crate::gym::worker_pool::{Job, PoolLease, lock};
+use crate::gym::{AutoresetMode, Env, EnvError, Info};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
-use std::sync::{Arc, Condvar, Mutex, MutexGuard};
-use std::thread::JoinHandle;
-use std::time::{Duration, Instant};
-
-/// How long an idle worker spins for the next batch before it sleeps.
-pub const SPIN: Duration = Duration::from_micros(200);
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 /// What a sub-env does in the next batch.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Command {
-    /// Nothing (the state between batches).
+    /// Nothing (the state between batches, and sub-envs left out of a masked reset).
     Idle,
     /// A step with this action, or the `NEXT_STEP` autoreset if the last step ended an episode.
     Step([f64; 2]),
@@ -44,7 +40,9 @@ pub(crate) enum Command {
 pub(crate) struct Slot {
     /// The environment.
     pub env: Env,
-    /// Its episode ended on the previous step (autoreset due).
+    /// How an ended episode is followed up.
+    pub autoreset: AutoresetMode,
+    /// Its episode ended on the previous step (the `NEXT_STEP` autoreset is due).
     pub needs_reset: bool,
     /// What the next batch does with it.
     pub command: Command,
@@ -56,22 +54,33 @@ pub(crate) struct Slot {
     pub terminated: bool,
     /// `truncated` of the last step.
     pub truncated: bool,
+    /// `SAME_STEP`: the last step ended an episode and reset the sub-env; [`Self::final_obs`] and
+    /// [`Self::final_info`] hold the ended episode's last observation and info.
+    pub ended: bool,
+    /// The last observation of the episode that ended on the last step (`SAME_STEP`).
+    pub final_obs: Vec<f32>,
+    /// The info of the episode that ended on the last step (`SAME_STEP`).
+    pub final_info: Info,
     /// The outcome of the last batch.
     pub result: Result<(), EnvError>,
 }
 
 impl Slot {
     /// A sub-env with nothing to do.
-    pub(crate) fn new(env: Env) -> Self {
+    pub(crate) fn new(env: Env, autoreset: AutoresetMode) -> Self {
         let obs = vec![0.0; env.obs_spec().flat_len()];
         Slot {
             env,
+            autoreset,
             needs_reset: false,
             command: Command::Idle,
+            final_obs: obs.clone(),
             obs,
             reward: 0.0,
             terminated: false,
             truncated: false,
+            ended: false,
+            final_info: Info::default(),
             result: Ok(()),
         }
     }
@@ -79,20 +88,38 @@ impl Slot {
     /// Carries out the command (then idle), recording the outputs.
     fn run(&mut self) {
         let command = std::mem::replace(&mut self.command, Command::Idle);
+        if matches!(command, Command::Idle) {
+            return;
+        }
+        self.ended = false;
         self.result = match command {
             Command::Idle => Ok(()),
             Command::Reset(seed) => self.reset(seed),
             Command::Step(_) if self.needs_reset => self.reset(None),
-            Command::Step(a) => self.env.step(a).map(|out| {
-                self.reward = out.reward;
-                self.terminated = out.terminated;
-                self.truncated = out.truncated;
-                self.needs_reset = out.terminated || out.truncated;
-            }),
+            Command::Step(a) => self.step(a),
         };
-        if self.result.is_ok() && !matches!(command, Command::Idle) {
+        if self.result.is_ok() {
             self.env.write_obs(&mut self.obs);
         }
+    }
+
+    fn step(&mut self, action: [f64; 2]) -> Result<(), EnvError> {
+        let out = self.env.step(action)?;
+        self.reward = out.reward;
+        self.terminated = out.terminated;
+        self.truncated = out.truncated;
+        let done = out.terminated || out.truncated;
+        match self.autoreset {
+            AutoresetMode::NextStep => self.needs_reset = done,
+            AutoresetMode::SameStep if done => {
+                self.env.write_obs(&mut self.final_obs);
+                self.final_info = self.env.info();
+                self.ended = true;
+                self.env.reset(None)?;
+            }
+            AutoresetMode::SameStep | AutoresetMode::Disabled => {}
+        }
+        Ok(())
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<(), EnvError> {
@@ -105,7 +132,7 @@ impl Slot {
     }
 }
 
-/// State shared by the caller and the workers.
+/// A team's batch as the workers see it.
 struct Shared {
     slots: Box<[Mutex<Slot>]>,
     /// Tickets claimed so far (ticket `t` is sub-env `t % n`).
@@ -114,20 +141,13 @@ struct Shared {
     limit: AtomicU64,
     /// Tickets carried out so far.
     finished: AtomicU64,
-    /// Workers asleep (or about to be) on `wake`.
-    sleepers: AtomicUsize,
-    quit: AtomicBool,
-    lock: Mutex<()>,
-    wake: Condvar,
 }
 
-impl Shared {
-    /// Whether a ticket is open.
+impl Job for Shared {
     fn has_work(&self) -> bool {
         self.claimed.load(Ordering::Acquire) < self.limit.load(Ordering::Acquire)
     }
 
-    /// Claims and carries out open tickets until none is left.
     fn work(&self) {
         let n = self.slots.len() as u64;
         loop {
@@ -151,81 +171,32 @@ impl Shared {
             self.finished.fetch_add(1, Ordering::AcqRel);
         }
     }
-
-    /// A worker's life: work, spin for more, sleep, until `quit`.
-    fn worker_loop(&self) {
-        while !self.quit.load(Ordering::Acquire) {
-            self.work();
-            let idle_since = Instant::now();
-            let mut spins = 0u32;
-            while !self.has_work() && !self.quit.load(Ordering::Acquire) {
-                std::hint::spin_loop();
-                spins = spins.wrapping_add(1);
-                if spins.is_multiple_of(64) && idle_since.elapsed() >= SPIN {
-                    self.sleep();
-                    break;
-                }
-            }
-        }
-    }
-
-    /// Sleeps until a ticket is open or `quit` is set (see [`StepTeam::run`] for the handshake).
-    fn sleep(&self) {
-        self.sleepers.fetch_add(1, Ordering::SeqCst);
-        let mut guard = lock(&self.lock);
-        while !self.has_work_seq_cst() && !self.quit.load(Ordering::SeqCst) {
-            guard = self.wake.wait(guard).unwrap_or_else(|p| p.into_inner());
-        }
-        drop(guard);
-        self.sleepers.fetch_sub(1, Ordering::SeqCst);
-    }
-
-    fn has_work_seq_cst(&self) -> bool {
-        self.claimed.load(Ordering::SeqCst) < self.limit.load(Ordering::SeqCst)
-    }
-
-    /// Wakes sleeping workers. The worker raises `sleepers` before it checks for work under
-    /// `lock`, and the caller publishes work before it reads `sleepers` (all `SeqCst`): either the
-    /// worker sees the work, or the caller sees the sleeper and notifies under the lock.
-    fn notify(&self) {
-        if self.sleepers.load(Ordering::SeqCst) > 0 {
-            let _guard = lock(&self.lock);
-            self.wake.notify_all();
-        }
-    }
 }
 
-/// The sub-envs of a vector env and `workers` threads that step them with the caller.
+/// The sub-envs of a vector env, stepped by the caller with the process's shared workers.
 pub(crate) struct StepTeam {
     shared: Arc<Shared>,
-    workers: Vec<JoinHandle<()>>,
+    /// The same object as `shared`, as the workers' job.
+    job: Arc<dyn Job>,
+    /// The lease on the shared workers (`None`: the caller steps every sub-env itself).
+    lease: Option<PoolLease>,
 }
 
 impl StepTeam {
-    /// A team over `slots` with `workers` extra threads (0: the caller does everything).
-    ///
-    /// A worker that cannot be spawned is left out: the caller then steps more sub-envs itself.
+    /// A team over `slots` helped by `workers` shared threads (0: the caller does everything).
     pub(crate) fn new(slots: Vec<Slot>, workers: usize) -> Self {
         let shared = Arc::new(Shared {
             slots: slots.into_iter().map(Mutex::new).collect(),
             claimed: AtomicU64::new(0),
             limit: AtomicU64::new(0),
             finished: AtomicU64::new(0),
-            sleepers: AtomicUsize::new(0),
-            quit: AtomicBool::new(false),
-            lock: Mutex::new(()),
-            wake: Condvar::new(),
         });
-        let workers = (0..workers)
-            .filter_map(|k| {
-                let s = Arc::clone(&shared);
-                std::thread::Builder::new()
-                    .name(format!("swarmslam-vec-{k}"))
-                    .spawn(move || s.worker_loop())
-                    .ok()
-            })
-            .collect();
-        StepTeam { shared, workers }
+        let job: Arc<dyn Job> = shared.clone();
+        StepTeam {
+            shared,
+            job,
+            lease: (workers > 0).then(|| PoolLease::acquire(workers)),
+        }
     }
 
     /// Number of sub-envs.
@@ -243,12 +214,23 @@ impl StepTeam {
         self.shared.slots.iter().map(lock)
     }
 
+    /// Gives the shared workers back (the last team to do so joins them); the caller then steps
+    /// every sub-env itself. Idempotent.
+    pub(crate) fn release_workers(&mut self) {
+        if let Some(mut lease) = self.lease.take() {
+            lease.release();
+        }
+    }
+
     /// Carries out every sub-env's command, on the caller and the workers, and returns when all
     /// are done.
     pub(crate) fn run(&mut self) {
         let s = &*self.shared;
-        let end = s.limit.fetch_add(s.slots.len() as u64, Ordering::SeqCst) + s.slots.len() as u64;
-        s.notify();
+        let n = s.slots.len() as u64;
+        let end = s.limit.fetch_add(n, Ordering::SeqCst) + n;
+        if let Some(lease) = &self.lease {
+            lease.publish(&self.job);
+        }
         s.work();
         let mut spins = 0u32;
         while s.finished.load(Ordering::Acquire) < end {
@@ -259,27 +241,10 @@ impl StepTeam {
                 std::thread::yield_now();
             }
         }
-    }
-}
-
-impl Drop for StepTeam {
-    fn drop(&mut self) {
-        self.shared.quit.store(true, Ordering::SeqCst);
-        {
-            let _guard = lock(&self.shared.lock);
-            self.shared.wake.notify_all();
-        }
-        for w in self.workers.drain(..) {
-            // A worker never panics (sub-env panics are caught); nothing to report if it did.
-            let _ = w.join();
+        if let Some(lease) = &self.lease {
+            lease.withdraw(&self.job);
         }
     }
-}
-
-/// Locks a mutex, recovering from poisoning (a sub-env panic is caught before its guard drops,
-/// so poisoning would only follow a panic in this module).
-fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
-    m.lock().unwrap_or_else(|p| p.into_inner())
 }
 
 fn panic_message(panic: &Box<dyn std::any::Any + Send>) -> String {

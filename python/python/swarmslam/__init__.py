@@ -105,8 +105,9 @@ def register_envs() -> list[str]:
 
     Each id gets an ``entry_point`` (a :class:`SwarmslamEnv` subclass), a ``vector_entry_point``
     (a :class:`SwarmslamVectorEnv` subclass, so ``gymnasium.make_vec(...,
-    vectorization_mode="vector_entry_point")`` steps all sub-environments natively) and the
-    task's ``max_episode_steps``.
+    vectorization_mode="vector_entry_point")`` steps all sub-environments natively), the
+    task's ``max_episode_steps`` and its ``reward_threshold`` (the bonuses a completed episode
+    earns at the default parameters; none for ``Scenario-v0``).
 
     Returns:
         The registered ids, in the native order.
@@ -127,6 +128,7 @@ def register_envs() -> list[str]:
                 entry_point=f"swarmslam.envs:{entry}",
                 vector_entry_point=f"swarmslam.vector:{vector_entry}",
                 max_episode_steps=task.max_episode_steps or None,
+                reward_threshold=task.reward_threshold,
                 kwargs=kwargs,
             )
         ids.append(task.id)

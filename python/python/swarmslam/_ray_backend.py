@@ -6,12 +6,15 @@ the summary with the same Rust code as a local run (``_swarmslam.summarize``). T
 run with base seed ``s`` depends only on ``s + m``, so the summaries equal the local backend's
 (timings aside).
 
-On a multi-node cluster the scenario file and any data file it names must be readable at the
+The scenario path is made absolute (against the driver's working directory) before it is sent,
+since a Ray worker's working directory need not be the driver's. On a multi-node cluster the
+scenario file and any data file it names must be readable at the
 same path on every node (a shared filesystem, or Ray's ``runtime_env={"working_dir": ...}``).
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from typing import Any
 
@@ -41,7 +44,9 @@ def run_points(
     """Summary JSON texts of every point, running every (point, trial) as one Ray task.
 
     Connects with ``ray.init()`` (a local Ray instance) unless Ray is already initialised.
+    ``path`` is resolved against this process's working directory first.
     """
+    path = os.path.abspath(path)
     if not ray.is_initialized():
         ray.init()
     pending = [

@@ -101,6 +101,17 @@ def check_seed(seed: Any) -> int | None:
     return seed
 
 
+def check_flag(value: Any, name: str = "clip_actions") -> bool:
+    """A boolean constructor option.
+
+    Raises:
+        TypeError: ``value`` is not a ``bool`` (or NumPy bool).
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be a bool, got {type(value).__name__}")
+    return bool(value)
+
+
 def check_options(options: Mapping[str, Any] | None) -> None:
     """Reject reset options: none are supported yet (``None`` and ``{}`` are accepted).
 

@@ -64,6 +64,8 @@ class TaskInfo:
     def doc(self) -> str: ...
     @property
     def params(self) -> list[TaskParam]: ...
+    @property
+    def reward_threshold(self) -> float | None: ...
 
 @final
 class ObsField:
@@ -99,6 +101,7 @@ class Env:
         params: Mapping[str, float] | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        clip_actions: bool = False,
     ) -> Env: ...
     @property
     def task(self) -> str: ...
@@ -135,6 +138,19 @@ class Env:
 
         Returns ``(reward, terminated, truncated)``.
         """
+    def snapshot(
+        self,
+    ) -> tuple[int, bool, int, int | None, npt.NDArray[np.float64] | None]:
+        """``(origin, pending, draws, episode_seed, actions)``: the seed stream and episode."""
+    def restore(
+        self,
+        origin: int,
+        pending: bool,
+        draws: int,
+        episode_seed: int | None,
+        actions: npt.NDArray[np.float64] | None,
+    ) -> None:
+        """Rebuild the state of a ``snapshot()`` (reset, then the actions replayed)."""
     def info(self) -> dict[str, Any]:
         """The info dict of the current state (fresh objects on every call)."""
     def render(self) -> npt.NDArray[np.uint8]:
@@ -155,6 +171,8 @@ class VecEnv:
         params: Mapping[str, float] | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        clip_actions: bool = False,
+        autoreset_mode: str = "NEXT_STEP",
     ) -> VecEnv: ...
     @property
     def task(self) -> str: ...
@@ -168,8 +186,23 @@ class VecEnv:
     def action_meaning(self) -> str: ...
     @property
     def render_fps(self) -> float: ...
-    def reset(self, seed: int | None, obs: npt.NDArray[np.float32]) -> None:
-        """Reset every sub-env (sub-env i gets ``seed + i``); write ``(num_envs, flat_len)`` obs."""
+    def reset(
+        self,
+        seeds: list[int | None],
+        obs: npt.NDArray[np.float32],
+        mask: npt.NDArray[np.bool_] | None = None,
+    ) -> None:
+        """Reset sub-env i with ``seeds[i]`` (where ``mask``); write ``(num_envs, flat_len)`` obs."""
+    @property
+    def autoreset_mode(self) -> str: ...
+    def ended(self) -> npt.NDArray[np.bool_]:
+        """SAME_STEP: which sub-envs ended an episode on the last step."""
+    def final_obs(self, out: npt.NDArray[np.float32]) -> None:
+        """SAME_STEP: write the ended episodes' last observations into their rows of ``out``."""
+    def final_infos(self) -> dict[str, Any]:
+        """SAME_STEP: the ended episodes' final infos, batched (other rows hold defaults)."""
+    def close(self) -> None:
+        """Give back the shared worker threads (joined when no vector env holds them)."""
     def step(
         self,
         actions: npt.NDArray[np.float64],
@@ -178,7 +211,7 @@ class VecEnv:
         terminated: npt.NDArray[np.bool_],
         truncated: npt.NDArray[np.bool_],
     ) -> None:
-        """Step every sub-env (GIL released, NEXT_STEP autoreset) into the given buffers."""
+        """Step every sub-env (GIL released, the autoreset mode applied) into the given buffers."""
     def infos(self) -> dict[str, Any]:
         """Batched infos: one array per key and a ``_key`` mask where a value may be absent."""
     def render(self, index: int) -> npt.NDArray[np.uint8]:

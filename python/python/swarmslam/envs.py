@@ -16,7 +16,7 @@ import gymnasium
 import numpy as np
 from gymnasium import logger
 
-from swarmslam import _spaces, _swarmslam
+from swarmslam import _seeding, _spaces, _swarmslam
 from swarmslam._env_args import native_args, task_info
 
 #: Action dtypes the native step reads directly (others are converted first).
@@ -57,6 +57,17 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             registered ``max_episode_steps``). ``gymnasium.make`` applies its own ``TimeLimit``
             wrapper and does not pass its ``max_episode_steps`` here: to run *longer* episodes
             than registered, pass the larger value both to ``make`` and as this argument.
+        clip_actions: ``True``: finite action components outside ``[-1, 1]`` are clipped into it
+            (what an unsquashed Gaussian policy needs). ``False`` (default): they raise
+            :class:`swarmslam.InvalidAction`. NaN and infinite components raise either way.
+
+    Seeding follows Gymnasium: the first ``reset()`` without a seed draws one from OS entropy
+    (``info["episode_seed"]`` and ``env.np_random_seed`` report it), later unseeded resets
+    continue that stream, and ``reset(seed=s)`` restarts it.
+
+    Pickling and ``copy.deepcopy`` rebuild the environment from its constructor arguments and
+    restore its seed stream, ``np_random`` and the current episode (replayed from its seed and
+    actions, so the copy continues bit for bit as the original would).
     """
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -76,8 +87,22 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         render_mode: str | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        clip_actions: bool = False,
         **task_params: float,
     ) -> None:
+        self._init_kwargs: dict[str, Any] = {
+            "task": task,
+            "scenario": scenario,
+            "overrides": None if overrides is None else dict(overrides),
+            "estimator": estimator,
+            "params": None if params is None else dict(params),
+            "flatten": flatten,
+            "render_mode": render_mode,
+            "render_size": render_size,
+            "max_episode_steps": max_episode_steps,
+            "clip_actions": clip_actions,
+            **task_params,
+        }
         task, native = native_args(
             self,
             task,
@@ -90,7 +115,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             render_size=render_size,
             max_episode_steps=max_episode_steps,
         )
-        self._native = _swarmslam.Env(task, **native)
+        self._native = _swarmslam.Env(task, **native, clip_actions=_spaces.check_flag(clip_actions))
         self.render_mode = render_mode
         self.flatten = bool(flatten)
         self.observation_space = _spaces.observation_space(self._native.obs_fields, self.flatten)
@@ -116,7 +141,9 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         Follows Gymnasium's seeding rule: ``reset(seed=s)`` reseeds everything
         deterministically (``self.np_random`` and the native episode stream); ``reset()``
         continues the stream, so consecutive episodes differ but the whole sequence is
-        reproducible from the last explicit seed.
+        reproducible from the last explicit seed. The first reset of an environment never
+        seeded draws its seed from OS entropy and seeds both ``np_random`` and the native
+        stream with it.
 
         Args:
             seed: ``None`` or an int in ``[0, 2**64)``.
@@ -127,6 +154,10 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         """
         seed = _spaces.check_seed(seed)
         _spaces.check_options(options)
+        if seed is None and not self._native_seeded:
+            lazy = self._np_random_seed if self._np_random is not None else None
+            seed = _seeding.first_seed(lazy)
+        self._native_seeded = True
         super().reset(seed=seed)
         return self._native.reset(seed, flatten=self.flatten)
 
@@ -167,6 +198,30 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
 
     def close(self) -> None:
         """Nothing to release beyond the native object (freed with the env)."""
+
+    #: Whether the native seed stream has been started by a reset (see :meth:`reset`).
+    _native_seeded: bool = False
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Constructor arguments, seed state and current episode (the native object is not
+        pickled: :meth:`__setstate__` rebuilds it)."""
+        return {
+            "init_kwargs": self._init_kwargs,
+            "snapshot": self._native.snapshot(),
+            "native_seeded": self._native_seeded,
+            "np_random": self._np_random,
+            "np_random_seed": self._np_random_seed,
+            "spec": self.spec,
+        }
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """Rebuilds the environment from :meth:`__getstate__`'s state."""
+        type(self).__init__(self, **state["init_kwargs"])
+        self._native.restore(*state["snapshot"])
+        self._native_seeded = state["native_seeded"]
+        self._np_random = state["np_random"]
+        self._np_random_seed = state["np_random_seed"]
+        self.spec = state["spec"]
 
 
 def task_doc(name: str) -> str | None:

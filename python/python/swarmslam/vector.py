@@ -1,12 +1,23 @@
 """The vector environment: :class:`SwarmslamVectorEnv`, over the native ``VecEnv``.
 
 All sub-environments step in Rust, in parallel (the calling thread plus ``RAYON_NUM_THREADS - 1``
-persistent workers, default one per core), with the GIL released, writing into
-batch arrays preallocated here (envpool's design). Autoreset follows Gymnasium 1.x's default
-``AutoresetMode.NEXT_STEP``: a sub-environment that terminates or truncates on step ``k`` is
-reset on step ``k + 1``, whose action for it is ignored; that step returns its reset observation
-with reward 0 and ``terminated = truncated = False``. Sub-environment ``i`` of ``reset(seed=s)``
-matches a single environment reset with ``seed=s + i``, step for step.
+persistent workers, default one per core, shared by every vector env of the process and joined
+when the last one is closed), with the GIL released, writing into batch arrays preallocated here
+(envpool's design). Autoreset follows Gymnasium 1.x's ``AutoresetMode`` (``autoreset_mode=``,
+default ``NEXT_STEP``):
+
+* ``NEXT_STEP``: a sub-environment that terminates or truncates on step ``k`` is reset on step
+  ``k + 1``, whose action for it is ignored; that step returns its reset observation with
+  reward 0 and ``terminated = truncated = False``.
+* ``SAME_STEP``: it is reset within step ``k``, which returns the reset observation with the
+  step's reward and flags; ``infos["final_obs"]`` and ``infos["final_info"]`` (with their
+  ``_final_obs`` / ``_final_info`` masks) hold the ended episode's last observation and info.
+* ``DISABLED``: no autoreset; reset ended sub-environments with
+  ``reset(options={"reset_mask": mask})`` before stepping them again (stepping an ended one
+  raises :class:`swarmslam.ResetNeeded`).
+
+Sub-environment ``i`` of ``reset(seed=s)`` matches a single environment reset with
+``seed=s + i``, step for step.
 """
 
 from __future__ import annotations
@@ -20,7 +31,7 @@ from gymnasium import logger
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from swarmslam import _spaces, _swarmslam
+from swarmslam import _seeding, _spaces, _swarmslam
 from swarmslam._env_args import native_args
 from swarmslam.envs import task_doc
 from swarmslam.errors import InvalidArgument
@@ -51,6 +62,10 @@ class SwarmslamVectorEnv(VectorEnv):
             passes the registered value); ``None``: only the scenario's own time limit.
         copy: Return fresh arrays from ``reset``/``step`` (default). ``False`` returns the
             preallocated batch buffers themselves, overwritten by the next call.
+        clip_actions: Clip finite out-of-range action components into ``[-1, 1]`` instead of
+            raising, as for :class:`swarmslam.SwarmslamEnv`.
+        autoreset_mode: A ``gymnasium.vector.AutoresetMode`` (or its name, e.g.
+            ``"SAME_STEP"``); default ``NEXT_STEP``. See the module documentation.
         **task_params: Task parameters as keywords, as for :class:`swarmslam.SwarmslamEnv`.
     """
 
@@ -77,6 +92,8 @@ class SwarmslamVectorEnv(VectorEnv):
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
         copy: bool = True,
+        clip_actions: bool = False,
+        autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
         **task_params: float,
     ) -> None:
         task, native = native_args(
@@ -95,7 +112,17 @@ class SwarmslamVectorEnv(VectorEnv):
             raise TypeError(f"num_envs must be an int, got {type(num_envs).__name__}")
         if num_envs < 1:
             raise InvalidArgument(f"num_envs must be at least 1, got {num_envs}")
-        self._native = _swarmslam.VecEnv(task, int(num_envs), **native)
+        mode = _autoreset_mode(autoreset_mode)
+        self._native = _swarmslam.VecEnv(
+            task,
+            int(num_envs),
+            **native,
+            clip_actions=_spaces.check_flag(clip_actions),
+            autoreset_mode=mode.name,
+        )
+        self.autoreset_mode = mode
+        #: Which sub-envs have had a seed (explicit or from entropy) since construction.
+        self._seeded = np.zeros(int(num_envs), dtype=np.bool_)
         self.num_envs = int(num_envs)
         self.render_mode = render_mode
         self.flatten = bool(flatten)
@@ -106,7 +133,11 @@ class SwarmslamVectorEnv(VectorEnv):
         self.single_action_space = _spaces.action_space()
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
-        self.metadata = {**type(self).metadata, "render_fps": self._native.render_fps}
+        self.metadata = {
+            **type(self).metadata,
+            "render_fps": self._native.render_fps,
+            "autoreset_mode": mode,
+        }
         # The batch buffers the native step writes into (envpool-style preallocation).
         n, flat_len = self.num_envs, self._native.flat_len
         self._obs = np.zeros((n, flat_len), dtype=np.float32)
@@ -128,22 +159,32 @@ class SwarmslamVectorEnv(VectorEnv):
         """Reset every sub-environment.
 
         Args:
-            seed: ``None`` (every sub-env continues its own stream), an int ``s`` (sub-env ``i``
-                gets ``s + i``), or a list of ``num_envs`` seeds that is either consecutive
-                (``[s, s + 1, ...]``, the same as ``s``) or all ``None``. Other lists raise
-                :class:`swarmslam.InvalidArgument`: the native batch reseeds as a block.
-            options: Must be ``None`` or empty.
+            seed: ``None`` (every sub-env continues its own stream; on the first reset the
+                sub-envs get ``b + i`` for one seed ``b`` drawn from OS entropy), an int ``s``
+                (sub-env ``i`` gets ``s + i``), or a list of ``num_envs`` seeds, each an int or
+                ``None`` (any values).
+            options: ``None``, or ``{"reset_mask": mask}`` with a bool array of shape
+                ``(num_envs,)``: only the sub-envs where ``mask`` is true are reset (the
+                others' observation rows hold their current observation). No other key.
 
         Returns:
-            The batched first observations and the batched info dict.
+            The batched first observations and the batched info dict (of every sub-env).
+
+        Raises:
+            TypeError: a seed is not an int, or ``reset_mask`` is not a bool NumPy array.
+            ValueError: ``reset_mask`` has the wrong shape or selects no sub-env.
+            swarmslam.InvalidArgument: a seed is out of range, the seed list has the wrong
+                length, or ``options`` has another key.
         """
-        _spaces.check_options(options)
-        base = _base_seed(seed, self.num_envs)
-        super().reset(seed=base)
-        self._native.reset(base, self._obs)
-        self._rewards[:] = 0.0
-        self._terminated[:] = False
-        self._truncated[:] = False
+        mask = _reset_mask(options, self.num_envs)
+        seeds, vector_seed = _seeding.vector_seeds(seed, self.num_envs, self._seeded)
+        super().reset(seed=vector_seed)
+        self._native.reset(seeds, self._obs, mask)
+        if mask is None:
+            mask = np.ones(self.num_envs, dtype=np.bool_)
+        self._rewards[mask] = 0.0
+        self._terminated[mask] = False
+        self._truncated[mask] = False
         return self._observation(), self._native.infos()
 
     def step(
@@ -165,21 +206,34 @@ class SwarmslamVectorEnv(VectorEnv):
         """
         acts = _spaces.as_actions(actions, (self.num_envs, 2))
         self._native.step(acts, self._obs, self._rewards, self._terminated, self._truncated)
+        infos = self._native.infos()
+        if self.autoreset_mode is AutoresetMode.SAME_STEP:
+            self._add_final(infos)
         if self.copy:
             return (
                 self._observation(),
                 self._rewards.copy(),
                 self._terminated.copy(),
                 self._truncated.copy(),
-                self._native.infos(),
+                infos,
             )
-        return (
-            self._observation(),
-            self._rewards,
-            self._terminated,
-            self._truncated,
-            self._native.infos(),
-        )
+        return self._observation(), self._rewards, self._terminated, self._truncated, infos
+
+    def _add_final(self, infos: dict[str, Any]) -> None:
+        """``SAME_STEP``: the ended episodes' ``final_obs`` and ``final_info``, as Gymnasium's
+        vector envs report them (only on steps where an episode ended)."""
+        ended = self._native.ended()
+        if not ended.any():
+            return
+        final = np.zeros_like(self._obs)
+        self._native.final_obs(final)
+        final_info = self._native.final_infos()
+        for key in [k for k in final_info if k.startswith("_")]:
+            final_info[key] = ended.copy()
+        infos["final_obs"] = final if self.flatten else _spaces.split_batch(final, self._layout)
+        infos["_final_obs"] = ended
+        infos["final_info"] = final_info
+        infos["_final_info"] = ended.copy()
 
     def render(self) -> tuple[np.ndarray, ...] | None:
         """One H×W×3 uint8 frame per sub-environment when ``render_mode="rgb_array"``."""
@@ -192,7 +246,12 @@ class SwarmslamVectorEnv(VectorEnv):
         return tuple(self._native.render(i) for i in range(self.num_envs))
 
     def close_extras(self, **kwargs: Any) -> None:
-        """Nothing to release beyond the native object (freed with the env)."""
+        """Gives back the worker threads; the last vector env of the process to close joins them.
+
+        The native object itself is freed with the env (stepping after ``close()`` still works,
+        on the calling thread alone).
+        """
+        self._native.close()
 
     def _observation(self) -> Any:
         if self.flatten:
@@ -201,23 +260,48 @@ class SwarmslamVectorEnv(VectorEnv):
         return _spaces.split_batch(self._obs, self._layout)
 
 
-def _base_seed(seed: int | Sequence[int | None] | None, num_envs: int) -> int | None:
-    """The block seed of a vector reset: sub-env ``i`` gets ``base + i``."""
-    if seed is None or isinstance(seed, (int, np.integer)):
-        return _spaces.check_seed(seed)
-    seeds = list(seed)
-    if len(seeds) != num_envs:
-        raise InvalidArgument(f"reset(seed=[...]) needs {num_envs} seeds, got {len(seeds)}")
-    if all(s is None for s in seeds):
+def _autoreset_mode(mode: Any) -> AutoresetMode:
+    """``mode`` as an ``AutoresetMode`` (from the enum, its value or its name).
+
+    Raises:
+        swarmslam.InvalidArgument: not one of the three modes.
+    """
+    if isinstance(mode, AutoresetMode):
+        return mode
+    if isinstance(mode, str):
+        for m in AutoresetMode:
+            if mode in (m.name, m.value):
+                return m
+    raise InvalidArgument(
+        "autoreset_mode must be a gymnasium.vector.AutoresetMode (NEXT_STEP, SAME_STEP or "
+        f"DISABLED), got {mode!r}"
+    )
+
+
+def _reset_mask(options: Mapping[str, Any] | None, num_envs: int) -> np.ndarray | None:
+    """The ``reset_mask`` of a vector reset's options (``None``: reset every sub-env).
+
+    Raises:
+        TypeError, ValueError: as Gymnasium's own vector envs for a bad mask.
+        swarmslam.InvalidArgument: an option other than ``reset_mask``.
+    """
+    if not options:
         return None
-    checked = [_spaces.check_seed(s) for s in seeds]
-    base = checked[0]
-    if base is None or any(s != base + i for i, s in enumerate(checked)):
-        raise InvalidArgument(
-            "reset(seed=[...]) must list consecutive seeds [s, s + 1, ...] (or only None): "
-            f"got {seeds}; pass seed=s instead"
+    rest = {k: v for k, v in options.items() if k != "reset_mask"}
+    _spaces.check_options(rest)
+    if "reset_mask" not in options:
+        return None
+    mask = options["reset_mask"]
+    if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
+        raise TypeError(
+            "options['reset_mask'] must be a NumPy bool array, got "
+            f"{getattr(mask, 'dtype', type(mask).__name__)}"
         )
-    return base
+    if mask.shape != (num_envs,):
+        raise ValueError(f"options['reset_mask'] must have shape ({num_envs},), got {mask.shape}")
+    if not mask.any():
+        raise ValueError("options['reset_mask'] must select at least one sub-env")
+    return np.ascontiguousarray(mask)
 
 
 class PipelineDistrictVectorEnv(SwarmslamVectorEnv):

@@ -30,6 +30,8 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     max_episode_steps: 4000,
     doc: include_str!("inspection_tour.md"),
     params: PARAMS,
+    // four inspection points × visit_bonus + completion_bonus at the defaults.
+    reward_threshold: Some(4.0 * 1.0 + 5.0),
 };
 
 /// Per-episode state of the inspection tour.

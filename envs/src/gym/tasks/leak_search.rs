@@ -38,6 +38,8 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     max_episode_steps: 1200,
     doc: include_str!("leak_search.md"),
     params: PARAMS,
+    // success_bonus at the defaults.
+    reward_threshold: Some(10.0),
 };
 
 /// Per-episode state of the leak search.

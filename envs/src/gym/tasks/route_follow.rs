@@ -27,6 +27,7 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     max_episode_steps: 2000,
     doc: include_str!("route_follow.md"),
     params: PARAMS,
+    reward_threshold: None,
 };
 
 /// Per-episode state of route following.

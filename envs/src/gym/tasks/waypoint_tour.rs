@@ -33,6 +33,8 @@ pub(crate) const INFO: TaskInfo = TaskInfo {
     max_episode_steps: 1500,
     doc: include_str!("waypoint_tour.md"),
     params: PARAMS,
+    // four waypoints × reach_bonus + completion_bonus at the defaults.
+    reward_threshold: Some(4.0 * 1.0 + 5.0),
 };
 
 /// Per-episode state of the waypoint tour.
