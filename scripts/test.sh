@@ -74,7 +74,8 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
   PYTHONPATH="$root/python/python" "$root/.venv-gym-floor/bin/python" -m pytest -q -p no:cacheprovider \
     python/tests/test_env_checker.py python/tests/test_vector.py python/tests/test_seeding.py \
     python/tests/test_spaces.py python/tests/test_smoke.py python/tests/test_conventions.py \
-    python/tests/test_vector_modes.py
+    python/tests/test_vector_modes.py python/tests/test_reset_options.py python/tests/test_bad_input.py \
+    python/tests/test_learnability.py
 fi
 
 step "all tests passed"

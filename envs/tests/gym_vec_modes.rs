@@ -31,7 +31,7 @@ fn same_step_resets_in_the_ending_step_and_keeps_the_final_observation() {
     let flat = venv.obs_spec().flat_len();
     let (mut obs, mut rew, mut term, mut trunc) = buffers(&venv);
     let seeds = [Some(31), Some(4)];
-    venv.reset_each(&seeds, None).unwrap();
+    venv.reset_each(&seeds, None, None).unwrap();
     let mut singles: Vec<Env> = seeds
         .iter()
         .map(|s| {
@@ -80,7 +80,7 @@ fn disabled_mode_waits_for_a_masked_reset_with_any_seeds() {
     let task = TaskKind::LandmarkField;
     let mut venv = VecEnv::with_autoreset(task, opts(), N, AutoresetMode::Disabled).unwrap();
     let (mut obs, mut rew, mut term, mut trunc) = buffers(&venv);
-    venv.reset_each(&[Some(900), Some(2)], None).unwrap();
+    venv.reset_each(&[Some(900), Some(2)], None, None).unwrap();
     let infos = venv.infos();
     assert_eq!((infos[0].episode_seed, infos[1].episode_seed), (900, 2));
     let act = [[0.3, 0.0]; N];
@@ -93,24 +93,24 @@ fn disabled_mode_waits_for_a_masked_reset_with_any_seeds() {
         venv.step(&act, &mut obs, &mut rew, &mut term, &mut trunc),
         Err(EnvError::NotReset)
     ));
-    venv.reset_each(&[None, Some(77)], Some(&[false, true]))
+    venv.reset_each(&[None, Some(77)], Some(&[false, true]), None)
         .unwrap();
     let infos = venv.infos();
     assert_eq!(infos[0].steps, LIMIT, "sub-env 0 was left out");
     assert_eq!((infos[1].steps, infos[1].episode_seed), (0, 77));
     for bad in [&[false, false][..], &[true][..]] {
         assert!(matches!(
-            venv.reset_each(&[None, None], Some(bad)),
+            venv.reset_each(&[None, None], Some(bad), None),
             Err(EnvError::InvalidArgument(_))
         ));
     }
     assert!(matches!(
-        venv.reset_each(&[None], None),
+        venv.reset_each(&[None], None, None),
         Err(EnvError::InvalidArgument(_))
     ));
     venv.close();
     venv.close();
-    venv.reset_each(&[None, None], None).unwrap();
+    venv.reset_each(&[None, None], None, None).unwrap();
     venv.step(&act, &mut obs, &mut rew, &mut term, &mut trunc)
         .unwrap();
 }

@@ -7,6 +7,7 @@ use crate::errors::{env_err, value_err};
 use crate::info::info_dict;
 use crate::obs::ObsLayout;
 use crate::options::EnvArgs;
+use crate::reset_options::reset_options_from_py;
 use crate::tasks::ObsField;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadwriteArray1};
 use pyo3::prelude::*;
@@ -75,7 +76,8 @@ pub fn out_slice<'a, T: numpy::Element>(
 impl Env {
     #[new]
     #[pyo3(signature = (task, *, scenario=None, overrides=None, estimator=None, params=None,
-                        render_size=None, max_episode_steps=None, clip_actions=false))]
+                        render_size=None, max_episode_steps=None, clip_actions=false,
+                        reset_options=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -87,6 +89,7 @@ impl Env {
         render_size: Option<(i64, i64)>,
         max_episode_steps: Option<u32>,
         clip_actions: bool,
+        reset_options: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let args = EnvArgs {
             task,
@@ -97,6 +100,7 @@ impl Env {
             render_size,
             max_episode_steps,
             clip_actions,
+            reset_options,
         };
         let env = args.build(py, gym::Env::new)?;
         let spec = env.obs_spec();
@@ -146,16 +150,24 @@ impl Env {
         self.env().max_episode_steps()
     }
 
-    /// Starts an episode (`seed`: reseed; `None`: continue the stream); returns
-    /// `(observation, info)` (flat array when `flatten`, else dict of arrays).
-    #[pyo3(signature = (seed, *, flatten=false))]
+    /// Starts an episode (`seed`: reseed; `None`: continue the stream; `options`: the reset
+    /// options dict, `None`: the constructor's); returns `(observation, info)` (flat array when
+    /// `flatten`, else dict of arrays).
+    #[pyo3(signature = (seed, *, flatten=false, options=None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seed: Option<u64>,
         flatten: bool,
+        options: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        self.run(py, |env| env.reset(seed))?;
+        match options {
+            Some(o) => {
+                let options = reset_options_from_py(py, Some(o))?;
+                self.run(py, |env| env.reset_with(seed, &options))?;
+            }
+            None => self.run(py, |env| env.reset(seed))?,
+        }
         let obs = self.layout.to_py(py, &self.flat, flatten)?;
         let info = info_dict(py, &self.env().info())?;
         PyTuple::new(py, [obs, info.into_any()])
@@ -240,7 +252,8 @@ impl Env {
 
     /// Rebuilds the state a `snapshot()` describes (reset with the episode seed, then the
     /// actions replayed, with the GIL released).
-    #[pyo3(signature = (origin, pending, draws, episode_seed, actions))]
+    #[pyo3(signature = (origin, pending, draws, episode_seed, actions, options=None))]
+    #[allow(clippy::too_many_arguments)]
     fn restore(
         &mut self,
         py: Python<'_>,
@@ -249,6 +262,7 @@ impl Env {
         draws: u64,
         episode_seed: Option<u64>,
         actions: Option<PyReadonlyArray2<'_, f64>>,
+        options: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let actions: Vec<[f64; 2]> = match &actions {
             Some(a) => {
@@ -267,6 +281,7 @@ impl Env {
                 draws,
             },
             episode: episode_seed.map(|s| (s, actions)),
+            options: reset_options_from_py(py, options)?,
         };
         self.run(py, |env| env.restore(&snapshot))
     }

@@ -25,6 +25,7 @@ mod overrides;
 mod py_estimator;
 mod records;
 mod replay;
+mod reset_options;
 mod run;
 mod tasks;
 mod vec_env;

@@ -3,6 +3,7 @@
 
 use crate::errors::{env_err, value_err};
 use crate::overrides;
+use crate::reset_options::reset_options_from_py;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyMapping, PyString};
@@ -28,6 +29,8 @@ pub struct EnvArgs<'a, 'py> {
     pub max_episode_steps: Option<u32>,
     /// Clip out-of-range action components instead of rejecting them.
     pub clip_actions: bool,
+    /// The dict of reset options used by every reset that names none.
+    pub reset_options: Option<&'a Bound<'py, PyAny>>,
 }
 
 impl EnvArgs<'_, '_> {
@@ -46,6 +49,7 @@ impl EnvArgs<'_, '_> {
             params: params_from_py(self.params)?,
             max_episode_steps: self.max_episode_steps,
             clip_actions: self.clip_actions,
+            reset_options: reset_options_from_py(py, self.reset_options)?,
             ..EnvOptions::default()
         };
         if let Some((w, h)) = self.render_size {

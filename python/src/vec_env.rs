@@ -4,6 +4,7 @@
 use crate::errors::{env_err, value_err};
 use crate::info::{InfoMasks, batched_info_dict};
 use crate::options::EnvArgs;
+use crate::reset_options::reset_options_from_py;
 use crate::tasks::ObsField;
 use numpy::{
     PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn, PyReadwriteArray1,
@@ -71,7 +72,7 @@ impl VecEnv {
     #[new]
     #[pyo3(signature = (task, num_envs, *, scenario=None, overrides=None, estimator=None,
                         params=None, render_size=None, max_episode_steps=None,
-                        clip_actions=false, autoreset_mode="NEXT_STEP"))]
+                        clip_actions=false, autoreset_mode="NEXT_STEP", reset_options=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -85,6 +86,7 @@ impl VecEnv {
         max_episode_steps: Option<u32>,
         clip_actions: bool,
         autoreset_mode: &str,
+        reset_options: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let mode = gym::AutoresetMode::from_name(autoreset_mode).map_err(|e| env_err(py, &e))?;
         let args = EnvArgs {
@@ -96,6 +98,7 @@ impl VecEnv {
             render_size,
             max_episode_steps,
             clip_actions,
+            reset_options,
         };
         let envs = args.build(py, |kind, opts| {
             gym::VecEnv::with_autoreset(kind, opts, num_envs, mode)
@@ -155,16 +158,22 @@ impl VecEnv {
     }
 
     /// Resets sub-env `i` with `seeds[i]` (`None`: it continues its stream), only where
-    /// `mask[i]` when a mask is given, and writes the `(num_envs, flat_len)` observations into
+    /// `mask[i]` when a mask is given, with the reset `options` dict (`None`: the constructor's),
+    /// and writes the `(num_envs, flat_len)` observations into
     /// `obs` (the rows of sub-envs left out hold their current observation).
-    #[pyo3(signature = (seeds, obs, mask=None))]
+    #[pyo3(signature = (seeds, obs, mask=None, options=None))]
     fn reset(
         &mut self,
         py: Python<'_>,
         seeds: Vec<Option<u64>>,
         mut obs: PyReadwriteArrayDyn<'_, f32>,
         mask: Option<PyReadonlyArray1<'_, bool>>,
+        options: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
+        let options = match options {
+            Some(o) => Some(reset_options_from_py(py, Some(o))?),
+            None => None,
+        };
         let out = batch_slice(&mut obs, self.num_envs * self.flat_len, "obs")?;
         let mask = match &mask {
             Some(m) => Some(
@@ -175,7 +184,7 @@ impl VecEnv {
         };
         let envs = self.envs();
         py.detach(|| {
-            envs.reset_each(&seeds, mask)?;
+            envs.reset_each(&seeds, mask, options.as_ref())?;
             envs.write_obs(out)
         })
         .map_err(|e| env_err(py, &e))

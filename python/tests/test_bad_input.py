@@ -123,7 +123,9 @@ def test_other_bad_arguments():
         env.reset(seed=2**64)
     with pytest.raises(TypeError, match="seed"):
         env.reset(seed=1.5)
-    with pytest.raises(swarmslam.InvalidArgument, match="options"):
+    with pytest.raises(swarmslam.InvalidArgument, match="reset option `begin`"):
+        env.reset(options={"begin": 1})
+    with pytest.raises(TypeError, match="start"):
         env.reset(options={"start": 1})
 
 

@@ -97,8 +97,8 @@ def test_disabled_needs_a_masked_reset():
     ]:
         with pytest.raises(err):
             envs.reset(options={"reset_mask": bad})
-    with pytest.raises(swarmslam.InvalidArgument, match="options"):
-        envs.reset(options={"reset_mask": mask, "start": 1})
+    with pytest.raises(swarmslam.InvalidArgument, match="begin"):
+        envs.reset(options={"reset_mask": mask, "begin": 1})
     envs.close()
 
 

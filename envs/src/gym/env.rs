@@ -6,7 +6,7 @@ use crate::gym::initial::InitialSensors;
 use crate::gym::obs::{ObsInput, ObsLayout, ObsShape, ObsSpec};
 use crate::gym::registry::TaskParams;
 use crate::gym::seeding::{SeedState, SeedStream};
-use crate::gym::{EnvError, EnvOptions, Info, TaskKind, render};
+use crate::gym::{EnvError, EnvOptions, Info, ResetOptions, TaskKind, render};
 use crate::scenario::Scenario;
 use std::path::PathBuf;
 use swarmslam_core::{MotionModel, wrap_angle};
@@ -33,6 +33,8 @@ pub struct EnvSnapshot {
     pub seeds: SeedState,
     /// The current episode, if one was started: its seed and the (clamped) actions taken.
     pub episode: Option<(u64, Vec<[f64; 2]>)>,
+    /// The reset options the current episode was started with.
+    pub options: ResetOptions,
 }
 
 /// One environment: a scenario's simulation with an estimator in the loop, scored by a task.
@@ -66,6 +68,10 @@ pub struct Env {
     seeds: SeedStream,
     initial: InitialSensors,
     episode: Option<Episode>,
+    /// The options of resets that name none.
+    default_options: ResetOptions,
+    /// The options the current episode was started with.
+    options: ResetOptions,
 }
 
 impl Env {
@@ -149,6 +155,8 @@ impl Env {
             seeds: SeedStream::new(default_seed),
             initial,
             episode: None,
+            default_options: opts.reset_options.clone(),
+            options: ResetOptions::default(),
         })
     }
 
@@ -158,19 +166,52 @@ impl Env {
     /// # Errors
     /// As [`Self::new`], should the simulation fail to build for this seed.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(), EnvError> {
+        let options = self.default_options.clone();
+        self.reset_with(seed, &options)
+    }
+
+    /// As [`Self::reset`], with this episode's scenario changed by `options` (instead of the
+    /// default options of [`EnvOptions::reset_options`]). A rejected option leaves the seed
+    /// stream as it was and no episode running.
+    ///
+    /// # Errors
+    /// [`EnvError::InvalidArgument`] for a bad option (see [`ResetOptions`]); otherwise as
+    /// [`Self::reset`].
+    pub fn reset_with(
+        &mut self,
+        seed: Option<u64>,
+        options: &ResetOptions,
+    ) -> Result<(), EnvError> {
+        let saved = self.seeds.clone();
         let seed = self.seeds.next(seed);
         self.episode = None;
+        let custom;
+        let sim = if options.is_empty() {
+            &self.config
+        } else {
+            match options.apply(&self.config, seed) {
+                Ok(cfg) => {
+                    custom = cfg;
+                    &custom
+                }
+                Err(e) => {
+                    self.seeds = saved;
+                    return Err(e);
+                }
+            }
+        };
         self.episode = Some(Episode::new(
             &EpisodeConfig {
                 kind: self.kind,
                 params: &self.params,
-                sim: &self.config,
+                sim,
                 estimator: self.estimator.as_ref(),
                 trail_capacity: self.max_episode_steps as usize,
             },
             seed,
             Some(&mut self.initial),
         )?);
+        self.options.clone_from(options);
         Ok(())
     }
 
@@ -216,6 +257,7 @@ impl Env {
                 .episode
                 .as_ref()
                 .map(|ep| (ep.seed, ep.actions.clone())),
+            options: self.options.clone(),
         }
     }
 
@@ -230,7 +272,7 @@ impl Env {
     pub fn restore(&mut self, snapshot: &EnvSnapshot) -> Result<(), EnvError> {
         self.episode = None;
         if let Some((seed, actions)) = &snapshot.episode {
-            self.reset(Some(*seed))?;
+            self.reset_with(Some(*seed), &snapshot.options)?;
             for (k, a) in actions.iter().enumerate() {
                 if !self.is_running() {
                     return Err(EnvError::argument(format!(

@@ -106,15 +106,6 @@ impl Episode {
         })?;
         let estimator = estimators.into_iter().next();
         let estimate = estimator.as_ref().map(|e| e.pose());
-        let task = TaskState::new(
-            cfg.kind,
-            cfg.params,
-            &TaskSetup {
-                sim: &sim,
-                config: cfg.sim,
-                has_estimator: estimator.is_some(),
-            },
-        )?;
         let beams = sim.lidar_layout().map_or(0, |l| l.beams);
         let start = sim.truth();
         let capacity = cfg.trail_capacity.saturating_add(1).min(MAX_TRAIL);
@@ -134,6 +125,16 @@ impl Episode {
             lidar.resize(beams, f64::INFINITY);
             methane = init.methane(&sim, &sensor, seed);
         }
+        let task = TaskState::new(
+            cfg.kind,
+            cfg.params,
+            &TaskSetup {
+                sim: &sim,
+                config: cfg.sim,
+                has_estimator: estimator.is_some(),
+                methane,
+            },
+        )?;
         Ok(Self {
             seed,
             sim,
@@ -187,6 +188,7 @@ impl Episode {
             truth,
             estimate: self.estimate.as_ref(),
             collisions: self.collisions_step,
+            methane: self.methane,
         });
         self.episode_return += verdict.reward;
         (verdict, status)

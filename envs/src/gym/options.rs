@@ -37,6 +37,9 @@ pub struct EnvOptions {
     /// [`crate::gym::EnvError::InvalidAction`] (NaN and infinite components are still rejected).
     /// Default `false`.
     pub clip_actions: bool,
+    /// The reset options of every reset that names none ([`crate::gym::Env::reset`], and the
+    /// vector env's autoresets); e.g. `randomize: true` randomizes every episode.
+    pub reset_options: crate::gym::ResetOptions,
 }
 
 impl Default for EnvOptions {
@@ -49,6 +52,7 @@ impl Default for EnvOptions {
             params: Vec::new(),
             max_episode_steps: None,
             clip_actions: false,
+            reset_options: crate::gym::ResetOptions::default(),
         }
     }
 }

@@ -20,7 +20,7 @@
 //! never claim a ticket of a finished batch.
 
 use crate::gym::worker_pool::{Job, PoolLease, lock};
-use crate::gym::{AutoresetMode, Env, EnvError, Info};
+use crate::gym::{AutoresetMode, Env, EnvError, Info, ResetOptions};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -46,6 +46,8 @@ pub(crate) struct Slot {
     pub needs_reset: bool,
     /// What the next batch does with it.
     pub command: Command,
+    /// The options of the next [`Command::Reset`] (`None`: the env's default options).
+    pub options: Option<ResetOptions>,
     /// Its observation after the last batch.
     pub obs: Vec<f32>,
     /// Reward of the last step (0 after a reset).
@@ -74,6 +76,7 @@ impl Slot {
             autoreset,
             needs_reset: false,
             command: Command::Idle,
+            options: None,
             final_obs: obs.clone(),
             obs,
             reward: 0.0,
@@ -94,7 +97,10 @@ impl Slot {
         self.ended = false;
         self.result = match command {
             Command::Idle => Ok(()),
-            Command::Reset(seed) => self.reset(seed),
+            Command::Reset(seed) => match self.options.take() {
+                Some(options) => self.reset_with(seed, &options),
+                None => self.reset(seed),
+            },
             Command::Step(_) if self.needs_reset => self.reset(None),
             Command::Step(a) => self.step(a),
         };
@@ -124,11 +130,21 @@ impl Slot {
 
     fn reset(&mut self, seed: Option<u64>) -> Result<(), EnvError> {
         self.env.reset(seed)?;
+        self.after_reset();
+        Ok(())
+    }
+
+    fn reset_with(&mut self, seed: Option<u64>, options: &ResetOptions) -> Result<(), EnvError> {
+        self.env.reset_with(seed, options)?;
+        self.after_reset();
+        Ok(())
+    }
+
+    fn after_reset(&mut self) {
         self.needs_reset = false;
         self.reward = 0.0;
         self.terminated = false;
         self.truncated = false;
-        Ok(())
     }
 }
 

@@ -2,7 +2,7 @@
 //! with Gymnasium 1.x's autoreset modes ([`AutoresetMode`]).
 
 use crate::gym::step_team::{Command, Slot, StepTeam};
-use crate::gym::{Env, EnvError, EnvOptions, Info, ObsSpec, TaskKind};
+use crate::gym::{Env, EnvError, EnvOptions, Info, ObsSpec, ResetOptions, TaskKind};
 use rayon::prelude::*;
 
 /// What a [`VecEnv`] does with a sub-env whose episode ended (Gymnasium's `AutoresetMode`).
@@ -158,7 +158,9 @@ impl VecEnv {
     }
 
     /// Resets sub-env `i` with `seeds[i]` (`None`: continue its stream) where `mask` is `None` or
-    /// `mask[i]` is true; the others are left as they are. Seeds may be any values.
+    /// `mask[i]` is true; the others are left as they are. Seeds may be any values. `options`
+    /// replace the default reset options for this reset (each sub-env applies them with its own
+    /// seed, so `randomize` gives each a different draw); autoresets use the defaults.
     ///
     /// # Errors
     /// [`EnvError::InvalidArgument`] if `seeds` or `mask` does not have `num_envs` elements or the
@@ -167,6 +169,7 @@ impl VecEnv {
         &mut self,
         seeds: &[Option<u64>],
         mask: Option<&[bool]>,
+        options: Option<&ResetOptions>,
     ) -> Result<(), EnvError> {
         let n = self.num_envs();
         self.check_len("seeds", seeds.len(), n)?;
@@ -181,6 +184,7 @@ impl VecEnv {
         for (i, (mut slot, seed)) in self.team.slots().zip(seeds).enumerate() {
             if mask.is_none_or(|m| m[i]) {
                 slot.command = Command::Reset(*seed);
+                slot.options = options.cloned();
             }
         }
         self.team.run();

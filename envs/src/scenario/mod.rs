@@ -8,7 +8,7 @@ mod data_file;
 mod error;
 mod load;
 mod overrides;
-mod placement;
+pub(crate) mod placement;
 mod schema;
 mod source_map;
 #[cfg(test)]

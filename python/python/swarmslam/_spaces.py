@@ -9,7 +9,7 @@ spec order; the ``Dict`` space keeps that order (``sort_keys`` is not applied to
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -110,16 +110,3 @@ def check_flag(value: Any, name: str = "clip_actions") -> bool:
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be a bool, got {type(value).__name__}")
     return bool(value)
-
-
-def check_options(options: Mapping[str, Any] | None) -> None:
-    """Reject reset options: none are supported yet (``None`` and ``{}`` are accepted).
-
-    Raises:
-        InvalidArgument: ``options`` names any key.
-    """
-    if options:
-        raise InvalidArgument(
-            f"reset() takes no options, got {sorted(options)!r}; scenario changes go through "
-            "the `overrides={...}` argument of gymnasium.make"
-        )

@@ -102,6 +102,7 @@ class Env:
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
         clip_actions: bool = False,
+        reset_options: Mapping[str, Any] | None = None,
     ) -> Env: ...
     @property
     def task(self) -> str: ...
@@ -116,7 +117,11 @@ class Env:
     @property
     def max_episode_steps(self) -> int: ...
     def reset(
-        self, seed: int | None, *, flatten: bool = False
+        self,
+        seed: int | None,
+        *,
+        flatten: bool = False,
+        options: Mapping[str, Any] | None = None,
     ) -> tuple[dict[str, npt.NDArray[np.float32]] | npt.NDArray[np.float32], dict[str, Any]]:
         """Start an episode: ``(observation, info)`` with fresh arrays."""
     def step(
@@ -149,6 +154,7 @@ class Env:
         draws: int,
         episode_seed: int | None,
         actions: npt.NDArray[np.float64] | None,
+        options: Mapping[str, Any] | None = None,
     ) -> None:
         """Rebuild the state of a ``snapshot()`` (reset, then the actions replayed)."""
     def info(self) -> dict[str, Any]:
@@ -173,6 +179,7 @@ class VecEnv:
         max_episode_steps: int | None = None,
         clip_actions: bool = False,
         autoreset_mode: str = "NEXT_STEP",
+        reset_options: Mapping[str, Any] | None = None,
     ) -> VecEnv: ...
     @property
     def task(self) -> str: ...
@@ -191,6 +198,7 @@ class VecEnv:
         seeds: list[int | None],
         obs: npt.NDArray[np.float32],
         mask: npt.NDArray[np.bool_] | None = None,
+        options: Mapping[str, Any] | None = None,
     ) -> None:
         """Reset sub-env i with ``seeds[i]`` (where ``mask``); write ``(num_envs, flat_len)`` obs."""
     @property

@@ -57,6 +57,9 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             registered ``max_episode_steps``). ``gymnasium.make`` applies its own ``TimeLimit``
             wrapper and does not pass its ``max_episode_steps`` here: to run *longer* episodes
             than registered, pass the larger value both to ``make`` and as this argument.
+        reset_options: The reset options of every ``reset()`` that passes none (the task's
+            docstring lists them under Starting State), e.g. ``{"randomize": True}`` to
+            randomize every episode.
         clip_actions: ``True``: finite action components outside ``[-1, 1]`` are clipped into it
             (what an unsquashed Gaussian policy needs). ``False`` (default): they raise
             :class:`swarmslam.InvalidAction`. NaN and infinite components raise either way.
@@ -88,6 +91,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
         clip_actions: bool = False,
+        reset_options: Mapping[str, Any] | None = None,
         **task_params: float,
     ) -> None:
         self._init_kwargs: dict[str, Any] = {
@@ -101,6 +105,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             "render_size": render_size,
             "max_episode_steps": max_episode_steps,
             "clip_actions": clip_actions,
+            "reset_options": None if reset_options is None else dict(reset_options),
             **task_params,
         }
         task, native = native_args(
@@ -115,7 +120,14 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             render_size=render_size,
             max_episode_steps=max_episode_steps,
         )
-        self._native = _swarmslam.Env(task, **native, clip_actions=_spaces.check_flag(clip_actions))
+        self._native = _swarmslam.Env(
+            task,
+            **native,
+            clip_actions=_spaces.check_flag(clip_actions),
+            reset_options=self._init_kwargs["reset_options"],
+        )
+        #: The reset options of the current episode (for pickling).
+        self._episode_options: dict[str, Any] | None = self._init_kwargs["reset_options"]
         self.render_mode = render_mode
         self.flatten = bool(flatten)
         self.observation_space = _spaces.observation_space(self._native.obs_fields, self.flatten)
@@ -147,19 +159,30 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
 
         Args:
             seed: ``None`` or an int in ``[0, 2**64)``.
-            options: Must be ``None`` or empty (no reset options exist).
+            options: ``None`` (the constructor's ``reset_options``) or a dict of reset options
+                for this episode: ``start``, ``leak_source``, ``wind``, ``targets``,
+                ``randomize`` as the task's docstring describes them (Starting State).
 
         Returns:
             The first observation and the info dict.
+
+        Raises:
+            TypeError: a seed or option of the wrong type.
+            swarmslam.InvalidArgument: a seed out of range, an unknown option, or an option
+                value the task rejects (outside the world, in an obstacle, out of range...).
         """
         seed = _spaces.check_seed(seed)
-        _spaces.check_options(options)
+        if options is not None and not isinstance(options, dict):
+            raise TypeError(f"options must be a dict or None, got {type(options).__name__}")
         if seed is None and not self._native_seeded:
             lazy = self._np_random_seed if self._np_random is not None else None
             seed = _seeding.first_seed(lazy)
         self._native_seeded = True
         super().reset(seed=seed)
-        return self._native.reset(seed, flatten=self.flatten)
+        options = options or None  # {} is no options, as in Gymnasium
+        out = self._native.reset(seed, flatten=self.flatten, options=options)
+        self._episode_options = options if options is not None else self._init_kwargs["reset_options"]
+        return out
 
     def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Apply one action for one control period.
@@ -208,6 +231,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         return {
             "init_kwargs": self._init_kwargs,
             "snapshot": self._native.snapshot(),
+            "episode_options": self._episode_options,
             "native_seeded": self._native_seeded,
             "np_random": self._np_random,
             "np_random_seed": self._np_random_seed,
@@ -217,7 +241,7 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
     def __setstate__(self, state: dict[str, Any]) -> None:
         """Rebuilds the environment from :meth:`__getstate__`'s state."""
         type(self).__init__(self, **state["init_kwargs"])
-        self._native.restore(*state["snapshot"])
+        self._native.restore(*state["snapshot"], options=state["episode_options"])
         self._native_seeded = state["native_seeded"]
         self._np_random = state["np_random"]
         self._np_random_seed = state["np_random_seed"]

@@ -64,6 +64,9 @@ class SwarmslamVectorEnv(VectorEnv):
             preallocated batch buffers themselves, overwritten by the next call.
         clip_actions: Clip finite out-of-range action components into ``[-1, 1]`` instead of
             raising, as for :class:`swarmslam.SwarmslamEnv`.
+        reset_options: The reset options of every reset that passes none and of every
+            autoreset, as for :class:`swarmslam.SwarmslamEnv` (``{"randomize": True}``
+            randomizes every episode of every sub-env, each from its own seed).
         autoreset_mode: A ``gymnasium.vector.AutoresetMode`` (or its name, e.g.
             ``"SAME_STEP"``); default ``NEXT_STEP``. See the module documentation.
         **task_params: Task parameters as keywords, as for :class:`swarmslam.SwarmslamEnv`.
@@ -94,6 +97,7 @@ class SwarmslamVectorEnv(VectorEnv):
         copy: bool = True,
         clip_actions: bool = False,
         autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+        reset_options: Mapping[str, Any] | None = None,
         **task_params: float,
     ) -> None:
         task, native = native_args(
@@ -119,6 +123,7 @@ class SwarmslamVectorEnv(VectorEnv):
             **native,
             clip_actions=_spaces.check_flag(clip_actions),
             autoreset_mode=mode.name,
+            reset_options=None if reset_options is None else dict(reset_options),
         )
         self.autoreset_mode = mode
         #: Which sub-envs have had a seed (explicit or from entropy) since construction.
@@ -163,9 +168,11 @@ class SwarmslamVectorEnv(VectorEnv):
                 sub-envs get ``b + i`` for one seed ``b`` drawn from OS entropy), an int ``s``
                 (sub-env ``i`` gets ``s + i``), or a list of ``num_envs`` seeds, each an int or
                 ``None`` (any values).
-            options: ``None``, or ``{"reset_mask": mask}`` with a bool array of shape
-                ``(num_envs,)``: only the sub-envs where ``mask`` is true are reset (the
-                others' observation rows hold their current observation). No other key.
+            options: ``None`` or a dict. ``"reset_mask"``: a bool array of shape
+                ``(num_envs,)``; only the sub-envs where it is true are reset (the others'
+                observation rows hold their current observation). The other keys are reset
+                options as for :meth:`swarmslam.SwarmslamEnv.reset`, applied to every reset
+                sub-env with its own seed (autoresets use the constructor's ``reset_options``).
 
         Returns:
             The batched first observations and the batched info dict (of every sub-env).
@@ -174,12 +181,12 @@ class SwarmslamVectorEnv(VectorEnv):
             TypeError: a seed is not an int, or ``reset_mask`` is not a bool NumPy array.
             ValueError: ``reset_mask`` has the wrong shape or selects no sub-env.
             swarmslam.InvalidArgument: a seed is out of range, the seed list has the wrong
-                length, or ``options`` has another key.
+                length, or a reset option is unknown or rejected.
         """
-        mask = _reset_mask(options, self.num_envs)
+        mask, rest = _reset_mask(options, self.num_envs)
         seeds, vector_seed = _seeding.vector_seeds(seed, self.num_envs, self._seeded)
         super().reset(seed=vector_seed)
-        self._native.reset(seeds, self._obs, mask)
+        self._native.reset(seeds, self._obs, mask, rest)
         if mask is None:
             mask = np.ones(self.num_envs, dtype=np.bool_)
         self._rewards[mask] = 0.0
@@ -249,9 +256,12 @@ class SwarmslamVectorEnv(VectorEnv):
         """Gives back the worker threads; the last vector env of the process to close joins them.
 
         The native object itself is freed with the env (stepping after ``close()`` still works,
-        on the calling thread alone).
+        on the calling thread alone). Also runs for an env whose constructor failed (Gymnasium's
+        ``__del__`` closes it), which has no native object.
         """
-        self._native.close()
+        native = getattr(self, "_native", None)
+        if native is not None:
+            native.close()
 
     def _observation(self) -> Any:
         if self.flatten:
@@ -278,19 +288,22 @@ def _autoreset_mode(mode: Any) -> AutoresetMode:
     )
 
 
-def _reset_mask(options: Mapping[str, Any] | None, num_envs: int) -> np.ndarray | None:
-    """The ``reset_mask`` of a vector reset's options (``None``: reset every sub-env).
+def _reset_mask(
+    options: Mapping[str, Any] | None, num_envs: int
+) -> tuple[np.ndarray | None, dict[str, Any] | None]:
+    """The ``reset_mask`` of a vector reset's options (``None``: reset every sub-env) and the
+    other options (``None`` if there are none: the constructor's apply).
 
     Raises:
         TypeError, ValueError: as Gymnasium's own vector envs for a bad mask.
-        swarmslam.InvalidArgument: an option other than ``reset_mask``.
     """
-    if not options:
-        return None
-    rest = {k: v for k, v in options.items() if k != "reset_mask"}
-    _spaces.check_options(rest)
+    if options is None:
+        return None, None
+    if not isinstance(options, Mapping):
+        raise TypeError(f"options must be a dict or None, got {type(options).__name__}")
+    rest = {k: v for k, v in options.items() if k != "reset_mask"} or None
     if "reset_mask" not in options:
-        return None
+        return None, rest
     mask = options["reset_mask"]
     if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
         raise TypeError(
@@ -301,7 +314,7 @@ def _reset_mask(options: Mapping[str, Any] | None, num_envs: int) -> np.ndarray 
         raise ValueError(f"options['reset_mask'] must have shape ({num_envs},), got {mask.shape}")
     if not mask.any():
         raise ValueError("options['reset_mask'] must select at least one sub-env")
-    return np.ascontiguousarray(mask)
+    return np.ascontiguousarray(mask), rest
 
 
 class PipelineDistrictVectorEnv(SwarmslamVectorEnv):

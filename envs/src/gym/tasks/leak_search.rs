@@ -19,11 +19,11 @@ pub(crate) const PARAMS: &[TaskParam] = &[
     TaskParam::new("collision_penalty", 1.0, 0.0, 1e6, false, "1/step",
         "subtracted on every step with a contact"),
     TaskParam::new("concentration_weight", 1.0, 0.0, 1e6, false, "",
-        "weight w_c of the log-concentration potential"),
+        "weight w_c of the log-concentration potential (of the sensed methane reading)"),
     TaskParam::new("concentration_ref", 1.0, 1e-9, 1e9, false, "mg/m^3",
         "reference concentration c_ref of the log-concentration potential"),
-    TaskParam::new("distance_weight", 0.1, 0.0, 1e6, false, "1/m",
-        "weight w_d of the distance-to-leak potential"),
+    TaskParam::new("distance_weight", 0.0, 0.0, 1e6, false, "1/m",
+        "weight w_d of the true distance-to-leak potential (privileged information; off by default)"),
     TaskParam::new("step_cost", 0.005, 0.0, 1e6, false, "1/step",
         "subtracted on every step"),
     TaskParam::new("report_from_estimate", 0.0, 0.0, 1.0, true, "",
@@ -55,7 +55,7 @@ pub(crate) struct LeakSearch {
     w_d: f64,
     step_cost: f64,
     report_from_estimate: bool,
-    /// Potential Φ of the current true position.
+    /// Potential Φ of the current state.
     potential: f64,
     /// Consecutive steps the reported position has been within the success radius.
     dwell: u32,
@@ -94,21 +94,26 @@ impl LeakSearch {
             potential: 0.0,
             dwell: 0,
         };
-        s.potential = s.potential_at(setup.sim.truth().position());
+        s.potential = s.potential_at(setup.methane, setup.sim.truth().position());
         Ok(s)
     }
 
-    /// `Φ(p) = w_c ln(1 + min(C(p), C_sat)/c_ref) − w_d ‖p − source‖` with the noiseless plume
-    /// concentration `C(p)`.
-    fn potential_at(&self, p: Point2) -> f64 {
-        let c = self.plume.concentration(p).clamp(0.0, METHANE_SATURATION);
-        self.w_c * (c / self.c_ref).ln_1p() - self.w_d * (p - self.plume.source).norm()
+    /// `Φ = w_c ln(1 + min(m, C_sat)/c_ref) − w_d ‖p − source‖` with the sensed methane reading
+    /// `m` and the true position `p` (the distance term is privileged and off by default).
+    fn potential_at(&self, methane: f64, p: Point2) -> f64 {
+        let c = methane.clamp(0.0, METHANE_SATURATION);
+        let distance = if self.w_d > 0.0 {
+            self.w_d * (p - self.plume.source).norm()
+        } else {
+            0.0
+        };
+        self.w_c * (c / self.c_ref).ln_1p() - distance
     }
 
     /// Scores one step (see the docstring's Rewards and Episode End).
     pub(crate) fn step(&mut self, ctx: &StepContext<'_>) -> TaskStep {
         let p = ctx.truth.position();
-        let phi = self.potential_at(p);
+        let phi = self.potential_at(ctx.methane, p);
         let mut reward = phi - self.potential - self.step_cost;
         self.potential = phi;
         if ctx.collisions > 0 {

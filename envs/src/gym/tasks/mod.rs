@@ -34,6 +34,8 @@ pub(crate) struct StepContext<'a> {
     pub estimate: Option<&'a PoseEstimate>,
     /// Contacts of the robot with obstacles during the step.
     pub collisions: u32,
+    /// The latest methane reading, mg/m³ (0 without a methane sensor).
+    pub methane: f64,
 }
 
 /// A task's verdict on one step.
@@ -55,6 +57,8 @@ pub(crate) struct TaskSetup<'a> {
     pub config: &'a SimConfig,
     /// Whether an estimator runs in the loop.
     pub has_estimator: bool,
+    /// The methane reading at the start pose, mg/m³ (0 without a methane sensor).
+    pub methane: f64,
 }
 
 /// The per-episode state of the selected task.

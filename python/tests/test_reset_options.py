@@ -1,0 +1,162 @@
+"""reset(options={...}): start, leak, wind, targets and randomize, checked like scenario values;
+PipelineDistrict's default reward from the sensed methane, its true-distance term off."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import swarmslam
+from conftest import make_raw
+
+FIELD = "swarmslam/LandmarkField-v0"
+DISTRICT = "swarmslam/PipelineDistrict-v0"
+TANK = "swarmslam/TransformerTank-v0"
+
+
+def same_obs(a, b):
+    return a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
+
+
+def run(env, seed, options=None, steps=5):
+    obs, info = env.reset(seed=seed, options=options)
+    trace = [(obs, info["true_pose"].tolist())]
+    for _ in range(steps):
+        obs, r, *_, info = env.step(np.array([0.4, 0.2]))
+        trace.append((obs, r, info["true_pose"].tolist()))
+    return trace
+
+
+def same_trace(a, b):
+    return all(
+        same_obs(x[0], y[0]) and x[1:] == y[1:] for x, y in zip(a, b, strict=True)
+    ) and len(a) == len(b)
+
+
+@pytest.mark.parametrize(
+    ("task", "options", "overrides"),
+    [
+        (
+            DISTRICT,
+            {"start": (12.0, 10.0, 90.0)},
+            {"start.position": [12.0, 10.0], "start.heading_deg": 90.0},
+        ),
+        (DISTRICT, {"leak_source": [10.0, 8.0]}, {"world.leak.source": [10.0, 8.0]}),
+        (
+            DISTRICT,
+            {"wind": np.array([1.5, 45.0])},
+            {"world.leak.wind_speed": 1.5, "world.leak.wind_direction_deg": 45.0},
+        ),
+        (
+            FIELD,
+            {"targets": [(15.0, 5.0), (40.0, -10.0), (60.0, 5.0), (80.0, -5.0)]},
+            {"route.points": [[15.0, 5.0], [40.0, -10.0], [60.0, 5.0], [80.0, -5.0]]},
+        ),
+        (TANK, {"start": (0.6, 0.5, 30.0)}, {"start.position": [0.6, 0.5], "start.heading_deg": 30.0}),
+    ],
+)
+def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrides):
+    env = make_raw(task)
+    changed = run(env, 4, options)
+    assert same_trace(changed, run(make_raw(task, overrides=overrides), 4))
+    assert not same_trace(changed, run(make_raw(task), 4)), "the option must change the episode"
+    # The next reset without options is the default scenario again.
+    assert same_trace(run(env, 4), run(make_raw(task), 4))
+
+
+@pytest.mark.parametrize(
+    ("task", "options", "error", "match"),
+    [
+        (DISTRICT, {"start": (500.0, 10.0, 0.0)}, swarmslam.InvalidArgument, "start"),
+        (DISTRICT, {"start": (math.nan, 10.0, 0.0)}, swarmslam.InvalidArgument, "start"),
+        (DISTRICT, {"start": (12.0, 10.0)}, swarmslam.InvalidArgument, "3 numbers"),
+        (DISTRICT, {"start": "here"}, TypeError, "start"),
+        (DISTRICT, {"wind": (-1.0, 0.0)}, swarmslam.InvalidArgument, "wind"),
+        (DISTRICT, {"leak_source": (1e4, 0.0)}, swarmslam.InvalidArgument, "leak"),
+        (DISTRICT, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "targets"),
+        (DISTRICT, {"randomize": 1}, TypeError, "randomize"),
+        (FIELD, {"wind": (1.0, 0.0)}, swarmslam.InvalidArgument, "leak"),
+        (FIELD, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "4 points"),
+        (FIELD, {"tragets": []}, swarmslam.InvalidArgument, "tragets"),
+    ],
+)
+def test_bad_options_raise_value_errors_that_name_them(task, options, error, match):
+    env = make_raw(task)
+    env.reset(seed=1)
+    with pytest.raises(error, match=match):
+        env.reset(seed=2, options=options)
+    if error is swarmslam.InvalidArgument:
+        assert issubclass(error, ValueError)
+
+
+def test_a_rejected_option_leaves_the_seed_stream_alone():
+    a, b = make_raw(FIELD), make_raw(FIELD)
+    a.reset(seed=3)
+    b.reset(seed=3)
+    with pytest.raises(swarmslam.InvalidArgument):
+        a.reset(options={"start": (1e6, 0.0, 0.0)})
+    assert a.reset()[1]["episode_seed"] == b.reset()[1]["episode_seed"]
+
+
+def test_randomize_keeps_the_options_given():
+    env = make_raw(DISTRICT)
+    _, a = env.reset(seed=1, options={"randomize": True, "start": (12.0, 10.0, 90.0)})
+    _, b = env.reset(seed=2, options={"randomize": True, "start": (12.0, 10.0, 90.0)})
+    np.testing.assert_array_equal(a["true_pose"], b["true_pose"])
+
+
+@pytest.mark.parametrize("task", [DISTRICT, FIELD, TANK])
+def test_randomize_draws_from_the_episode_seed(task):
+    env = make_raw(task)
+    starts = [env.reset(seed=s, options={"randomize": True})[1]["true_pose"] for s in (1, 2, 1)]
+    default = make_raw(task).reset(seed=1)[1]["true_pose"]
+    np.testing.assert_array_equal(starts[0], starts[2])
+    assert not np.array_equal(starts[0], starts[1])
+    assert not np.array_equal(starts[0], default)
+
+
+def test_constructor_reset_options_apply_to_every_episode_and_autoreset():
+    env = make_raw(DISTRICT, reset_options={"randomize": True})
+    a = env.reset(seed=1)[1]["true_pose"]
+    b = env.reset()[1]["true_pose"]
+    assert not np.array_equal(a, b)
+    clone = pickle.loads(pickle.dumps(env))
+    assert clone.reset()[1]["true_pose"].tolist() == env.reset()[1]["true_pose"].tolist()
+    envs = swarmslam.PipelineDistrictVectorEnv(
+        num_envs=2, reset_options={"randomize": True}, max_episode_steps=2
+    )
+    _, infos = envs.reset(seed=[8, 8])
+    np.testing.assert_array_equal(infos["true_pose"][0], infos["true_pose"][1])
+    for _ in range(3):  # the NEXT_STEP autoreset of step 3 uses the constructor's options
+        _, _, _, _, infos = envs.step(np.zeros((2, 2)))
+    assert infos["steps"].tolist() == [0, 0]
+    fixed = make_raw(DISTRICT).reset(seed=0)[1]["true_pose"]
+    assert not np.array_equal(infos["true_pose"][0], fixed)
+    # Options given to a vector reset apply to that reset only.
+    _, infos = envs.reset(seed=[8, 9], options={"start": (12.0, 10.0, 90.0)})
+    # The quadruped's gait wobbles its yaw by a few degrees.
+    np.testing.assert_allclose(infos["true_pose"][:, 2], math.radians(90.0), atol=0.05)
+    envs.close()
+
+
+def test_district_rewards_the_sensed_concentration_without_the_true_distance():
+    task = next(t for t in swarmslam.registered_tasks() if t.id == DISTRICT)
+    params = {p.name: p.default for p in task.params}
+    assert params["distance_weight"] == 0.0
+    env = make_raw(DISTRICT, params={"collision_penalty": 0.0})
+    obs, _ = env.reset(seed=2)
+    prev = float(obs["methane"][0])
+    seen_gas = False
+    for _ in range(40):
+        obs, reward, terminated, truncated, _ = env.step(np.array([1.0, 0.0]))
+        m = float(obs["methane"][0])
+        seen_gas |= m > 0
+        want = math.log1p(m) - math.log1p(prev) - params["step_cost"]
+        assert reward == pytest.approx(want, rel=1e-5, abs=1e-6)
+        prev = m
+        if terminated or truncated:
+            break
+    assert seen_gas, "the robot must walk through gas for this test to mean anything"
