@@ -78,12 +78,24 @@ fn standing_still_far_from_the_leak_never_succeeds() {
     )
     .unwrap();
     env.reset(Some(0)).unwrap();
+    let methane = env.obs_spec().range("methane").unwrap();
+    let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
+    let reading = |env: &Env, obs: &mut Vec<f32>| {
+        env.write_obs(obs);
+        f64::from(obs[methane.start])
+    };
+    let first = reading(&env, &mut obs);
     for k in 0..50 {
         let out = env.step([0.0, 0.0]).unwrap();
         assert!(!out.terminated);
         assert_eq!(out.truncated, k == 49);
-        assert!(out.reward < 0.01, "{}", out.reward);
     }
+    // Standing still earns only the telescoped change of the (noisy) sensed reading, minus the
+    // step costs: nothing for being near the leak, nothing for the true distance.
+    let shaping = reading(&env, &mut obs).ln_1p() - first.ln_1p();
+    let want = shaping - 50.0 * 0.005;
+    let got = env.info().episode_return;
+    assert!((got - want).abs() < 1e-4, "return {got}, want {want}");
 }
 
 /// Drives the robot into a wall with every reward term but the collision penalty switched off.
