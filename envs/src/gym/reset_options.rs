@@ -27,6 +27,13 @@ pub const RANDOM_WIND_SPEED: (f64, f64) = (0.5, 2.0);
 
 /// Changes to one episode's scenario, on top of the environment's configuration.
 ///
+/// With `randomize`, each option not given is drawn: the start position uniformly from the
+/// world's bounds shrunk by 1 m, redrawn until it is in free space (at most 200 draws), and its
+/// heading uniformly from `[−180°, 180°)`; in a world with a leak, the source uniformly from the
+/// same shrunk bounds (buildings included: a leak may be inside one), the wind direction
+/// uniformly from `[0°, 360°)` and its speed from [`RANDOM_WIND_SPEED`]. Targets are not
+/// randomized. Every value, given or drawn, is checked as the scenario value it replaces.
+///
 /// ```
 /// use swarmslam_envs::gym::ResetOptions;
 /// let opts = ResetOptions {
@@ -46,8 +53,8 @@ pub struct ResetOptions {
     /// The route's waypoints `[[x, y], …]`, as many as the scenario's route has (tasks whose
     /// targets are waypoints only).
     pub targets: Option<Vec<[f64; 2]>>,
-    /// Draw whatever is not given from the task's default distribution (see [`Self::apply`]),
-    /// with an RNG stream of the episode seed.
+    /// Draw whatever is not given from the task's default distribution (see the type's
+    /// documentation), with an RNG stream of the episode seed.
     pub randomize: bool,
 }
 
@@ -57,19 +64,14 @@ impl ResetOptions {
         *self == ResetOptions::default()
     }
 
-    /// `base` with the options applied, for the episode seeded `seed`.
-    ///
-    /// With `randomize`, each option not given is drawn: the start position uniformly from the
-    /// world's bounds shrunk by 1 m, redrawn until it is in free space (at most 200 draws), and
-    /// its heading uniformly from `[−180°, 180°)`; in a world with a leak, the source uniformly
-    /// from the same shrunk bounds (buildings included: a leak may be inside one), the wind direction uniformly from `[0°, 360°)` and its speed
-    /// from `[0.5, 2]` m/s. Targets are not randomized.
+    /// `base` with the options applied, for the episode seeded `seed` (the draws of
+    /// `randomize` are described on the type).
     ///
     /// # Errors
     /// [`EnvError::InvalidArgument`] naming the option for a non-finite value, a value outside
     /// the ranges a scenario file allows, a position outside the world or (the start) not in
-    /// free space, a leak source outside the world, a leak or wind option without a leak, targets without waypoints or with a
-    /// different count, or no free start found in 200 draws.
+    /// free space, a leak source outside the world, a leak or wind option without a leak,
+    /// targets without waypoints or with a different count, or no free start found in 200 draws.
     pub(crate) fn apply(&self, base: &SimConfig, seed: u64) -> Result<SimConfig, EnvError> {
         let mut cfg = base.clone();
         let mut rng = stream_rng(seed, STREAM);

@@ -19,7 +19,8 @@ pub(crate) struct SeedStream {
     state: SeedState,
 }
 
-/// Where a [`SeedStream`] stands, enough to rebuild it exactly (pickling an environment).
+/// Where an environment's stream of episode seeds stands, enough to rebuild it exactly
+/// (pickling an environment; see [`crate::gym::Env::snapshot`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SeedState {
     /// The seed the stream was last (re)started from.
