@@ -168,3 +168,13 @@ def test_make_vec_async_steps_in_subprocesses():
         assert rewards.shape == (2,) and infos["steps"].tolist() == [1, 1]
     finally:
         envs.close()
+
+
+def test_a_failed_first_reset_keeps_the_entropy_rule():
+    envs = [make_raw(FIELD) for _ in range(2)]
+    for env in envs:
+        with pytest.raises(swarmslam.InvalidArgument):
+            env.reset(options={"start": (1e6, 0.0, 0.0)})
+    seeds = [env.reset()[1]["episode_seed"] for env in envs]
+    assert seeds[0] != seeds[1]
+    assert [env.np_random_seed for env in envs] == seeds

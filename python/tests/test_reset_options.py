@@ -31,9 +31,9 @@ def run(env, seed, options=None, steps=5):
 
 
 def same_trace(a, b):
-    return all(
+    return len(a) == len(b) and all(
         same_obs(x[0], y[0]) and x[1:] == y[1:] for x, y in zip(a, b, strict=True)
-    ) and len(a) == len(b)
+    )
 
 
 @pytest.mark.parametrize(
@@ -55,7 +55,11 @@ def same_trace(a, b):
             {"targets": [(15.0, 5.0), (40.0, -10.0), (60.0, 5.0), (80.0, -5.0)]},
             {"route.points": [[15.0, 5.0], [40.0, -10.0], [60.0, 5.0], [80.0, -5.0]]},
         ),
-        (TANK, {"start": (0.6, 0.5, 30.0)}, {"start.position": [0.6, 0.5], "start.heading_deg": 30.0}),
+        (
+            TANK,
+            {"start": (0.6, 0.5, 30.0)},
+            {"start.position": [0.6, 0.5], "start.heading_deg": 30.0},
+        ),
     ],
 )
 def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrides):

@@ -21,7 +21,11 @@ LIMIT = 4
 
 def make_vec(n, **kwargs):
     return gymnasium.make_vec(
-        FIELD, num_envs=n, vectorization_mode="vector_entry_point", max_episode_steps=LIMIT, **kwargs
+        FIELD,
+        num_envs=n,
+        vectorization_mode="vector_entry_point",
+        max_episode_steps=LIMIT,
+        **kwargs,
     )
 
 

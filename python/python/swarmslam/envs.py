@@ -177,11 +177,11 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
         if seed is None and not self._native_seeded:
             lazy = self._np_random_seed if self._np_random is not None else None
             seed = _seeding.first_seed(lazy)
-        self._native_seeded = True
         super().reset(seed=seed)
         options = options or None  # {} is no options, as in Gymnasium
         out = self._native.reset(seed, flatten=self.flatten, options=options)
-        self._episode_options = options if options is not None else self._init_kwargs["reset_options"]
+        self._native_seeded = True
+        self._episode_options = self._init_kwargs["reset_options"] if options is None else options
         return out
 
     def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
