@@ -13,6 +13,10 @@ Importing the package registers its environments with Gymnasium (namespace ``swa
         "swarmslam/LandmarkField-v0", num_envs=16, vectorization_mode="vector_entry_point"
     )
 
+Episodes can be varied per reset (``env.reset(seed=1, options={"randomize": True})``, or for
+every episode ``gymnasium.make(..., reset_options={"randomize": True})``; each task's docstring
+lists its options under Starting State). ``clip_actions=True`` clips out-of-range actions.
+
 Registered ids (:func:`registered_tasks` lists them with their documentation):
 
 * ``swarmslam/PipelineDistrict-v0`` -- quadruped looking for a gas leak in a pipeline district;
