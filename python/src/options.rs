@@ -3,6 +3,7 @@
 
 use crate::errors::{env_err, value_err};
 use crate::overrides;
+use crate::reset_options::reset_options_from_py;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyMapping, PyString};
@@ -26,6 +27,10 @@ pub struct EnvArgs<'a, 'py> {
     pub render_size: Option<(i64, i64)>,
     /// Time limit in control steps.
     pub max_episode_steps: Option<u32>,
+    /// Clip out-of-range action components instead of rejecting them.
+    pub clip_actions: bool,
+    /// The dict of reset options used by every reset that names none.
+    pub reset_options: Option<&'a Bound<'py, PyAny>>,
 }
 
 impl EnvArgs<'_, '_> {
@@ -43,6 +48,8 @@ impl EnvArgs<'_, '_> {
             estimator: self.estimator,
             params: params_from_py(self.params)?,
             max_episode_steps: self.max_episode_steps,
+            clip_actions: self.clip_actions,
+            reset_options: reset_options_from_py(py, self.reset_options)?,
             ..EnvOptions::default()
         };
         if let Some((w, h)) = self.render_size {

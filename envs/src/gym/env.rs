@@ -5,8 +5,8 @@ use crate::gym::episode::{Episode, EpisodeConfig};
 use crate::gym::initial::InitialSensors;
 use crate::gym::obs::{ObsInput, ObsLayout, ObsShape, ObsSpec};
 use crate::gym::registry::TaskParams;
-use crate::gym::seeding::SeedStream;
-use crate::gym::{EnvError, EnvOptions, Info, TaskKind, render};
+use crate::gym::seeding::{SeedState, SeedStream};
+use crate::gym::{EnvError, EnvOptions, Info, ResetOptions, TaskKind, render};
 use crate::scenario::Scenario;
 use std::path::PathBuf;
 use swarmslam_core::{MotionModel, wrap_angle};
@@ -23,6 +23,18 @@ pub struct StepOutcome {
     pub terminated: bool,
     /// The episode was cut short: `max_episode_steps` reached or the scenario's `max_time` passed.
     pub truncated: bool,
+}
+
+/// What [`Env::restore`] needs to rebuild an environment exactly: its seed stream and the
+/// current episode as its seed and actions (a pickled environment in Python).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvSnapshot {
+    /// Where the environment's seed stream stands.
+    pub seeds: SeedState,
+    /// The current episode, if one was started: its seed and the (clamped) actions taken.
+    pub episode: Option<(u64, Vec<[f64; 2]>)>,
+    /// The reset options the current episode was started with.
+    pub options: ResetOptions,
 }
 
 /// One environment: a scenario's simulation with an estimator in the loop, scored by a task.
@@ -56,6 +68,10 @@ pub struct Env {
     seeds: SeedStream,
     initial: InitialSensors,
     episode: Option<Episode>,
+    /// The options of resets that name none.
+    default_options: ResetOptions,
+    /// The options the current episode was started with.
+    options: ResetOptions,
 }
 
 impl Env {
@@ -130,11 +146,17 @@ impl Env {
             estimator,
             max_episode_steps,
             layout,
-            actions: ActionMap { v_max, w_max },
+            actions: ActionMap {
+                v_max,
+                w_max,
+                clip: opts.clip_actions,
+            },
             render_size: opts.render_size,
             seeds: SeedStream::new(default_seed),
             initial,
             episode: None,
+            default_options: opts.reset_options.clone(),
+            options: ResetOptions::default(),
         })
     }
 
@@ -144,19 +166,52 @@ impl Env {
     /// # Errors
     /// As [`Self::new`], should the simulation fail to build for this seed.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(), EnvError> {
+        let options = self.default_options.clone();
+        self.reset_with(seed, &options)
+    }
+
+    /// As [`Self::reset`], with this episode's scenario changed by `options` (instead of the
+    /// default options of [`EnvOptions::reset_options`]). A rejected option leaves the seed
+    /// stream as it was and no episode running.
+    ///
+    /// # Errors
+    /// [`EnvError::InvalidArgument`] for a bad option (see [`ResetOptions`]); otherwise as
+    /// [`Self::reset`].
+    pub fn reset_with(
+        &mut self,
+        seed: Option<u64>,
+        options: &ResetOptions,
+    ) -> Result<(), EnvError> {
+        let saved = self.seeds.clone();
         let seed = self.seeds.next(seed);
         self.episode = None;
+        let custom;
+        let sim = if options.is_empty() {
+            &self.config
+        } else {
+            match options.apply(&self.config, seed) {
+                Ok(cfg) => {
+                    custom = cfg;
+                    &custom
+                }
+                Err(e) => {
+                    self.seeds = saved;
+                    return Err(e);
+                }
+            }
+        };
         self.episode = Some(Episode::new(
             &EpisodeConfig {
                 kind: self.kind,
                 params: &self.params,
-                sim: &self.config,
+                sim,
                 estimator: self.estimator.as_ref(),
                 trail_capacity: self.max_episode_steps as usize,
             },
             seed,
             Some(&mut self.initial),
         )?);
+        self.options.clone_from(options);
         Ok(())
     }
 
@@ -171,8 +226,9 @@ impl Env {
             Some(ep) if !ep.done => ep,
             _ => return Err(EnvError::NotReset),
         };
-        let command = self.actions.command(&action)?;
-        let (verdict, status) = ep.step(command);
+        let action = self.actions.normalise(&action)?;
+        ep.actions.push(action);
+        let (verdict, status) = ep.step(self.actions.command(&action));
         let terminated = verdict.terminated;
         let truncated =
             !terminated && (ep.steps >= self.max_episode_steps || status == StepStatus::TimeLimit);
@@ -190,7 +246,46 @@ impl Env {
     /// # Errors
     /// [`EnvError::InvalidAction`] as [`Self::step`] would return it.
     pub fn check_action(&self, action: &[f64; 2]) -> Result<(), EnvError> {
-        self.actions.command(action).map(|_| ())
+        self.actions.normalise(action).map(|_| ())
+    }
+
+    /// The seed stream's position and the current episode (see [`EnvSnapshot`]).
+    pub fn snapshot(&self) -> EnvSnapshot {
+        EnvSnapshot {
+            seeds: self.seeds.state(),
+            episode: self
+                .episode
+                .as_ref()
+                .map(|ep| (ep.seed, ep.actions.clone())),
+            options: self.options.clone(),
+        }
+    }
+
+    /// Brings this environment to the state `snapshot` was taken in, by resetting with the
+    /// episode's seed and replaying its actions (bit-identical, as every episode is a pure
+    /// function of its seed and actions). The environment must have been built with the same
+    /// scenario and options as the one the snapshot came from.
+    ///
+    /// # Errors
+    /// As [`Self::reset`] and [`Self::step`]; [`EnvError::InvalidArgument`] if the episode ends
+    /// before all its actions are replayed (a snapshot of a differently configured env).
+    pub fn restore(&mut self, snapshot: &EnvSnapshot) -> Result<(), EnvError> {
+        self.episode = None;
+        if let Some((seed, actions)) = &snapshot.episode {
+            self.reset_with(Some(*seed), &snapshot.options)?;
+            for (k, a) in actions.iter().enumerate() {
+                if !self.is_running() {
+                    return Err(EnvError::argument(format!(
+                        "the snapshot's episode has {} actions but this env ended it after {k}: \
+                         it was taken from a differently configured env",
+                        actions.len()
+                    )));
+                }
+                self.step(*a)?;
+            }
+        }
+        self.seeds = SeedStream::from_state(snapshot.seeds);
+        Ok(())
     }
 
     /// The observation's fields, bounds and units.

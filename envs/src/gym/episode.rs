@@ -78,6 +78,9 @@ pub(crate) struct Episode {
     pub trail: Vec<Point2>,
     /// Estimated positions from the start on, when an estimator runs (decimated likewise).
     pub estimate_trail: Vec<Point2>,
+    /// The (clamped) actions of the episode so far, in order: replaying them after a reset with
+    /// [`Self::seed`] rebuilds the episode exactly (`Env::snapshot`).
+    pub actions: Vec<[f64; 2]>,
     /// The picture's static layer (floor, plume, obstacles, landmarks), drawn on first render.
     pub background: OnceLock<Vec<u8>>,
 }
@@ -103,15 +106,6 @@ impl Episode {
         })?;
         let estimator = estimators.into_iter().next();
         let estimate = estimator.as_ref().map(|e| e.pose());
-        let task = TaskState::new(
-            cfg.kind,
-            cfg.params,
-            &TaskSetup {
-                sim: &sim,
-                config: cfg.sim,
-                has_estimator: estimator.is_some(),
-            },
-        )?;
         let beams = sim.lidar_layout().map_or(0, |l| l.beams);
         let start = sim.truth();
         let capacity = cfg.trail_capacity.saturating_add(1).min(MAX_TRAIL);
@@ -131,6 +125,16 @@ impl Episode {
             lidar.resize(beams, f64::INFINITY);
             methane = init.methane(&sim, &sensor, seed);
         }
+        let task = TaskState::new(
+            cfg.kind,
+            cfg.params,
+            &TaskSetup {
+                sim: &sim,
+                config: cfg.sim,
+                has_estimator: estimator.is_some(),
+                methane,
+            },
+        )?;
         Ok(Self {
             seed,
             sim,
@@ -149,6 +153,7 @@ impl Episode {
             success: false,
             trail,
             estimate_trail,
+            actions: Vec::with_capacity(cfg.trail_capacity.min(MAX_TRAIL)),
             background: OnceLock::new(),
         })
     }
@@ -183,6 +188,7 @@ impl Episode {
             truth,
             estimate: self.estimate.as_ref(),
             collisions: self.collisions_step,
+            methane: self.methane,
         });
         self.episode_return += verdict.reward;
         (verdict, status)

@@ -33,6 +33,13 @@ pub struct EnvOptions {
     /// Episode length limit in control steps (truncation). `None`: the task's
     /// [`crate::gym::TaskInfo::max_episode_steps`].
     pub max_episode_steps: Option<u32>,
+    /// Clip finite action components outside `[-1, 1]` into it instead of rejecting them with
+    /// [`crate::gym::EnvError::InvalidAction`] (NaN and infinite components are still rejected).
+    /// Default `false`.
+    pub clip_actions: bool,
+    /// The reset options of every reset that names none ([`crate::gym::Env::reset`], and the
+    /// vector env's autoresets); e.g. `randomize: true` randomizes every episode.
+    pub reset_options: crate::gym::ResetOptions,
 }
 
 impl Default for EnvOptions {
@@ -44,6 +51,8 @@ impl Default for EnvOptions {
             render_size: (400, 400),
             params: Vec::new(),
             max_episode_steps: None,
+            clip_actions: false,
+            reset_options: crate::gym::ResetOptions::default(),
         }
     }
 }

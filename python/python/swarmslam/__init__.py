@@ -13,6 +13,10 @@ Importing the package registers its environments with Gymnasium (namespace ``swa
         "swarmslam/LandmarkField-v0", num_envs=16, vectorization_mode="vector_entry_point"
     )
 
+Episodes can be varied per reset (``env.reset(seed=1, options={"randomize": True})``, or for
+every episode ``gymnasium.make(..., reset_options={"randomize": True})``; each task's docstring
+lists its options under Starting State). ``clip_actions=True`` clips out-of-range actions.
+
 Registered ids (:func:`registered_tasks` lists them with their documentation):
 
 * ``swarmslam/PipelineDistrict-v0`` -- quadruped looking for a gas leak in a pipeline district;
@@ -105,8 +109,9 @@ def register_envs() -> list[str]:
 
     Each id gets an ``entry_point`` (a :class:`SwarmslamEnv` subclass), a ``vector_entry_point``
     (a :class:`SwarmslamVectorEnv` subclass, so ``gymnasium.make_vec(...,
-    vectorization_mode="vector_entry_point")`` steps all sub-environments natively) and the
-    task's ``max_episode_steps``.
+    vectorization_mode="vector_entry_point")`` steps all sub-environments natively), the
+    task's ``max_episode_steps`` and its ``reward_threshold`` (the bonuses a completed episode
+    earns at the default parameters; none for ``Scenario-v0``).
 
     Returns:
         The registered ids, in the native order.
@@ -127,6 +132,7 @@ def register_envs() -> list[str]:
                 entry_point=f"swarmslam.envs:{entry}",
                 vector_entry_point=f"swarmslam.vector:{vector_entry}",
                 max_episode_steps=task.max_episode_steps or None,
+                reward_threshold=task.reward_threshold,
                 kwargs=kwargs,
             )
         ids.append(task.id)

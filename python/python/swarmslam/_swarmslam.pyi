@@ -64,6 +64,8 @@ class TaskInfo:
     def doc(self) -> str: ...
     @property
     def params(self) -> list[TaskParam]: ...
+    @property
+    def reward_threshold(self) -> float | None: ...
 
 @final
 class ObsField:
@@ -99,6 +101,8 @@ class Env:
         params: Mapping[str, float] | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        clip_actions: bool = False,
+        reset_options: Mapping[str, Any] | None = None,
     ) -> Env: ...
     @property
     def task(self) -> str: ...
@@ -113,7 +117,11 @@ class Env:
     @property
     def max_episode_steps(self) -> int: ...
     def reset(
-        self, seed: int | None, *, flatten: bool = False
+        self,
+        seed: int | None,
+        *,
+        flatten: bool = False,
+        options: Mapping[str, Any] | None = None,
     ) -> tuple[dict[str, npt.NDArray[np.float32]] | npt.NDArray[np.float32], dict[str, Any]]:
         """Start an episode: ``(observation, info)`` with fresh arrays."""
     def step(
@@ -135,6 +143,20 @@ class Env:
 
         Returns ``(reward, terminated, truncated)``.
         """
+    def snapshot(
+        self,
+    ) -> tuple[int, bool, int, int | None, npt.NDArray[np.float64] | None]:
+        """``(origin, pending, draws, episode_seed, actions)``: the seed stream and episode."""
+    def restore(
+        self,
+        origin: int,
+        pending: bool,
+        draws: int,
+        episode_seed: int | None,
+        actions: npt.NDArray[np.float64] | None,
+        options: Mapping[str, Any] | None = None,
+    ) -> None:
+        """Rebuild the state of a ``snapshot()`` (reset, then the actions replayed)."""
     def info(self) -> dict[str, Any]:
         """The info dict of the current state (fresh objects on every call)."""
     def render(self) -> npt.NDArray[np.uint8]:
@@ -155,6 +177,9 @@ class VecEnv:
         params: Mapping[str, float] | None = None,
         render_size: tuple[int, int] | None = None,
         max_episode_steps: int | None = None,
+        clip_actions: bool = False,
+        autoreset_mode: str = "NEXT_STEP",
+        reset_options: Mapping[str, Any] | None = None,
     ) -> VecEnv: ...
     @property
     def task(self) -> str: ...
@@ -168,8 +193,24 @@ class VecEnv:
     def action_meaning(self) -> str: ...
     @property
     def render_fps(self) -> float: ...
-    def reset(self, seed: int | None, obs: npt.NDArray[np.float32]) -> None:
-        """Reset every sub-env (sub-env i gets ``seed + i``); write ``(num_envs, flat_len)`` obs."""
+    def reset(
+        self,
+        seeds: list[int | None],
+        obs: npt.NDArray[np.float32],
+        mask: npt.NDArray[np.bool_] | None = None,
+        options: Mapping[str, Any] | None = None,
+    ) -> None:
+        """Reset sub-env i with ``seeds[i]`` (where ``mask``); write ``(num_envs, flat_len)`` obs."""
+    @property
+    def autoreset_mode(self) -> str: ...
+    def ended(self) -> npt.NDArray[np.bool_]:
+        """SAME_STEP: which sub-envs ended an episode on the last step."""
+    def final_obs(self, out: npt.NDArray[np.float32]) -> None:
+        """SAME_STEP: write the ended episodes' last observations into their rows of ``out``."""
+    def final_infos(self) -> dict[str, Any]:
+        """SAME_STEP: the ended episodes' final infos, batched (other rows hold defaults)."""
+    def close(self) -> None:
+        """Give back the shared worker threads (joined when no vector env holds them)."""
     def step(
         self,
         actions: npt.NDArray[np.float64],
@@ -178,7 +219,7 @@ class VecEnv:
         terminated: npt.NDArray[np.bool_],
         truncated: npt.NDArray[np.bool_],
     ) -> None:
-        """Step every sub-env (GIL released, NEXT_STEP autoreset) into the given buffers."""
+        """Step every sub-env (GIL released, the autoreset mode applied) into the given buffers."""
     def infos(self) -> dict[str, Any]:
         """Batched infos: one array per key and a ``_key`` mask where a value may be absent."""
     def render(self, index: int) -> npt.NDArray[np.uint8]:
