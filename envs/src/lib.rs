@@ -3,6 +3,7 @@
 //! Loads and validates scenario files, runs trials (simulator + estimators on the same data),
 //! computes the metrics and writes the outputs; the Gym-style core lives here too.
 
+pub mod atomic_write;
 pub mod export;
 pub mod foxglove;
 pub mod gym;

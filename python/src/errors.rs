@@ -124,7 +124,9 @@ pub fn run_err(py: Python<'_>, e: &RunError) -> PyErr {
         RunError::Simulation { trial, source } => sim_err(py, source, &format!("trial {trial}: ")),
         RunError::Estimator { .. } => Kind::Scenario.err(py, e.to_string()),
         RunError::Option { .. } => Kind::InvalidArgument.err(py, e.to_string()),
-        RunError::ThreadPool { .. } => Kind::Run.err(py, e.to_string()),
+        RunError::ThreadPool { .. } | RunError::Record { .. } | RunError::Cancelled { .. } => {
+            Kind::Run.err(py, e.to_string())
+        }
     }
 }
 

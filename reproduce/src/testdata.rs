@@ -71,6 +71,7 @@ pub(crate) fn two_trial_result() -> RunResult {
         estimator_ids: vec!["loc".to_owned(), "slam".to_owned()],
         offline: vec![false; 2],
         d_gate: 3.0,
+        trials_planned: 2,
         trials,
         world: WorldLayout::default(),
     }

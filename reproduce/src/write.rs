@@ -95,7 +95,8 @@ fn write_file(path: &Path, text: &str) -> Result<(), OutputError> {
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
     }
-    std::fs::write(path, text).map_err(|e| io(path, e))
+    swarmslam_envs::atomic_write::write_bytes_atomically(path, text.as_bytes())
+        .map_err(|e| io(path, e))
 }
 
 #[cfg(test)]

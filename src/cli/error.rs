@@ -35,6 +35,17 @@ pub enum CliError {
     /// `swarmslam view` failed (its one-line message).
     #[error("{0}")]
     View(String),
+    /// The command was stopped by a signal after keeping what had finished; exits with `code`.
+    #[error("{message}")]
+    Interrupted {
+        /// The exit status (130 for SIGINT, 143 for SIGTERM).
+        code: u8,
+        /// One line: what was kept and how to resume.
+        message: String,
+    },
+    /// The signal handlers could not be installed.
+    #[error("cannot install the SIGINT/SIGTERM handlers: {0}")]
+    Signals(std::io::Error),
     /// Standard output could not be written.
     #[error("cannot write to standard output: {0}")]
     Stdout(std::io::Error),

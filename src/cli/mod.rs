@@ -2,6 +2,7 @@
 
 mod error;
 mod export;
+mod interrupt;
 mod list;
 mod optimize;
 mod replay;
@@ -54,7 +55,8 @@ enum Command {
     Reproduce(reproduce::ReproduceArgs),
 }
 
-/// Parses the command line, runs the command, and maps every error to `error: …` and exit code 2.
+/// Parses the command line, runs the command, and maps every error to `error: …` and exit code 2
+/// (an interrupted run: its one line and 130 or 143).
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -73,6 +75,10 @@ pub fn main() -> ExitCode {
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::Interrupted { code, message }) => {
+            let _ = writeln!(std::io::stderr().lock(), "{message}");
+            ExitCode::from(code)
+        }
         Err(e) => {
             report(&e.to_string());
             ExitCode::from(EXIT_ERROR)

@@ -1,5 +1,11 @@
 //! `swarmslam run SCENARIO`: the trials, a progress bar, the summary table and the output files.
+//!
+//! The output folder is held for the run ([`RunDir`]: a lock, `run.json`, and each finished
+//! trial's record in `records/` as soon as it is done). SIGINT or SIGTERM stops the run: the
+//! trials in flight are dropped, the finished ones written (`summary.json` says
+//! `"complete": false`), and `--resume` continues from their records.
 
+use super::interrupt::Interrupts;
 use super::table::summary_table;
 use super::{CliError, print_out};
 use clap::Args;
@@ -7,8 +13,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use swarmslam_envs::output::{write_mcaps, write_outputs};
-use swarmslam_envs::runner::{ControlTracks, RunOptions, RunResult, run_scenario};
+use swarmslam_envs::output::{Existing, RunDir, RunIdentity, write_mcaps, write_outputs};
+use swarmslam_envs::runner::{ControlTracks, RunOptions, RunResult, run_scenario, scenario_of_run};
 use swarmslam_envs::scenario::Scenario;
 
 /// The scenario run without arguments: `scenarios/default.toml` of this source tree.
@@ -48,9 +54,20 @@ pub struct RunArgs {
     /// Trials, seed and time limit.
     #[command(flatten)]
     pub trials: TrialArgs,
-    /// Output folder (default: `runs/<scenario name>/`).
+    /// Output folder (default: `runs/<scenario name>/`). A folder holding another run's outputs
+    /// is refused unless `--force` or `--resume` is given; a folder another run is writing into
+    /// is refused always.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Replace the outputs of an earlier run in the output folder (its `summary.json`,
+    /// `errors.csv`, `report.svg`, `run.json`, `records/` and `trial-NNN/`; other files stay).
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
+    /// Continue the interrupted run in the output folder: the trials whose records it holds are
+    /// not run again, and the outputs equal an uninterrupted run's (timings aside). Needs the
+    /// same scenario file, trials, seed, time limit and `--mcap`; an empty folder starts afresh.
+    #[arg(long)]
+    pub resume: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -77,6 +94,8 @@ impl RunArgs {
             scenario,
             trials: TrialArgs::default(),
             out: None,
+            force: false,
+            resume: false,
             quiet: false,
             threads: None,
             mcap: false,
@@ -84,31 +103,114 @@ impl RunArgs {
     }
 }
 
-/// Runs the trials, writes the outputs (only once every trial succeeded) and prints the table.
+/// Runs the trials (storing each finished trial's record in the output folder), writes the
+/// outputs and prints the table; interrupted, writes the finished trials' outputs and returns
+/// [`CliError::Interrupted`].
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let scenario = Scenario::load(&args.scenario)?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| Path::new("runs").join(scenario.name()));
-    let trials = args.trials.trials.unwrap_or(scenario.trials());
-    let bar = progress_bar(u64::from(trials), args.quiet);
-    let on_trial = bar.clone();
-    let options = RunOptions {
+    let control_tracks = if args.mcap {
+        ControlTracks::All
+    } else {
+        ControlTracks::default()
+    };
+    let base = RunOptions {
         threads: args.threads,
-        control_tracks: if args.mcap {
-            ControlTracks::All
-        } else {
-            ControlTracks::default()
-        },
+        control_tracks,
+        ..args.trials.options()
+    };
+    let identity = RunIdentity::of(&scenario_of_run(&scenario, &base)?, control_tracks);
+    let existing = if args.resume {
+        Existing::Resume
+    } else if args.force {
+        Existing::Replace
+    } else {
+        Existing::Refuse
+    };
+    let (dir, finished) = RunDir::open(&out, &identity, existing)?;
+    let dir = Arc::new(dir);
+    let interrupts = Interrupts::install()?;
+    let bar = progress_bar(u64::from(identity.trials), args.quiet);
+    bar.set_position(finished.len() as u64);
+    let on_trial = bar.clone();
+    let store = Arc::clone(&dir);
+    let options = RunOptions {
         progress: Some(Arc::new(move |done, _total| {
             on_trial.set_position(done as u64)
         })),
-        ..args.trials.options()
+        cancel: Some(interrupts.flag()),
+        finished,
+        on_record: Some(Arc::new(move |record| {
+            store.store(record).map_err(|e| e.to_string())
+        })),
+        ..base
     };
     let result = run_scenario(&scenario, options);
     bar.finish_and_clear();
-    write_and_print(&result?, &out, args.mcap)
+    let result = result?;
+    if result.is_complete() {
+        return write_and_print(&result, &out, args.mcap);
+    }
+    write_outputs(&result, &out)?;
+    if args.mcap {
+        write_mcaps(&result, &out)?;
+    }
+    let (signal, code) = interrupts.received().unwrap_or(("a signal", 130));
+    Err(CliError::Interrupted {
+        code,
+        message: format!(
+            "interrupted by {signal} after {} of {} trials; their outputs are in {} \
+             (summary.json says \"complete\": false); resume with: {}",
+            result.trials.len(),
+            result.trials_planned,
+            out.display(),
+            resume_command(args, &out)
+        ),
+    })
+}
+
+/// The command line that resumes the run of `args` into `out`.
+fn resume_command(args: &RunArgs, out: &Path) -> String {
+    let mut words = vec![
+        "swarmslam".to_owned(),
+        "run".to_owned(),
+        shell_word(&args.scenario.display().to_string()),
+    ];
+    let t = &args.trials;
+    for (flag, value) in [
+        ("--trials", t.trials.map(|n| n.to_string())),
+        ("--seed", t.seed.map(|s| s.to_string())),
+        ("--max-time", t.max_time.map(|s| s.to_string())),
+    ] {
+        if let Some(value) = value {
+            words.extend([flag.to_owned(), value]);
+        }
+    }
+    if args.mcap {
+        words.push("--mcap".to_owned());
+    }
+    words.extend([
+        "--out".to_owned(),
+        shell_word(&out.display().to_string()),
+        "--resume".to_owned(),
+    ]);
+    words.join(" ")
+}
+
+/// `word` as one POSIX shell word: as it is when that is safe, else single-quoted.
+fn shell_word(word: &str) -> String {
+    let plain = !word.is_empty()
+        && word
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"/._-+=:,@".contains(&b));
+    if plain {
+        word.to_owned()
+    } else {
+        format!("'{}'", word.replace('\'', "'\\''"))
+    }
 }
 
 /// Writes the outputs of `result` into `out` (with `mcap`, also each trial's `run.mcap`) and

@@ -235,6 +235,9 @@ mod tests {
             scenario: "x".into(),
             seed: 1,
             trials: 2,
+            complete: true,
+            trials_planned: None,
+            trials_done: None,
             estimators: vec![("fastslam1".into(), slam), ("dr".into(), dr)],
         };
         let t = summary_table(&s);
@@ -297,6 +300,9 @@ mod tests {
             scenario: "x".into(),
             seed: 1,
             trials: 1,
+            complete: true,
+            trials_planned: None,
+            trials_done: None,
             estimators: vec![("slam".into(), slam), ("dr".into(), dr)],
         };
         let t = summary_table(&s);

@@ -28,13 +28,12 @@ pub use read_error::LogError;
 pub use trial_read::{TrialLog, read_trial};
 
 use crate::rounds::Round;
-use crate::runner::{RunError, RunOptions, apply_overrides, map_trials};
+use crate::runner::{Progress, RunError, RunOptions, map_trials, scenario_of_run};
 use crate::scenario::Scenario;
 use crate::trial_setup::{OccupancyMaps, SetupError, needs_reference_db, record_reference_db};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use swarmslam_core::{OccupancyMap, trial_seed};
 
 /// Name of the format in `log.json`.
@@ -83,24 +82,12 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> ExportError + '_ {
     }
 }
 
-/// Writes `path` with `write` through the temporary file `<path>.tmp`, renamed into place, so a
-/// reader never sees a half-written file; on an error the temporary file is removed.
+/// Writes `path` with `write` atomically ([`crate::atomic_write::write_atomically`]).
 fn write_atomically(
     path: &Path,
     write: impl FnOnce(BufWriter<std::fs::File>) -> std::io::Result<BufWriter<std::fs::File>>,
 ) -> Result<(), ExportError> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    let written = std::fs::File::create(&tmp)
-        .and_then(|file| write(BufWriter::new(file)))
-        .and_then(|mut w| w.flush())
-        .map_err(io_error(&tmp))
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(io_error(path)));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written
+    crate::atomic_write::write_atomically(path, write).map_err(io_error(path))
 }
 
 /// The file name of trial `m`.
@@ -129,7 +116,7 @@ pub fn export_scenario(
     options: &RunOptions,
     dir: &Path,
 ) -> Result<ExportSummary, ExportError> {
-    let scenario = apply_overrides(scenario, options)?;
+    let scenario = scenario_of_run(scenario, options)?;
     // Before anything is written: a scenario that cannot be stored fails the export at once.
     let scenario_text =
         toml::to_string(scenario.file()).map_err(|e| ExportError::Scenario(e.to_string()))?;
@@ -137,8 +124,7 @@ pub fn export_scenario(
     let estimators = scenario.estimators();
     let resolution = estimators.iter().find_map(|e| e.kind.map_resolution());
     std::fs::create_dir_all(dir).map_err(io_error(dir))?;
-    let done = AtomicUsize::new(0);
-    let total = scenario.trials() as usize;
+    let progress = Progress::new(options, 0, scenario.trials() as usize);
     type First = (Round, Option<Arc<OccupancyMap>>);
     let one = |m: u32| -> Result<(meta::TrialMeta, Option<First>), ExportError> {
         let seed = trial_seed(scenario.seed(), u64::from(m));
@@ -181,10 +167,7 @@ pub fn export_scenario(
                 Ok(w)
             })?;
         }
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if let Some(progress) = &options.progress {
-            progress(n, total);
-        }
+        progress.tick();
         let trial = meta::TrialMeta {
             trial: m,
             seed,
@@ -199,7 +182,7 @@ pub fn export_scenario(
         Ok((trial, (m == 0).then_some((round, occupancy))))
     };
     let trials = scenario.trials();
-    let results = map_trials(trials, options.threads, one)?;
+    let results = map_trials((0..trials).collect(), options.threads, one)?;
     let mut metas = Vec::with_capacity(results.len());
     let mut first = None;
     for r in results {

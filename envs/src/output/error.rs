@@ -14,6 +14,42 @@ pub enum OutputError {
         /// The underlying error.
         message: String,
     },
+    /// Another run holds the output folder's lock.
+    #[error(
+        "{} is in use by another swarmslam run (it holds run.lock); wait for that run to end or write elsewhere",
+        dir.display()
+    )]
+    Locked {
+        /// The output folder.
+        dir: PathBuf,
+    },
+    /// The output folder holds the outputs of an earlier run.
+    #[error(
+        "{} holds the outputs of another run ({what}); replace them with --force, continue an interrupted run of the same scenario and seed with --resume, or write elsewhere",
+        dir.display()
+    )]
+    Occupied {
+        /// The output folder.
+        dir: PathBuf,
+        /// The output found, e.g. `summary.json`.
+        what: String,
+    },
+    /// The run in the output folder cannot be resumed by this one.
+    #[error("cannot resume the run in {}: {message}", dir.display())]
+    Resume {
+        /// The output folder.
+        dir: PathBuf,
+        /// Why not.
+        message: String,
+    },
+    /// A stored trial record or `run.json` cannot be read.
+    #[error("cannot read {}: {message}", path.display())]
+    Record {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        message: String,
+    },
     /// The report could not be drawn.
     #[error("cannot draw report.svg: {0}")]
     Plot(String),

@@ -117,7 +117,7 @@ pub fn write_mcaps(result: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, Outpu
         };
         let bytes = trial_mcap(result, k).map_err(failed)?;
         std::fs::create_dir_all(&folder).map_err(failed)?;
-        std::fs::write(&path, bytes).map_err(failed)?;
+        crate::atomic_write::write_bytes_atomically(&path, &bytes).map_err(failed)?;
         written.push(path);
     }
     Ok(written)

@@ -3,6 +3,7 @@
 use super::report::render_report;
 use super::tum::tum_trajectory;
 use super::{OutputError, errors_csv, has_map, landmarks_csv, particles_csv};
+use crate::atomic_write::write_bytes_atomically;
 use crate::runner::RunResult;
 use std::path::{Path, PathBuf};
 
@@ -71,7 +72,8 @@ pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, Outp
 }
 
 /// Writes every output of `result` into `dir` (created if needed; existing files of the same
-/// names are replaced, other files are left alone).
+/// names are replaced, other files are left alone). Each file is written atomically
+/// ([`crate::atomic_write`]): a reader sees the old file or the whole new one.
 ///
 /// Everything is rendered in memory before the first file is written, so a rendering error
 /// leaves `dir` untouched.
@@ -86,7 +88,7 @@ pub fn write_outputs(result: &RunResult, dir: &Path) -> Result<WrittenOutputs, O
         if let Some(parent) = path.parent() {
             std::fs::create_dir_all(parent).map_err(|e| io_error(parent, &e))?;
         }
-        std::fs::write(&path, text).map_err(|e| io_error(&path, &e))?;
+        write_bytes_atomically(&path, text.as_bytes()).map_err(|e| io_error(&path, &e))?;
         written.push(path);
     }
     Ok(WrittenOutputs {
@@ -95,7 +97,8 @@ pub fn write_outputs(result: &RunResult, dir: &Path) -> Result<WrittenOutputs, O
     })
 }
 
-fn io_error(path: &Path, e: &std::io::Error) -> OutputError {
+/// [`OutputError::Io`] for `path`, without the OS error number.
+pub(crate) fn io_error(path: &Path, e: &std::io::Error) -> OutputError {
     let text = e.to_string();
     let message = match text.rfind(" (os error ") {
         Some(i) if text.ends_with(')') => text[..i].to_owned(),

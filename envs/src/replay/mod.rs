@@ -17,7 +17,7 @@ pub use error::ReplayError;
 
 use crate::export::{ExportedLog, LoggedTrial, read_log, read_trial};
 use crate::runner::{
-    RunError, RunOptions, RunResult, TrialPlan, TrialRecord, check_extra, collect_trials,
+    Progress, RunError, RunOptions, RunResult, TrialPlan, TrialRecord, check_extra, collect_trials,
     drive_trial, map_trials, setup_trial,
 };
 use crate::scenario::Scenario;
@@ -25,7 +25,6 @@ use crate::trial_setup::{ReferenceScans, needs_reference_db};
 use log_frames::LogFrames;
 use std::path::Path;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use swarmslam_core::trial_seed;
 use swarmslam_sim::{LidarSpec, WorldLayout};
 
@@ -92,25 +91,16 @@ pub fn replay_log(
     let scenario = replay_scenario(&log, scenario)?;
     check_extra(&scenario, &options.extra_estimators)?;
     let sim = scenario.sim_config();
-    let plan = TrialPlan {
-        sim: &sim,
-        estimators: scenario.estimators(),
-        extra: &options.extra_estimators,
-        seed: scenario.seed(),
-        control_tracks: options.control_tracks,
-    };
-    let done = AtomicUsize::new(0);
+    let plan = TrialPlan::new(&scenario, &sim, &options);
     let total = log.trials.len();
+    let progress = Progress::new(&options, 0, total);
     let one = |m: u32| {
         let r = replay_trial(&plan, &log.trials[m as usize]);
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if let Some(progress) = &options.progress {
-            progress(n, total);
-        }
+        progress.tick();
         r
     };
     let trials = u32::try_from(total).unwrap_or(u32::MAX);
-    let results = map_trials(trials, options.threads, one)?;
+    let results = map_trials((0..trials).collect(), options.threads, one)?;
     collect_trials(&scenario, &options.extra_estimators, results)
 }
 

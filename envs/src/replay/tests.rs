@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::export::export_scenario;
+use crate::runner::synthetic::without_timings;
 use crate::runner::{ControlTracks, run_scenario};
 
 fn scenario() -> Scenario {
@@ -14,15 +15,6 @@ fn scenario() -> Scenario {
          kind = \"fastslam1\"\n[[estimators]]\nkind = \"ekf_slam\"",
     );
     Scenario::from_str(&text, "replay_test.toml").unwrap()
-}
-
-fn without_timings(mut records: Vec<TrialRecord>) -> Vec<TrialRecord> {
-    for r in &mut records {
-        for e in &mut r.estimators {
-            e.step_time_us = 0.0;
-        }
-    }
-    records
 }
 
 #[test]

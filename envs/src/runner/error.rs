@@ -48,4 +48,19 @@ pub enum RunError {
         /// The underlying error.
         message: String,
     },
+    /// A finished trial's record could not be stored ([`crate::runner::RunOptions::on_record`]).
+    #[error("trial {trial}: {message}")]
+    Record {
+        /// Trial index.
+        trial: u32,
+        /// What the store said.
+        message: String,
+    },
+    /// The trial was stopped by [`crate::runner::RunOptions::cancel`] before it finished; a run
+    /// drops such trials and returns the finished ones, so this never leaves `run_scenario`.
+    #[error("trial {trial}: cancelled")]
+    Cancelled {
+        /// Trial index.
+        trial: u32,
+    },
 }

@@ -31,14 +31,14 @@ pub use extra::{BuildFn, ExtraEstimator};
 pub(crate) use frame_source::FrameSource;
 pub use health_summary::ParticleHealthSummary;
 pub use map_counts::{MapCounts, final_map_scores};
-pub use options::{ControlTracks, ProgressFn, RunOptions};
+pub use options::{ControlTracks, ProgressFn, RecordFn, RunOptions};
 pub use record::{EstimatorTrack, ParticleHealth, TrialRecord};
 pub use recovery::{
     KidnapRecovery, RECOVERY_STEPS, RECOVERY_THRESHOLD_M, RecoverySummary, first_eval_from,
     kidnap_recoveries, recovery_index,
 };
 pub use result::RunResult;
-pub use run::run_scenario;
-pub(crate) use run::{apply_overrides, check_extra, collect_trials, map_trials};
+pub(crate) use run::{check_extra, collect_trials, map_trials};
+pub use run::{run_scenario, scenario_of_run};
 pub use summary::{EstimatorSummary, RunSummary};
-pub(crate) use trial::{TrialPlan, drive_trial, setup_trial};
+pub(crate) use trial::{Progress, TrialPlan, drive_trial, setup_trial};

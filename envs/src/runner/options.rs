@@ -1,11 +1,16 @@
 //! [`RunOptions`]: what a caller may change about a run without editing the scenario file.
 
-use super::ExtraEstimator;
+use super::{ExtraEstimator, TrialRecord};
 use std::fmt;
 use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
 /// Called once per finished trial with `(trials done, trials in the run)`, from a worker thread.
 pub type ProgressFn = Arc<dyn Fn(usize, usize) + Send + Sync>;
+
+/// Called with each trial's record as soon as the trial is done, from a worker thread (e.g. to
+/// store it on disk); an `Err` message fails the run.
+pub type RecordFn = Arc<dyn Fn(&TrialRecord) -> Result<(), String> + Send + Sync>;
 
 /// Which trials keep their per-control-step tracks (truth and every estimator's pose after each
 /// control step, for plots). The evaluation steps are always kept for every trial.
@@ -44,6 +49,15 @@ pub struct RunOptions {
     /// [`crate::runner::RunResult::estimator_ids`]. Estimators that are not thread-safe in
     /// practice (e.g. holding Python objects shared by all trials) need `threads: Some(1)`.
     pub extra_estimators: Vec<ExtraEstimator>,
+    /// Set (from any thread, e.g. a signal handler's flag) to stop the run: trials not started
+    /// are skipped, trials in flight stop at their next control step and are dropped, and the
+    /// result holds the finished trials only ([`crate::runner::RunResult::is_complete`] is false).
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// Records of trials already done (a resumed run): these trials are not run again, and their
+    /// records enter the result as they are. Each must be a trial of this run with its seed.
+    pub finished: Vec<TrialRecord>,
+    /// Called with each newly finished trial's record, as soon as it is done.
+    pub on_record: Option<RecordFn>,
 }
 
 impl fmt::Debug for RunOptions {
@@ -56,6 +70,9 @@ impl fmt::Debug for RunOptions {
             .field("control_tracks", &self.control_tracks)
             .field("progress", &self.progress.as_ref().map(|_| "callback"))
             .field("extra_estimators", &self.extra_estimators)
+            .field("cancel", &self.cancel)
+            .field("finished", &self.finished.len())
+            .field("on_record", &self.on_record.as_ref().map(|_| "callback"))
             .finish()
     }
 }

@@ -1,12 +1,13 @@
 //! What one trial leaves behind: truth and every estimator's estimates at the evaluation steps,
 //! optional per-control-step tracks, final maps, landmarks seen, and timings.
 
+use serde::{Deserialize, Serialize};
 use swarmslam_core::{LandmarkEstimate, Pose2, PoseEstimate, Real};
 use swarmslam_estimators::metrics::SeenLandmark;
 
 /// One estimator's record of one trial. Index `k` of [`Self::eval`] belongs to
 /// [`TrialRecord::eval_t`]`[k]`.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EstimatorTrack {
     /// The reported estimate (mean and covariance) at each evaluation step, after that step's update.
     pub eval: Vec<PoseEstimate>,
@@ -30,7 +31,7 @@ pub struct EstimatorTrack {
 
 /// A particle filter's degeneracy diagnostics at one evaluation step
 /// (docs/estimators.md#particle-set-health), from [`swarmslam_estimators::Diagnostics`].
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ParticleHealth {
     /// Particles held (it adapts with `amcl`'s KLD-sampling).
     pub particles: Option<u32>,
@@ -67,7 +68,7 @@ impl ParticleHealth {
 }
 
 /// The record of one trial of a run.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TrialRecord {
     /// Trial index m.
     pub trial: u32,

@@ -239,6 +239,7 @@ mod tests {
             estimator_ids: vec!["x".into()],
             offline: vec![false],
             d_gate: 1.0,
+            trials_planned: 3,
             trials: vec![good, slow, never],
             world: Default::default(),
         };

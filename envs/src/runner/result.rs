@@ -21,8 +21,10 @@ pub struct RunResult {
     pub offline: Vec<bool>,
     /// Landmark association gate `d_gate` of the scenario's `[evaluation]`, metres.
     pub d_gate: Real,
-    /// One record per trial, in trial order.
+    /// One record per trial, in trial order (of a cancelled run: the finished trials only).
     pub trials: Vec<TrialRecord>,
+    /// The number of trials the run was to have: `trials.len()` unless it was cancelled.
+    pub trials_planned: u32,
     /// Trial 0's world (obstacles, landmarks, bounds), for drawing.
     pub world: WorldLayout,
 }
@@ -44,9 +46,15 @@ impl RunResult {
                 .map(|e| e.kind.is_offline())
                 .collect(),
             d_gate: scenario.file().evaluation.d_gate,
+            trials_planned: u32::try_from(trials.len()).unwrap_or(u32::MAX),
             trials,
             world,
         }
+    }
+
+    /// True unless the run was cancelled before every planned trial finished.
+    pub fn is_complete(&self) -> bool {
+        self.trials.len() >= self.trials_planned as usize
     }
 
     /// The metric summary of the run (docs/estimators.md#metrics).

@@ -1,17 +1,23 @@
 //! [`run_scenario`]: every trial of a scenario, in parallel, collected in trial order.
 
-use super::trial::{TrialPlan, run_trial};
+use super::trial::{Progress, TrialPlan, run_trial};
 use super::{ExtraEstimator, RunError, RunOptions, RunResult, TrialRecord};
 use crate::scenario::{Scenario, check_trials};
 use rayon::prelude::*;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use swarmslam_sim::WorldLayout;
+use std::collections::BTreeMap;
+use swarmslam_core::trial_seed;
+use swarmslam_sim::{Simulation, WorldLayout};
 
 /// Runs the scenario's trials (trial m with seed `s_m = seed + m`) and returns their records.
 ///
 /// Trials run in parallel on rayon (see [`RunOptions::threads`]); each trial is single-threaded
 /// and depends only on its seed, and results are collected in trial order, so the result is the
-/// same for every thread count (timings aside). Nothing is written to disk.
+/// same for every thread count (timings aside). Nothing is written to disk here: a caller that
+/// stores records as they finish passes [`RunOptions::on_record`], and resumes with
+/// [`RunOptions::finished`].
+///
+/// A run cancelled through [`RunOptions::cancel`] returns the trials finished so far (and the
+/// `finished` ones), in trial order, with [`RunResult::is_complete`] false.
 ///
 /// ```no_run
 /// use swarmslam_envs::runner::{RunOptions, run_scenario};
@@ -23,32 +29,96 @@ use swarmslam_sim::WorldLayout;
 ///
 /// # Errors
 /// [`RunError::Scenario`] if an override makes the scenario invalid, [`RunError::Option`] for a
-/// bad thread count or a bad or repeated id of an extra estimator, [`RunError::Simulation`] /
-/// [`RunError::Estimator`] if a trial cannot be built (the lowest failing trial is reported),
+/// bad thread count, a bad or repeated id of an extra estimator, or a `finished` record that is
+/// not a trial of this run, [`RunError::Simulation`] / [`RunError::Estimator`] if a trial cannot
+/// be built (the lowest failing trial is reported), [`RunError::Record`] if `on_record` failed,
 /// [`RunError::ThreadPool`].
-pub fn run_scenario(scenario: &Scenario, options: RunOptions) -> Result<RunResult, RunError> {
-    let scenario = apply_overrides(scenario, &options)?;
+pub fn run_scenario(scenario: &Scenario, mut options: RunOptions) -> Result<RunResult, RunError> {
+    let scenario = scenario_of_run(scenario, &options)?;
     let sim = scenario.sim_config();
-    let plan = TrialPlan {
-        sim: &sim,
-        estimators: scenario.estimators(),
-        extra: &options.extra_estimators,
-        seed: scenario.seed(),
-        control_tracks: options.control_tracks,
-    };
     let trials = scenario.trials();
-    let done = AtomicUsize::new(0);
-    let total = trials as usize;
+    let mut records = finished_records(&scenario, std::mem::take(&mut options.finished))?;
+    let todo: Vec<u32> = (0..trials).filter(|m| !records.contains_key(m)).collect();
+    let plan = TrialPlan::new(&scenario, &sim, &options);
+    let progress = Progress::new(&options, records.len(), trials as usize);
     let one = |m: u32| {
-        let r = run_trial(&plan, m);
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if let Some(progress) = &options.progress {
-            progress(n, total);
+        if plan.cancelled() {
+            return Err(RunError::Cancelled { trial: m });
         }
-        r
+        let (record, layout) = run_trial(&plan, m)?;
+        if let Some(store) = &options.on_record {
+            store(&record).map_err(|message| RunError::Record { trial: m, message })?;
+        }
+        progress.tick();
+        Ok((record, layout))
     };
-    let results = map_trials(trials, options.threads, one)?;
-    collect_trials(&scenario, &options.extra_estimators, results)
+    let results = map_trials(todo, options.threads, one)?;
+    let mut world = None;
+    for r in results {
+        match r {
+            Ok((record, layout)) => {
+                world = world.or(layout);
+                records.insert(record.trial, record);
+            }
+            Err(RunError::Cancelled { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    let world = match world {
+        Some(w) => w,
+        None => first_world(&plan)?,
+    };
+    let mut result = assemble(
+        &scenario,
+        &options.extra_estimators,
+        records.into_values().collect(),
+        world,
+    );
+    result.trials_planned = trials;
+    Ok(result)
+}
+
+/// The records of a resumed run by trial index, each checked to be a trial of `scenario`.
+fn finished_records(
+    scenario: &Scenario,
+    finished: Vec<TrialRecord>,
+) -> Result<BTreeMap<u32, TrialRecord>, RunError> {
+    let mut by_trial = BTreeMap::new();
+    for record in finished {
+        let m = record.trial;
+        let seed = trial_seed(scenario.seed(), u64::from(m));
+        let problem = if m >= scenario.trials() {
+            Some(format!(
+                "trial {m} is not one of the run's {} trials",
+                scenario.trials()
+            ))
+        } else if record.seed != seed {
+            Some(format!(
+                "trial {m} has seed {}, the run's seed gives {seed}",
+                record.seed
+            ))
+        } else if by_trial.contains_key(&m) {
+            Some(format!("trial {m} is given twice"))
+        } else {
+            None
+        };
+        if let Some(message) = problem {
+            return Err(RunError::Option {
+                option: "finished",
+                message,
+            });
+        }
+        by_trial.insert(m, record);
+    }
+    Ok(by_trial)
+}
+
+/// Trial 0's world when trial 0 did not run here (resumed, or dropped): its simulation built at
+/// t = 0, the world a live trial 0 ends with.
+fn first_world(plan: &TrialPlan<'_>) -> Result<WorldLayout, RunError> {
+    let sim = Simulation::new(plan.sim, trial_seed(plan.seed, 0))
+        .map_err(|source| RunError::Simulation { trial: 0, source })?;
+    Ok(sim.world().layout.clone())
 }
 
 /// The result of a run of `scenario` with the caller's `extra` estimators from its trials'
@@ -65,12 +135,27 @@ pub(crate) fn collect_trials<E>(
         world = world.or(layout);
         records.push(record);
     }
-    let mut result = RunResult::new(scenario, records, world.unwrap_or_default());
+    Ok(assemble(
+        scenario,
+        extra,
+        records,
+        world.unwrap_or_default(),
+    ))
+}
+
+/// The result of `records` (in trial order) of a run of `scenario` with `extra` estimators.
+fn assemble(
+    scenario: &Scenario,
+    extra: &[ExtraEstimator],
+    records: Vec<TrialRecord>,
+    world: WorldLayout,
+) -> RunResult {
+    let mut result = RunResult::new(scenario, records, world);
     result
         .estimator_ids
         .extend(extra.iter().map(|e| e.id.clone()));
     result.offline.extend(extra.iter().map(|_| false));
-    Ok(result)
+    result
 }
 
 /// Checks the ids of the caller's extra estimators against the scenario's and each other.
@@ -86,25 +171,31 @@ pub(crate) fn check_extra(scenario: &Scenario, extra: &[ExtraEstimator]) -> Resu
     )
 }
 
-/// `one(m)` for every trial `m < trials`, in trial order, on the worker threads `threads` asks
+/// [`RunError::Option`] for a thread count of 0.
+fn check_threads(threads: Option<usize>) -> Result<(), RunError> {
+    if threads == Some(0) {
+        return Err(RunError::Option {
+            option: "threads",
+            message: "must be at least 1".to_owned(),
+        });
+    }
+    Ok(())
+}
+
+/// `one(m)` for every trial `m` of `trials`, in that order, on the worker threads `threads` asks
 /// for ([`RunOptions::threads`]): `None` rayon's current pool, `Some(1)` serially in the calling
 /// thread, `Some(n)` a new pool of `n` threads.
 ///
 /// # Errors
 /// [`RunError::Option`] for `Some(0)`, [`RunError::ThreadPool`] if the pool cannot start.
 pub(crate) fn map_trials<T: Send>(
-    trials: u32,
+    trials: Vec<u32>,
     threads: Option<usize>,
     one: impl Fn(u32) -> T + Sync + Send,
 ) -> Result<Vec<T>, RunError> {
+    check_threads(threads)?;
     Ok(match threads {
-        Some(0) => {
-            return Err(RunError::Option {
-                option: "threads",
-                message: "must be at least 1".to_owned(),
-            });
-        }
-        Some(1) => (0..trials).map(one).collect(),
+        Some(0 | 1) => trials.into_iter().map(one).collect(),
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
@@ -112,17 +203,20 @@ pub(crate) fn map_trials<T: Send>(
                 threads: n,
                 message: e.to_string(),
             })?
-            .install(|| (0..trials).into_par_iter().map(&one).collect()),
-        None => (0..trials).into_par_iter().map(one).collect(),
+            .install(|| trials.into_par_iter().map(&one).collect()),
+        None => trials.into_par_iter().map(one).collect(),
     })
 }
 
-/// The scenario with the run's overrides applied and re-validated (so an override such as a
-/// time limit shorter than a scripted event is reported like a bad value in the file).
-pub(crate) fn apply_overrides(
-    scenario: &Scenario,
-    options: &RunOptions,
-) -> Result<Scenario, RunError> {
+/// The scenario a run of `scenario` with `options` runs: its trials, seed and time limit
+/// overridden, and re-validated (so an override such as a time limit shorter than a scripted
+/// event is reported like a bad value in the file). What [`run_scenario`] runs; a caller that
+/// identifies a run (e.g. to resume it) identifies it by this scenario.
+///
+/// # Errors
+/// As [`run_scenario`]'s [`RunError::Scenario`] and [`RunError::Option`].
+pub fn scenario_of_run(scenario: &Scenario, options: &RunOptions) -> Result<Scenario, RunError> {
+    check_threads(options.threads)?;
     if let Some(trials) = options.trials {
         check_trials(trials).map_err(|message| RunError::Option {
             option: "trials",

@@ -12,14 +12,27 @@ use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
 /// `map_counts` (estimators that return a map), `nees` (estimators that report a covariance),
 /// `evals_per_step` (estimators that count fitness / similarity evaluations) and `recovery_s`
 /// (runs with kidnaps). Keys that do not apply are left out of the JSON.
+///
+/// The summary of an interrupted run (some trials never finished) also says `"complete": false`
+/// with `trials_planned` and the indices of the trials done (`trials_done`); a complete run's
+/// summary has none of these keys.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunSummary {
     /// Scenario name.
     pub scenario: String,
     /// Base seed.
     pub seed: u64,
-    /// Number of trials.
+    /// Number of trials (done).
     pub trials: u32,
+    /// False for an interrupted run, whose summary covers the finished trials only.
+    #[serde(skip_serializing_if = "is_true")]
+    pub complete: bool,
+    /// Of an interrupted run, the trials it was to have.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trials_planned: Option<u32>,
+    /// Of an interrupted run, the indices of the trials done (the `per_trial` entries' trials).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trials_done: Option<Vec<u32>>,
     /// Per estimator, in scenario order (serialised as a JSON object keyed by id).
     #[serde(serialize_with = "ordered_map")]
     pub estimators: Vec<(String, EstimatorSummary)>,
@@ -74,10 +87,14 @@ impl RunSummary {
             .enumerate()
             .map(|(i, id)| (id.clone(), EstimatorSummary::of(result, i)))
             .collect();
+        let complete = result.is_complete();
         Self {
             scenario: result.scenario.clone(),
             seed: result.seed,
             trials: u32::try_from(result.trials.len()).unwrap_or(u32::MAX),
+            complete,
+            trials_planned: (!complete).then_some(result.trials_planned),
+            trials_done: (!complete).then(|| result.trials.iter().map(|t| t.trial).collect()),
             estimators,
         }
     }
@@ -151,6 +168,11 @@ impl EstimatorSummary {
             time_per_step_us: MetricSummary::from_sums(&time),
         }
     }
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_true(b: &bool) -> bool {
+    *b
 }
 
 /// Serialises `(key, value)` pairs as a JSON object, keeping their order.

@@ -107,6 +107,7 @@ pub(crate) fn synthetic_result() -> RunResult {
         estimator_ids: vec!["dr".into(), "slam".into()],
         offline: vec![false; 2],
         d_gate: 3.0,
+        trials_planned: 2,
         trials,
         world: WorldLayout {
             kind: "landmark_field",
@@ -130,4 +131,14 @@ pub(crate) fn synthetic_result() -> RunResult {
             ..WorldLayout::default()
         },
     }
+}
+
+/// `records` with their timings zeroed: what must not depend on how a run went.
+pub(crate) fn without_timings(mut records: Vec<TrialRecord>) -> Vec<TrialRecord> {
+    for r in &mut records {
+        for e in &mut r.estimators {
+            e.step_time_us = 0.0;
+        }
+    }
+    records
 }

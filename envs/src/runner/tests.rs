@@ -1,6 +1,7 @@
 //! Tests of the runner on real simulations: frame sharing (D1), evaluation steps (D12), seeds
 //! (docs/models.md#seeding-and-monte-carlo-trials), overrides and errors.
 
+use super::synthetic::without_timings;
 use super::{ControlTracks, RunError, RunOptions, run_scenario};
 use crate::scenario::Scenario;
 use std::sync::Arc;
@@ -306,4 +307,109 @@ fn extra_estimators_run_beside_the_scenarios_on_the_same_frames() {
         );
         assert!(e.to_string().contains(expected), "{e}");
     }
+}
+
+#[test]
+fn a_cancelled_run_keeps_the_finished_trials_and_a_resumed_one_completes_it() {
+    let s = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\"\n[[estimators]]\nkind = \"ekf_slam\""
+    ));
+    let whole = run(
+        &s,
+        RunOptions {
+            trials: Some(5),
+            threads: Some(3),
+            ..Default::default()
+        },
+    );
+    assert!(whole.is_complete());
+
+    // Cancel once two trials are stored; serially, so exactly two finish.
+    let cancel = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let stored = Arc::new(std::sync::Mutex::new(Vec::new()));
+    let (flag, sink) = (Arc::clone(&cancel), Arc::clone(&stored));
+    let partial = run(
+        &s,
+        RunOptions {
+            trials: Some(5),
+            threads: Some(1),
+            cancel: Some(Arc::clone(&cancel)),
+            on_record: Some(Arc::new(move |record: &super::TrialRecord| {
+                let mut stored = sink.lock().unwrap();
+                stored.push(record.clone());
+                if stored.len() == 2 {
+                    flag.store(true, Ordering::Relaxed);
+                }
+                Ok(())
+            })),
+            ..Default::default()
+        },
+    );
+    assert!(!partial.is_complete());
+    assert_eq!((partial.trials.len(), partial.trials_planned), (2, 5));
+    let summary = partial.summary();
+    assert!(!summary.complete);
+    assert_eq!(summary.trials_done, Some(vec![0, 1]));
+    let json: serde_json::Value = serde_json::from_str(&partial.summary_json()).unwrap();
+    assert_eq!(
+        (&json["complete"], &json["trials"], &json["trials_planned"]),
+        (
+            &serde_json::json!(false),
+            &serde_json::json!(2),
+            &serde_json::json!(5)
+        )
+    );
+    assert!(whole.summary_json().find("complete").is_none());
+
+    let finished = stored.lock().unwrap().clone();
+    let resumed = run(
+        &s,
+        RunOptions {
+            trials: Some(5),
+            threads: Some(2),
+            finished,
+            ..Default::default()
+        },
+    );
+    assert!(resumed.is_complete());
+    assert_eq!(
+        without_timings(resumed.trials.clone()),
+        without_timings(whole.trials.clone())
+    );
+    assert_eq!(resumed.world.landmarks.len(), whole.world.landmarks.len());
+}
+
+#[test]
+fn a_finished_record_of_another_run_is_refused() {
+    let s = scenario(&format!(
+        "{LANDMARKS}\n[[estimators]]\nkind = \"dead_reckoning\""
+    ));
+    let r = run(
+        &s,
+        RunOptions {
+            trials: Some(1),
+            ..Default::default()
+        },
+    );
+    let e = run_scenario(
+        &s,
+        RunOptions {
+            trials: Some(1),
+            seed: Some(99),
+            finished: r.trials,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            RunError::Option {
+                option: "finished",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("trial 0 has seed 5"), "{e}");
 }

@@ -3,8 +3,13 @@
 
 use super::frame_source::{FrameSource, SimFrames};
 use super::offline::finish_estimator;
-use super::{ControlTracks, EstimatorTrack, ExtraEstimator, ParticleHealth, RunError, TrialRecord};
+use super::{
+    ControlTracks, EstimatorTrack, ExtraEstimator, ParticleHealth, RunError, RunOptions,
+    TrialRecord,
+};
+use crate::scenario::Scenario;
 use crate::trial_setup::{ReferenceScans, SetupError, TrialSetup, estimator_context};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 use swarmslam_core::{Pose2, ScanLayout, TrueIds, trial_seed, wrap_angle};
 use swarmslam_estimators::metrics::SeenLandmark;
@@ -24,9 +29,28 @@ pub(crate) struct TrialPlan<'a> {
     pub seed: u64,
     /// Which trials keep per-control-step tracks.
     pub control_tracks: ControlTracks,
+    /// Once set, trials stop at their next control step ([`RunError::Cancelled`]).
+    pub cancel: Option<&'a AtomicBool>,
 }
 
-impl TrialPlan<'_> {
+impl<'a> TrialPlan<'a> {
+    /// The plan of a run (or replay) of `scenario`, whose physical side is `sim`, with `options`.
+    pub(crate) fn new(scenario: &'a Scenario, sim: &'a SimConfig, options: &'a RunOptions) -> Self {
+        Self {
+            sim,
+            estimators: scenario.estimators(),
+            extra: &options.extra_estimators,
+            seed: scenario.seed(),
+            control_tracks: options.control_tracks,
+            cancel: options.cancel.as_deref(),
+        }
+    }
+
+    /// True once the run has been cancelled.
+    pub(crate) fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    }
+
     /// True if the scenario carries a sensor estimators correct with (landmarks or lidar): then the
     /// evaluation steps are the observation steps (D12), else every control step.
     fn has_observation_sensor(&self) -> bool {
@@ -69,6 +93,32 @@ impl TrialPlan<'_> {
             ControlTracks::None => false,
             ControlTracks::FirstTrial => trial == 0,
             ControlTracks::All => true,
+        }
+    }
+}
+
+/// Counts finished trials and reports them to [`RunOptions::progress`].
+pub(crate) struct Progress<'a> {
+    done: AtomicUsize,
+    total: usize,
+    report: Option<&'a super::ProgressFn>,
+}
+
+impl<'a> Progress<'a> {
+    /// `already` of `total` trials done, reported to `options.progress`.
+    pub(crate) fn new(options: &'a RunOptions, already: usize, total: usize) -> Self {
+        Self {
+            done: AtomicUsize::new(already),
+            total,
+            report: options.progress.as_ref(),
+        }
+    }
+
+    /// One more trial done.
+    pub(crate) fn tick(&self) {
+        let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(progress) = self.report {
+            progress(n, self.total);
         }
     }
 }
@@ -153,6 +203,9 @@ pub(crate) fn drive_trial(
     }
 
     while source.advance() {
+        if plan.cancelled() {
+            return Err(RunError::Cancelled { trial });
+        }
         let frame = source.frame();
         for ((est, spent), track) in estimators
             .iter_mut()

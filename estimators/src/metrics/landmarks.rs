@@ -9,7 +9,7 @@ use super::{AssociateHungarian, SquaredErrorSum};
 use swarmslam_core::{LandmarkEstimate, Point2, Real};
 
 /// A true landmark that the robot observed at least once during the trial.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SeenLandmark {
     /// Its true id (index in the world's landmark list).
     pub id: u32,

@@ -1,0 +1,345 @@
+//! [`RunDir`]: an output folder held by one run — its lock, the run it belongs to (`run.json`),
+//! and every finished trial's record (`records/trial-NNN.cbor`), stored as soon as the trial is
+//! done so an interrupted run can be resumed from them.
+//!
+//! | file | what it holds |
+//! |---|---|
+//! | `run.lock` | locked (advisory, whole file) while a run writes into the folder |
+//! | `run.json` | which run the folder's outputs belong to: scenario name, seed, trials, control tracks and a SHA-256 of the scenario as run (overrides applied) |
+//! | `records/trial-NNN.cbor` | trial NNN's [`TrialRecord`] in CBOR, every number exact |
+
+use super::{OutputError, io_error, trial_dir_name};
+use crate::atomic_write::{TEMP_PREFIX, write_atomically, write_bytes_atomically};
+use crate::runner::{ControlTracks, TrialRecord};
+use crate::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+use std::fs::{File, TryLockError};
+use std::path::{Path, PathBuf};
+
+/// The lock file's name.
+pub const RUN_LOCK: &str = "run.lock";
+/// The run description's name.
+pub const RUN_JSON: &str = "run.json";
+/// The folder of the trial records.
+pub const RECORDS_DIR: &str = "records";
+/// The files of a run's outputs at the top of the folder, besides the `trial-NNN` folders.
+const TOP_OUTPUTS: [&str; 3] = ["summary.json", "errors.csv", "report.svg"];
+
+/// Which run an output folder's outputs belong to (`run.json`): resuming needs the same one.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RunIdentity {
+    /// Scenario name.
+    pub scenario: String,
+    /// Base seed.
+    pub seed: u64,
+    /// Trials of the run.
+    pub trials: u32,
+    /// Which trials keep their per-control-step tracks (`none`, `first_trial`, `all`).
+    pub control_tracks: String,
+    /// SHA-256 (hex) of the scenario as run, overrides applied (its JSON form).
+    pub scenario_sha256: String,
+}
+
+impl RunIdentity {
+    /// The identity of a run of `scenario` (overrides already applied, as
+    /// [`crate::runner::scenario_of_run`] returns it) keeping `control_tracks`.
+    pub fn of(scenario: &Scenario, control_tracks: ControlTracks) -> Self {
+        // A validated scenario file is plain data (finite numbers): its JSON form cannot fail.
+        let json = serde_json::to_vec(scenario.file()).unwrap_or_default();
+        let digest = Sha256::digest(&json);
+        Self {
+            scenario: scenario.name().to_owned(),
+            seed: scenario.seed(),
+            trials: scenario.trials(),
+            control_tracks: match control_tracks {
+                ControlTracks::None => "none",
+                ControlTracks::FirstTrial => "first_trial",
+                ControlTracks::All => "all",
+            }
+            .to_owned(),
+            scenario_sha256: digest.iter().map(|b| format!("{b:02x}")).collect(),
+        }
+    }
+
+    /// Why a run of `self` cannot resume the run `stored`, or `None` if it can.
+    fn mismatch(&self, stored: &Self) -> Option<String> {
+        if self.scenario != stored.scenario || self.seed != stored.seed {
+            Some(format!(
+                "it holds a run of scenario '{}' with seed {}, not '{}' with seed {}",
+                stored.scenario, stored.seed, self.scenario, self.seed
+            ))
+        } else if self.trials != stored.trials {
+            Some(format!(
+                "it holds a run of {} trials, not {}",
+                stored.trials, self.trials
+            ))
+        } else if self.control_tracks != stored.control_tracks {
+            Some(format!(
+                "it holds a run keeping control tracks of {}, not {} (`--mcap` differs)",
+                stored.control_tracks.replace('_', " "),
+                self.control_tracks.replace('_', " ")
+            ))
+        } else if self.scenario_sha256 != stored.scenario_sha256 {
+            Some("the scenario file or the time limit differs from the run it holds".to_owned())
+        } else {
+            None
+        }
+    }
+}
+
+/// What to do with an output folder that already holds a run's outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Existing {
+    /// Refuse ([`OutputError::Occupied`]).
+    #[default]
+    Refuse,
+    /// Remove them first (`run.json`, `records/`, `summary.json`, `errors.csv`, `report.svg`
+    /// and the `trial-NNN` folders; other files stay).
+    Replace,
+    /// Continue that run: it must be the same run ([`RunIdentity`]); its finished trials'
+    /// records are returned. A folder without outputs starts afresh.
+    Resume,
+}
+
+/// An output folder held by one run: the lock is held until the value is dropped.
+#[derive(Debug)]
+pub struct RunDir {
+    dir: PathBuf,
+    _lock: File,
+}
+
+impl RunDir {
+    /// Takes `dir` (created if needed) for the run `identity`: locks it, deals with outputs of
+    /// an earlier run there as `existing` says, removes temporary files a killed writer left,
+    /// writes `run.json`, and returns the folder with the records of the trials already done
+    /// (empty unless resuming), in no particular order.
+    ///
+    /// # Errors
+    /// [`OutputError::Locked`] if another run holds the folder, [`OutputError::Occupied`] if it
+    /// holds another run's outputs and `existing` is [`Existing::Refuse`],
+    /// [`OutputError::Resume`] if resuming a different run, [`OutputError::Record`] for a trial
+    /// record that cannot be read, [`OutputError::Io`].
+    pub fn open(
+        dir: &Path,
+        identity: &RunIdentity,
+        existing: Existing,
+    ) -> Result<(Self, Vec<TrialRecord>), OutputError> {
+        std::fs::create_dir_all(dir).map_err(|e| io_error(dir, &e))?;
+        let lock_path = dir.join(RUN_LOCK);
+        let lock = File::options()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&lock_path)
+            .map_err(|e| io_error(&lock_path, &e))?;
+        match lock.try_lock() {
+            Ok(()) => {}
+            Err(TryLockError::WouldBlock) => {
+                return Err(OutputError::Locked {
+                    dir: dir.to_owned(),
+                });
+            }
+            Err(TryLockError::Error(e)) => return Err(io_error(&lock_path, &e)),
+        }
+        let run_dir = Self {
+            dir: dir.to_owned(),
+            _lock: lock,
+        };
+        run_dir.remove_temporary_files()?;
+        let stored = run_dir.stored_identity()?;
+        let found = run_dir.earlier_outputs();
+        let mut records = Vec::new();
+        match existing {
+            Existing::Refuse => {
+                if let Some(what) = found {
+                    return Err(OutputError::Occupied {
+                        dir: dir.to_owned(),
+                        what,
+                    });
+                }
+            }
+            Existing::Replace => run_dir.remove_outputs()?,
+            Existing::Resume => match (&stored, found) {
+                (Some(stored), Some(_)) => {
+                    if let Some(message) = identity.mismatch(stored) {
+                        return Err(OutputError::Resume {
+                            dir: dir.to_owned(),
+                            message,
+                        });
+                    }
+                    records = run_dir.records()?;
+                }
+                (None, Some(what)) => {
+                    return Err(OutputError::Resume {
+                        dir: dir.to_owned(),
+                        message: format!(
+                            "it holds outputs ({what}) but no {RUN_JSON} saying which run wrote them"
+                        ),
+                    });
+                }
+                (_, None) => {}
+            },
+        }
+        let path = dir.join(RUN_JSON);
+        let mut json = serde_json::to_string_pretty(identity).unwrap_or_default();
+        json.push('\n');
+        write_bytes_atomically(&path, json.as_bytes()).map_err(|e| io_error(&path, &e))?;
+        Ok((run_dir, records))
+    }
+
+    /// The folder.
+    pub fn path(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Stores `record` as `records/trial-NNN.cbor` (atomically: a killed run never leaves a
+    /// partial record).
+    ///
+    /// # Errors
+    /// [`OutputError::Io`].
+    pub fn store(&self, record: &TrialRecord) -> Result<(), OutputError> {
+        let folder = self.dir.join(RECORDS_DIR);
+        std::fs::create_dir_all(&folder).map_err(|e| io_error(&folder, &e))?;
+        let path = folder.join(format!("{}.cbor", trial_dir_name(record.trial)));
+        write_atomically(&path, |mut w| {
+            ciborium::into_writer(record, &mut w).map_err(std::io::Error::other)?;
+            Ok(w)
+        })
+        .map_err(|e| io_error(&path, &e))
+    }
+
+    /// Every stored record.
+    fn records(&self) -> Result<Vec<TrialRecord>, OutputError> {
+        let folder = self.dir.join(RECORDS_DIR);
+        let mut records = Vec::new();
+        for path in files_in(&folder)? {
+            let is_record = path.extension().is_some_and(|e| e == "cbor");
+            if !is_record {
+                continue;
+            }
+            let bad = |message: String| OutputError::Record {
+                path: path.clone(),
+                message,
+            };
+            let file = File::open(&path).map_err(|e| bad(e.to_string()))?;
+            let record: TrialRecord = ciborium::from_reader(std::io::BufReader::new(file))
+                .map_err(|e| bad(e.to_string()))?;
+            if path.file_stem() != Some(trial_dir_name(record.trial).as_ref()) {
+                return Err(bad(format!("it holds trial {}", record.trial)));
+            }
+            records.push(record);
+        }
+        Ok(records)
+    }
+
+    /// The identity in `run.json`, if the folder has one.
+    fn stored_identity(&self) -> Result<Option<RunIdentity>, OutputError> {
+        let path = self.dir.join(RUN_JSON);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => return Err(io_error(&path, &e)),
+        };
+        serde_json::from_str(&text)
+            .map(Some)
+            .map_err(|e| OutputError::Record {
+                path,
+                message: e.to_string(),
+            })
+    }
+
+    /// The first output of an earlier run found in the folder, named for the message: its
+    /// `summary.json` or a stored record. (`run.json` alone is no output: a run that failed before
+    /// its first trial finished leaves nothing to lose.)
+    fn earlier_outputs(&self) -> Option<String> {
+        let records = self.dir.join(RECORDS_DIR);
+        [TOP_OUTPUTS[0]]
+            .into_iter()
+            .find(|f| self.dir.join(f).exists())
+            .map(str::to_owned)
+            .or_else(|| {
+                files_in(&records)
+                    .is_ok_and(|f| !f.is_empty())
+                    .then(|| format!("{RECORDS_DIR}/"))
+            })
+    }
+
+    /// Removes the outputs of an earlier run ([`Existing::Replace`]).
+    fn remove_outputs(&self) -> Result<(), OutputError> {
+        for name in [RUN_JSON].into_iter().chain(TOP_OUTPUTS) {
+            let path = self.dir.join(name);
+            match std::fs::remove_file(&path) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(io_error(&path, &e));
+                }
+                _ => {}
+            }
+        }
+        for path in self
+            .trial_dirs()?
+            .into_iter()
+            .chain([self.dir.join(RECORDS_DIR)])
+        {
+            match std::fs::remove_dir_all(&path) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(io_error(&path, &e));
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// The `trial-NNN` folders.
+    fn trial_dirs(&self) -> Result<Vec<PathBuf>, OutputError> {
+        Ok(files_in(&self.dir)?
+            .into_iter()
+            .filter(|p| {
+                p.is_dir()
+                    && p.file_name()
+                        .and_then(|n| n.to_str())
+                        .and_then(|n| n.strip_prefix("trial-"))
+                        .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+            })
+            .collect())
+    }
+
+    /// Removes what [`write_atomically`] left behind when its writer was killed, in the folder,
+    /// its records and its trial folders.
+    fn remove_temporary_files(&self) -> Result<(), OutputError> {
+        let folders = [self.dir.clone(), self.dir.join(RECORDS_DIR)]
+            .into_iter()
+            .chain(self.trial_dirs()?);
+        for folder in folders {
+            for path in files_in(&folder)? {
+                let temporary = path
+                    .file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.starts_with(TEMP_PREFIX));
+                if temporary {
+                    std::fs::remove_file(&path).map_err(|e| io_error(&path, &e))?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The entries of `folder`, sorted (none if it does not exist).
+fn files_in(folder: &Path) -> Result<Vec<PathBuf>, OutputError> {
+    let entries = match std::fs::read_dir(folder) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(io_error(folder, &e)),
+    };
+    let mut paths = entries
+        .map(|e| e.map(|e| e.path()))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| io_error(folder, &e))?;
+    paths.sort();
+    Ok(paths)
+}
+
+#[cfg(test)]
+mod tests;
