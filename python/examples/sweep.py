@@ -49,6 +49,9 @@ def main() -> None:
     )
     for point in points:
         setting = ", ".join(f"{k}={v}" for k, v in point.overrides.items())
+        if point.summary is None:
+            print(f"{setting}: failed: {point.error}")
+            continue
         rmse = {
             est: f"{m['position_rmse_m']['pooled']:.3f} m"
             for est, m in point.summary["estimators"].items()

@@ -37,11 +37,30 @@ def test_local_sweep_runs_each_point_like_run_scenario(small_field):
     assert len(set(rmse)) == len(rmse), "the overrides must change the runs"
 
 
-def test_a_bad_point_fails_before_anything_runs(small_field):
+def test_a_bad_point_fails_before_anything_runs_with_on_error_raise(small_field):
     with pytest.raises(swarmslam.ScenarioError, match="bogus"):
-        swarmslam.sweep(small_field, {"estimators.1.bogus": [1]}, trials=1)
+        swarmslam.sweep(small_field, {"estimators.1.bogus": [1]}, trials=1, on_error="raise")
     with pytest.raises(swarmslam.InvalidArgument, match="backend"):
         swarmslam.sweep(small_field, GRID, backend="dask")
+    with pytest.raises(swarmslam.InvalidArgument, match="on_error"):
+        swarmslam.sweep(small_field, GRID, on_error="ignore")
+
+
+def test_a_failing_point_fails_alone_with_its_message(small_field):
+    grid = {"estimators.1.particles": [5, 0, 15]}
+    points = swarmslam.sweep(small_field, grid, trials=1, seed=3)
+    assert [p.ok for p in points] == [True, False, True]
+    bad = points[1]
+    assert bad.summary is None
+    assert bad.error.startswith("ScenarioError: "), bad.error
+    assert "particles" in bad.error, bad.error
+    for p in (points[0], points[2]):
+        assert p.error is None
+        assert_same(p.summary, swarmslam.run_scenario(small_field, 1, 3, overrides=p.overrides))
+    # An unknown key fails every point of its row, and the others still run.
+    points = swarmslam.sweep(small_field, {"estimators.1.particles": [5], "x": [1]}, trials=1)
+    assert [p.ok for p in points] == [False]
+    assert "unknown field" in points[0].error, points[0].error
 
 
 def ray_installed() -> bool:
@@ -69,3 +88,19 @@ def test_ray_backend_equals_local(small_field):
     assert [p.overrides for p in remote] == [p.overrides for p in local]
     for r, loc in zip(remote, local, strict=True):
         assert_same(r.summary, loc.summary)
+
+
+@pytest.mark.skipif(not ray_installed(), reason="Ray is not installed")
+def test_ray_backend_contains_a_failing_point(small_field):
+    import ray
+
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        grid = {"estimators.1.particles": [5, 0]}
+        points = swarmslam.sweep(small_field, grid, trials=2, seed=7, backend="ray")
+    finally:
+        ray.shutdown()
+    assert [p.ok for p in points] == [True, False]
+    assert "particles" in points[1].error, points[1].error
+    local = swarmslam.sweep(small_field, {"estimators.1.particles": [5]}, trials=2, seed=7)
+    assert_same(points[0].summary, local[0].summary)

@@ -34,21 +34,29 @@ def _trial(path: str, trial: int, seed: int | None, overrides: dict[str, Any]) -
 def run_points(
     path: str,
     points: Sequence[dict[str, Any]],
-    trial_counts: Sequence[int],
+    trial_counts: Sequence[int | None],
     *,
     seed: int | None,
-) -> list[str]:
-    """Summary JSON texts of every point, running every (point, trial) as one Ray task.
+) -> list[str | BaseException | None]:
+    """Per point, its summary JSON text, or the exception that failed one of its trials (the
+    other points still run); ``None`` for a point without a trial count (already failed).
+    Every (point, trial) runs as one Ray task.
 
     Connects with ``ray.init()`` (a local Ray instance) unless Ray is already initialised.
     """
     if not ray.is_initialized():
         ray.init()
     pending = [
-        [_trial.remote(path, m, seed, p) for m in range(n)]
+        None if n is None else [_trial.remote(path, m, seed, p) for m in range(n)]
         for p, n in zip(points, trial_counts, strict=True)
     ]
-    return [
-        _swarmslam.summarize(path, ray.get(refs), seed=seed, overrides=p)
-        for p, refs in zip(points, pending, strict=True)
-    ]
+    results: list[str | BaseException | None] = []
+    for p, refs in zip(points, pending, strict=True):
+        if refs is None:
+            results.append(None)
+            continue
+        try:
+            results.append(_swarmslam.summarize(path, ray.get(refs), seed=seed, overrides=p))
+        except Exception as e:  # a failed task: its point fails, the others go on
+            results.append(e)
+    return results

@@ -115,12 +115,32 @@ def run_scenario(
 
 @dataclass(frozen=True)
 class SweepPoint:
-    """One grid point of a :func:`sweep` and its run summary."""
+    """One grid point of a :func:`sweep`: its run summary, or why the point failed."""
 
     #: The overrides of this point, ``{dotted key: value}``, in grid order.
     overrides: dict[str, Any]
-    #: The run summary, as returned by :func:`run_scenario`.
-    summary: dict[str, Any] = field(repr=False)
+    #: The run summary, as returned by :func:`run_scenario`; ``None`` if the point failed.
+    summary: dict[str, Any] | None = field(repr=False)
+    #: Why the point failed (``"ScenarioError: ..."``, the exception's class and message), or
+    #: ``None`` if it ran.
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True if the point ran (its :attr:`summary` is set)."""
+        return self.error is None
+
+
+def _failure(e: BaseException) -> str:
+    """The one-line description of a failed point: the exception's class and message."""
+    cause = getattr(e, "cause", None) or e  # a Ray task's error wraps the task's exception
+    return f"{type(cause).__name__}: {cause}"
+
+
+def _contained(e: BaseException) -> bool:
+    """True for an exception that fails one point only: any ``Exception``, or a Rust panic
+    (pyo3's ``PanicException``, a ``BaseException``); not ``KeyboardInterrupt`` or ``SystemExit``."""
+    return isinstance(e, Exception) or type(e).__name__ == "PanicException"
 
 
 def grid_points(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
@@ -152,8 +172,13 @@ def sweep(
     seed: int | None = None,
     backend: Literal["local", "ray"] = "local",
     threads: int | None = None,
+    on_error: Literal["keep", "raise"] = "keep",
 ) -> list[SweepPoint]:
     """Run a scenario at every point of a grid of overrides.
+
+    A point that fails (its overrides make the scenario invalid, an estimator cannot be built,
+    a trial fails) fails alone: its :class:`SweepPoint` carries the message in ``error`` and no
+    summary, and the other points still run and return their summaries.
 
     Args:
         path: The scenario TOML file.
@@ -168,13 +193,17 @@ def sweep(
             ``ray.init()`` connected to (started locally if none), needs ``pip install
             swarmslam[ray]``, and gathers the records into the same summaries.
         threads: Worker threads of the local backend (``None``: all cores).
+        on_error: ``"keep"`` (default) returns failed points with their ``error``;
+            ``"raise"`` raises the first point's error instead, before any trial runs when
+            it is a bad scenario.
 
     Returns:
         One :class:`SweepPoint` per grid point, in grid order.
 
     Raises:
-        swarmslam.ScenarioError: a point's overrides make the scenario invalid (an unknown
-            key, a bad value); every point is checked before any trial runs.
+        swarmslam.InvalidArgument: a bad ``backend``, ``on_error``, seed or empty grid list.
+        swarmslam.ScenarioError: with ``on_error="raise"``, a point's overrides make the
+            scenario invalid (every point is checked before any trial runs).
         ImportError: ``backend="ray"`` without Ray installed.
     """
     points = grid_points(grid)
@@ -182,15 +211,56 @@ def sweep(
     path = os.fspath(path)
     if backend not in ("local", "ray"):
         raise InvalidArgument(f'backend must be "local" or "ray", got {backend!r}')
-    # Check every point before running any, so a bad key fails fast.
-    infos = [_swarmslam.scenario_info(path, trials=trials, seed=seed, overrides=p) for p in points]
+    if on_error not in ("keep", "raise"):
+        raise InvalidArgument(f'on_error must be "keep" or "raise", got {on_error!r}')
+    # Check every point before running any, so a bad point fails fast.
+    counts: list[int | None] = []
+    errors: list[str | None] = []
+    for p in points:
+        try:
+            info = _swarmslam.scenario_info(path, trials=trials, seed=seed, overrides=p)
+        except BaseException as e:
+            if on_error == "raise" or not _contained(e):
+                raise
+            counts.append(None)
+            errors.append(_failure(e))
+        else:
+            counts.append(info["trials"])
+            errors.append(None)
     if backend == "local":
         return [
-            SweepPoint(p, run_scenario(path, trials, seed, overrides=p, threads=threads))
-            for p in points
+            _local_point(path, p, trials, seed, threads, on_error) if err is None
+            else SweepPoint(p, None, err)
+            for p, err in zip(points, errors, strict=True)
         ]
     from swarmslam import _ray_backend
 
-    counts = [info["trials"] for info in infos]
-    texts = _ray_backend.run_points(path, points, counts, seed=seed)
-    return [SweepPoint(p, summary_from_json(t)) for p, t in zip(points, texts, strict=True)]
+    results = _ray_backend.run_points(path, points, counts, seed=seed)
+    out = []
+    for p, err, result in zip(points, errors, results, strict=True):
+        if isinstance(result, BaseException):
+            if on_error == "raise":
+                raise result
+            out.append(SweepPoint(p, None, _failure(result)))
+        elif result is None:
+            out.append(SweepPoint(p, None, err))
+        else:
+            out.append(SweepPoint(p, summary_from_json(result)))
+    return out
+
+
+def _local_point(
+    path: str,
+    point: dict[str, Any],
+    trials: int | None,
+    seed: int | None,
+    threads: int | None,
+    on_error: str,
+) -> SweepPoint:
+    """One point of a local sweep, a failure contained in it unless ``on_error="raise"``."""
+    try:
+        return SweepPoint(point, run_scenario(path, trials, seed, overrides=point, threads=threads))
+    except BaseException as e:
+        if on_error == "raise" or not _contained(e):
+            raise
+        return SweepPoint(point, None, _failure(e))
