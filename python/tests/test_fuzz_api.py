@@ -4,8 +4,8 @@
 argument types and shapes; Gymnasium's own errors for its wrappers), never a crash or a Rust
 panic (pyo3's ``PanicException`` is no ``Exception``, so it would fail the test).
 
-A fixed, derandomised run of a few hundred examples per test; ``SWARMSLAM_HYPOTHESIS_EXAMPLES``
-raises the count for a longer campaign.
+A fixed, derandomised run of 60 examples per test (each builds an env: about a second each in the
+debug build); ``SWARMSLAM_HYPOTHESIS_EXAMPLES`` raises the count for a longer campaign.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ TASKS = [
     "swarmslam/TransformerTank-v0",
 ]
 DOCUMENTED = (swarmslam.SwarmslamError, TypeError, ValueError, gymnasium.error.Error)
-EXAMPLES = int(os.environ.get("SWARMSLAM_HYPOTHESIS_EXAMPLES", "150"))
+EXAMPLES = int(os.environ.get("SWARMSLAM_HYPOTHESIS_EXAMPLES", "60"))
 FUZZ = settings(
     max_examples=EXAMPLES,
     deadline=None,
@@ -72,7 +72,8 @@ kwargs = st.fixed_dictionaries(
         "estimator": st.one_of(st.sampled_from(["none", "ekf_slam", "fastslam1"]), values),
         "params": st.one_of(st.dictionaries(st.text(max_size=20), numbers, max_size=2), values),
         "flatten": st.one_of(st.booleans(), values),
-        "render_mode": st.one_of(st.sampled_from([None, "rgb_array", "human"]), values),
+        # Strings only: gymnasium.make itself calls str methods on it before the env exists.
+        "render_mode": st.one_of(st.sampled_from([None, "rgb_array"]), st.text(max_size=8)),
         "render_size": st.one_of(st.tuples(st.integers(-2, 64), st.integers(-2, 64)), values),
         "max_episode_steps": st.one_of(st.integers(-3, 2**40), values),
     },
@@ -111,7 +112,10 @@ def test_make_reset_step_raise_only_documented_errors(task, kw, seed, steps):
         try:
             env.reset(seed=seed)
         except DOCUMENTED:
-            env.reset(seed=0)
+            try:
+                env.reset(seed=0)
+            except DOCUMENTED:
+                return  # e.g. a render mode Gymnasium cannot serve
         for a in steps:
             try:
                 _, reward, terminated, truncated, _ = env.step(a)
@@ -150,7 +154,10 @@ def test_make_vec_raises_only_documented_errors(num_envs, kw, seed, batch):
         try:
             envs.reset(seed=seed)
         except DOCUMENTED:
-            envs.reset(seed=0)
+            try:
+                envs.reset(seed=0)
+            except DOCUMENTED:
+                return
         for a in batch:
             try:
                 envs.step(a)
