@@ -8,7 +8,8 @@
 //! matching, whose shipped settings cost 12 s per simulated second in the debug build) — never a
 //! panic or a hang (the watchdog fails a case after 120 s). The suite
 //! runs a few thousand cases from a fixed seed; `scripts/fuzz.sh` runs the long campaign
-//! (`SWARMSLAM_FUZZ_CASES`, `SWARMSLAM_FUZZ_SEED`).
+//! (`SWARMSLAM_FUZZ_CASES`, `SWARMSLAM_FUZZ_SEED`; `SWARMSLAM_FUZZ_RUN=0` checks the loader and
+//! the override parser only, without running the valid scenarios: far more cases an hour).
 
 mod fuzz;
 
@@ -73,6 +74,9 @@ fn check_scenario(file: usize, mutations: &[Mutation], keys: &[(Key, Value)]) {
             return count(0);
         }
     };
+    if !fuzz::runs_valid_scenarios() {
+        return count(2);
+    }
     // One simulated second (a tenth with grid scan matching, 100 agents × 500 iterations per
     // step: 12 s a simulated second in the debug build); kidnaps after it are dropped.
     let slow = scenario

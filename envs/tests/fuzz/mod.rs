@@ -87,6 +87,11 @@ pub fn cases(default: u32) -> u32 {
         .unwrap_or(default)
 }
 
+/// False if `SWARMSLAM_FUZZ_RUN=0`: valid scenarios are counted, not run.
+pub fn runs_valid_scenarios() -> bool {
+    std::env::var("SWARMSLAM_FUZZ_RUN").map_or(true, |v| v != "0")
+}
+
 /// A proptest configuration with a fixed seed (`SWARMSLAM_FUZZ_SEED`, else `seed`), `cases`
 /// cases and no failure files.
 pub fn config(cases: u32, seed: u64) -> Config {
