@@ -18,7 +18,7 @@ use fuzz::{Key, assert_located, cases, config, overrides, shipped, watch};
 use proptest::prelude::*;
 use proptest::test_runner::TestRunner;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use swarmslam_envs::gym::{Env, EnvError, EnvOptions, registered_tasks};
+use swarmslam_envs::gym::{Env, EnvError, EnvOptions, TaskKind, registered_tasks};
 use swarmslam_envs::runner::{ControlTracks, RunError, RunOptions, run_scenario};
 use swarmslam_envs::scenario::Scenario;
 use swarmslam_sim::config::EventConfig;
@@ -225,3 +225,19 @@ fn gym_envs_take_random_options_and_actions_without_panicking() {
 
 /// Gym cases whose env was built and stepped through all its actions.
 static GYM_STEPPED: AtomicUsize = AtomicUsize::new(0);
+
+/// Found by the fuzz campaign (seed 1000): an odometry noise of 4.7e224 m/s is valid, and the
+/// observation's odometry bound, cast to f32, was infinite, so the clamped reading became -inf.
+#[test]
+fn regression_huge_odometry_noise_keeps_observations_finite() {
+    let opts =
+        EnvOptions::default().with_override("sensors.odometry.sigma_v", 4.681461529933418e224);
+    let mut env = Env::new(TaskKind::PipelineDistrict, opts).unwrap();
+    env.reset(Some(1)).unwrap();
+    let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
+    for _ in 0..3 {
+        env.step([0.0, 0.0]).unwrap();
+        env.write_obs(&mut obs);
+        assert!(obs.iter().all(|x| x.is_finite()), "{obs:?}");
+    }
+}

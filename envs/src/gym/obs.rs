@@ -262,9 +262,12 @@ impl ObsLayout {
             }
             at = beams;
         }
+        // Bounds past f32's range (e.g. from absurd but valid noise, 1e224 m/s) would cast to
+        // ±inf: every value is also saturated at ±f32::MAX, so an observation is always finite.
+        let f32_max = f64::from(f32::MAX);
         let mut put = |v: f64, lo: f64, hi: f64| {
             out[at] = if v.is_finite() {
-                v.clamp(lo, hi) as f32
+                v.clamp(lo, hi).clamp(-f32_max, f32_max) as f32
             } else {
                 0.0
             };
