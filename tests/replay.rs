@@ -32,11 +32,20 @@ fn scenario(name: &str) -> String {
 
 /// Every file under `dir`, relative to it, sorted.
 fn files(dir: &Path) -> Vec<PathBuf> {
+    // What `run` keeps to resume from (its trial records, run.json, the lock) is no output.
+    let run_state = [
+        dir.join("records"),
+        dir.join("run.json"),
+        dir.join("run.lock"),
+    ];
     let mut out = Vec::new();
     let mut stack = vec![dir.to_owned()];
     while let Some(d) = stack.pop() {
         for e in std::fs::read_dir(&d).unwrap() {
             let p = e.unwrap().path();
+            if run_state.contains(&p) {
+                continue;
+            }
             if p.is_dir() {
                 stack.push(p);
             } else {
