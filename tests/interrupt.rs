@@ -277,6 +277,11 @@ fn a_folder_with_another_runs_outputs_is_refused_unless_forced_or_resumed() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let before = std::fs::read(out.join("errors.csv")).unwrap();
 
+    // The same run again (a bare `swarmslam` twice) is no other run: it rewrites the same outputs.
+    let o = run(&out, &two);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read(out.join("errors.csv")).unwrap(), before);
+
     let o = run(&out, &["--trials", "2", "--seed", "4"]);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");

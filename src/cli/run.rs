@@ -55,8 +55,8 @@ pub struct RunArgs {
     #[command(flatten)]
     pub trials: TrialArgs,
     /// Output folder (default: `runs/<scenario name>/`). A folder holding another run's outputs
-    /// is refused unless `--force` or `--resume` is given; a folder another run is writing into
-    /// is refused always.
+    /// is refused unless `--force` or `--resume` is given (the same run again rewrites its own);
+    /// a folder another run is writing into is refused always.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Replace the outputs of an earlier run in the output folder (its `summary.json`,

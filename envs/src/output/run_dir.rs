@@ -91,7 +91,10 @@ impl RunIdentity {
 /// What to do with an output folder that already holds a run's outputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Existing {
-    /// Refuse ([`OutputError::Occupied`]).
+    /// Refuse ([`OutputError::Occupied`]) if they are another run's; the outputs of the same
+    /// run ([`RunIdentity`]: scenario as run, seed, trials, tracks) are replaced, since running
+    /// it again writes the same outputs (timings aside) and loses nothing. That keeps a bare
+    /// `swarmslam`, run twice into its default folder, working.
     #[default]
     Refuse,
     /// Remove them first (`run.json`, `records/`, `summary.json`, `errors.csv`, `report.svg`
@@ -117,7 +120,7 @@ impl RunDir {
     ///
     /// # Errors
     /// [`OutputError::Locked`] if another run holds the folder, [`OutputError::Occupied`] if it
-    /// holds another run's outputs and `existing` is [`Existing::Refuse`],
+    /// holds another run's outputs (not this run's) and `existing` is [`Existing::Refuse`],
     /// [`OutputError::Resume`] if resuming a different run, [`OutputError::Record`] for a trial
     /// record that cannot be read, [`OutputError::Io`].
     pub fn open(
@@ -152,11 +155,18 @@ impl RunDir {
         let mut records = Vec::new();
         match existing {
             Existing::Refuse => {
-                if let Some(what) = found {
-                    return Err(OutputError::Occupied {
-                        dir: dir.to_owned(),
-                        what,
-                    });
+                let same_run = stored
+                    .as_ref()
+                    .is_some_and(|stored| identity.mismatch(stored).is_none());
+                match found {
+                    Some(_) if same_run => run_dir.remove_outputs()?,
+                    Some(what) => {
+                        return Err(OutputError::Occupied {
+                            dir: dir.to_owned(),
+                            what,
+                        });
+                    }
+                    None => {}
                 }
             }
             Existing::Replace => run_dir.remove_outputs()?,
