@@ -248,10 +248,19 @@ fn kill_9_at_random_moments_never_leaves_a_truncated_output() {
     };
     let mut kills = 0;
     let forty = ["--threads", "2", "--resume"];
-    for _ in 0..16 {
-        let mut child = spawn(&out, &forty);
+    // A run that finished before its kill leaves a complete folder, whose resume only rewrites
+    // the outputs in a few milliseconds; the next run then starts afresh (`--force`), so that
+    // every round has trials to kill, whatever the machine's load.
+    let fresh = ["--threads", "2", "--force"];
+    let mut complete = false;
+    for _ in 0..48 {
+        if kills >= 8 {
+            break;
+        }
+        let mut child = spawn(&out, if complete { &fresh } else { &forty });
         std::thread::sleep(next_delay());
-        if child.try_wait().unwrap().is_none() {
+        complete = child.try_wait().unwrap().is_some();
+        if !complete {
             child.kill().unwrap(); // SIGKILL
             kills += 1;
         }
@@ -261,8 +270,7 @@ fn kill_9_at_random_moments_never_leaves_a_truncated_output() {
             panic!("after kill {kills}: {bad}");
         }
     }
-    // Under load some runs end before their delay (a complete run's resume only rewrites).
-    assert!(kills >= 3, "only {kills} runs were killed");
+    assert!(kills >= 8, "only {kills} runs were killed");
     let o = run(&out, &forty);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_same_outputs(&out, &reference(tmp.path(), TRIALS));

@@ -219,6 +219,11 @@ mod tests {
         let mut c = PoolLease::acquire(2);
         assert!(Arc::ptr_eq(&a.pool, &b.pool) && Arc::ptr_eq(&b.pool, &c.pool));
         if cfg!(target_os = "linux") {
+            // A new thread names itself once it runs: wait for both (or fail after 10 s).
+            let start = std::time::Instant::now();
+            while pool_threads() < 2 && start.elapsed() < std::time::Duration::from_secs(10) {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
             assert_eq!(pool_threads(), 2, "three leases, one set of two workers");
         }
         a.release();

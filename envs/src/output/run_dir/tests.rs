@@ -47,9 +47,13 @@ fn another_runs_outputs_are_refused_unless_replaced() {
     assert_eq!(left, ["notes.txt", RUN_JSON, RUN_LOCK]);
     dir.store(&synthetic_result().trials[0]).unwrap();
     drop(dir);
-    // Now it holds this run's first record: refused again without a flag.
-    let e = RunDir::open(tmp.path(), &identity(1), Existing::Refuse).unwrap_err();
+    // Now it holds this run's first record: another run is refused without a flag...
+    let e = RunDir::open(tmp.path(), &identity(2), Existing::Refuse).unwrap_err();
     assert!(e.to_string().contains("(records/)"), "{e}");
+    // ...and the same run again starts afresh: its own outputs are replaced, nothing is resumed.
+    let (dir, records) = RunDir::open(tmp.path(), &identity(1), Existing::Refuse).unwrap();
+    assert!(records.is_empty());
+    assert!(files_in(&dir.path().join(RECORDS_DIR)).map_or(true, |f| f.is_empty()));
 }
 
 #[test]
