@@ -73,10 +73,13 @@ def main() -> int:
     parser.add_argument("--eval-seed", type=int, default=10_000, help="eval episode i: seed + i")
     parser.add_argument("--horizon", type=int, default=600, help="max_episode_steps")
     parser.add_argument("--n-steps", type=int, default=256, help="PPO rollout per sub-env")
+    parser.add_argument("--gamma", type=float, default=0.99, help="PPO discount")
+    parser.add_argument("--ent-coef", type=float, default=0.0, help="PPO entropy bonus")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args()
 
     try:
+        import matplotlib  # noqa: F401  (the plot at the end; fail before training, not after)
         import torch
         from stable_baselines3 import PPO
         from stable_baselines3.common.callbacks import BaseCallback
@@ -85,7 +88,8 @@ def main() -> int:
         from swarmslam.sb3 import make_sb3_vec_env
     except ImportError as err:
         print(
-            f"train_ppo.py needs Stable-Baselines3 and torch ({err}): pip install 'swarmslam[sb3]'",
+            f"train_ppo.py needs Stable-Baselines3, torch and matplotlib ({err}): "
+            "pip install 'swarmslam[sb3]'",
             file=sys.stderr,
         )
         return 2
@@ -94,7 +98,9 @@ def main() -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     make = {"max_episode_steps": args.horizon}
     eval_env = make_sb3_vec_env(TASK, args.eval_episodes, **make)
-    train_env = VecNormalize(VecMonitor(make_sb3_vec_env(TASK, args.num_envs, **make)))
+    train_env = VecNormalize(
+        VecMonitor(make_sb3_vec_env(TASK, args.num_envs, **make)), gamma=args.gamma
+    )
     train_env.seed(args.seed)
 
     rng = np.random.default_rng(args.seed)
@@ -119,9 +125,9 @@ def main() -> int:
         batch_size=256,
         n_epochs=10,
         learning_rate=3e-4,
-        gamma=0.99,
+        gamma=args.gamma,
         gae_lambda=0.95,
-        ent_coef=0.0,
+        ent_coef=args.ent_coef,
         seed=args.seed,
         device="cpu",
         verbose=0,
