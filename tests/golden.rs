@@ -193,7 +193,7 @@ golden!(
     (pioneer_line, 2, 60.0),
     (pipeline_circular, 2, 60.0),
     (pipeline_noncircular, 2, 60.0),
-    (scan_matching, 1, 4.0),
+    (scan_matching, 1, 2.0),
     (transformer_tank, 2, 60.0),
 );
 

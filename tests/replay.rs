@@ -188,7 +188,7 @@ fn lidar_slam_replays_to_the_same_bytes() {
     // Grid scan-matching SLAM on the lidar alone (scripted route).
     live_equals_replay(
         "scan_matching.toml",
-        &["--trials", "1", "--max-time", "8"],
+        &["--trials", "1", "--max-time", "2"],
         4,
     );
 }

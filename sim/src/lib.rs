@@ -23,5 +23,5 @@ pub use robot::{Drive, Robot};
 pub use route::Route;
 pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor, Plume};
 pub use simulation::{Simulation, StepStatus};
-pub use world::{Landmark, Mover, Oil, World, WorldLayout};
+pub use world::{Landmark, Mover, Oil, Overlap, World, WorldLayout};
 pub use worlds::build_layout;

@@ -7,19 +7,25 @@
 //! simulator would otherwise hit, or a run that would start inside a wall. Finally
 //! `Simulation::new` itself is run once (trial seed 0), so that a scenario that validates builds.
 //!
-//! **Clearance** (decision): the start and kidnap destinations must be free by the robot's
-//! bounding radius in physics mode, where the body is a collider that a wall would expel
-//! violently; the bicycle is exempt (its reference point is the front axle, not the body centre),
-//! and so is kinematic truth (no body). Waypoints only need to lie outside every obstacle: the
-//! controller cuts corners, so a clearance test on them would say little.
+//! **The body** (decision): at the start and at every kidnap destination, with physics truth, the
+//! robot's whole body (its collider's outline, [`Drive::footprint`], at the given position and
+//! heading) must be clear of every static obstacle, measured exactly ([`World::overlap`]): a
+//! body placed overlapping a wall would be expelled violently, or stuck inside it. With
+//! kinematic truth there is no body, and only the reference point must lie outside the obstacles.
+//! Waypoints only need to lie outside every obstacle: the controller cuts corners, so a clearance
+//! test on them would say little.
 
 use super::data_file::DataFileOrigin;
 use super::validate::Issue;
-use swarmslam_core::Point2;
+use swarmslam_core::{Point2, Pose2};
 use swarmslam_sim::config::{EventConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
 use swarmslam_sim::robot::Drive;
 use swarmslam_sim::worlds::{FIELD_BOUNDS_MARGIN, grow_bounds};
 use swarmslam_sim::{Obstacle, Route, Simulation, World, build_layout};
+
+/// Penetration of the body at a start or kidnap pose tolerated as touching, metres (the
+/// colliders are single precision).
+const BODY_TOLERANCE: f64 = 1e-4;
 
 /// Builds the world of `cfg` and checks where the robot starts, goes and is moved to;
 /// `data_files` says which waypoints came from `route.file`, for the messages.
@@ -41,16 +47,18 @@ pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) ->
     }
     let obstacles = layout.obstacles.clone();
     let world = World::new(layout, cfg.timing.physics_hz);
-    let clearance = match (&drive, cfg.truth) {
-        (Drive::Bicycle(_), _) | (_, TruthMode::Kinematic) => 0.0,
-        (_, TruthMode::Physics) => drive.bounding_radius(),
-    };
+    let body = matches!(cfg.truth, TruthMode::Physics).then_some(&drive);
     let place = Place {
         world: &world,
         obstacles: &obstacles,
     };
 
-    place.free_position("start.position", start, clearance)?;
+    let heading = cfg.start.heading_deg.to_radians();
+    place.free_pose(
+        "start.position",
+        Pose2::new(start.x, start.y, heading),
+        body,
+    )?;
     let from_file = data_files
         .iter()
         .find(|d| d.field == "route.file")
@@ -58,9 +66,11 @@ pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) ->
     route_inside(&place, cfg, &route, from_file)?;
     for (i, e) in cfg.events.iter().enumerate() {
         match e {
-            EventConfig::Kidnap { to, .. } => {
-                let p = Point2::new(to[0], to[1]);
-                place.free_position(&format!("events[{i}].to"), p, clearance)?;
+            EventConfig::Kidnap {
+                to, heading_deg, ..
+            } => {
+                let pose = Pose2::new(to[0], to[1], heading_deg.to_radians());
+                place.free_pose(&format!("events[{i}].to"), pose, body)?;
             }
         }
     }
@@ -91,10 +101,10 @@ impl Place<'_> {
         ))
     }
 
-    /// Inside the bounds and `clearance` metres clear of every static obstacle.
-    fn free_position(&self, field: &str, p: Point2, clearance: f64) -> Result<(), Issue> {
+    /// Inside the bounds and outside every static obstacle.
+    fn free_position(&self, field: &str, p: Point2) -> Result<(), Issue> {
         self.inside(field, p)?;
-        if self.world.is_free(p, clearance) {
+        if self.world.is_free(p, 0.0) {
             return Ok(());
         }
         let nearest = self
@@ -103,14 +113,35 @@ impl Place<'_> {
             .map(|o| (o.shape.distance(&p), o))
             .min_by(|a, b| a.0.total_cmp(&b.0));
         let what = match nearest {
-            Some((d, o)) if d <= 0.0 => format!("inside the {}", name(o)),
-            Some((d, o)) => format!(
-                "{d:.3} m from the {}, closer than the robot's clearance of {clearance:.3} m",
-                name(o)
-            ),
+            Some((_, o)) => format!("inside the {}", name(o)),
             None => "not in free space".to_owned(),
         };
         Err(Issue::new(field, format!("({}, {}) is {what}", p.x, p.y)))
+    }
+
+    /// [`Place::free_position`] for the reference point of `pose`, and, when the robot has a
+    /// `body`, its whole outline at `pose` clear of every static obstacle (touching is allowed).
+    fn free_pose(&self, field: &str, pose: Pose2, body: Option<&Drive>) -> Result<(), Issue> {
+        let p = Point2::new(pose.x, pose.y);
+        self.free_position(field, p)?;
+        let Some(drive) = body else {
+            return Ok(());
+        };
+        let overlap = self.world.overlap(&drive.footprint(&pose));
+        match overlap.static_obstacle {
+            Some(i) if overlap.static_depth > BODY_TOLERANCE => Err(Issue::new(
+                field,
+                format!(
+                    "the robot's body at ({}, {}), heading {:.1}°, reaches {:.3} m into the {}",
+                    p.x,
+                    p.y,
+                    pose.theta.to_degrees(),
+                    overlap.static_depth,
+                    name(&self.obstacles[i])
+                ),
+            )),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -136,13 +167,13 @@ fn route_inside(
             for (i, p) in route.waypoints().iter().enumerate() {
                 match from_file.filter(|first| i >= *first) {
                     // Say which waypoint of the file it is.
-                    Some(first) => place.free_position("route.file", *p, 0.0).map_err(|e| {
+                    Some(first) => place.free_position("route.file", *p).map_err(|e| {
                         Issue::new(
                             e.field,
                             format!("waypoint {} of the file: {}", i - first, e.message),
                         )
                     })?,
-                    None => place.free_position(&format!("route.points[{i}]"), *p, 0.0)?,
+                    None => place.free_position(&format!("route.points[{i}]"), *p)?,
                 }
             }
         }

@@ -192,12 +192,29 @@ fn placement_errors_name_the_point() {
         "position = [2.5, 2.5]",
         "position = [0.2, 2.5]",
     ));
+    assert_eq!(
+        m,
+        "scenarios/t.toml:8:12: start.position: the robot's body at (0.2, 2.5), heading 0.0°, \
+         reaches 0.100 m into the perimeter fence"
+    );
+    // The whole body counts, not the reference point: the bicycle's is its front axle, and at
+    // the base start, facing +x, its body reaches back through the fence at x = 0.
+    let bicycle = replace_once(BASE, "kind = \"quadruped\"", "kind = \"bicycle\"");
+    let m = message(&bicycle);
     assert!(
         m.starts_with(
-            "scenarios/t.toml:8:12: start.position: (0.2, 2.5) is 0.200 m from the perimeter fence"
-        ),
+            "scenarios/t.toml:8:12: start.position: the robot's body at (2.5, 2.5), heading 0.0°, \
+             reaches "
+        ) && m.ends_with(" m into the perimeter fence"),
         "{m}"
     );
+    // Turned to face −x, the same start is clear.
+    let turned = replace_once(
+        &bicycle,
+        "position = [2.5, 2.5]",
+        "position = [2.5, 2.5]\nheading_deg = 180.0",
+    );
+    assert!(load(&turned).is_ok(), "{:?}", load(&turned).err());
 }
 
 #[test]

@@ -106,10 +106,10 @@ impl Bicycle {
 
     /// The body's collider, mass and yaw inertia (uniform box).
     pub(crate) fn collider(&self) -> (ColliderBuilder, f64, f64) {
-        let length = self.wheelbase + 2.0 * OVERHANG;
-        let inertia = self.mass * (length * length + self.width * self.width) / 12.0;
+        let [length, width] = self.body_size();
+        let inertia = self.mass * (length * length + width * width) / 12.0;
         (
-            ColliderBuilder::cuboid(f32_of(length / 2.0), f32_of(self.width / 2.0)),
+            ColliderBuilder::cuboid(f32_of(length / 2.0), f32_of(width / 2.0)),
             self.mass,
             inertia,
         )
@@ -117,8 +117,13 @@ impl Bicycle {
 
     /// Half the body's diagonal, metres: the radius of a circle containing it (about the centre).
     pub fn bounding_radius(&self) -> f64 {
-        let length = self.wheelbase + 2.0 * OVERHANG;
-        0.5 * length.hypot(self.width)
+        let [length, width] = self.body_size();
+        0.5 * length.hypot(width)
+    }
+
+    /// The body's length (wheelbase plus an overhang at each end) and width, metres.
+    pub fn body_size(&self) -> [f64; 2] {
+        [self.wheelbase + 2.0 * OVERHANG, self.width]
     }
 
     /// The centre-of-mass pose of the body whose front axle is at `front`.

@@ -4,9 +4,10 @@ use super::rigid::RigidRobot;
 use super::{Bicycle, DiffDrive, Quadruped, Sphere};
 use crate::World;
 use crate::config::{RobotConfig, TruthMode};
+use crate::geometry::Primitive;
 use crate::world::Oil;
 use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
-use swarmslam_core::{Control, MotionModel, Pose2, SimRng};
+use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng};
 
 /// The robot model: parameters and actuator state.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,6 +61,26 @@ impl Drive {
             Drive::DiffDrive(d) => d.motion_model(),
             Drive::Sphere(s) => s.motion_model(),
             Drive::Quadruped(q) => q.motion_model(),
+        }
+    }
+
+    /// The body's outline at reference pose `pose` (the truth the simulation reports): the shape
+    /// of its collider, placed where the collider is.
+    pub fn footprint(&self, pose: &Pose2) -> Primitive {
+        let boxed = |c: Pose2, [l, w]: [f64; 2]| Primitive::Box {
+            center: Point2::new(c.x, c.y),
+            half_extents: [0.5 * l, 0.5 * w],
+            yaw: c.theta,
+        };
+        let disc = |radius: f64| Primitive::Circle {
+            center: Point2::new(pose.x, pose.y),
+            radius,
+        };
+        match self {
+            Drive::Bicycle(b) => boxed(b.com_of(pose), b.body_size()),
+            Drive::DiffDrive(d) => disc(d.radius),
+            Drive::Sphere(s) => disc(0.5 * s.diameter),
+            Drive::Quadruped(q) => boxed(*pose, q.body),
         }
     }
 

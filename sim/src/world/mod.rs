@@ -2,9 +2,11 @@
 
 mod layout;
 mod occupancy;
+mod overlap;
 #[allow(clippy::module_inception)]
 mod world;
 
 pub use layout::{Landmark, Mover, Oil, WorldLayout};
 pub use occupancy::MAP_MARGIN;
+pub use overlap::Overlap;
 pub use world::World;
