@@ -187,6 +187,8 @@ golden!(
     (bailey_example, 2, 120.0),
     (default, 2, 60.0),
     (district_kidnap, 2, 90.0),
+    (gym_active_slam, 2, 40.0),
+    (gym_active_slam_district, 2, 40.0),
     (gym_landmark_field, 2, 40.0),
     (gym_pipeline_district, 2, 40.0),
     (gym_transformer_tank, 2, 40.0),

@@ -47,7 +47,7 @@ fn frames_have_the_requested_size_and_show_the_scene() {
             count(&img, |p| p == DrawRole::Robot.rgb()) >= 20,
             "{task:?}: robot missing"
         );
-        if task != TaskKind::LandmarkField && task != TaskKind::Scenario {
+        if env.obs_spec().field("lidar").is_some() {
             assert!(
                 count(&img, |p| p == DrawRole::LidarHit.rgb()) >= 20,
                 "{task:?}: lidar hits missing"

@@ -46,6 +46,15 @@ pub trait Estimator: Send {
         Vec::new()
     }
 
+    /// Replaces the contents of `out` with [`Self::landmarks`], reusing its allocation: the
+    /// accessor for hot loops (the Gym step). Estimators that build a map override it so that it
+    /// allocates nothing once `out` has grown to the map's size; the default calls
+    /// [`Self::landmarks`] (one allocation per call).
+    fn landmarks_into(&self, out: &mut Vec<LandmarkEstimate>) {
+        out.clear();
+        out.append(&mut self.landmarks());
+    }
+
     /// Diagnostics of the last step.
     fn diagnostics(&self) -> Diagnostics {
         Diagnostics::default()

@@ -77,9 +77,15 @@ fn same_seed_gives_identical_estimates_and_another_seed_differs() {
             "\nparticles = 20"
         };
         let src = format!("kind = \"{kind}\"{extra}");
-        let a = drive(build(&src, &p, 11).as_mut(), &run);
+        let mut built = build(&src, &p, 11);
+        let a = drive(built.as_mut(), &run);
         let b = drive(build(&src, &p, 11).as_mut(), &run);
         assert_eq!(a, b, "{kind}");
+        // The allocation-free accessor reports the same map, reusing (and clearing) its buffer.
+        let mut into = vec![built.landmarks()[0]; 3];
+        built.landmarks_into(&mut into);
+        assert!(!into.is_empty());
+        assert_eq!(into, built.landmarks(), "{kind}");
         if kind != "ekf_slam" {
             let c = drive(build(&src, &p, 12).as_mut(), &run);
             assert_ne!(

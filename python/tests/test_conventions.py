@@ -109,7 +109,10 @@ def test_reward_thresholds_are_registered_where_the_task_defines_one():
     for task in swarmslam.registered_tasks():
         spec = gymnasium.spec(task.id)
         assert spec.reward_threshold == task.reward_threshold
-        if task.id == "swarmslam/Scenario-v0":
+        # Scenario-v0: any scenario; the active-SLAM tasks: the return depends on the
+        # uncertainty reached, so no solved figure exists.
+        if task.id in ("swarmslam/Scenario-v0", "swarmslam/ActiveSLAM-v0",
+                       "swarmslam/ActiveSLAMDistrict-v0"):
             assert spec.reward_threshold is None
         else:
             assert spec.reward_threshold is not None and spec.reward_threshold > 0

@@ -15,6 +15,7 @@ from conftest import make_raw
 FIELD = "swarmslam/LandmarkField-v0"
 DISTRICT = "swarmslam/PipelineDistrict-v0"
 TANK = "swarmslam/TransformerTank-v0"
+ACTIVE = "swarmslam/ActiveSLAM-v0"
 
 
 def same_obs(a, b):
@@ -60,6 +61,11 @@ def same_trace(a, b):
             {"start": (0.6, 0.5, 30.0)},
             {"start.position": [0.6, 0.5], "start.heading_deg": 30.0},
         ),
+        (
+            ACTIVE,
+            {"start": (30.0, -5.0, 45.0)},
+            {"start.position": [30.0, -5.0], "start.heading_deg": 45.0},
+        ),
     ],
 )
 def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrides):
@@ -85,6 +91,8 @@ def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrid
         (FIELD, {"wind": (1.0, 0.0)}, swarmslam.InvalidArgument, "leak"),
         (FIELD, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "4 points"),
         (FIELD, {"tragets": []}, swarmslam.InvalidArgument, "tragets"),
+        (ACTIVE, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "targets"),
+        (ACTIVE, {"leak_source": (1.0, 1.0)}, swarmslam.InvalidArgument, "leak"),
     ],
 )
 def test_bad_options_raise_value_errors_that_name_them(task, options, error, match):
@@ -112,7 +120,7 @@ def test_randomize_keeps_the_options_given():
     np.testing.assert_array_equal(a["true_pose"], b["true_pose"])
 
 
-@pytest.mark.parametrize("task", [DISTRICT, FIELD, TANK])
+@pytest.mark.parametrize("task", [DISTRICT, FIELD, TANK, ACTIVE])
 def test_randomize_draws_from_the_episode_seed(task):
     env = make_raw(task)
     starts = [env.reset(seed=s, options={"randomize": True})[1]["true_pose"] for s in (1, 2, 1)]

@@ -49,7 +49,7 @@ def test_not_found_error_carries_errno_and_filename():
     assert "x.toml" in str(e)
 
 
-def test_the_four_tasks_are_registered_with_both_entry_points():
+def test_the_six_tasks_are_registered_with_both_entry_points():
     ids = swarmslam.register_envs()  # idempotent
     assert ids == [t.id for t in swarmslam.registered_tasks()]
     assert set(ids) == {
@@ -57,6 +57,8 @@ def test_the_four_tasks_are_registered_with_both_entry_points():
         "swarmslam/TransformerTank-v0",
         "swarmslam/LandmarkField-v0",
         "swarmslam/Scenario-v0",
+        "swarmslam/ActiveSLAM-v0",
+        "swarmslam/ActiveSLAMDistrict-v0",
     }
     for task in swarmslam.registered_tasks():
         spec = gymnasium.spec(task.id)

@@ -9,66 +9,17 @@
 //! force) re-allocates it. Those are outside this crate and unavoidable through Rapier's public
 //! API, so in physics mode each allocation's backtrace is inspected and only allocations with no
 //! Rapier frame count.
-// The counting allocator must implement the `unsafe` `GlobalAlloc` trait; it only forwards to the
-// system allocator and counts. This is test-only code.
-#![allow(unsafe_code)]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicU64, Ordering};
 use swarmslam_sim::Simulation;
 use swarmslam_sim::config::SimConfig;
-
-/// Counts the allocations made by threads that switched counting on.
-struct Counting;
-
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    /// Attribute each allocation by its backtrace (allocations made inside Rapier are not counted).
-    static ATTRIBUTE: Cell<bool> = const { Cell::new(false) };
-    /// Re-entrancy guard: the backtrace capture allocates too.
-    static INSIDE: Cell<bool> = const { Cell::new(false) };
-}
-
-/// Counts one allocation unless it is attributed to Rapier.
-fn record() {
-    if !COUNTING.with(Cell::get) || INSIDE.with(Cell::get) {
-        return;
-    }
-    if ATTRIBUTE.with(Cell::get) {
-        INSIDE.with(|c| c.set(true));
-        let bt = std::backtrace::Backtrace::force_capture().to_string();
-        INSIDE.with(|c| c.set(false));
-        // A Rapier frame shows as `rapier2d::…` with full debug info and, with the dev profile's
-        // line tables only, by its source path in the registry (`…/rapier2d-0.36.1/src/…`).
-        if bt.contains("rapier2d::") || bt.contains("/rapier2d-") {
-            return;
-        }
-    }
-    ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-}
-
-// SAFETY: forwards every call unchanged to `System`, which upholds the `GlobalAlloc` contract.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        record();
-        // SAFETY: same layout as given to us.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `System.alloc` with this layout.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        record();
-        // SAFETY: forwarded unchanged.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use swarmslam_testkit::alloc::{Counting, count_allocations};
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
+
+/// A Rapier frame shows as `rapier2d::…` with full debug info and, with the dev profile's line
+/// tables only, by its source path in the registry (`…/rapier2d-0.36.1/src/…`).
+const RAPIER: &[&str] = &["rapier2d::", "/rapier2d-"];
 
 fn district(truth: &str, robot: &str, route: &str) -> Simulation {
     let cfg: SimConfig = toml::from_str(&format!(
@@ -96,19 +47,19 @@ fn district(truth: &str, robot: &str, route: &str) -> Simulation {
     Simulation::new(&cfg, 5).unwrap()
 }
 
-/// Allocations counted during `n` steps after a 50-step warm-up.
+/// Allocations counted during `n` steps after a 50-step warm-up (Rapier's own not counted when
+/// `attribute`).
 fn allocations(s: &mut Simulation, n: usize, attribute: bool) -> u64 {
     for _ in 0..50 {
         s.step(None);
     }
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    ATTRIBUTE.with(|c| c.set(attribute));
-    COUNTING.with(|c| c.set(true));
-    for _ in 0..n {
-        s.step(None);
-    }
-    COUNTING.with(|c| c.set(false));
-    ALLOCATIONS.load(Ordering::Relaxed) - before
+    let ignore = if attribute { RAPIER } else { &[] };
+    count_allocations(ignore, || {
+        for _ in 0..n {
+            s.step(None);
+        }
+    })
+    .0
 }
 
 const ROBOTS: [(&str, &str); 2] = [

@@ -1,7 +1,8 @@
 //! # swarmslam_testkit — scenario texts for the tests
 //!
 //! The small TOML scenarios that the unit tests of `swarmslam_envs`, the CLI tests in `tests/`
-//! and the inspector tests build on, and the one way they edit them. Only text: the crate
+//! and the inspector tests build on, and the one way they edit them. Only text (and a counting
+//! allocator): the crate
 //! depends on nothing in the workspace (a dev-dependency of `swarmslam_envs` that depended on
 //! `swarmslam_envs` would hand its unit tests a second, incompatible copy of the crate), so each
 //! test parses the text with the loader it is testing.
@@ -11,6 +12,10 @@
 //! - [`bicycle_field`]: a short kinematic-truth run of the bicycle through a landmark field,
 //!   for tests of the runner and its metrics.
 //! - [`replace_once`]: an edit that fails loudly when its anchor is missing or ambiguous.
+//! - [`alloc`]: the counting global allocator of the "allocates nothing" tests (not text, but
+//!   like the rest it depends on no workspace crate).
+
+pub mod alloc;
 
 /// A small valid scenario: the quadruped in the `pipeline_district` world walking two waypoints,
 /// a 90-beam lidar and dead reckoning. One key per line, so the tests that break it can name

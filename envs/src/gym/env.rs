@@ -4,6 +4,7 @@ use crate::gym::action::{ActionMap, action_meaning};
 use crate::gym::episode::{Episode, EpisodeConfig};
 use crate::gym::initial::InitialSensors;
 use crate::gym::obs::{ObsInput, ObsLayout, ObsShape, ObsSpec};
+use crate::gym::obs_slam::SlamShape;
 use crate::gym::registry::TaskParams;
 use crate::gym::seeding::{SeedState, SeedStream};
 use crate::gym::{EnvError, EnvOptions, Info, ResetOptions, TaskKind, render};
@@ -135,6 +136,7 @@ impl Env {
             estimate: probe.estimator.is_some(),
             world_bounds: ([bounds.0.x, bounds.0.y], [bounds.1.x, bounds.1.y]),
             targets: probe.task.targets().len(),
+            slam: slam_shape(task, &params, &config)?,
         });
         Ok(Env {
             kind: task,
@@ -316,6 +318,7 @@ impl Env {
                 methane: ep.methane,
                 estimate: ep.estimate.as_ref(),
                 targets: ep.task.targets(),
+                belief: ep.belief.as_ref(),
             },
             out,
         );
@@ -400,6 +403,32 @@ fn load_scenario(task: TaskKind, opts: &EnvOptions) -> Result<Scenario, EnvError
             &opts.overrides,
         )?,
     })
+}
+
+/// The sizes of the active-SLAM observation fields (`None` for the other tasks).
+///
+/// # Errors
+/// [`EnvError::InvalidArgument`] for an active-SLAM task on a scenario without a landmark sensor.
+fn slam_shape(
+    task: TaskKind,
+    params: &TaskParams,
+    config: &SimConfig,
+) -> Result<Option<SlamShape>, EnvError> {
+    if !task.is_active_slam() {
+        return Ok(None);
+    }
+    let Some(sensor) = &config.sensors.landmarks else {
+        return Err(EnvError::argument(format!(
+            "{} needs a landmark sensor: give the scenario [sensors.landmarks]",
+            task.name()
+        )));
+    };
+    Ok(Some(SlamShape {
+        observations: params.get("max_observations") as usize,
+        nearest: params.get("nearest_landmarks") as usize,
+        range_max: sensor.max_range,
+        map_bound: 0.0,
+    }))
 }
 
 /// The `[[estimators]]` entry to run: `id` if given (`"none"`: no estimator), else the first.

@@ -1,5 +1,6 @@
 //! [`Episode`]: one episode's simulation, estimator, task state and the held sensor readings.
 
+use crate::gym::belief::Belief;
 use crate::gym::initial::InitialSensors;
 use crate::gym::registry::TaskParams;
 use crate::gym::tasks::{StepContext, TaskSetup, TaskState, TaskStep};
@@ -52,6 +53,9 @@ pub(crate) struct Episode {
     pub estimator: Option<Box<dyn Estimator>>,
     /// Its estimate after the latest frame.
     pub estimate: Option<PoseEstimate>,
+    /// Its whole belief and the latest landmark observations (the active-SLAM tasks, when an
+    /// estimator runs).
+    pub belief: Option<Belief>,
     /// The task's state.
     pub task: TaskState,
     /// Ranges of the latest lidar scan, metres (`INFINITY` = invalid); the t = 0 scan at first.
@@ -106,6 +110,10 @@ impl Episode {
         })?;
         let estimator = estimators.into_iter().next();
         let estimate = estimator.as_ref().map(|e| e.pose());
+        let belief = estimator
+            .as_deref()
+            .filter(|_| cfg.kind.is_active_slam())
+            .map(|e| Belief::new(e, sim.world().layout.landmarks.len()));
         let beams = sim.lidar_layout().map_or(0, |l| l.beams);
         let start = sim.truth();
         let capacity = cfg.trail_capacity.saturating_add(1).min(MAX_TRAIL);
@@ -133,6 +141,7 @@ impl Episode {
                 config: cfg.sim,
                 has_estimator: estimator.is_some(),
                 methane,
+                belief: belief.as_ref(),
             },
         )?;
         Ok(Self {
@@ -140,6 +149,7 @@ impl Episode {
             sim,
             estimator,
             estimate,
+            belief,
             task,
             lidar,
             lidar_pose: sensor,
@@ -166,6 +176,9 @@ impl Episode {
         if let Some(est) = &mut self.estimator {
             est.step(frame);
             self.estimate = Some(est.pose());
+            if let Some(b) = &mut self.belief {
+                b.update(est.as_ref(), frame.landmarks.as_ref());
+            }
         }
         let truth = self.sim.truth();
         if let Some(scan) = &frame.lidar {
@@ -189,6 +202,7 @@ impl Episode {
             estimate: self.estimate.as_ref(),
             collisions: self.collisions_step,
             methane: self.methane,
+            belief: self.belief.as_ref(),
         });
         self.episode_return += verdict.reward;
         (verdict, status)

@@ -27,12 +27,14 @@
 //! ```
 
 mod action;
+mod belief;
 mod env;
 mod episode;
 mod error;
 mod info;
 mod initial;
 mod obs;
+mod obs_slam;
 mod options;
 mod raster;
 mod registry;

@@ -11,10 +11,13 @@
 //! | `estimate_pose` | `[3]` | m, m, rad | an estimator runs in the loop |
 //! | `estimate_cov` | `[3, 3]` | m², m·rad, rad² | an estimator runs in the loop |
 //! | `targets` | `[n, 3]` | m, m, 1 | the task has targets (inspection points, waypoints) |
+//! | `landmark_*`, `map_*` | see [`crate::gym::obs_slam`] | | the active-SLAM tasks |
 //!
 //! Every written value is finite and inside its field's `[low, high]`: values beyond the bounds
 //! are clamped and a non-finite value (a diverged estimator) is written as 0.
 
+use crate::gym::belief::Belief;
+use crate::gym::obs_slam::SlamShape;
 use crate::gym::tasks::Target;
 use std::ops::Range;
 use swarmslam_core::{Control, PoseEstimate};
@@ -125,6 +128,7 @@ pub(crate) struct ObsLayout {
     pose_bound: (f64, f64),
     targets: usize,
     target_bound: (f64, f64),
+    slam: Option<SlamShape>,
 }
 
 /// The inputs of one flattened observation.
@@ -139,6 +143,8 @@ pub(crate) struct ObsInput<'a> {
     pub estimate: Option<&'a PoseEstimate>,
     /// The task's targets.
     pub targets: &'a [Target],
+    /// The estimator's belief, in the active-SLAM tasks.
+    pub belief: Option<&'a Belief>,
 }
 
 /// What [`ObsLayout::new`] needs to know about the scenario.
@@ -155,6 +161,9 @@ pub(crate) struct ObsShape {
     pub world_bounds: ([f64; 2], [f64; 2]),
     /// Number of task targets (0: no `targets` field).
     pub targets: usize,
+    /// The sizes of the active-SLAM fields (`None`: no such fields). Its `map_bound` is
+    /// replaced by the layout's own bound.
+    pub slam: Option<SlamShape>,
 }
 
 impl ObsLayout {
@@ -227,6 +236,14 @@ impl ObsLayout {
                 doc: "task targets in the world frame: (x, y, visited 0/1) per row",
             });
         }
+        // A robot-frame map coordinate is a difference of two positions within the pose bounds.
+        let slam = shape.slam.map(|s| SlamShape {
+            map_bound: 2.0 * (pose_bound.1 - pose_bound.0),
+            ..s
+        });
+        if let Some(s) = &slam {
+            fields.extend(s.fields());
+        }
         Self {
             spec: ObsSpec::new(fields),
             lidar_beams: shape.lidar.map(|(b, _)| b),
@@ -237,6 +254,7 @@ impl ObsLayout {
             pose_bound,
             targets: shape.targets,
             target_bound,
+            slam,
         }
     }
 
@@ -306,6 +324,9 @@ impl ObsLayout {
                 None => (0..3).for_each(|_| put(0.0, lo, hi)),
             }
         }
+        if let Some(s) = &self.slam {
+            s.write(input.belief, &mut put);
+        }
     }
 }
 
@@ -323,6 +344,7 @@ mod tests {
             estimate: true,
             world_bounds: ([0.0, 0.0], [20.0, 20.0]),
             targets: 2,
+            slam: None,
         })
     }
 
@@ -359,6 +381,7 @@ mod tests {
                 methane: 1e9,
                 estimate: Some(&est),
                 targets: &targets,
+                belief: None,
             },
             &mut out,
         );

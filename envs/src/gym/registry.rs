@@ -15,6 +15,10 @@ pub enum TaskKind {
     LandmarkField,
     #[doc = include_str!("tasks/route_follow.md")]
     Scenario,
+    #[doc = include_str!("tasks/active_slam.md")]
+    ActiveSlam,
+    #[doc = include_str!("tasks/active_slam_district.md")]
+    ActiveSlamDistrict,
 }
 
 /// A numeric task parameter, settable through [`crate::gym::EnvOptions::params`].
@@ -95,17 +99,23 @@ impl TaskInfo {
             TaskKind::LandmarkField | TaskKind::Scenario => {
                 include_str!("../../../scenarios/gym_landmark_field.toml")
             }
+            TaskKind::ActiveSlam => include_str!("../../../scenarios/gym_active_slam.toml"),
+            TaskKind::ActiveSlamDistrict => {
+                include_str!("../../../scenarios/gym_active_slam_district.toml")
+            }
         }
     }
 }
 
 impl TaskKind {
     /// Every task, in registration order.
-    pub const ALL: [TaskKind; 4] = [
+    pub const ALL: [TaskKind; 6] = [
         TaskKind::PipelineDistrict,
         TaskKind::TransformerTank,
         TaskKind::LandmarkField,
         TaskKind::Scenario,
+        TaskKind::ActiveSlam,
+        TaskKind::ActiveSlamDistrict,
     ];
 
     /// Looks a task up by id, with or without the `swarmslam/` namespace
@@ -145,7 +155,14 @@ impl TaskKind {
             TaskKind::TransformerTank => tasks::inspection_tour::INFO,
             TaskKind::LandmarkField => tasks::waypoint_tour::INFO,
             TaskKind::Scenario => tasks::route_follow::INFO,
+            TaskKind::ActiveSlam => tasks::active_slam::INFO,
+            TaskKind::ActiveSlamDistrict => tasks::active_slam::DISTRICT_INFO,
         }
+    }
+
+    /// True for the active-SLAM tasks, whose observation holds the estimator's belief.
+    pub(crate) fn is_active_slam(self) -> bool {
+        matches!(self, TaskKind::ActiveSlam | TaskKind::ActiveSlamDistrict)
     }
 }
 

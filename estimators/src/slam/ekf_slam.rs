@@ -364,20 +364,25 @@ impl Estimator for EkfSlam {
     }
 
     fn landmarks(&self) -> Vec<LandmarkEstimate> {
-        (0..self.ids.len())
-            .map(|j| {
-                let (a, b) = (3 + 2 * j, 4 + 2 * j);
-                LandmarkEstimate {
-                    id: self.ids[j],
-                    mean: self.landmark(j),
-                    cov: Matrix2::new(
-                        self.pget(a, a),
-                        self.pget(a, b),
-                        self.pget(b, a),
-                        self.pget(b, b),
-                    ),
-                }
-            })
-            .collect()
+        let mut out = Vec::with_capacity(self.ids.len());
+        self.landmarks_into(&mut out);
+        out
+    }
+
+    fn landmarks_into(&self, out: &mut Vec<LandmarkEstimate>) {
+        out.clear();
+        out.extend((0..self.ids.len()).map(|j| {
+            let (a, b) = (3 + 2 * j, 4 + 2 * j);
+            LandmarkEstimate {
+                id: self.ids[j],
+                mean: self.landmark(j),
+                cov: Matrix2::new(
+                    self.pget(a, a),
+                    self.pget(a, b),
+                    self.pget(b, a),
+                    self.pget(b, b),
+                ),
+            }
+        }));
     }
 }

@@ -51,6 +51,10 @@ impl Estimator for FastSlam1 {
         self.core.landmarks()
     }
 
+    fn landmarks_into(&self, out: &mut Vec<LandmarkEstimate>) {
+        self.core.landmarks_into(out);
+    }
+
     fn diagnostics(&self) -> Diagnostics {
         self.core.diagnostics()
     }

@@ -60,6 +60,10 @@ impl Estimator for FastSlam2 {
         self.core.landmarks()
     }
 
+    fn landmarks_into(&self, out: &mut Vec<LandmarkEstimate>) {
+        self.core.landmarks_into(out);
+    }
+
     fn diagnostics(&self) -> Diagnostics {
         self.core.diagnostics()
     }

@@ -427,9 +427,18 @@ impl FastSlamCore {
 
     /// The reported map (docs/estimators.md#what-a-particle-filter-reports).
     pub fn landmarks(&self) -> Vec<LandmarkEstimate> {
+        let mut out = Vec::new();
+        self.landmarks_into(&mut out);
+        out
+    }
+
+    /// [`Self::landmarks`] into `out` (cleared first): allocation-free for the `max_weight` map
+    /// once `out` holds the map's size; the `weighted_mean` map allocates its accumulators.
+    pub fn landmarks_into(&self, out: &mut Vec<LandmarkEstimate>) {
+        out.clear();
         match self.map_estimate {
-            MapEstimate::MaxWeight => self.best_map.iter().map(|(_, l)| l.estimate()).collect(),
-            MapEstimate::WeightedMean => weighted_mean_map(&self.snapshot),
+            MapEstimate::MaxWeight => self.best_map.for_each(|_, l| out.push(l.estimate())),
+            MapEstimate::WeightedMean => out.append(&mut weighted_mean_map(&self.snapshot)),
         }
     }
 

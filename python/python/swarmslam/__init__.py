@@ -22,7 +22,9 @@ Registered ids (:func:`registered_tasks` lists them with their documentation):
 * ``swarmslam/PipelineDistrict-v0`` -- quadruped looking for a gas leak in a pipeline district;
 * ``swarmslam/TransformerTank-v0`` -- sphere robot inspecting points inside a transformer tank;
 * ``swarmslam/LandmarkField-v0`` -- waypoints in a Bailey-style landmark field, with an estimator;
-* ``swarmslam/Scenario-v0`` -- any scenario file: ``gymnasium.make(..., scenario="path.toml")``.
+* ``swarmslam/Scenario-v0`` -- any scenario file: ``gymnasium.make(..., scenario="path.toml")``;
+* ``swarmslam/ActiveSLAM-v0`` -- map a landmark field with FastSLAM in the loop, rewarded from
+  the filter's belief (``swarmslam/ActiveSLAMDistrict-v0``: the same in the pipeline district).
 
 Batch experiments: :func:`run_scenario` (the CLI's ``swarmslam run``) and :func:`sweep` (a grid
 of overrides, locally or on Ray). Data out: :func:`export` writes each trial's measurement log
@@ -38,6 +40,8 @@ import gymnasium
 from swarmslam import _swarmslam
 from swarmslam._swarmslam import TaskInfo, registered_tasks
 from swarmslam.envs import (
+    ActiveSLAMDistrictEnv,
+    ActiveSLAMEnv,
     LandmarkFieldEnv,
     PipelineDistrictEnv,
     ScenarioEnv,
@@ -58,6 +62,8 @@ from swarmslam.estimator import Estimate, Estimator, EstimatorProtocol
 from swarmslam.log import Log, Trial, export, read_log, replay
 from swarmslam.sweep import SweepPoint, run_scenario, sweep
 from swarmslam.vector import (
+    ActiveSLAMDistrictVectorEnv,
+    ActiveSLAMVectorEnv,
     LandmarkFieldVectorEnv,
     PipelineDistrictVectorEnv,
     ScenarioVectorEnv,
@@ -68,6 +74,10 @@ from swarmslam.vector import (
 __version__: str = _swarmslam.__version__
 
 __all__ = [
+    "ActiveSLAMDistrictEnv",
+    "ActiveSLAMDistrictVectorEnv",
+    "ActiveSLAMEnv",
+    "ActiveSLAMVectorEnv",
     "Estimate",
     "Estimator",
     "EstimatorFailed",

@@ -23,6 +23,8 @@ from swarmslam._env_args import native_args, task_info
 _NATIVE_ACTION_DTYPES = (np.dtype(np.float64), np.dtype(np.float32))
 
 __all__ = [
+    "ActiveSLAMDistrictEnv",
+    "ActiveSLAMEnv",
     "LandmarkFieldEnv",
     "PipelineDistrictEnv",
     "ScenarioEnv",
@@ -278,6 +280,25 @@ class ScenarioEnv(SwarmslamEnv):
     task_name = "Scenario-v0"
 
 
-for _cls in (PipelineDistrictEnv, TransformerTankEnv, LandmarkFieldEnv, ScenarioEnv):
+class ActiveSLAMEnv(SwarmslamEnv):
+    """``swarmslam/ActiveSLAM-v0`` (documentation filled in from the native task)."""
+
+    task_name = "ActiveSLAM-v0"
+
+
+class ActiveSLAMDistrictEnv(SwarmslamEnv):
+    """``swarmslam/ActiveSLAMDistrict-v0`` (documentation filled in from the native task)."""
+
+    task_name = "ActiveSLAMDistrict-v0"
+
+
+for _cls in (
+    PipelineDistrictEnv,
+    TransformerTankEnv,
+    LandmarkFieldEnv,
+    ScenarioEnv,
+    ActiveSLAMEnv,
+    ActiveSLAMDistrictEnv,
+):
     _cls.__doc__ = task_doc(_cls.task_name) or _cls.__doc__
 del _cls

@@ -37,6 +37,8 @@ from swarmslam.envs import task_doc
 from swarmslam.errors import InvalidArgument
 
 __all__ = [
+    "ActiveSLAMDistrictVectorEnv",
+    "ActiveSLAMVectorEnv",
     "LandmarkFieldVectorEnv",
     "PipelineDistrictVectorEnv",
     "ScenarioVectorEnv",
@@ -341,11 +343,25 @@ class ScenarioVectorEnv(SwarmslamVectorEnv):
     task_name = "Scenario-v0"
 
 
+class ActiveSLAMVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/ActiveSLAM-v0`` (documentation from the native task)."""
+
+    task_name = "ActiveSLAM-v0"
+
+
+class ActiveSLAMDistrictVectorEnv(SwarmslamVectorEnv):
+    """Vector ``swarmslam/ActiveSLAMDistrict-v0`` (documentation from the native task)."""
+
+    task_name = "ActiveSLAMDistrict-v0"
+
+
 for _cls in (
     PipelineDistrictVectorEnv,
     TransformerTankVectorEnv,
     LandmarkFieldVectorEnv,
     ScenarioVectorEnv,
+    ActiveSLAMVectorEnv,
+    ActiveSLAMDistrictVectorEnv,
 ):
     _doc = task_doc(_cls.task_name)
     if _doc is not None:

@@ -1,16 +1,20 @@
 //! The tasks: reward, termination and targets of each registered environment.
 //!
 //! Each task file is named after what the agent must do (`leak_search`, `inspection_tour`,
-//! `waypoint_tour`, `route_follow`) and holds its registry entry (`INFO`, with the docstring from
+//! `waypoint_tour`, `route_follow`, `active_slam`) and holds its registry entry (`INFO`, with the docstring from
 //! the `.md` file of the same name beside it), its parameters and its per-episode state;
 //! `route_geometry` holds the route helpers two of them share. [`TaskState`] dispatches to them.
 
+pub(crate) mod active_slam;
+#[cfg(test)]
+mod active_slam_belief_only;
 pub(crate) mod inspection_tour;
 pub(crate) mod leak_search;
 pub(crate) mod route_follow;
 mod route_geometry;
 pub(crate) mod waypoint_tour;
 
+use crate::gym::belief::Belief;
 use crate::gym::registry::TaskParams;
 use crate::gym::{EnvError, TaskKind};
 use swarmslam_core::{Point2, Pose2, PoseEstimate};
@@ -36,6 +40,8 @@ pub(crate) struct StepContext<'a> {
     pub collisions: u32,
     /// The latest methane reading, mg/m³ (0 without a methane sensor).
     pub methane: f64,
+    /// The estimator's belief after this step (the active-SLAM tasks only).
+    pub belief: Option<&'a Belief>,
 }
 
 /// A task's verdict on one step.
@@ -59,6 +65,9 @@ pub(crate) struct TaskSetup<'a> {
     pub has_estimator: bool,
     /// The methane reading at the start pose, mg/m³ (0 without a methane sensor).
     pub methane: f64,
+    /// The estimator's belief before the first step (the active-SLAM tasks, when an estimator
+    /// runs).
+    pub belief: Option<&'a Belief>,
 }
 
 /// The per-episode state of the selected task.
@@ -72,6 +81,8 @@ pub(crate) enum TaskState {
     WaypointTour(waypoint_tour::WaypointTour),
     /// `Scenario-v0`.
     RouteFollow(route_follow::RouteFollow),
+    /// `ActiveSLAM-v0`, `ActiveSLAMDistrict-v0`.
+    ActiveSlam(active_slam::ActiveSlam),
 }
 
 impl TaskState {
@@ -99,6 +110,9 @@ impl TaskState {
             TaskKind::Scenario => {
                 TaskState::RouteFollow(route_follow::RouteFollow::new(params, setup)?)
             }
+            TaskKind::ActiveSlam | TaskKind::ActiveSlamDistrict => {
+                TaskState::ActiveSlam(active_slam::ActiveSlam::new(params, setup)?)
+            }
         })
     }
 
@@ -109,6 +123,7 @@ impl TaskState {
             TaskState::InspectionTour(t) => t.step(ctx),
             TaskState::WaypointTour(t) => t.step(ctx),
             TaskState::RouteFollow(t) => t.step(ctx),
+            TaskState::ActiveSlam(t) => t.step(ctx),
         }
     }
 
@@ -117,7 +132,7 @@ impl TaskState {
         match self {
             TaskState::InspectionTour(t) => t.targets(),
             TaskState::WaypointTour(t) => t.targets(),
-            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) => &[],
+            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) | TaskState::ActiveSlam(_) => &[],
         }
     }
 
@@ -126,7 +141,7 @@ impl TaskState {
         match self {
             TaskState::InspectionTour(t) => t.visit_radius(),
             TaskState::WaypointTour(t) => t.reach_radius(),
-            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) => 0.0,
+            TaskState::LeakSearch(_) | TaskState::RouteFollow(_) | TaskState::ActiveSlam(_) => 0.0,
         }
     }
 
