@@ -32,6 +32,9 @@ fn opts(task: TaskKind) -> EnvOptions {
         TaskKind::TransformerTank => o.with_param("visit_radius", 0.001),
         TaskKind::LandmarkField => o.with_param("reach_radius", 0.01),
         TaskKind::Scenario => o,
+        TaskKind::ActiveSlam | TaskKind::ActiveSlamDistrict => {
+            o.with_param("success_map_size", 1e6)
+        }
     }
 }
 
@@ -53,6 +56,7 @@ fn env_step(c: &mut Criterion) {
         ("pipeline_district", TaskKind::PipelineDistrict),
         ("transformer_tank", TaskKind::TransformerTank),
         ("landmark_field", TaskKind::LandmarkField),
+        ("active_slam", TaskKind::ActiveSlam),
     ];
     for (name, task) in tasks {
         let info = task.info();

@@ -189,7 +189,7 @@ mod tests {
                     .map(|j| LandmarkEstimate {
                         id: Some(j as u32),
                         mean: Point2::new(f64::from(j), 1.0),
-                        cov: Matrix2::from_diagonal_element(1.0 / f64::from(k - j as i32 + 1)),
+                        cov: Matrix2::from_diagonal_element(1.0 / f64::from(k - j + 1)),
                     })
                     .collect(),
                 observations: Vec::new(),
