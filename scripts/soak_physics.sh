@@ -9,6 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 steps=${1:-100000}
 start=$(date +%s)
-SWARMSLAM_SOAK_STEPS="$steps" cargo test --locked --release -p swarmslam_sim --test physics_soak \
-  -- --nocapture
+# The dev profile with optimised dependencies (Rapier is optimised): the artifacts scripts/test.sh
+# builds, so no second build; the workspace-wide feature set (no -p, which would change it).
+SWARMSLAM_SOAK_STEPS="$steps" cargo test --locked --test physics_soak -- --nocapture
 echo "soak of $steps control steps per pair: $(( $(date +%s) - start )) s (build included)"

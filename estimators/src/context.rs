@@ -21,6 +21,25 @@ pub struct ControlNoise {
     pub k_wv: Real,
 }
 
+impl ControlNoise {
+    /// This noise with constant overrides, an estimator entry's `q_sigma_v` / `q_sigma_w`: a set
+    /// `sigma_v` replaces the σ_v model (its speed-proportional term dropped), a set `sigma_w`
+    /// the σ_w model.
+    #[must_use]
+    pub fn with_constant(mut self, sigma_v: Option<Real>, sigma_w: Option<Real>) -> Self {
+        if let Some(s) = sigma_v {
+            self.sigma_v = s;
+            self.k_v = 0.0;
+        }
+        if let Some(s) = sigma_w {
+            self.sigma_w = s;
+            self.k_w = 0.0;
+            self.k_wv = 0.0;
+        }
+        self
+    }
+}
+
 /// The landmark detector's geometry and noise (true values; the filter's R defaults to them).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LandmarkSensorSpec {

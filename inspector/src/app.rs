@@ -350,9 +350,17 @@ impl InspectorApp {
             .unwrap_or_else(|| f64::from(ctx.input(|i| i.stable_dt)));
         let due = playback.steps_due(frame_dt, session.dt());
         for _ in 0..due {
-            if !session.step() {
-                playback.playing = false;
-                break;
+            match session.step() {
+                Ok(true) => {}
+                Ok(false) => {
+                    playback.playing = false;
+                    break;
+                }
+                Err(e) => {
+                    playback.playing = false;
+                    self.state.error = Some(report(&e));
+                    break;
+                }
             }
         }
         if playback.playing {

@@ -45,6 +45,19 @@ pub enum InspectorError {
         /// Why.
         message: String,
     },
+    /// A simulation or estimator step panicked while the app ran; the session stopped at the
+    /// last good step and the app goes on.
+    #[error(
+        "{what} failed at t = {t:.2} s: {message}; the session stopped here (scrub, re-run or open another scenario)"
+    )]
+    Step {
+        /// What failed: `the simulation` or `estimator `id``.
+        what: String,
+        /// Simulated time of the last good step, seconds.
+        t: f64,
+        /// The panic's message.
+        message: String,
+    },
     /// The window could not be opened (no display, no OpenGL).
     #[error("cannot open the inspector window: {0}")]
     Window(String),

@@ -48,7 +48,7 @@ fn swarm_and_grid_are_recorded_per_step() {
     let s = Scenario::from_str(FIELD, "field.toml").unwrap();
     let mut session = Session::new(s).unwrap();
     for _ in 0..10 {
-        assert!(session.step());
+        assert!(session.step().unwrap());
     }
     let h = session.history();
     assert_eq!(h.len(), 11);
@@ -100,7 +100,7 @@ fn the_kidnap_scenario_opens_and_steps() {
     let mut session = Session::new(s).unwrap_or_else(|e| panic!("{e}"));
     // The lidar scans at 1 Hz: 25 control steps of 0.1 s hold two scans after t = 0.
     for _ in 0..25 {
-        assert!(session.step());
+        assert!(session.step().unwrap());
     }
     let last = session.current();
     assert_eq!(last.step, 25);

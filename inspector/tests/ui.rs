@@ -164,6 +164,35 @@ fn scrubbing_back_shows_the_recorded_state() {
 }
 
 #[test]
+fn a_failed_export_shows_its_error_and_the_app_keeps_working() {
+    let mut h = harness();
+    // An output folder that cannot be made: its parent is a regular file.
+    let tmp = std::env::temp_dir().join(format!("ss-inspector-export-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let file = tmp.join("not-a-folder");
+    std::fs::write(&file, b"x").unwrap();
+    h.state_mut().start_export(file.join("out"));
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    while h.state().error().is_none() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the export never finished"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.run();
+    }
+    let e = h.state().error().unwrap().to_owned();
+    assert!(e.contains("not-a-folder"), "{e}");
+    assert!(banner_shows(&h, "not-a-folder"));
+    // The session is untouched and still steps.
+    let t = time(&h);
+    h.get_by_label("Step").click();
+    h.run();
+    assert!(time(&h) > t);
+    std::fs::remove_dir_all(&tmp).unwrap();
+}
+
+#[test]
 fn a_broken_scenario_shows_its_error_and_keeps_the_session() {
     let mut h = harness();
     h.state_mut().open_path(&fixture("broken.toml"));

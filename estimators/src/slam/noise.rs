@@ -79,16 +79,9 @@ impl FilterNoise {
                 estimator: estimator.to_string(),
                 sensor: "sensors.landmarks".to_string(),
             })?;
-        let mut control = ctx.control_noise;
-        if let Some(s) = overrides.q_sigma_v {
-            control.sigma_v = s;
-            control.k_v = 0.0;
-        }
-        if let Some(s) = overrides.q_sigma_w {
-            control.sigma_w = s;
-            control.k_w = 0.0;
-            control.k_wv = 0.0;
-        }
+        let control = ctx
+            .control_noise
+            .with_constant(overrides.q_sigma_v, overrides.q_sigma_w);
         for (field, v) in [
             ("control_noise.sigma_v", control.sigma_v),
             ("control_noise.k_v", control.k_v),

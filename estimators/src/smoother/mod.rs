@@ -30,6 +30,13 @@ pub struct SmootherConfig {
     /// information matrix at the optimum); off, the covariances are zero and NEES is meaningless
     /// (default true).
     pub covariances: bool,
+    /// σ_v the odometry factors are weighted with, m/s, instead of the scenario's odometry
+    /// model (its speed-proportional term dropped), as the filters' `q_sigma_v`. Default: the
+    /// scenario's, which is optimal only if the odometry sensor's noise is the whole motion error.
+    pub q_sigma_v: Option<Real>,
+    /// σ_w the odometry factors are weighted with, rad (bicycle steering) or rad/s (yaw rate),
+    /// instead of the scenario's, as the filters' `q_sigma_w`.
+    pub q_sigma_w: Option<Real>,
 }
 
 impl Default for SmootherConfig {
@@ -39,6 +46,8 @@ impl Default for SmootherConfig {
             max_iterations: s.max_iterations,
             relative_tolerance: s.relative_tolerance,
             covariances: true,
+            q_sigma_v: None,
+            q_sigma_w: None,
         }
     }
 }
@@ -55,6 +64,16 @@ impl SmootherConfig {
                 message: "must be at least 1".into(),
             });
         }
+        for (field, v) in [("q_sigma_v", self.q_sigma_v), ("q_sigma_w", self.q_sigma_w)] {
+            if let Some(v) = v
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(EstimatorError::InvalidParameter {
+                    field: field.into(),
+                    message: format!("must be a positive finite standard deviation, got {v}"),
+                });
+            }
+        }
         if !(self.relative_tolerance.is_finite() && self.relative_tolerance >= 0.0) {
             return Err(EstimatorError::InvalidParameter {
                 field: "relative_tolerance".into(),
@@ -66,6 +85,15 @@ impl SmootherConfig {
         }
         Ok(())
     }
+}
+
+/// `ctx` with the odometry noise the factors are weighted with: `config`'s `q_sigma_*` where set.
+fn weighted(ctx: &EstimatorContext, config: &SmootherConfig) -> EstimatorContext {
+    let mut ctx = ctx.clone();
+    ctx.control_noise = ctx
+        .control_noise
+        .with_constant(config.q_sigma_v, config.q_sigma_w);
+    ctx
 }
 
 /// The full-SLAM smoother: records the run's factor graph step by step ([`GraphBuilder`]),
@@ -113,7 +141,7 @@ impl Smoother {
                 sigma_b: sensor.sigma_b,
                 mount: ctx.sensor_offset,
             },
-            builder: GraphBuilder::new(ctx),
+            builder: GraphBuilder::new(&weighted(ctx, config)),
             online: DeadReckoning::new(ctx),
             landmarks: Vec::new(),
             solution: None,

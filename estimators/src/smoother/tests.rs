@@ -230,3 +230,38 @@ fn a_run_without_observations_keeps_dead_reckoning_and_bad_settings_are_refused(
         Err(EstimatorError::MissingSensor { .. })
     ));
 }
+
+#[test]
+fn q_sigma_overrides_reweight_the_odometry_factors_and_bad_ones_are_refused() {
+    let frames = frames(200, true);
+    let (plain, _) = run(&frames, &SmootherConfig::default());
+    let sigma = plain.graph().odometry[0].cov[(0, 0)].sqrt();
+    let config = SmootherConfig {
+        q_sigma_v: Some(0.5),
+        q_sigma_w: Some(0.4),
+        ..SmootherConfig::default()
+    };
+    let (wide, _) = run(&frames, &config);
+    // Same increments, looser covariances: the along-track σ of a factor scales with σ_v.
+    for (a, b) in plain.graph().odometry.iter().zip(&wide.graph().odometry) {
+        assert_eq!(a.delta, b.delta);
+        assert!(b.cov[(0, 0)] > a.cov[(0, 0)] && b.cov[(2, 2)] > a.cov[(2, 2)]);
+    }
+    assert!(wide.graph().odometry[0].cov[(0, 0)].sqrt() > 2.0 * sigma);
+    for (field, bad) in [
+        ("q_sigma_v", -1.0),
+        ("q_sigma_w", f64::NAN),
+        ("q_sigma_v", 0.0),
+    ] {
+        let mut c = SmootherConfig::default();
+        if field == "q_sigma_v" {
+            c.q_sigma_v = Some(bad);
+        } else {
+            c.q_sigma_w = Some(bad);
+        }
+        assert!(matches!(
+            Smoother::new(&c, &context()),
+            Err(EstimatorError::InvalidParameter { field: f, .. }) if f == field
+        ));
+    }
+}

@@ -46,6 +46,7 @@ impl Panel for Toolbar {
         };
         let playback = &mut state.playback;
         let mut fit = false;
+        let mut step_error = None;
         ui.horizontal(|ui| {
             let play_label = if playback.playing { "Pause" } else { "Play" };
             if ui.button(play_label).clicked() {
@@ -58,7 +59,9 @@ impl Panel for Toolbar {
             }
             if ui.button("Step").clicked() {
                 playback.playing = false;
-                session.step();
+                if let Err(e) = session.step() {
+                    step_error = Some(e.to_string());
+                }
             }
             ui.add(
                 egui::Slider::new(&mut playback.speed, MIN_SPEED..=MAX_SPEED)
@@ -91,6 +94,9 @@ impl Panel for Toolbar {
         }
         if fit {
             state.request(Request::FitView);
+        }
+        if step_error.is_some() {
+            state.error = step_error;
         }
     }
 }

@@ -2,6 +2,7 @@
 
 use super::{EstimatorFrame, GridHistory, Snapshot};
 use crate::InspectorError;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::time::Instant;
 use swarmslam_core::{Pose2, ScanLayout, TrueIds};
@@ -33,6 +34,8 @@ pub struct Session {
     grids: Vec<Option<GridHistory>>,
     lidar: Option<Arc<ScanLayout>>,
     cursor: usize,
+    /// Set once a step panicked: the session does not simulate past it.
+    failed: Option<String>,
 }
 
 impl Session {
@@ -72,6 +75,7 @@ impl Session {
             grids,
             lidar,
             cursor: 0,
+            failed: None,
         };
         let first = session.capture(vec![0.0; session.estimators.len()]);
         session.history.push(first);
@@ -148,24 +152,47 @@ impl Session {
     }
 
     /// Moves the cursor one step forward: replays the recording, or simulates one control step
-    /// when the cursor is at its end. Returns false (and does nothing) at the end of the trial.
-    pub fn step(&mut self) -> bool {
+    /// when the cursor is at its end. Returns `Ok(false)` (and does nothing) at the end of the
+    /// trial, or after a failed step.
+    ///
+    /// # Errors
+    /// [`InspectorError::Step`] if the simulation or an estimator panics in this step (a defect,
+    /// or an input nothing validated): the panic is caught, nothing of the step is recorded, and
+    /// the session keeps its history but simulates no further.
+    pub fn step(&mut self) -> Result<bool, InspectorError> {
         if !self.is_live() {
             self.cursor += 1;
-            return true;
+            return Ok(true);
         }
-        if self.sim.is_done() {
-            return false;
+        if self.sim.is_done() || self.failed.is_some() {
+            return Ok(false);
         }
-        self.sim.step(None);
+        let t = self.current().t;
+        let fail = |s: &mut Self, what: String, payload: Box<dyn std::any::Any + Send>| {
+            let message = panic_message(payload.as_ref());
+            s.failed = Some(message.clone());
+            InspectorError::Step { what, t, message }
+        };
+        let sim = &mut self.sim;
+        if let Err(p) = catch_unwind(AssertUnwindSafe(|| sim.step(None))) {
+            return Err(fail(self, "the simulation".to_owned(), p));
+        }
         let frame = self.sim.frame();
+        let step = frame.step;
         let mut times = Vec::with_capacity(self.estimators.len());
-        for est in &mut self.estimators {
+        let mut panicked = None;
+        for (i, est) in self.estimators.iter_mut().enumerate() {
             let start = Instant::now();
-            est.step(frame);
+            if let Err(p) = catch_unwind(AssertUnwindSafe(|| est.step(frame))) {
+                panicked = Some((i, p));
+                break;
+            }
             times.push(start.elapsed().as_secs_f64() * 1e6);
         }
-        let step = frame.step;
+        if let Some((i, p)) = panicked {
+            let what = format!("estimator `{}`", self.ids[i]);
+            return Err(fail(self, what, p));
+        }
         for (grid, est) in self.grids.iter_mut().zip(&self.estimators) {
             if let (Some(h), Some(g)) = (grid.as_mut(), est.occupancy()) {
                 h.record(g, step);
@@ -175,7 +202,12 @@ impl Session {
         self.history.push(snapshot);
         self.cursor = self.history.len() - 1;
         self.trim_heavy();
-        true
+        Ok(true)
+    }
+
+    /// The message of the panic that stopped the session, if a step failed.
+    pub fn failure(&self) -> Option<&str> {
+        self.failed.as_deref()
     }
 
     /// Moves the cursor one step back (no-op at the start).
@@ -279,5 +311,57 @@ impl Session {
     /// The lidar's beam layout, if the scenario has a lidar.
     pub fn lidar_layout(&self) -> Option<&ScanLayout> {
         self.lidar.as_deref()
+    }
+}
+
+/// The text of a panic payload (`&str` or `String`, as `panic!` makes them).
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use swarmslam_core::{PoseEstimate, SensorFrame};
+
+    /// An estimator that panics on its third step: what a defect in an estimator looks like.
+    struct PanicsOnThirdStep(u32);
+
+    impl Estimator for PanicsOnThirdStep {
+        fn step(&mut self, _frame: &SensorFrame) {
+            self.0 += 1;
+            assert!(self.0 < 3, "index out of bounds in step {}", self.0);
+        }
+        fn pose(&self) -> PoseEstimate {
+            PoseEstimate::certain(Pose2::default())
+        }
+    }
+
+    #[test]
+    fn a_panicking_estimator_stops_the_session_with_its_message_and_keeps_the_history() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/small.toml");
+        let mut s = Session::new(Scenario::load(path).unwrap()).unwrap();
+        s.estimators[0] = Box::new(PanicsOnThirdStep(0));
+        assert!(s.step().unwrap());
+        assert!(s.step().unwrap());
+        let t = s.current().t;
+        let e = s.step().unwrap_err().to_string();
+        let id = &s.estimator_ids()[0];
+        assert!(
+            e.starts_with(&format!("estimator `{id}` failed at t = {t:.2} s")),
+            "{e}"
+        );
+        assert!(e.contains("index out of bounds in step 3"), "{e}");
+        assert_eq!(s.failure(), Some("index out of bounds in step 3"));
+        // Nothing of the failed step is recorded; the session simulates no further but scrubs.
+        assert_eq!(s.history().len(), 3);
+        assert!(!s.step().unwrap());
+        s.set_cursor(0);
+        assert!(s.step().unwrap());
+        assert_eq!(s.cursor(), 1);
     }
 }

@@ -14,7 +14,7 @@ from __future__ import annotations
 import itertools
 import json
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -173,6 +173,9 @@ def sweep(
     backend: Literal["local", "ray"] = "local",
     threads: int | None = None,
     on_error: Literal["keep", "raise"] = "keep",
+    address: str | None = None,
+    working_dir: PathLike | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> list[SweepPoint]:
     """Run a scenario at every point of a grid of overrides.
 
@@ -190,12 +193,21 @@ def sweep(
             ``p`` trial ``m`` uses seed ``seed + m`` for every ``p``).
         backend: ``"local"`` runs each point's trials on this machine's cores (rayon);
             ``"ray"`` submits one Ray task per (point, trial) to the Ray cluster that
-            ``ray.init()`` connected to (started locally if none), needs ``pip install
-            swarmslam[ray]``, and gathers the records into the same summaries.
+            ``ray.init()`` connected to (or to ``address``; a new local Ray if neither),
+            needs ``pip install swarmslam[ray]``, and gathers the records into the same
+            summaries. Tasks lost with a dead worker or node are re-run by Ray.
         threads: Worker threads of the local backend (``None``: all cores).
         on_error: ``"keep"`` (default) returns failed points with their ``error``;
             ``"raise"`` raises the first point's error instead, before any trial runs when
             it is a bad scenario.
+        address: The Ray backend's cluster, e.g. ``"10.0.0.5:6379"`` or ``"auto"`` (``None``:
+            ``RAY_ADDRESS``, else a new local Ray); ignored if ``ray.init`` was called already.
+        working_dir: The Ray backend's job folder: Ray ships it to every node, and the tasks
+            get the scenario path relative to it, so the scenario and the data files it names
+            travel with the job (the scenario must lie inside). ``None``: the tasks get the
+            absolute path, which every node must be able to read.
+        progress: Called as ``progress(done, total)`` in this process as trials finish (the
+            local backend: after each point, ``total`` counting every point's trials).
 
     Returns:
         One :class:`SweepPoint` per grid point, in grid order.
@@ -228,14 +240,27 @@ def sweep(
             counts.append(info["trials"])
             errors.append(None)
     if backend == "local":
-        return [
-            _local_point(path, p, trials, seed, threads, on_error) if err is None
-            else SweepPoint(p, None, err)
-            for p, err in zip(points, errors, strict=True)
-        ]
+        total, done, out = sum(n or 0 for n in counts), 0, []
+        for p, err, n in zip(points, errors, counts, strict=True):
+            if err is not None:
+                out.append(SweepPoint(p, None, err))
+                continue
+            out.append(_local_point(path, p, trials, seed, threads, on_error))
+            done += n or 0
+            if progress is not None:
+                progress(done, total)
+        return out
     from swarmslam import _ray_backend
 
-    results = _ray_backend.run_points(path, points, counts, seed=seed)
+    results = _ray_backend.run_points(
+        path,
+        points,
+        counts,
+        seed=seed,
+        address=address,
+        working_dir=None if working_dir is None else os.fspath(working_dir),
+        progress=progress,
+    )
     out = []
     for p, err, result in zip(points, errors, results, strict=True):
         if isinstance(result, BaseException):
