@@ -5,6 +5,9 @@ holds a NaN or an infinity, no step raises, and resident memory stops growing af
     python scripts/soak_env.py single [STEPS]          # one env, default 1 000 000 steps
     python scripts/soak_env.py vector [STEPS] [N]      # N sub-envs (default 16), STEPS each (100 000)
 
+The task is ``swarmslam/LandmarkField-v0`` unless ``SWARMSLAM_SOAK_TASK`` names another id (e.g.
+``swarmslam/ActiveSLAM-v0``, FastSLAM in the loop).
+
 Prints the steps per second and the resident set size (RSS, from /proc/self/statm) after the
 warm-up (the first tenth of the steps) and at the end; exits 1 if the RSS grew by 5 MB or more
 after warm-up, or an observation was not finite. Needs the `swarmslam` package (maturin develop).
@@ -21,7 +24,7 @@ import numpy as np
 
 import swarmslam  # noqa: F401  (registers the tasks)
 
-TASK = "swarmslam/LandmarkField-v0"
+TASK = os.environ.get("SWARMSLAM_SOAK_TASK", "swarmslam/LandmarkField-v0")
 LIMIT_MB = 5.0
 
 
@@ -81,7 +84,7 @@ def report(steps: int, n: int, episodes: int, base: float | None, seconds: float
     end = rss_mb()
     growth = end - (base if base is not None else end)
     print(
-        f"{n} env(s) x {steps} steps, {episodes} episodes ended, {seconds:.1f} s "
+        f"{TASK}: {n} env(s) x {steps} steps, {episodes} episodes ended, {seconds:.1f} s "
         f"({n * steps / seconds:.0f} steps/s); RSS after warm-up {base:.1f} MB, at the end "
         f"{end:.1f} MB (growth {growth:+.2f} MB, limit {LIMIT_MB} MB)"
     )

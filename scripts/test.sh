@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 export CARGO_TERM_COLOR=${CARGO_TERM_COLOR:-never}
 
-step() { printf '\n== %s\n' "$*"; }
+step() { printf '\n== %s  [%s, %ss since the start]\n' "$*" "$(date +%H:%M:%S)" "$SECONDS"; }
 
 step "checks: fmt, clippy, doc"
 scripts/check.sh
@@ -75,7 +75,7 @@ if [ -f python/pyproject.toml ] && grep -q maturin python/pyproject.toml 2>/dev/
     python/tests/test_env_checker.py python/tests/test_vector.py python/tests/test_seeding.py \
     python/tests/test_spaces.py python/tests/test_smoke.py python/tests/test_conventions.py \
     python/tests/test_vector_modes.py python/tests/test_reset_options.py python/tests/test_bad_input.py \
-    python/tests/test_learnability.py
+    python/tests/test_learnability.py python/tests/test_active_slam.py
 fi
 
 step "all tests passed"

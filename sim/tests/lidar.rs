@@ -55,7 +55,8 @@ fn compare(
             .layout
             .movers
             .iter()
-            .all(|m| m.primitive_at(world.time()).distance(&p) > 0.05);
+            .zip(world.mover_times())
+            .all(|(m, &t)| m.primitive_at(t).distance(&p) > 0.05);
         if !world.is_free(p, 0.05) || !movers_clear {
             continue;
         }
@@ -330,7 +331,7 @@ fn sweep_sees_the_movers() {
         w.step();
     }
     let m = w.layout.movers[0].clone();
-    let (c, heading) = m.pose_at(w.time());
+    let (c, heading) = m.pose_at(w.mover_times()[0]);
     // Stand 2 m to the side of the pedestrian, looking at it.
     let normal = Point2::new(-heading.sin(), heading.cos());
     let p = c + normal * 2.0;

@@ -610,3 +610,71 @@ fn is_free_and_contains() {
     assert!(world.is_free(Point2::new(5.2, 0.0), 0.1));
     assert!(world.contains(Point2::new(8.0, 3.0)) && !world.contains(Point2::new(8.1, 0.0)));
 }
+
+#[test]
+fn a_mover_waits_for_a_robot_in_its_way_instead_of_pushing_it_into_a_wall() {
+    use rapier2d::prelude::{ColliderBuilder, RigidBodyBuilder, Vector};
+    use swarmslam_sim::Mover;
+    // A box wall across the track at x = 6.5, a robot (a dynamic disc) standing just before it
+    // on the track, and a pedestrian walking along the track towards both.
+    let cfg = FieldConfig {
+        objects: vec![ObstacleConfig::Box {
+            center: [6.5, 0.0],
+            size: [1.0, 4.0],
+            yaw_deg: 0.0,
+            landmark: false,
+            label: String::new(),
+        }],
+        bounds: Some([[-2.0, -5.0], [20.0, 5.0]]),
+        ..FieldConfig::default()
+    };
+    let mut layout = build_layout(&WorldConfig::LandmarkField(cfg)).unwrap();
+    layout.movers = vec![Mover {
+        radius: 0.3,
+        half_width: None,
+        from: Point2::new(0.0, 0.0),
+        to: Point2::new(15.0, 0.0),
+        speed: 1.2,
+        offset: 0.0,
+    }];
+    let mut world = World::new(layout.clone(), 100.0);
+    let robot = world
+        .physics
+        .insert(
+            RigidBodyBuilder::dynamic().translation(Vector::new(5.6, 0.0)),
+            ColliderBuilder::ball(0.4),
+        )
+        .0;
+    let robot_shape = |w: &World| Primitive::Circle {
+        center: {
+            let t = w.physics.bodies[robot].translation();
+            Point2::new(f64::from(t.x), f64::from(t.y))
+        },
+        radius: 0.4,
+    };
+    for _ in 0..1000 {
+        world.step();
+        assert!(world.overlap(&robot_shape(&world)).static_depth < 1e-3);
+    }
+    // 10 s: the pedestrian walked up to the robot (4.9 m at 1.2 m/s) and has waited since.
+    let waited = world.time() - world.mover_times()[0];
+    assert!(
+        waited > 5.0,
+        "the mover's clock is {} s",
+        world.mover_times()[0]
+    );
+    let (at, _) = layout.movers[0].pose_at(world.mover_times()[0]);
+    let gap = (robot_shape(&world).aabb().0.x) - (at.x + 0.3);
+    assert!(
+        (0.0..0.05).contains(&gap),
+        "it stops just short of the robot: gap {gap} m"
+    );
+    assert!(world.overlap(&robot_shape(&world)).mover_depth < 1e-3);
+    // The robot leaves the track; the pedestrian walks on, on its own clock.
+    world.physics.bodies[robot].set_translation(Vector::new(5.6, 3.0), true);
+    let before = world.mover_times()[0];
+    for _ in 0..100 {
+        world.step();
+    }
+    assert!((world.mover_times()[0] - before - 1.0).abs() < 1e-9);
+}

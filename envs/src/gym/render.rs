@@ -137,7 +137,8 @@ fn draw_static(ep: &Episode, view: &View, sizes: &Sizes, c: &mut Canvas<'_>) {
 
 /// Movers, route, targets, goal, trails, lidar hits, particles, estimate and robot.
 fn draw_dynamic(ep: &Episode, view: &View, sizes: &Sizes, c: &mut Canvas<'_>) {
-    for m in mover_shapes(&ep.sim.world().layout, ep.sim.time()) {
+    let world = ep.sim.world();
+    for m in mover_shapes(&world.layout, world.mover_times()) {
         paint(c, view, sizes, &m);
     }
     let route = ep.task.route();

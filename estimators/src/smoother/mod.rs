@@ -187,6 +187,21 @@ impl Estimator for Smoother {
                     message: e.to_string(),
                 }
             })?;
+        if !solution.converged {
+            // A reference short of its optimum would pass for the floor it is not.
+            return Err(EstimatorError::Failed {
+                estimator: self.id.clone(),
+                message: format!(
+                    "Levenberg–Marquardt did not converge in max_iterations = {} (cost {:.6e} → \
+                     {:.6e}, still falling by more than relative_tolerance = {:e}); raise \
+                     max_iterations",
+                    solution.iterations,
+                    solution.initial_cost,
+                    solution.final_cost,
+                    self.config.relative_tolerance
+                ),
+            });
+        }
         let marginals = if self.config.covariances {
             factor
                 .as_ref()

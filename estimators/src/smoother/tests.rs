@@ -265,3 +265,27 @@ fn q_sigma_overrides_reweight_the_odometry_factors_and_bad_ones_are_refused() {
         ));
     }
 }
+
+#[test]
+fn a_solve_stopped_by_max_iterations_is_an_error_not_a_reference() {
+    let noisy = frames(1200, true);
+    let config = SmootherConfig {
+        max_iterations: 1,
+        ..SmootherConfig::default()
+    };
+    let mut s = Smoother::new(&config, &context()).unwrap();
+    for f in &noisy {
+        s.step(f);
+    }
+    let e = s.finish().unwrap_err().to_string();
+    assert!(e.contains("did not converge in max_iterations = 1"), "{e}");
+    assert!(e.contains("raise max_iterations"), "{e}");
+    // The default limit converges on the same data.
+    assert!(
+        run(&noisy, &SmootherConfig::default())
+            .0
+            .solution()
+            .unwrap()
+            .converged
+    );
+}

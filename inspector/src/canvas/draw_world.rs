@@ -12,13 +12,14 @@ use swarmslam_sim::debug_draw::{DebugShape, DrawRole, mover_shapes};
 /// Opacity of an obstacle's fill (its outline is opaque).
 const OBSTACLE_FILL: f32 = 0.35;
 
-/// Draws `shapes` (from [`swarmslam_sim::debug_draw::draw_world`]) and the movers at time `t`.
+/// Draws `shapes` (from [`swarmslam_sim::debug_draw::draw_world`]) and the movers at their track
+/// times `mover_times` (the snapshot's).
 pub fn draw(
     painter: &Painter,
     view: &ViewTransform,
     shapes: &[DebugShape],
     layout: &WorldLayout,
-    t: f64,
+    mover_times: &[f64],
     layers: &Layers,
 ) {
     for shape in shapes {
@@ -31,7 +32,7 @@ pub fn draw(
         }
     }
     if layers.world {
-        for s in mover_shapes(layout, t) {
+        for s in mover_shapes(layout, mover_times) {
             draw_shape(painter, view, &s);
         }
     }

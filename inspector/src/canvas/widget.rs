@@ -150,7 +150,7 @@ pub fn show(
         &view,
         session.world_shapes(),
         session.layout(),
-        session.current().t,
+        &session.current().mover_times,
         layers,
     );
     if layers.lidar {

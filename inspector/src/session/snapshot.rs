@@ -70,4 +70,6 @@ pub struct Snapshot {
     pub observed: Vec<u32>,
     /// True if the robot was kidnapped (dragged) at this step.
     pub kidnapped: bool,
+    /// Each mover's track time at this step ([`swarmslam_sim::World::mover_times`]).
+    pub mover_times: Vec<f64>,
 }

@@ -2,7 +2,7 @@
 //! `rgb_array` frame, `report.svg` and the inspector.
 //!
 //! [`draw_world`] turns a [`WorldLayout`](crate::WorldLayout) into [`DebugShape`]s in world
-//! coordinates (metres) and [`draw_movers`] adds the moving obstacles at a given time. Each shape
+//! coordinates (metres) and [`draw_movers`] adds the moving obstacles where they are. Each shape
 //! carries a [`DrawRole`]; [`DrawRole::rgb`] is the one colour table, so the three renderers only
 //! decide *how* to paint a role (filled or outlined, line width, opacity), never its colour.
 

@@ -21,17 +21,22 @@ pub fn primitive_shape(shape: &Primitive, role: DrawRole) -> DebugShape {
     }
 }
 
-/// The moving obstacles of `layout` at time `t` (seconds), role [`DrawRole::Mover`].
-pub fn mover_shapes(layout: &WorldLayout, t: f64) -> impl Iterator<Item = DebugShape> + '_ {
+/// The moving obstacles of `layout`, mover `i` at its track time `times[i]` (seconds,
+/// [`World::mover_times`](crate::World::mover_times)), role [`DrawRole::Mover`].
+pub fn mover_shapes<'a>(
+    layout: &'a WorldLayout,
+    times: &'a [f64],
+) -> impl Iterator<Item = DebugShape> + 'a {
     layout
         .movers
         .iter()
-        .map(move |m| primitive_shape(&m.primitive_at(t), DrawRole::Mover))
+        .zip(times)
+        .map(|(m, &t)| primitive_shape(&m.primitive_at(t), DrawRole::Mover))
 }
 
-/// Appends the moving obstacles of `layout` at time `t` (seconds) to `out` ([`mover_shapes`]).
-pub fn draw_movers(layout: &WorldLayout, t: f64, out: &mut Vec<DebugShape>) {
-    out.extend(mover_shapes(layout, t));
+/// Appends the moving obstacles of `layout` at their track times to `out` ([`mover_shapes`]).
+pub fn draw_movers(layout: &WorldLayout, times: &[f64], out: &mut Vec<DebugShape>) {
+    out.extend(mover_shapes(layout, times));
 }
 
 /// Appends the static shapes of `layout` to `out`, in drawing order: the bounds, every obstacle
@@ -120,7 +125,7 @@ mod tests {
                 DrawRole::Inspection
             ]
         );
-        let at = |t| match mover_shapes(&layout, t).next() {
+        let at = |t: f64| match mover_shapes(&layout, &[t]).next() {
             Some(DebugShape::Circle { center, role, .. }) => {
                 assert_eq!(role, DrawRole::Mover);
                 center

@@ -32,7 +32,8 @@ pub struct Oil {
 /// A moving obstacle (pedestrian, car) on a straight track, wrapping around.
 ///
 /// In a [`crate::World`] each mover is a kinematic rigid body whose pose [`crate::World::step`]
-/// sets from [`Mover::pose_at`]; it pushes dynamic bodies aside and passes through static ones.
+/// sets from [`Mover::pose_at`] of its own track clock; it passes through static obstacles,
+/// pushes nothing, and waits (its clock stopped) while its next pose would overlap a robot.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mover {
     /// Circle radius, or half-length for a car (drawn as a box).

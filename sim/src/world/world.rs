@@ -10,7 +10,10 @@ use swarmslam_core::Point2;
 ///
 /// Seen from above, so gravity is zero; ground friction is applied by each robot's actuator model.
 /// Static obstacles are parentless colliders; each of `layout.movers` is a kinematic
-/// (position-based) rigid body that [`World::step`] moves along its track.
+/// (position-based) rigid body that [`World::step`] moves along its track. A mover yields: when
+/// its next pose would overlap a robot (any dynamic body), it holds its pose and its track clock
+/// for that step, as a pedestrian or driver stops for a robot in the way. A kinematic body is
+/// never stopped by contacts, so without this it would shove the robot through a wall.
 ///
 /// Rapier fills its broad-phase tree only when collision detection runs, so [`World::new`] runs
 /// one collision-detection pass: ray casts and other scene queries work straight after
@@ -25,6 +28,9 @@ pub struct World {
     pub obstacle_colliders: Vec<ColliderHandle>,
     /// The kinematic body of each mover of `layout.movers`, same order.
     pub mover_bodies: Vec<RigidBodyHandle>,
+    /// Each mover's track clock, seconds: the time its pose is [`Mover::pose_at`] of. It runs
+    /// with the world's time except while the mover yields to a robot.
+    mover_times: Vec<f64>,
     /// Physics time step, seconds.
     pub dt: f64,
     /// Physics steps taken so far.
@@ -60,6 +66,7 @@ impl World {
             .collect();
         let obstacle_bounds = layout.obstacles.iter().map(|o| o.shape.aabb()).collect();
         let mut world = Self {
+            mover_times: vec![0.0; layout.movers.len()],
             obstacle_bounds,
             layout,
             physics,
@@ -78,18 +85,66 @@ impl World {
         &self.obstacle_bounds
     }
 
-    /// Advances the physics by one step of `self.dt`, moving every mover to its pose at the end
-    /// of the step.
+    /// Advances the physics by one step of `self.dt`, moving every mover one step along its
+    /// track, or holding it where it is when that step would put it into a robot.
     pub fn step(&mut self) {
-        let t_next = (self.steps + 1) as f64 * self.dt;
-        for (m, &h) in self.layout.movers.iter().zip(&self.mover_bodies) {
-            let (p, yaw) = m.pose_at(t_next);
+        for i in 0..self.mover_bodies.len() {
+            let t_next = self.mover_times[i] + self.dt;
+            let (p, yaw) = self.layout.movers[i].pose_at(t_next);
+            let next = Pose::new(vec_to_rapier(&p), f32_of(yaw));
+            let h = self.mover_bodies[i];
+            let hold = self.would_hit_a_robot(h, &next);
             if let Some(body) = self.physics.bodies.get_mut(h) {
-                body.set_next_kinematic_position(Pose::new(vec_to_rapier(&p), f32_of(yaw)));
+                if hold {
+                    let here = *body.position();
+                    body.set_next_kinematic_position(here);
+                } else {
+                    body.set_next_kinematic_position(next);
+                    self.mover_times[i] = t_next;
+                }
             }
         }
         self.physics.step();
         self.steps += 1;
+    }
+
+    /// Each mover's track clock, seconds, same order as `layout.movers`: where a mover is, is
+    /// `layout.movers[i].pose_at(mover_times()[i])` (behind the world's time by the time it spent
+    /// yielding to robots).
+    pub fn mover_times(&self) -> &[f64] {
+        &self.mover_times
+    }
+
+    /// Whether the colliders of mover body `mover`, placed at `next`, would overlap a collider of
+    /// any dynamic body (a robot).
+    fn would_hit_a_robot(&self, mover: RigidBodyHandle, next: &Pose) -> bool {
+        let Some(body) = self.physics.bodies.get(mover) else {
+            return false;
+        };
+        body.colliders().iter().any(|&c| {
+            let Some(collider) = self.physics.colliders.get(c) else {
+                return false;
+            };
+            let at = *next * collider.position_wrt_parent().copied().unwrap_or_default();
+            self.physics.bodies.iter().any(|(_, other)| {
+                other.is_dynamic()
+                    && other.colliders().iter().any(|&oc| {
+                        self.physics.colliders.get(oc).is_some_and(|o| {
+                            // From the body's pose, not the collider's: a body moved by hand
+                            // since the last step (a kidnap) has its collider there only after it.
+                            let pose = *other.position()
+                                * o.position_wrt_parent().copied().unwrap_or_default();
+                            rapier2d::parry::query::intersection_test(
+                                &at,
+                                collider.shape(),
+                                &pose,
+                                o.shape(),
+                            )
+                            .is_ok_and(|i| i.intersecting)
+                        })
+                    })
+            })
+        })
     }
 
     /// Runs Rapier's collision detection without advancing time, so that scene queries (ray
