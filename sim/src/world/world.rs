@@ -31,6 +31,9 @@ pub struct World {
     /// Each mover's track clock, seconds: the time its pose is [`Mover::pose_at`] of. It runs
     /// with the world's time except while the mover yields to a robot.
     mover_times: Vec<f64>,
+    /// Physics steps each mover has advanced along its track (its clock is this times `dt`,
+    /// computed so, not summed, to stay bit-identical to the world's time while it never yields).
+    mover_steps: Vec<u64>,
     /// Physics time step, seconds.
     pub dt: f64,
     /// Physics steps taken so far.
@@ -67,6 +70,7 @@ impl World {
         let obstacle_bounds = layout.obstacles.iter().map(|o| o.shape.aabb()).collect();
         let mut world = Self {
             mover_times: vec![0.0; layout.movers.len()],
+            mover_steps: vec![0; layout.movers.len()],
             obstacle_bounds,
             layout,
             physics,
@@ -89,7 +93,7 @@ impl World {
     /// track, or holding it where it is when that step would put it into a robot.
     pub fn step(&mut self) {
         for i in 0..self.mover_bodies.len() {
-            let t_next = self.mover_times[i] + self.dt;
+            let t_next = (self.mover_steps[i] + 1) as f64 * self.dt;
             let (p, yaw) = self.layout.movers[i].pose_at(t_next);
             let next = Pose::new(vec_to_rapier(&p), f32_of(yaw));
             let h = self.mover_bodies[i];
@@ -100,6 +104,7 @@ impl World {
                     body.set_next_kinematic_position(here);
                 } else {
                     body.set_next_kinematic_position(next);
+                    self.mover_steps[i] += 1;
                     self.mover_times[i] = t_next;
                 }
             }
