@@ -35,7 +35,7 @@ def swarmslam_bin() -> Path:
     """The CLI binary built by cargo (scripts/test.sh exports SWARMSLAM_BIN)."""
     value = os.environ.get("SWARMSLAM_BIN")
     if not value:
-        pytest.skip("SWARMSLAM_BIN is not set (scripts/test.sh sets it to the release CLI)")
+        pytest.skip("SWARMSLAM_BIN is not set (scripts/test.sh sets it to the debug CLI the Rust tests built)")
     path = Path(value)
     if not path.is_file():
         pytest.fail(f"SWARMSLAM_BIN={value} does not exist")
