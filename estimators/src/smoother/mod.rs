@@ -22,7 +22,7 @@ use swarmslam_core::{LandmarkEstimate, PoseEstimate, Real, SensorFrame};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SmootherConfig {
-    /// Most linearisations (default 100).
+    /// Most linearisations (default 1000).
     pub max_iterations: u32,
     /// Stop once a step lowers the cost by less than this fraction of it (default 1e-12).
     pub relative_tolerance: Real,

@@ -22,7 +22,7 @@ pub struct SolveSettings {
 impl Default for SolveSettings {
     fn default() -> Self {
         Self {
-            max_iterations: 100,
+            max_iterations: 1000,
             relative_tolerance: 1e-12,
             initial_lambda: 1e-4,
         }
