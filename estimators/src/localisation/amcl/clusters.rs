@@ -86,7 +86,13 @@ impl Clusterer {
         for b in 0..n {
             let (x, y, t) = self.bins[b];
             for &(dx, dy, dt) in &FORWARD {
-                let k = (x + dx, y + dy, (t + dt).rem_euclid(nt));
+                // Saturating: a particle far outside any map (huge noise) has a key at the
+                // i32 limits, and its neighbour there is itself.
+                let k = (
+                    x.saturating_add(dx),
+                    y.saturating_add(dy),
+                    t.saturating_add(dt).rem_euclid(nt),
+                );
                 if let Some(&o) = self.index.get(&k) {
                     union(&mut self.parent, b as u32, o);
                 }
@@ -163,6 +169,28 @@ mod tests {
         assert!((s.best_weight - 0.6).abs() < 1e-12);
         assert!((s.best.mean.x - 10.145).abs() < 1e-9, "{}", s.best.mean.x);
         assert!(s.best.cov[(0, 0)] < 0.01);
+    }
+
+    /// Found by the fuzz campaign (envs/tests/fuzz_inputs.rs, seed 5005): a valid scenario whose
+    /// amcl particles were thrown to coordinates beyond i32 bins overflowed the neighbour search.
+    #[test]
+    fn regression_particles_at_extreme_coordinates_cluster_without_overflow() {
+        let bins = PoseBins::new(0.05, 10f64.to_radians());
+        let ps = [
+            Pose2::new(1e30, -1e30, 1e30),
+            Pose2::new(-1e30, 1e30, -1e30),
+            Pose2::new(f64::MAX, f64::MIN, 0.0),
+            Pose2::new(0.0, 0.0, 0.0),
+        ];
+        let s = Clusterer::default().cluster(&ps, &[0.25; 4], &bins);
+        // Keys saturate at the i32 limits, so the two particles out there may share a bin; the
+        // one at the origin is never merged with them.
+        assert!((2..=4).contains(&s.clusters), "{} clusters", s.clusters);
+        assert!(
+            (0.25..=0.5 + 1e-12).contains(&s.best_weight),
+            "{}",
+            s.best_weight
+        );
     }
 
     #[test]
