@@ -20,5 +20,8 @@ pub const MAX_SPHERE_DIAMETER: f64 = 0.2;
 /// Largest magnitude of each sensor mount offset coordinate `sensors.offset.position`, metres
 /// (a mount on the robot, not a remote sensor).
 pub const MAX_SENSOR_OFFSET: f64 = 10.0;
+/// Largest tank floor side (`world.length`, `world.width`), metres: the wall features are laid
+/// 1 m apart along each side, so a side must stay a size a tank can have.
+pub const MAX_TANK_SIDE: f64 = 1_000.0;
 /// Relative tolerance of the "whole multiple" checks (sensor periods, physics substeps).
 pub const MULTIPLE_TOLERANCE: f64 = 1e-9;

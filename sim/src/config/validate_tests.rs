@@ -96,6 +96,21 @@ fn each_bad_value_names_its_field() {
     assert_eq!(field_of(&c), "events[0].t");
 }
 
+/// Found by the fuzz campaign (envs/tests/fuzz_inputs.rs, seed 5007): a tank 1e300 m long passed
+/// validation, and laying its wall features 1 m apart overflowed a Vec's capacity.
+#[test]
+fn regression_a_tank_side_beyond_the_limit_is_refused_not_allocated() {
+    for (length, width, field) in [(1e300, 2.5, "world.length"), (4.0, 1e19, "world.width")] {
+        let mut c = base();
+        c.world = WorldConfig::TransformerTank(TankConfig {
+            length,
+            width,
+            ..TankConfig::default()
+        });
+        assert_eq!(field_of(&c), field);
+    }
+}
+
 #[test]
 fn periods_must_be_whole_multiples_of_the_control_step() {
     let mut c = base();

@@ -272,7 +272,8 @@ impl WorldConfig {
 }
 
 impl TankConfig {
-    /// Checks a tank at key path `path` (`world`): positive sizes, finite landmarks, its oil.
+    /// Checks a tank at key path `path` (`world`): positive sizes (sides below
+    /// [`MAX_TANK_SIDE`](super::limits::MAX_TANK_SIDE)), finite landmarks, its oil.
     ///
     /// # Errors
     /// [`SimError::Invalid`] naming the offending key.
@@ -280,6 +281,8 @@ impl TankConfig {
         let at = Table(path);
         at.positive("length", self.length)?;
         at.positive("width", self.width)?;
+        at.below("length", self.length, super::limits::MAX_TANK_SIDE)?;
+        at.below("width", self.width, super::limits::MAX_TANK_SIDE)?;
         at.positive("winding_radius", self.winding_radius)?;
         if let Some(l) = &self.landmarks {
             at.points("landmarks", l)?;
