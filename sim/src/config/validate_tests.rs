@@ -96,7 +96,7 @@ fn each_bad_value_names_its_field() {
     assert_eq!(field_of(&c), "events[0].t");
 }
 
-/// Found by the fuzz campaign (envs/tests/fuzz_inputs.rs, seed 5007): a tank 1e300 m long passed
+/// Found by the fuzz campaign (envs/tests/fuzz_inputs.rs, seed 5007): a tank side of a huge size passed
 /// validation, and laying its wall features 1 m apart overflowed a Vec's capacity.
 #[test]
 fn regression_a_tank_side_beyond_the_limit_is_refused_not_allocated() {

@@ -272,8 +272,8 @@ impl WorldConfig {
 }
 
 impl TankConfig {
-    /// Checks a tank at key path `path` (`world`): positive sizes (sides below
-    /// [`MAX_TANK_SIDE`](super::limits::MAX_TANK_SIDE)), finite landmarks, its oil.
+    /// Checks a tank at key path `path` (`world`): positive sizes (sides below 1 000 m), finite
+    /// landmarks, its oil.
     ///
     /// # Errors
     /// [`SimError::Invalid`] naming the offending key.
