@@ -1,7 +1,8 @@
 //! The batch-optimal reference (`smoother`, docs/estimators.md#smoother): after the run, nonlinear
 //! least squares over every pose at an evaluation step and every landmark, in known-association
-//! mode. It is **offline**: it sees the whole run before it answers, so it is the floor a filter's
-//! error can be read against, not a competitor.
+//! mode. It is **offline**: it sees the whole run before it answers, so it is the reference a
+//! filter's error is read against, not a competitor (the floor only where its noise model is the
+//! robot's, docs/estimators.md#smoother).
 
 mod graph;
 mod layout;
@@ -188,7 +189,7 @@ impl Estimator for Smoother {
                 }
             })?;
         if !solution.converged {
-            // A reference short of its optimum would pass for the floor it is not.
+            // A reference short of its optimum would pass for the optimum it is not.
             return Err(EstimatorError::Failed {
                 estimator: self.id.clone(),
                 message: format!(
