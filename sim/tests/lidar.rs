@@ -56,7 +56,7 @@ fn compare(
             .movers
             .iter()
             .zip(world.mover_times())
-            .all(|(m, &t)| m.primitive_at(t).distance(&p) > 0.05);
+            .all(|(m, t)| m.primitive_at(t).distance(&p) > 0.05);
         if !world.is_free(p, 0.05) || !movers_clear {
             continue;
         }
@@ -331,7 +331,7 @@ fn sweep_sees_the_movers() {
         w.step();
     }
     let m = w.layout.movers[0].clone();
-    let (c, heading) = m.pose_at(w.mover_times()[0]);
+    let (c, heading) = m.pose_at(w.mover_times().next().unwrap());
     // Stand 2 m to the side of the pedestrian, looking at it.
     let normal = Point2::new(-heading.sin(), heading.cos());
     let p = c + normal * 2.0;

@@ -613,6 +613,7 @@ fn is_free_and_contains() {
 
 #[test]
 fn a_mover_waits_for_a_robot_in_its_way_instead_of_pushing_it_into_a_wall() {
+    let mover_t = |w: &World| w.mover_times().next().unwrap();
     use rapier2d::prelude::{ColliderBuilder, RigidBodyBuilder, Vector};
     use swarmslam_sim::Mover;
     // A box wall across the track at x = 6.5, a robot (a dynamic disc) standing just before it
@@ -657,13 +658,9 @@ fn a_mover_waits_for_a_robot_in_its_way_instead_of_pushing_it_into_a_wall() {
         assert!(world.overlap(&robot_shape(&world)).static_depth < 1e-3);
     }
     // 10 s: the pedestrian walked up to the robot (4.9 m at 1.2 m/s) and has waited since.
-    let waited = world.time() - world.mover_times()[0];
-    assert!(
-        waited > 5.0,
-        "the mover's clock is {} s",
-        world.mover_times()[0]
-    );
-    let (at, _) = layout.movers[0].pose_at(world.mover_times()[0]);
+    let waited = world.time() - mover_t(&world);
+    assert!(waited > 5.0, "the mover's clock is {} s", mover_t(&world));
+    let (at, _) = layout.movers[0].pose_at(mover_t(&world));
     let gap = (robot_shape(&world).aabb().0.x) - (at.x + 0.3);
     assert!(
         (0.0..0.05).contains(&gap),
@@ -672,9 +669,9 @@ fn a_mover_waits_for_a_robot_in_its_way_instead_of_pushing_it_into_a_wall() {
     assert!(world.overlap(&robot_shape(&world)).mover_depth < 1e-3);
     // The robot leaves the track; the pedestrian walks on, on its own clock.
     world.physics.bodies[robot].set_translation(Vector::new(5.6, 3.0), true);
-    let before = world.mover_times()[0];
+    let before = mover_t(&world);
     for _ in 0..100 {
         world.step();
     }
-    assert!((world.mover_times()[0] - before - 1.0).abs() < 1e-9);
+    assert!((mover_t(&world) - before - 1.0).abs() < 1e-9);
 }

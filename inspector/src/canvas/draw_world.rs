@@ -32,7 +32,7 @@ pub fn draw(
         }
     }
     if layers.world {
-        for s in mover_shapes(layout, mover_times) {
+        for s in mover_shapes(layout, mover_times.iter().copied()) {
             draw_shape(painter, view, &s);
         }
     }

@@ -280,7 +280,7 @@ impl Session {
             lidar: frame.lidar.as_ref().map(|s| s.ranges.clone()),
             observed,
             kidnapped: false,
-            mover_times: self.sim.world().mover_times().to_vec(),
+            mover_times: self.sim.world().mover_times().collect(),
         }
     }
 

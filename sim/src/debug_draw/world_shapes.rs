@@ -23,19 +23,23 @@ pub fn primitive_shape(shape: &Primitive, role: DrawRole) -> DebugShape {
 
 /// The moving obstacles of `layout`, mover `i` at its track time `times[i]` (seconds,
 /// [`World::mover_times`](crate::World::mover_times)), role [`DrawRole::Mover`].
-pub fn mover_shapes<'a>(
-    layout: &'a WorldLayout,
-    times: &'a [f64],
-) -> impl Iterator<Item = DebugShape> + 'a {
+pub fn mover_shapes(
+    layout: &WorldLayout,
+    times: impl IntoIterator<Item = f64>,
+) -> impl Iterator<Item = DebugShape> {
     layout
         .movers
         .iter()
         .zip(times)
-        .map(|(m, &t)| primitive_shape(&m.primitive_at(t), DrawRole::Mover))
+        .map(|(m, t)| primitive_shape(&m.primitive_at(t), DrawRole::Mover))
 }
 
 /// Appends the moving obstacles of `layout` at their track times to `out` ([`mover_shapes`]).
-pub fn draw_movers(layout: &WorldLayout, times: &[f64], out: &mut Vec<DebugShape>) {
+pub fn draw_movers(
+    layout: &WorldLayout,
+    times: impl IntoIterator<Item = f64>,
+    out: &mut Vec<DebugShape>,
+) {
     out.extend(mover_shapes(layout, times));
 }
 
@@ -125,7 +129,7 @@ mod tests {
                 DrawRole::Inspection
             ]
         );
-        let at = |t: f64| match mover_shapes(&layout, &[t]).next() {
+        let at = |t: f64| match mover_shapes(&layout, [t]).next() {
             Some(DebugShape::Circle { center, role, .. }) => {
                 assert_eq!(role, DrawRole::Mover);
                 center

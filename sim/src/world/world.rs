@@ -28,11 +28,9 @@ pub struct World {
     pub obstacle_colliders: Vec<ColliderHandle>,
     /// The kinematic body of each mover of `layout.movers`, same order.
     pub mover_bodies: Vec<RigidBodyHandle>,
-    /// Each mover's track clock, seconds: the time its pose is [`Mover::pose_at`] of. It runs
-    /// with the world's time except while the mover yields to a robot.
-    mover_times: Vec<f64>,
-    /// Physics steps each mover has advanced along its track (its clock is this times `dt`,
-    /// computed so, not summed, to stay bit-identical to the world's time while it never yields).
+    /// Physics steps each mover has advanced along its track: its track clock is this times `dt`
+    /// (a product, not a running sum, so it equals the world's time bit for bit while the mover
+    /// never yields).
     mover_steps: Vec<u64>,
     /// Physics time step, seconds.
     pub dt: f64,
@@ -69,7 +67,6 @@ impl World {
             .collect();
         let obstacle_bounds = layout.obstacles.iter().map(|o| o.shape.aabb()).collect();
         let mut world = Self {
-            mover_times: vec![0.0; layout.movers.len()],
             mover_steps: vec![0; layout.movers.len()],
             obstacle_bounds,
             layout,
@@ -105,7 +102,6 @@ impl World {
                 } else {
                     body.set_next_kinematic_position(next);
                     self.mover_steps[i] += 1;
-                    self.mover_times[i] = t_next;
                 }
             }
         }
@@ -113,11 +109,11 @@ impl World {
         self.steps += 1;
     }
 
-    /// Each mover's track clock, seconds, same order as `layout.movers`: where a mover is, is
-    /// `layout.movers[i].pose_at(mover_times()[i])` (behind the world's time by the time it spent
-    /// yielding to robots).
-    pub fn mover_times(&self) -> &[f64] {
-        &self.mover_times
+    /// Each mover's track clock, seconds, same order as `layout.movers`: mover `i` is at
+    /// `layout.movers[i].pose_at(t)` for the `i`-th clock `t`, which lags the world's time by the
+    /// time the mover spent yielding to robots.
+    pub fn mover_times(&self) -> impl ExactSizeIterator<Item = f64> + '_ {
+        self.mover_steps.iter().map(|&n| n as f64 * self.dt)
     }
 
     /// Whether the colliders of mover body `mover`, placed at `next`, would overlap a collider of
