@@ -275,16 +275,17 @@ impl RunDir {
             })
     }
 
-    /// Removes the outputs of an earlier run ([`Existing::Replace`]).
+    /// Removes the outputs of an earlier run ([`Existing::Replace`]). `run.json` goes last: a
+    /// run killed part-way through the removal leaves records that `run.json` still names, so
+    /// the folder can always be resumed (a removal in the other order left records with no
+    /// `run.json`, which nothing can resume).
     fn remove_outputs(&self) -> Result<(), OutputError> {
-        for name in [RUN_JSON].into_iter().chain(TOP_OUTPUTS) {
-            let path = self.dir.join(name);
-            match std::fs::remove_file(&path) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(io_error(&path, &e));
-                }
-                _ => {}
-            }
+        let remove_file = |path: PathBuf| match std::fs::remove_file(&path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io_error(&path, &e)),
+            _ => Ok(()),
+        };
+        for name in TOP_OUTPUTS {
+            remove_file(self.dir.join(name))?;
         }
         for path in self
             .trial_dirs()?
@@ -298,7 +299,7 @@ impl RunDir {
                 _ => {}
             }
         }
-        Ok(())
+        remove_file(self.dir.join(RUN_JSON))
     }
 
     /// The `trial-NNN` folders.

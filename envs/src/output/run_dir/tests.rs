@@ -145,3 +145,21 @@ fn temporary_files_of_a_killed_writer_are_removed() {
         assert!(!p.exists(), "{}", p.display());
     }
 }
+
+#[test]
+fn a_replace_that_stops_part_way_leaves_a_folder_that_resumes() {
+    // A removal that stops early (here: `summary.json` is a folder, which `remove_file` refuses;
+    // in practice a kill) must not have removed `run.json` before the records it names.
+    let tmp = tempfile::tempdir().unwrap();
+    {
+        let (dir, _) = RunDir::open(tmp.path(), &identity(1), Existing::Refuse).unwrap();
+        dir.store(&synthetic_result().trials[0]).unwrap();
+    }
+    std::fs::create_dir(tmp.path().join("summary.json")).unwrap();
+    let e = RunDir::open(tmp.path(), &identity(1), Existing::Replace).unwrap_err();
+    assert!(matches!(e, OutputError::Io { .. }), "{e}");
+    assert!(tmp.path().join(RUN_JSON).exists());
+    std::fs::remove_dir(tmp.path().join("summary.json")).unwrap();
+    let (_, records) = RunDir::open(tmp.path(), &identity(1), Existing::Resume).unwrap();
+    assert_eq!(records.len(), 1);
+}
