@@ -291,7 +291,6 @@ mod tests {
     fn series(average: Vec<Real>) -> NeesSeries {
         NeesSeries {
             t: (0..average.len()).map(|k| k as Real).collect(),
-            per_trial: vec![average.clone()],
             average,
             band: NeesBand {
                 lower: 2.0,

@@ -13,8 +13,13 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use swarmslam_envs::output::{Existing, RunDir, RunIdentity, write_mcaps, write_outputs};
-use swarmslam_envs::runner::{ControlTracks, RunOptions, RunResult, run_scenario, scenario_of_run};
+use swarmslam_envs::output::{
+    Existing, RunDir, RunIdentity, StreamOptions, write_mcaps, write_outputs,
+    write_streamed_outputs,
+};
+use swarmslam_envs::runner::{
+    ControlTracks, RunOptions, RunResult, RunSummary, run_scenario_streamed, scenario_of_run,
+};
 use swarmslam_envs::scenario::Scenario;
 
 /// The scenario run without arguments: `scenarios/default.toml` of this source tree.
@@ -142,21 +147,26 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
             on_trial.set_position(done as u64)
         })),
         cancel: Some(interrupts.flag()),
-        finished,
         on_record: Some(Arc::new(move |record| {
             store.store(record).map_err(|e| e.to_string())
         })),
         ..base
     };
-    let result = run_scenario(&scenario, options);
+    // Each record goes to disk as its trial ends and is dropped; the outputs are then written
+    // from the stored records one at a time, so memory does not grow with the trial count.
+    let run = run_scenario_streamed(&scenario, options, &finished);
     bar.finish_and_clear();
-    let result = result?;
-    if result.is_complete() {
-        return write_and_print(&result, &out, args.mcap);
-    }
-    write_outputs(&result, &out)?;
-    if args.mcap {
-        write_mcaps(&result, &out)?;
+    let run = run?;
+    let written = write_streamed_outputs(
+        &out,
+        run.meta.clone(),
+        &run.world,
+        &run.trials_done,
+        |m| dir.load(m),
+        StreamOptions { mcap: args.mcap },
+    )?;
+    if run.is_complete() {
+        return print_summary(&written.summary, &written.dir, written.files, args.mcap);
     }
     let (signal, code) = interrupts.received().unwrap_or(("a signal", 130));
     Err(CliError::Interrupted {
@@ -164,8 +174,8 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         message: format!(
             "interrupted by {signal} after {} of {} trials; their outputs are in {} \
              (summary.json says \"complete\": false); resume with: {}",
-            result.trials.len(),
-            result.trials_planned,
+            run.trials_done.len(),
+            run.meta.trials_planned,
             out.display(),
             resume_command(args, &out)
         ),
@@ -214,13 +224,22 @@ fn shell_word(word: &str) -> String {
 }
 
 /// Writes the outputs of `result` into `out` (with `mcap`, also each trial's `run.mcap`) and
-/// prints the summary table: what `run` and `replay` end with.
+/// prints the summary table: what `replay` ends with.
 pub fn write_and_print(result: &RunResult, out: &Path, mcap: bool) -> Result<(), CliError> {
     let mut written = write_outputs(result, out)?;
     if mcap {
         written.files.extend(write_mcaps(result, out)?);
     }
-    let summary = result.summary();
+    print_summary(&result.summary(), &written.dir, written.files.len(), mcap)
+}
+
+/// Prints the summary table of a run and the count of `files` written into `dir`.
+fn print_summary(
+    summary: &RunSummary,
+    dir: &Path,
+    files: usize,
+    mcap: bool,
+) -> Result<(), CliError> {
     let mut text = format!(
         "{} — {} trial{}, seed {}\n\n",
         summary.scenario,
@@ -228,11 +247,11 @@ pub fn write_and_print(result: &RunResult, out: &Path, mcap: bool) -> Result<(),
         if summary.trials == 1 { "" } else { "s" },
         summary.seed
     );
-    text.push_str(&summary_table(&summary));
+    text.push_str(&summary_table(summary));
     text.push_str(&format!(
         "\nwrote {} files to {} (summary.json, errors.csv, report.svg, trial-*/*.tum{})\n",
-        written.files.len(),
-        written.dir.display(),
+        files,
+        dir.display(),
         if mcap { ", trial-*/run.mcap" } else { "" }
     ));
     print_out(&text)

@@ -18,6 +18,13 @@ pub fn has_map(result: &RunResult, i: usize) -> bool {
         .any(|t| !t.estimators[i].landmarks.is_empty())
 }
 
+/// Per estimator of `result`, whether it returns a map ([`has_map`]).
+pub(crate) fn map_flags(result: &RunResult) -> Vec<bool> {
+    (0..result.estimator_ids.len())
+        .map(|i| has_map(result, i))
+        .collect()
+}
+
 /// One row per landmark of estimator `i`'s final map in `trial`, in the estimator's order:
 /// its id (empty when the estimator does not know ids), mean (m) and covariance entries (m²),
 /// then the paired true landmark — by id, or by the gated Hungarian assignment with `d_gate`

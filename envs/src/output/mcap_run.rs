@@ -9,14 +9,15 @@
 //! | `/estimators/<id>/tf` | `foxglove.FrameTransform` `world` → `<id>/base` | every control-track sample, when kept |
 //! | `/estimators/<id>/map` | `foxglove.SceneUpdate` in `world` | once, at the trial's last time: the final map, for an estimator that maps |
 
-use super::{OutputError, has_map, trial_dir_name};
+use super::landmarks_csv::map_flags;
+use super::{OutputError, trial_dir_name};
 use crate::foxglove::messages::{
     Marker, MarkerStyle, frame_transform, nanos, pose_in_frame, scene_update,
 };
 use crate::foxglove::{
     BASE_FRAME, McapLog, Schema, TRUTH_TOPIC, WORLD_FRAME, write_true_landmarks,
 };
-use crate::runner::RunResult;
+use crate::runner::{RunResult, TrialRecord};
 use std::io::{self, Cursor};
 use std::path::{Path, PathBuf};
 use swarmslam_sim::debug_draw::DrawRole;
@@ -32,7 +33,13 @@ pub const RUN_MCAP: &str = "run.mcap";
 /// # Panics
 /// If `k` is not an index into [`RunResult::trials`].
 pub fn trial_mcap(result: &RunResult, k: usize) -> io::Result<Vec<u8>> {
-    let trial = &result.trials[k];
+    let mapping = map_flags(result);
+    mcap_of_trial(&result.trials[k], &result.estimator_ids, &mapping)
+}
+
+/// The MCAP of `trial` of a run with estimators `ids`, where `mapping[i]` says whether estimator
+/// `i` returns a map (in some trial of the run).
+fn mcap_of_trial(trial: &TrialRecord, ids: &[String], mapping: &[bool]) -> io::Result<Vec<u8>> {
     let mut log = McapLog::new(Cursor::new(Vec::new()))?;
     let truth_tf = log.topic(TRUTH_TOPIC, Schema::FrameTransform)?;
     let seen = trial.seen_landmarks.iter().map(|l| (l.id, l.position));
@@ -58,12 +65,7 @@ pub fn trial_mcap(result: &RunResult, k: usize) -> io::Result<Vec<u8>> {
             .copied()
             .fold(0.0, f64::max),
     );
-    for (i, (id, track)) in result
-        .estimator_ids
-        .iter()
-        .zip(&trial.estimators)
-        .enumerate()
-    {
+    for (i, (id, track)) in ids.iter().zip(&trial.estimators).enumerate() {
         let pose = log.topic(&format!("/estimators/{id}/pose"), Schema::PoseInFrame)?;
         for (&t, e) in trial.eval_t.iter().zip(&track.eval) {
             let ns = nanos(t);
@@ -80,7 +82,7 @@ pub fn trial_mcap(result: &RunResult, k: usize) -> io::Result<Vec<u8>> {
                 )?;
             }
         }
-        if has_map(result, i) {
+        if mapping[i] {
             let map = log.topic(&format!("/estimators/{id}/map"), Schema::SceneUpdate)?;
             let markers: Vec<Marker> = track
                 .landmarks
@@ -107,20 +109,31 @@ pub fn trial_mcap(result: &RunResult, k: usize) -> io::Result<Vec<u8>> {
 /// # Errors
 /// [`OutputError::Io`] naming the file that could not be rendered or written.
 pub fn write_mcaps(result: &RunResult, dir: &Path) -> Result<Vec<PathBuf>, OutputError> {
-    let mut written = Vec::with_capacity(result.trials.len());
-    for (k, trial) in result.trials.iter().enumerate() {
-        let folder = dir.join(trial_dir_name(trial.trial));
-        let path = folder.join(RUN_MCAP);
-        let failed = |e: io::Error| OutputError::Io {
-            path: path.clone(),
-            message: e.to_string(),
-        };
-        let bytes = trial_mcap(result, k).map_err(failed)?;
-        std::fs::create_dir_all(&folder).map_err(failed)?;
-        crate::atomic_write::write_bytes_atomically(&path, &bytes).map_err(failed)?;
-        written.push(path);
-    }
-    Ok(written)
+    let mapping = map_flags(result);
+    result
+        .trials
+        .iter()
+        .map(|trial| write_trial_mcap(dir, trial, &result.estimator_ids, &mapping))
+        .collect()
+}
+
+/// Writes the MCAP of `trial` ([`trial_mcap`]) as `dir/trial-NNN/run.mcap` and returns its path.
+pub(crate) fn write_trial_mcap(
+    dir: &Path,
+    trial: &TrialRecord,
+    ids: &[String],
+    mapping: &[bool],
+) -> Result<PathBuf, OutputError> {
+    let folder = dir.join(trial_dir_name(trial.trial));
+    let path = folder.join(RUN_MCAP);
+    let failed = |e: io::Error| OutputError::Io {
+        path: path.clone(),
+        message: e.to_string(),
+    };
+    let bytes = mcap_of_trial(trial, ids, mapping).map_err(failed)?;
+    std::fs::create_dir_all(&folder).map_err(failed)?;
+    crate::atomic_write::write_bytes_atomically(&path, &bytes).map_err(failed)?;
+    Ok(path)
 }
 
 #[cfg(test)]

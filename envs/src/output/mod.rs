@@ -13,6 +13,7 @@ mod mcap_run;
 mod particles_csv;
 mod report;
 mod run_dir;
+mod streamed;
 mod tum;
 mod write;
 
@@ -23,6 +24,7 @@ pub use mcap_run::{RUN_MCAP, trial_mcap, write_mcaps};
 pub use particles_csv::{PARTICLES_CSV_HEADER, particles_csv};
 pub use report::{ErrorBand, colour, hex, render_nees_figure, render_report};
 pub use run_dir::{Existing, RECORDS_DIR, RUN_JSON, RUN_LOCK, RunDir, RunIdentity};
+pub use streamed::{StreamOptions, StreamedOutputs, write_streamed_outputs};
 pub use tum::{TUM_HEADER, parse_tum, push_tum_line, tum_trajectory};
 pub(crate) use write::io_error;
 pub use write::{WrittenOutputs, render_outputs, trial_dir_name, write_outputs};

@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::fs::{File, TryLockError};
 use std::path::{Path, PathBuf};
+use swarmslam_core::trial_seed;
 
 /// The lock file's name.
 pub const RUN_LOCK: &str = "run.lock";
@@ -115,8 +116,10 @@ pub struct RunDir {
 impl RunDir {
     /// Takes `dir` (created if needed) for the run `identity`: locks it, deals with outputs of
     /// an earlier run there as `existing` says, removes temporary files a killed writer left,
-    /// writes `run.json`, and returns the folder with the records of the trials already done
-    /// (empty unless resuming), in no particular order.
+    /// writes `run.json`, and returns the folder with the trials whose records it already holds
+    /// (empty unless resuming), in increasing order. Each of those records was read and checked
+    /// (it must be whole, name its own trial, and be a trial of `identity`), then dropped: a
+    /// resumed run of any length holds none of them in memory ([`Self::load`] reads one).
     ///
     /// # Errors
     /// [`OutputError::Locked`] if another run holds the folder, [`OutputError::Occupied`] if it
@@ -127,7 +130,7 @@ impl RunDir {
         dir: &Path,
         identity: &RunIdentity,
         existing: Existing,
-    ) -> Result<(Self, Vec<TrialRecord>), OutputError> {
+    ) -> Result<(Self, Vec<u32>), OutputError> {
         std::fs::create_dir_all(dir).map_err(|e| io_error(dir, &e))?;
         let lock_path = dir.join(RUN_LOCK);
         let lock = File::options()
@@ -152,7 +155,7 @@ impl RunDir {
         run_dir.remove_temporary_files()?;
         let stored = run_dir.stored_identity()?;
         let found = run_dir.earlier_outputs();
-        let mut records = Vec::new();
+        let mut finished = Vec::new();
         match existing {
             Existing::Refuse => {
                 let same_run = stored
@@ -178,7 +181,7 @@ impl RunDir {
                             message,
                         });
                     }
-                    records = run_dir.records()?;
+                    finished = run_dir.finished_trials(identity)?;
                 }
                 (None, Some(what)) => {
                     return Err(OutputError::Resume {
@@ -195,7 +198,7 @@ impl RunDir {
         let mut json = serde_json::to_string_pretty(identity).unwrap_or_default();
         json.push('\n');
         write_bytes_atomically(&path, json.as_bytes()).map_err(|e| io_error(&path, &e))?;
-        Ok((run_dir, records))
+        Ok((run_dir, finished))
     }
 
     /// The folder.
@@ -219,28 +222,82 @@ impl RunDir {
         .map_err(|e| io_error(&path, &e))
     }
 
-    /// Every stored record.
-    fn records(&self) -> Result<Vec<TrialRecord>, OutputError> {
+    /// Every stored record, in trial order (for a caller that wants them all in memory).
+    ///
+    /// # Errors
+    /// [`OutputError::Record`] for a record that cannot be read, [`OutputError::Io`].
+    pub fn records(&self) -> Result<Vec<TrialRecord>, OutputError> {
+        self.record_paths()?
+            .into_iter()
+            .map(|(_, path)| read_record(&path))
+            .collect()
+    }
+
+    /// The stored record of trial `trial`.
+    ///
+    /// # Errors
+    /// [`OutputError::Record`] if it is missing or cannot be read.
+    pub fn load(&self, trial: u32) -> Result<TrialRecord, OutputError> {
+        let path = self
+            .dir
+            .join(RECORDS_DIR)
+            .join(format!("{}.cbor", trial_dir_name(trial)));
+        read_record(&path)
+    }
+
+    /// The stored records' trials and paths, in trial order; a file whose name is no trial's is
+    /// an error.
+    fn record_paths(&self) -> Result<Vec<(u32, PathBuf)>, OutputError> {
         let folder = self.dir.join(RECORDS_DIR);
-        let mut records = Vec::new();
+        let mut found = Vec::new();
         for path in files_in(&folder)? {
-            let is_record = path.extension().is_some_and(|e| e == "cbor");
-            if !is_record {
+            if path.extension().is_none_or(|e| e != "cbor") {
                 continue;
             }
-            let bad = |message: String| OutputError::Record {
-                path: path.clone(),
-                message,
-            };
-            let file = File::open(&path).map_err(|e| bad(e.to_string()))?;
-            let record: TrialRecord = ciborium::from_reader(std::io::BufReader::new(file))
-                .map_err(|e| bad(e.to_string()))?;
-            if path.file_stem() != Some(trial_dir_name(record.trial).as_ref()) {
-                return Err(bad(format!("it holds trial {}", record.trial)));
+            let trial = path
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .and_then(|s| s.strip_prefix("trial-"))
+                .and_then(|n| n.parse::<u32>().ok());
+            match trial {
+                Some(m) => found.push((m, path)),
+                None => {
+                    return Err(OutputError::Record {
+                        path,
+                        message: "its name is not trial-NNN.cbor".to_owned(),
+                    });
+                }
             }
-            records.push(record);
         }
-        Ok(records)
+        found.sort();
+        Ok(found)
+    }
+
+    /// The trials of the stored records, each read and checked against `identity`, in order.
+    fn finished_trials(&self, identity: &RunIdentity) -> Result<Vec<u32>, OutputError> {
+        let mut trials = Vec::new();
+        for (m, path) in self.record_paths()? {
+            let record = read_record(&path)?;
+            let seed = trial_seed(identity.seed, u64::from(m));
+            let problem = if m >= identity.trials {
+                Some(format!(
+                    "trial {m} is not one of the run's {} trials",
+                    identity.trials
+                ))
+            } else if record.seed != seed {
+                Some(format!(
+                    "it has seed {}, the run's seed gives {seed}",
+                    record.seed
+                ))
+            } else {
+                None
+            };
+            if let Some(message) = problem {
+                return Err(OutputError::Record { path, message });
+            }
+            trials.push(m);
+        }
+        Ok(trials)
     }
 
     /// The identity in `run.json`, if the folder has one.
@@ -350,6 +407,21 @@ fn files_in(folder: &Path) -> Result<Vec<PathBuf>, OutputError> {
         .map_err(|e| io_error(folder, &e))?;
     paths.sort();
     Ok(paths)
+}
+
+/// The record stored at `path`, checked to name the trial its file name says.
+fn read_record(path: &Path) -> Result<TrialRecord, OutputError> {
+    let bad = |message: String| OutputError::Record {
+        path: path.to_owned(),
+        message,
+    };
+    let file = File::open(path).map_err(|e| bad(e.to_string()))?;
+    let record: TrialRecord =
+        ciborium::from_reader(std::io::BufReader::new(file)).map_err(|e| bad(e.to_string()))?;
+    if path.file_stem() != Some(trial_dir_name(record.trial).as_ref()) {
+        return Err(bad(format!("it holds trial {}", record.trial)));
+    }
+    Ok(record)
 }
 
 #[cfg(test)]

@@ -1,10 +1,11 @@
 //! [`write_outputs`]: every output file of a run, rendered in memory first, then written.
 
+use super::landmarks_csv::map_flags;
 use super::report::render_report;
 use super::tum::tum_trajectory;
-use super::{OutputError, errors_csv, has_map, landmarks_csv, particles_csv};
+use super::{OutputError, errors_csv, landmarks_csv, particles_csv};
 use crate::atomic_write::write_bytes_atomically;
-use crate::runner::RunResult;
+use crate::runner::{RunResult, TrialRecord};
 use std::path::{Path, PathBuf};
 
 /// The files [`write_outputs`] wrote.
@@ -30,45 +31,56 @@ pub fn trial_dir_name(trial: u32) -> String {
 /// # Errors
 /// [`OutputError::Plot`].
 pub fn render_outputs(result: &RunResult) -> Result<Vec<(PathBuf, String)>, OutputError> {
-    let mapping: Vec<bool> = (0..result.estimator_ids.len())
-        .map(|i| has_map(result, i))
-        .collect();
+    let mapping = map_flags(result);
     let mut files = vec![
         (PathBuf::from("summary.json"), result.summary_json()),
         (PathBuf::from("errors.csv"), errors_csv(result)),
         (PathBuf::from("report.svg"), render_report(result)?),
     ];
     for trial in &result.trials {
-        let dir = PathBuf::from(trial_dir_name(trial.trial));
-        files.push((
-            dir.join("truth.tum"),
-            tum_trajectory(&trial.eval_t, trial.eval_truth.iter().copied()),
+        files.extend(trial_files(
+            trial,
+            &result.estimator_ids,
+            &mapping,
+            result.d_gate,
         ));
-        for (i, (id, track)) in result
-            .estimator_ids
-            .iter()
-            .zip(&trial.estimators)
-            .enumerate()
-        {
-            files.push((
-                dir.join(format!("{id}.tum")),
-                tum_trajectory(&trial.eval_t, track.eval.iter().map(|e| e.pose)),
-            ));
-            if !track.health.is_empty() {
-                files.push((
-                    dir.join(format!("{id}_particles.csv")),
-                    particles_csv(&trial.eval_t, &track.health),
-                ));
-            }
-            if mapping[i] {
-                files.push((
-                    dir.join(format!("{id}_landmarks.csv")),
-                    landmarks_csv(trial, i, result.d_gate),
-                ));
-            }
-        }
     }
     Ok(files)
+}
+
+/// The files of `trial`'s folder ([`render_outputs`]) in a run with estimators `ids`, where
+/// `mapping[i]` says whether estimator `i` returns a map in some trial and `d_gate` is the run's
+/// association gate.
+pub(crate) fn trial_files(
+    trial: &TrialRecord,
+    ids: &[String],
+    mapping: &[bool],
+    d_gate: f64,
+) -> Vec<(PathBuf, String)> {
+    let dir = PathBuf::from(trial_dir_name(trial.trial));
+    let mut files = vec![(
+        dir.join("truth.tum"),
+        tum_trajectory(&trial.eval_t, trial.eval_truth.iter().copied()),
+    )];
+    for (i, (id, track)) in ids.iter().zip(&trial.estimators).enumerate() {
+        files.push((
+            dir.join(format!("{id}.tum")),
+            tum_trajectory(&trial.eval_t, track.eval.iter().map(|e| e.pose)),
+        ));
+        if !track.health.is_empty() {
+            files.push((
+                dir.join(format!("{id}_particles.csv")),
+                particles_csv(&trial.eval_t, &track.health),
+            ));
+        }
+        if mapping[i] {
+            files.push((
+                dir.join(format!("{id}_landmarks.csv")),
+                landmarks_csv(trial, i, d_gate),
+            ));
+        }
+    }
+    files
 }
 
 /// Writes every output of `result` into `dir` (created if needed; existing files of the same
@@ -84,17 +96,22 @@ pub fn write_outputs(result: &RunResult, dir: &Path) -> Result<WrittenOutputs, O
     let rendered = render_outputs(result)?;
     let mut written = Vec::with_capacity(rendered.len());
     for (rel, text) in rendered {
-        let path = dir.join(rel);
-        if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent).map_err(|e| io_error(parent, &e))?;
-        }
-        write_bytes_atomically(&path, text.as_bytes()).map_err(|e| io_error(&path, &e))?;
-        written.push(path);
+        written.push(write_file(dir, &rel, &text)?);
     }
     Ok(WrittenOutputs {
         dir: dir.to_owned(),
         files: written,
     })
+}
+
+/// Writes `text` as `dir/rel` atomically (creating its folder) and returns the path.
+pub(crate) fn write_file(dir: &Path, rel: &Path, text: &str) -> Result<PathBuf, OutputError> {
+    let path = dir.join(rel);
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent).map_err(|e| io_error(parent, &e))?;
+    }
+    write_bytes_atomically(&path, text.as_bytes()).map_err(|e| io_error(&path, &e))?;
+    Ok(path)
 }
 
 /// [`OutputError::Io`] for `path`, without the OS error number.

@@ -1,10 +1,10 @@
 //! [`NeesSummary`]: the pose NEES of an estimator over a run against its χ² band (docs/protocols.md
 //! docs/estimators.md#metrics; Bar-Shalom, Li & Kirubarajan 2001).
 
-use super::RunResult;
+use super::{RunResult, TrialRecord};
 use serde::Serialize;
 use swarmslam_core::Real;
-use swarmslam_estimators::metrics::{NeesBand, average_over_trials, pose_nees};
+use swarmslam_estimators::metrics::{NeesBand, pose_nees};
 
 /// Confidence of the two-sided band of the trial-averaged NEES (docs/estimators.md#metrics: 95 %).
 pub const NEES_CONFIDENCE: Real = 0.95;
@@ -59,42 +59,7 @@ impl NeesSummary {
     /// The NEES summary of estimator `i` of `result`; `None` if it never reports a covariance
     /// (every evaluation covariance zero: NEES is meaningless for it).
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
-        let NeesSeries {
-            per_trial: per_trial_series,
-            average: avg,
-            band,
-            regularised,
-            ..
-        } = NeesSeries::of(result, i)?;
-        let fractions = band.classify(&avg);
-        let one = NeesBand::new(NEES_DOF, 1, NEES_CONFIDENCE);
-        let per_trial_median: Vec<Option<Real>> =
-            per_trial_series.iter().map(|s| finite_median(s)).collect();
-        let medians: Vec<Real> = per_trial_median.iter().flatten().copied().collect();
-        let trials_inside = (!medians.is_empty()).then(|| {
-            medians
-                .iter()
-                .filter(|m| (one.lower..=one.upper).contains(*m))
-                .count() as Real
-                / medians.len() as Real
-        });
-        Some(Self {
-            dof: NEES_DOF,
-            lower: band.lower,
-            upper: band.upper,
-            mean: finite_mean(&avg),
-            median: finite_median(&avg),
-            inside: fractions.inside,
-            above: fractions.above,
-            below: fractions.below,
-            nan_steps: fractions.nan,
-            regularised,
-            per_trial: per_trial_series.iter().map(|s| finite_mean(s)).collect(),
-            per_trial_median,
-            trial_lower: one.lower,
-            trial_upper: one.upper,
-            trials_inside,
-        })
+        NeesAccumulator::over(result, i).summary()
     }
 
     /// The median over the trials of the per-trial median NEES (`None` without one).
@@ -120,8 +85,6 @@ impl NeesSummary {
 pub struct NeesSeries {
     /// Times of the evaluation steps of the longest trial, seconds.
     pub t: Vec<Real>,
-    /// `ε_{k,m}` per trial m and evaluation step k.
-    pub per_trial: Vec<Vec<Real>>,
     /// `ε̄_k`, the average over the trials that reached step k.
     pub average: Vec<Real>,
     /// The 95 % band of `ε̄_k` for the run's trial count.
@@ -133,44 +96,125 @@ pub struct NeesSeries {
 impl NeesSeries {
     /// The series of estimator `i` of `result`; `None` if it never reports a covariance.
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
-        let has_cov = result.trials.iter().any(|t| {
-            t.estimators[i]
-                .eval
-                .iter()
-                .any(|e| e.cov.iter().any(|v| *v != 0.0))
-        });
-        if !has_cov {
+        NeesAccumulator::over(result, i).series()
+    }
+}
+
+/// The pose NEES of one estimator built one trial at a time, in trial order (a streamed run's
+/// summary): per evaluation step the running sum and count of `ε_{k,m}` over the trials, and per
+/// trial its mean and median; what [`NeesSeries`] and [`NeesSummary`] are computed from. The sums
+/// run in trial order from 0, as
+/// [`average_over_trials`](swarmslam_estimators::metrics::average_over_trials) does, so the average is the same to the bit.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct NeesAccumulator {
+    /// Some evaluation covariance was not zero.
+    has_cov: bool,
+    /// Trials added.
+    trials: usize,
+    /// `Σ_m ε_{k,m}` over the trials that reached step k.
+    sum: Vec<Real>,
+    /// The number of those trials.
+    count: Vec<usize>,
+    /// Times of the evaluation steps of the longest trial (the last of equally long ones).
+    t: Vec<Real>,
+    /// (trial, step) covariances that needed regularisation.
+    regularised: usize,
+    /// Per trial, the mean NEES over its steps.
+    per_trial_mean: Vec<Option<Real>>,
+    /// Per trial, the median NEES over its steps.
+    per_trial_median: Vec<Option<Real>>,
+    /// One trial's NEES values (a buffer reused from trial to trial).
+    scratch: Vec<Real>,
+}
+
+impl NeesAccumulator {
+    /// The accumulator of estimator `i` over every trial of `result`.
+    fn over(result: &RunResult, i: usize) -> Self {
+        let mut acc = Self::default();
+        for t in &result.trials {
+            acc.add(t, i);
+        }
+        acc
+    }
+
+    /// Adds estimator `i`'s NEES in `t`.
+    pub(crate) fn add(&mut self, t: &TrialRecord, i: usize) {
+        let eval = &t.estimators[i].eval;
+        self.has_cov |= eval.iter().any(|e| e.cov.iter().any(|v| *v != 0.0));
+        self.trials += 1;
+        self.scratch.clear();
+        for (truth, est) in t.eval_truth.iter().zip(eval) {
+            let n = pose_nees(truth, est);
+            self.regularised += usize::from(n.regularised);
+            self.scratch.push(n.value);
+        }
+        if self.scratch.len() > self.sum.len() {
+            self.sum.resize(self.scratch.len(), 0.0);
+            self.count.resize(self.scratch.len(), 0);
+        }
+        for (k, v) in self.scratch.iter().enumerate() {
+            self.sum[k] += v;
+            self.count[k] += 1;
+        }
+        if t.eval_t.len() >= self.t.len() {
+            self.t.clone_from(&t.eval_t);
+        }
+        self.per_trial_mean.push(finite_mean(&self.scratch));
+        self.per_trial_median.push(finite_median(&self.scratch));
+    }
+
+    /// The series of the trials added; `None` if no covariance was reported.
+    pub(crate) fn series(&self) -> Option<NeesSeries> {
+        if !self.has_cov {
             return None;
         }
-        let mut regularised = 0usize;
-        let per_trial: Vec<Vec<Real>> = result
-            .trials
-            .iter()
-            .map(|t| {
-                t.eval_truth
-                    .iter()
-                    .zip(&t.estimators[i].eval)
-                    .map(|(truth, est)| {
-                        let n = pose_nees(truth, est);
-                        regularised += usize::from(n.regularised);
-                        n.value
-                    })
-                    .collect()
-            })
-            .collect();
-        let average = average_over_trials(&per_trial);
-        let t = result
-            .trials
-            .iter()
-            .max_by_key(|t| t.eval_t.len())
-            .map(|t| t.eval_t.clone())
-            .unwrap_or_default();
-        Some(Self {
-            t,
-            per_trial,
-            average,
-            band: NeesBand::new(NEES_DOF, result.trials.len().max(1), NEES_CONFIDENCE),
+        Some(NeesSeries {
+            t: self.t.clone(),
+            average: self
+                .sum
+                .iter()
+                .zip(&self.count)
+                .map(|(s, &n)| s / n as Real)
+                .collect(),
+            band: NeesBand::new(NEES_DOF, self.trials.max(1), NEES_CONFIDENCE),
+            regularised: self.regularised,
+        })
+    }
+
+    /// The summary of the trials added; `None` if no covariance was reported.
+    pub(crate) fn summary(&self) -> Option<NeesSummary> {
+        let NeesSeries {
+            average: avg,
+            band,
             regularised,
+            ..
+        } = self.series()?;
+        let fractions = band.classify(&avg);
+        let one = NeesBand::new(NEES_DOF, 1, NEES_CONFIDENCE);
+        let medians: Vec<Real> = self.per_trial_median.iter().flatten().copied().collect();
+        let trials_inside = (!medians.is_empty()).then(|| {
+            medians
+                .iter()
+                .filter(|m| (one.lower..=one.upper).contains(*m))
+                .count() as Real
+                / medians.len() as Real
+        });
+        Some(NeesSummary {
+            dof: NEES_DOF,
+            lower: band.lower,
+            upper: band.upper,
+            mean: finite_mean(&avg),
+            median: finite_median(&avg),
+            inside: fractions.inside,
+            above: fractions.above,
+            below: fractions.below,
+            nan_steps: fractions.nan,
+            regularised,
+            per_trial: self.per_trial_mean.clone(),
+            per_trial_median: self.per_trial_median.clone(),
+            trial_lower: one.lower,
+            trial_upper: one.upper,
+            trials_inside,
         })
     }
 }

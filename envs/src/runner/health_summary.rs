@@ -1,8 +1,8 @@
 //! [`ParticleHealthSummary`]: the particle set's health over a run (`particle_health` in
 //! `summary.json`, docs/estimators.md#particle-set-health).
 
-use super::RunResult;
 use super::consistency::finite_median;
+use super::{RunResult, TrialRecord};
 use serde::Serialize;
 use swarmslam_core::Real;
 
@@ -40,54 +40,66 @@ impl ParticleHealthSummary {
 
     /// The summary of estimator `i`, or `None` if it recorded no health (no particle set).
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
-        let tracks: Vec<_> = result
-            .trials
-            .iter()
-            .map(|t| (&t.eval_t, &t.estimators[i].health))
-            .collect();
-        if tracks.iter().all(|(_, h)| h.is_empty()) {
+        let mut acc = HealthAccumulator::default();
+        for t in &result.trials {
+            acc.add(t, i);
+        }
+        acc.finish()
+    }
+}
+
+/// [`ParticleHealthSummary`] built one trial at a time, in trial order (a streamed run's
+/// summary). The medians are exact, so it keeps `N_eff`, the distinct poses and the box-face
+/// fraction of every evaluation step: three numbers per step, not the records.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct HealthAccumulator {
+    /// Some trial recorded health.
+    any: bool,
+    neff: Vec<Real>,
+    distinct: Vec<Real>,
+    face: Vec<Real>,
+    resamplings_per_trial: Vec<u64>,
+    final_lineages: Vec<Option<u32>>,
+    single_lineage_t: Vec<Option<Real>>,
+}
+
+impl HealthAccumulator {
+    /// Adds estimator `i`'s health in `t`.
+    pub(crate) fn add(&mut self, t: &TrialRecord, i: usize) {
+        let h = &t.estimators[i].health;
+        self.any |= !h.is_empty();
+        self.neff.extend(h.iter().filter_map(|s| s.neff));
+        self.distinct
+            .extend(h.iter().map(|s| Real::from(s.distinct)));
+        self.face.extend(h.iter().filter_map(|s| {
+            let n = s.particles.unwrap_or(1).max(1);
+            s.on_box_face.map(|f| Real::from(f) / Real::from(n))
+        }));
+        self.resamplings_per_trial
+            .push(h.iter().map(|s| u64::from(s.resamplings)).sum());
+        self.final_lineages.push(h.last().and_then(|s| s.lineages));
+        self.single_lineage_t.push(
+            h.iter()
+                .position(|s| s.lineages == Some(1))
+                .and_then(|k| t.eval_t.get(k).copied()),
+        );
+    }
+
+    /// The summary of the trials added, `None` if none recorded health.
+    pub(crate) fn finish(&self) -> Option<ParticleHealthSummary> {
+        if !self.any {
             return None;
         }
-        let neff: Vec<Real> = tracks
-            .iter()
-            .flat_map(|(_, h)| h.iter().filter_map(|s| s.neff))
-            .collect();
-        let distinct: Vec<Real> = tracks
-            .iter()
-            .flat_map(|(_, h)| h.iter().map(|s| Real::from(s.distinct)))
-            .collect();
-        let single = distinct.iter().filter(|&&d| d <= 1.0).count();
-        let face: Vec<Real> = tracks
-            .iter()
-            .flat_map(|(_, h)| {
-                h.iter().filter_map(|s| {
-                    let n = s.particles.unwrap_or(1).max(1);
-                    s.on_box_face.map(|f| Real::from(f) / Real::from(n))
-                })
-            })
-            .collect();
-        Some(Self {
-            neff_median: finite_median(&neff),
-            distinct_poses_median: finite_median(&distinct).unwrap_or(0.0),
-            single_pose_fraction: single as Real / distinct.len().max(1) as Real,
-            resamplings_per_trial: tracks
-                .iter()
-                .map(|(_, h)| h.iter().map(|s| u64::from(s.resamplings)).sum())
-                .collect(),
-            final_lineages: tracks
-                .iter()
-                .map(|(_, h)| h.last().and_then(|s| s.lineages))
-                .collect(),
-            single_lineage_t: tracks
-                .iter()
-                .map(|(t, h)| {
-                    h.iter()
-                        .position(|s| s.lineages == Some(1))
-                        .and_then(|k| t.get(k).copied())
-                })
-                .collect(),
-            on_box_face_fraction: (!face.is_empty())
-                .then(|| face.iter().sum::<Real>() / face.len() as Real),
+        let single = self.distinct.iter().filter(|&&d| d <= 1.0).count();
+        Some(ParticleHealthSummary {
+            neff_median: finite_median(&self.neff),
+            distinct_poses_median: finite_median(&self.distinct).unwrap_or(0.0),
+            single_pose_fraction: single as Real / self.distinct.len().max(1) as Real,
+            resamplings_per_trial: self.resamplings_per_trial.clone(),
+            final_lineages: self.final_lineages.clone(),
+            single_lineage_t: self.single_lineage_t.clone(),
+            on_box_face_fraction: (!self.face.is_empty())
+                .then(|| self.face.iter().sum::<Real>() / self.face.len() as Real),
         })
     }
 }

@@ -1,7 +1,8 @@
 //! [`MapCounts`]: matched, missed and spurious landmarks of the final maps (docs/estimators.md#metrics).
 
-use super::RunResult;
+use super::{RunResult, TrialRecord};
 use serde::Serialize;
+use swarmslam_core::Real;
 use swarmslam_estimators::metrics::{
     MapScore, MetricSummary, SeenLandmark, association_for, score_map,
 };
@@ -17,16 +18,24 @@ pub fn final_map_scores(
     result
         .trials
         .iter()
-        .map(|t| {
-            let map = &t.estimators[i].landmarks;
-            let association = association_for(map, result.d_gate);
-            score_map(
-                truth.unwrap_or(&t.seen_landmarks),
-                map,
-                association.as_ref(),
-            )
-        })
+        .map(|t| final_map_score(t, i, result.d_gate, truth))
         .collect()
+}
+
+/// The final map of estimator `i` in `trial` scored as [`final_map_scores`] scores each trial's.
+pub(crate) fn final_map_score(
+    trial: &TrialRecord,
+    i: usize,
+    d_gate: Real,
+    truth: Option<&[SeenLandmark]>,
+) -> MapScore {
+    let map = &trial.estimators[i].landmarks;
+    let association = association_for(map, d_gate);
+    score_map(
+        truth.unwrap_or(&trial.seen_landmarks),
+        map,
+        association.as_ref(),
+    )
 }
 
 /// Landmark counts of the final maps (`map_counts` in `summary.json`), each over the trials

@@ -18,7 +18,10 @@ mod record;
 mod recovery;
 mod result;
 mod run;
+#[cfg(test)]
+mod stream_tests;
 mod summary;
+mod summary_builder;
 #[cfg(test)]
 pub(crate) mod synthetic;
 #[cfg(test)]
@@ -38,7 +41,8 @@ pub use recovery::{
     kidnap_recoveries, recovery_index,
 };
 pub use result::RunResult;
+pub use run::{StreamedRun, run_scenario, run_scenario_streamed, scenario_of_run};
 pub(crate) use run::{check_extra, collect_trials, map_trials};
-pub use run::{run_scenario, scenario_of_run};
 pub use summary::{EstimatorSummary, RunSummary};
+pub use summary_builder::{RunMeta, SummaryBuilder};
 pub(crate) use trial::{Progress, TrialPlan, drive_trial, setup_trial};

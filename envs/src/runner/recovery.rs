@@ -124,23 +124,48 @@ pub struct RecoverySummary {
 impl RecoverySummary {
     /// The recovery summary of estimator `i` of `result`, `None` if no trial has a kidnap.
     pub fn of(result: &RunResult, i: usize) -> Option<Self> {
-        if result.trials.iter().all(|t| t.kidnap_t.is_empty()) {
+        let mut acc = RecoveryAccumulator::default();
+        for t in &result.trials {
+            acc.add(t, i);
+        }
+        acc.finish()
+    }
+}
+
+/// [`RecoverySummary`] built one trial at a time, in trial order (a streamed run's summary).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct RecoveryAccumulator {
+    /// Some trial had a kidnap.
+    any_kidnap: bool,
+    /// Per trial, the time until it had recovered from all its kidnaps.
+    per_trial: Vec<Option<Real>>,
+    /// Every kidnap so far.
+    events: Vec<KidnapRecovery>,
+}
+
+impl RecoveryAccumulator {
+    /// Adds estimator `i`'s recoveries in `t`.
+    pub(crate) fn add(&mut self, t: &TrialRecord, i: usize) {
+        self.any_kidnap |= !t.kidnap_t.is_empty();
+        let r = kidnap_recoveries(t, i);
+        let worst = if r.is_empty() {
+            None
+        } else {
+            r.iter()
+                .map(|e| e.recovery_s)
+                .try_fold(Real::NEG_INFINITY, |acc, s| s.map(|s| acc.max(s)))
+        };
+        self.per_trial.push(worst);
+        self.events.extend(r);
+    }
+
+    /// The summary of the trials added, `None` if none had a kidnap.
+    pub(crate) fn finish(&self) -> Option<RecoverySummary> {
+        if !self.any_kidnap {
             return None;
         }
-        let mut events = Vec::new();
-        let mut per_trial = Vec::with_capacity(result.trials.len());
-        for t in &result.trials {
-            let r = kidnap_recoveries(t, i);
-            let worst = if r.is_empty() {
-                None
-            } else {
-                r.iter()
-                    .map(|e| e.recovery_s)
-                    .try_fold(Real::NEG_INFINITY, |acc, s| s.map(|s| acc.max(s)))
-            };
-            per_trial.push(worst);
-            events.extend(r);
-        }
+        let events = self.events.clone();
+        let per_trial = self.per_trial.clone();
         let times: Vec<Real> = events.iter().filter_map(|e| e.recovery_s).collect();
         let present: Vec<Real> = per_trial.iter().flatten().copied().collect();
         let (mean, std) = mean_and_sample_std(&present);
@@ -150,7 +175,7 @@ impl RecoverySummary {
             .filter(|j| j.is_finite())
             .collect();
         let kidnaps = events.len();
-        Some(Self {
+        Some(RecoverySummary {
             threshold_m: RECOVERY_THRESHOLD_M,
             consecutive_steps: RECOVERY_STEPS,
             kidnaps,

@@ -1,10 +1,10 @@
 //! [`run_scenario`]: every trial of a scenario, in parallel, collected in trial order.
 
 use super::trial::{Progress, TrialPlan, run_trial};
-use super::{ExtraEstimator, RunError, RunOptions, RunResult, TrialRecord};
+use super::{ExtraEstimator, RunError, RunMeta, RunOptions, RunResult, TrialRecord};
 use crate::scenario::{Scenario, check_trials};
 use rayon::prelude::*;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use swarmslam_core::trial_seed;
 use swarmslam_sim::{Simulation, WorldLayout};
 
@@ -35,12 +35,114 @@ use swarmslam_sim::{Simulation, WorldLayout};
 /// [`RunError::ThreadPool`].
 pub fn run_scenario(scenario: &Scenario, mut options: RunOptions) -> Result<RunResult, RunError> {
     let scenario = scenario_of_run(scenario, &options)?;
-    let sim = scenario.sim_config();
     let trials = scenario.trials();
     let mut records = finished_records(&scenario, std::mem::take(&mut options.finished))?;
     let todo: Vec<u32> = (0..trials).filter(|m| !records.contains_key(m)).collect();
-    let plan = TrialPlan::new(&scenario, &sim, &options);
-    let progress = Progress::new(&options, records.len(), trials as usize);
+    let (done, world) = run_todo(&scenario, &options, todo, records.len(), |r| r)?;
+    for record in done {
+        records.insert(record.trial, record);
+    }
+    let mut result = assemble(
+        &scenario,
+        &options.extra_estimators,
+        records.into_values().collect(),
+        world,
+    );
+    result.trials_planned = trials;
+    Ok(result)
+}
+
+/// What [`run_scenario_streamed`] returns: the run without its records, which went to
+/// [`RunOptions::on_record`] (and are read back from there to write the outputs).
+#[derive(Clone, Debug)]
+pub struct StreamedRun {
+    /// The run's scenario, seed, estimators and planned trial count.
+    pub meta: RunMeta,
+    /// Trial 0's world (obstacles, landmarks, bounds), for drawing.
+    pub world: WorldLayout,
+    /// The trials done, the `done` ones given included, in increasing order (all of them unless
+    /// the run was cancelled).
+    pub trials_done: Vec<u32>,
+}
+
+impl StreamedRun {
+    /// True unless the run was cancelled before every planned trial finished.
+    pub fn is_complete(&self) -> bool {
+        self.trials_done.len() >= self.meta.trials_planned as usize
+    }
+}
+
+/// [`run_scenario`] for a run of any length: each trial's record goes to
+/// [`RunOptions::on_record`] (which must be given) as soon as the trial is done and is then
+/// dropped, so memory does not grow with the trial count. `done` lists trials already done
+/// (records the caller holds, e.g. on disk): they are not run again.
+///
+/// # Errors
+/// As [`run_scenario`]; [`RunError::Option`] without `on_record`, with `finished` records (give
+/// their trials in `done`), or for a `done` trial that is not one of the run's or is repeated.
+pub fn run_scenario_streamed(
+    scenario: &Scenario,
+    options: RunOptions,
+    done: &[u32],
+) -> Result<StreamedRun, RunError> {
+    let scenario = scenario_of_run(scenario, &options)?;
+    let trials = scenario.trials();
+    let bad = |message: String| RunError::Option {
+        option: "on_record",
+        message,
+    };
+    if options.on_record.is_none() {
+        return Err(bad(
+            "a streamed run needs on_record to keep its records".to_owned()
+        ));
+    }
+    if !options.finished.is_empty() {
+        return Err(RunError::Option {
+            option: "finished",
+            message: "a streamed run takes the trials already done, not their records".to_owned(),
+        });
+    }
+    let mut already = BTreeSet::new();
+    for &m in done {
+        if m >= trials {
+            return Err(RunError::Option {
+                option: "done",
+                message: format!("trial {m} is not one of the run's {trials} trials"),
+            });
+        }
+        if !already.insert(m) {
+            return Err(RunError::Option {
+                option: "done",
+                message: format!("trial {m} is given twice"),
+            });
+        }
+    }
+    let todo: Vec<u32> = (0..trials).filter(|m| !already.contains(m)).collect();
+    let (ran, world) = run_todo(&scenario, &options, todo, already.len(), |r| r.trial)?;
+    already.extend(ran);
+    let mut result = assemble(&scenario, &options.extra_estimators, Vec::new(), world);
+    result.trials_planned = trials;
+    Ok(StreamedRun {
+        meta: result.meta(),
+        world: result.world,
+        trials_done: already.into_iter().collect(),
+    })
+}
+
+/// Runs the trials `todo` of `scenario` (overrides applied) with `options` (`already` trials
+/// counted as done for the progress), handing each record to `on_record` and then to `keep`;
+/// returns what `keep` made of the finished trials, in trial order, and trial 0's world (built
+/// afresh when trial 0 is not among those run).
+fn run_todo<T: Send>(
+    scenario: &Scenario,
+    options: &RunOptions,
+    todo: Vec<u32>,
+    already: usize,
+    keep: impl Fn(TrialRecord) -> T + Sync + Send,
+) -> Result<(Vec<T>, WorldLayout), RunError> {
+    let sim = scenario.sim_config();
+    let plan = TrialPlan::new(scenario, &sim, options);
+    let progress = Progress::new(options, already, scenario.trials() as usize);
     let one = |m: u32| {
         if plan.cancelled() {
             return Err(RunError::Cancelled { trial: m });
@@ -50,15 +152,16 @@ pub fn run_scenario(scenario: &Scenario, mut options: RunOptions) -> Result<RunR
             store(&record).map_err(|message| RunError::Record { trial: m, message })?;
         }
         progress.tick();
-        Ok((record, layout))
+        Ok((keep(record), layout))
     };
     let results = map_trials(todo, options.threads, one)?;
     let mut world = None;
+    let mut kept = Vec::with_capacity(results.len());
     for r in results {
         match r {
-            Ok((record, layout)) => {
+            Ok((value, layout)) => {
                 world = world.or(layout);
-                records.insert(record.trial, record);
+                kept.push(value);
             }
             Err(RunError::Cancelled { .. }) => {}
             Err(e) => return Err(e),
@@ -68,14 +171,7 @@ pub fn run_scenario(scenario: &Scenario, mut options: RunOptions) -> Result<RunR
         Some(w) => w,
         None => first_world(&plan)?,
     };
-    let mut result = assemble(
-        &scenario,
-        &options.extra_estimators,
-        records.into_values().collect(),
-        world,
-    );
-    result.trials_planned = trials;
-    Ok(result)
+    Ok((kept, world))
 }
 
 /// The records of a resumed run by trial index, each checked to be a trial of `scenario`.

@@ -1,10 +1,10 @@
 //! [`RunSummary`]: the per-estimator metric summaries of a run (the `summary.json` file).
 
-use super::map_counts::{MapCounts, final_map_scores};
-use super::{NeesSummary, ParticleHealthSummary, RecoverySummary, RunResult};
+use super::map_counts::MapCounts;
+use super::{NeesSummary, ParticleHealthSummary, RecoverySummary};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
-use swarmslam_estimators::metrics::{MetricSummary, SquaredErrorSum};
+use swarmslam_estimators::metrics::MetricSummary;
 
 /// The summary of a run: `scenario`, `seed`, `trials`, and per estimator id its
 /// `position_rmse_m`, `heading_rmse_deg` and `time_per_step_us`, each a [`MetricSummary`]
@@ -79,26 +79,6 @@ pub struct EstimatorSummary {
 }
 
 impl RunSummary {
-    /// Computes the summary of `result`.
-    pub fn of(result: &RunResult) -> Self {
-        let estimators = result
-            .estimator_ids
-            .iter()
-            .enumerate()
-            .map(|(i, id)| (id.clone(), EstimatorSummary::of(result, i)))
-            .collect();
-        let complete = result.is_complete();
-        Self {
-            scenario: result.scenario.clone(),
-            seed: result.seed,
-            trials: u32::try_from(result.trials.len()).unwrap_or(u32::MAX),
-            complete,
-            trials_planned: (!complete).then_some(result.trials_planned),
-            trials_done: (!complete).then(|| result.trials.iter().map(|t| t.trial).collect()),
-            estimators,
-        }
-    }
-
     /// Pretty-printed JSON with a final newline.
     pub fn to_json(&self) -> String {
         // Serialising plain structs of strings, integers and `Option<f64>` cannot fail.
@@ -113,60 +93,6 @@ impl RunSummary {
             .iter()
             .find(|(k, _)| k == id)
             .map(|(_, s)| s)
-    }
-}
-
-impl EstimatorSummary {
-    /// The summary of the estimator at index `i` of `result.estimator_ids`.
-    fn of(result: &RunResult, i: usize) -> Self {
-        let position: Vec<SquaredErrorSum> = result
-            .trials
-            .iter()
-            .map(|t| t.position_errors(i).collect())
-            .collect();
-        let heading: Vec<SquaredErrorSum> = result
-            .trials
-            .iter()
-            .map(|t| t.heading_errors_deg(i).collect())
-            .collect();
-        let time: Vec<(f64, usize)> = result
-            .trials
-            .iter()
-            .map(|t| (t.estimators[i].step_time_us, t.estimators[i].steps))
-            .collect();
-        let has_map = result
-            .trials
-            .iter()
-            .any(|t| !t.estimators[i].landmarks.is_empty());
-        let scores = has_map.then(|| final_map_scores(result, i, None));
-        let landmark_rmse_m = scores.as_ref().map(|scores| {
-            let per_trial: Vec<SquaredErrorSum> = scores.iter().map(|s| s.squared_error).collect();
-            MetricSummary::from_squared_errors(&per_trial)
-        });
-        let counts_evaluations = result
-            .trials
-            .iter()
-            .any(|t| t.estimators[i].evaluations > 0);
-        let evals_per_step = counts_evaluations.then(|| {
-            let per_trial: Vec<(f64, usize)> = result
-                .trials
-                .iter()
-                .map(|t| (t.estimators[i].evaluations as f64, t.eval_t.len()))
-                .collect();
-            MetricSummary::from_sums(&per_trial)
-        });
-        Self {
-            offline: result.offline.get(i).copied().unwrap_or(false),
-            position_rmse_m: MetricSummary::from_squared_errors(&position),
-            heading_rmse_deg: MetricSummary::from_squared_errors(&heading),
-            landmark_rmse_m,
-            map_counts: scores.as_deref().map(MapCounts::of),
-            nees: NeesSummary::of(result, i),
-            evals_per_step,
-            recovery_s: RecoverySummary::of(result, i),
-            particle_health: ParticleHealthSummary::of(result, i),
-            time_per_step_us: MetricSummary::from_sums(&time),
-        }
     }
 }
 
@@ -257,7 +183,7 @@ mod tests {
         for t in &mut r.trials {
             t.estimators[1].landmarks[0].id = None;
         }
-        let landmarks = |r: &super::RunResult| {
+        let landmarks = |r: &crate::runner::RunResult| {
             let s = r.summary();
             s.estimator("slam")
                 .unwrap()

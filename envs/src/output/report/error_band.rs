@@ -1,6 +1,6 @@
 //! The position error over time across trials: one curve and a Monte Carlo band per estimator.
 
-use crate::runner::RunResult;
+use crate::runner::{RunResult, TrialRecord};
 
 /// Position error of one estimator against time, aligned across trials by evaluation-step index.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -20,27 +20,68 @@ impl ErrorBand {
     /// The band of estimator `i` of `result`. Non-finite errors (a diverged estimator) make that
     /// step's values NaN, which the plot skips.
     pub fn of(result: &RunResult, i: usize) -> ErrorBand {
-        let longest = result.trials.iter().max_by_key(|t| t.eval_t.len());
-        let Some(longest) = longest else {
-            return ErrorBand::default();
-        };
-        let n = longest.eval_t.len();
-        let mut sum_sq = vec![0.0; n];
-        let mut count = vec![0usize; n];
-        let mut min = vec![f64::INFINITY; n];
-        let mut max = vec![f64::NEG_INFINITY; n];
+        let mut acc = ErrorBandAccumulator::default();
         for trial in &result.trials {
-            for (k, e) in trial.position_errors(i).enumerate() {
-                sum_sq[k] += e * e;
-                count[k] += 1;
-                // f64::min/max ignore NaN; keep it visible instead.
-                min[k] = if e.is_nan() { f64::NAN } else { min[k].min(e) };
-                max[k] = if e.is_nan() { f64::NAN } else { max[k].max(e) };
-            }
+            acc.add(trial, i);
         }
-        let centre = sum_sq
+        acc.finish()
+    }
+}
+
+/// [`ErrorBand`] built one trial at a time, in trial order (a streamed run's report): per
+/// evaluation step the running sum of squares, count, minimum and maximum.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ErrorBandAccumulator {
+    /// Times of the evaluation steps of the longest trial (the last of equally long ones).
+    t: Vec<f64>,
+    sum_sq: Vec<f64>,
+    count: Vec<usize>,
+    min: Vec<f64>,
+    max: Vec<f64>,
+}
+
+impl ErrorBandAccumulator {
+    /// Adds estimator `i`'s position errors in `trial`.
+    pub(crate) fn add(&mut self, trial: &TrialRecord, i: usize) {
+        if trial.eval_t.len() >= self.t.len() {
+            self.t.clone_from(&trial.eval_t);
+        }
+        for (k, e) in trial.position_errors(i).enumerate() {
+            if k == self.sum_sq.len() {
+                self.grow(k + 1);
+            }
+            self.sum_sq[k] += e * e;
+            self.count[k] += 1;
+            // f64::min/max ignore NaN; keep it visible instead.
+            self.min[k] = if e.is_nan() {
+                f64::NAN
+            } else {
+                self.min[k].min(e)
+            };
+            self.max[k] = if e.is_nan() {
+                f64::NAN
+            } else {
+                self.max[k].max(e)
+            };
+        }
+    }
+
+    fn grow(&mut self, n: usize) {
+        self.sum_sq.resize(n, 0.0);
+        self.count.resize(n, 0);
+        self.min.resize(n, f64::INFINITY);
+        self.max.resize(n, f64::NEG_INFINITY);
+    }
+
+    /// The band of the trials added, over the steps of the longest.
+    pub(crate) fn finish(mut self) -> ErrorBand {
+        let n = self.t.len();
+        self.grow(n.max(self.sum_sq.len()));
+        self.sum_sq.truncate(n);
+        let centre = self
+            .sum_sq
             .iter()
-            .zip(&count)
+            .zip(&self.count)
             .map(|(s, &c)| {
                 if c == 0 {
                     f64::NAN
@@ -49,11 +90,13 @@ impl ErrorBand {
                 }
             })
             .collect();
+        self.min.truncate(n);
+        self.max.truncate(n);
         ErrorBand {
-            t: longest.eval_t.clone(),
+            t: self.t,
             centre,
-            min,
-            max,
+            min: self.min,
+            max: self.max,
         }
     }
 }

@@ -2,9 +2,8 @@
 
 use super::chart_style::{draw_legend, draw_mesh, err};
 use super::decimate::decimate;
-use super::error_band::ErrorBand;
 use super::palette::colour;
-use crate::runner::RunResult;
+use super::render::ReportInputs;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_sim::debug_draw::DrawRole;
@@ -12,21 +11,19 @@ use swarmslam_sim::debug_draw::DrawRole;
 /// Most points drawn per curve.
 const MAX_CURVE_POINTS: usize = 4000;
 
-/// Draws the error panel of `result` into `area`.
+/// Draws the error panel of `inputs` into `area`.
 pub(super) fn draw_errors<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    result: &RunResult,
+    inputs: &ReportInputs<'_>,
 ) -> Result<(), String> {
-    let m = result.trials.len();
+    let m = inputs.trials;
     let title = if m > 1 {
         format!("position error: RMSE over {m} trials at each evaluation step, band = min–max")
     } else {
         "position error at each evaluation step (trial 0)".to_owned()
     };
     let area = area.titled(&title, ("sans-serif", 20)).map_err(err)?;
-    let bands: Vec<ErrorBand> = (0..result.estimator_ids.len())
-        .map(|i| ErrorBand::of(result, i))
-        .collect();
+    let bands = &inputs.bands;
     let finite = |v: &f64| v.is_finite();
     let t_max = bands
         .iter()
@@ -49,7 +46,7 @@ pub(super) fn draw_errors<DB: DrawingBackend>(
         .map_err(err)?;
     draw_mesh(&mut chart, "t [s]", "position error [m]")?;
 
-    for (i, (band, id)) in bands.iter().zip(&result.estimator_ids).enumerate() {
+    for (i, (band, id)) in bands.iter().zip(inputs.estimator_ids).enumerate() {
         let colour = colour(DrawRole::Estimate(i));
         let samples: Vec<usize> =
             decimate(&(0..band.t.len()).collect::<Vec<_>>(), MAX_CURVE_POINTS);

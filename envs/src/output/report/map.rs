@@ -7,7 +7,8 @@ use super::bounds::Bounds;
 use super::chart_style::{draw_legend, draw_mesh, err};
 use super::decimate::decimate;
 use super::palette::colour;
-use crate::runner::{RunResult, TrialRecord};
+use super::render::ReportInputs;
+use crate::runner::TrialRecord;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_core::{Point2, Pose2};
@@ -21,16 +22,16 @@ const MARGIN: u32 = 12;
 const X_LABELS: u32 = 40;
 const Y_LABELS: u32 = 60;
 
-/// Draws the map panel of `result` into `area`.
+/// Draws the map panel of `inputs` into `area`.
 pub(super) fn draw_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    result: &RunResult,
+    inputs: &ReportInputs<'_>,
 ) -> Result<(), String> {
-    let title = format!("{}: trial 0, top-down (x east, y north)", result.scenario);
+    let title = format!("{}: trial 0, top-down (x east, y north)", inputs.scenario);
     let area = area.titled(&title, ("sans-serif", 22)).map_err(err)?;
-    let trial = result.trials.first();
+    let trial = inputs.first;
     let truth: Vec<Pose2> = trial.map(truth_path).unwrap_or_default();
-    let world = &result.world;
+    let world = inputs.world;
     let (lo, hi) = world.bounds;
     let world_box = (lo != hi).then_some([lo, hi]);
     let extent = Bounds::enclosing(
@@ -81,13 +82,13 @@ pub(super) fn draw_map<DB: DrawingBackend>(
             .map_err(err)?;
     }
     if let Some(trial) = trial {
-        for (i, id) in result.estimator_ids.iter().enumerate() {
+        for (i, id) in inputs.estimator_ids.iter().enumerate() {
             let path = estimator_path(trial, i);
             let style = colour(DrawRole::Estimate(i)).stroke_width(2);
             draw_path(&mut chart, &path, &view, style, id)?;
         }
-        for i in 0..result.estimator_ids.len() {
-            draw_final_map(&mut chart, trial, i, result.d_gate, &view)?;
+        for i in 0..inputs.estimator_ids.len() {
+            draw_final_map(&mut chart, trial, i, inputs.d_gate, &view)?;
         }
     }
     draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;

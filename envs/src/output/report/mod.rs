@@ -12,5 +12,7 @@ mod palette;
 mod render;
 
 pub use error_band::ErrorBand;
+pub(crate) use error_band::ErrorBandAccumulator;
 pub use palette::{colour, hex};
+pub(crate) use render::ReportInputs;
 pub use render::{render_nees_figure, render_report};

@@ -4,7 +4,7 @@
 use super::chart_style::{draw_legend, draw_mesh, err};
 use super::decimate::decimate;
 use super::palette::colour;
-use crate::runner::{NeesSeries, RunResult};
+use super::render::ReportInputs;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use swarmslam_sim::debug_draw::DrawRole;
@@ -15,25 +15,18 @@ pub(super) const MAX_CURVE_POINTS: usize = 4000;
 /// 10²⁸, which would squeeze the band into a line).
 const Y_RANGE: (f64, f64) = (1e-2, 1e8);
 
-/// The NEES series of the estimators of `result` that report a covariance, with their indices.
-pub(super) fn nees_series(result: &RunResult) -> Vec<(usize, NeesSeries)> {
-    (0..result.estimator_ids.len())
-        .filter_map(|i| NeesSeries::of(result, i).map(|s| (i, s)))
-        .collect()
-}
-
 /// Draws the panel into `area` (nothing to draw without `series`).
 pub(super) fn draw_nees<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    result: &RunResult,
-    series: &[(usize, NeesSeries)],
+    inputs: &ReportInputs<'_>,
     max_points: usize,
 ) -> Result<(), String> {
+    let series = &inputs.nees;
     let Some((_, first)) = series.first() else {
         return Ok(());
     };
     let band = first.band;
-    let m = result.trials.len();
+    let m = inputs.trials;
     let title = format!(
         "pose NEES averaged over {m} trial{} (log scale); grey = 95 % band [{:.2}, {:.2}]",
         if m == 1 { "" } else { "s" },
@@ -72,7 +65,7 @@ pub(super) fn draw_nees<DB: DrawingBackend>(
         let style = colour.stroke_width(2);
         let label = format!(
             "{}{}",
-            result.estimator_ids[*i],
+            inputs.estimator_ids[*i],
             if s.regularised > 0 {
                 format!(" ({} covariances regularised)", s.regularised)
             } else {

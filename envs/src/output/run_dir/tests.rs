@@ -66,23 +66,26 @@ fn a_run_that_left_no_outputs_does_not_block_the_folder() {
 }
 
 #[test]
-fn resuming_returns_the_stored_records_exactly() {
+fn resuming_returns_the_stored_trials_and_their_records_exactly() {
     let tmp = tempfile::tempdir().unwrap();
     let mut result = synthetic_result();
     // Numbers JSON could not carry, and ones it might round: CBOR keeps every bit.
     result.trials[1].estimators[0].step_time_us = f64::NAN;
     result.trials[1].eval_truth[0].x = 0.1 + 0.2;
     result.trials[1].eval_truth[1].y = f64::MIN_POSITIVE / 3.0;
+    // The synthetic records have the seeds of base seed 7.
     {
-        let (dir, _) = RunDir::open(tmp.path(), &identity(1), Existing::Refuse).unwrap();
-        for t in &result.trials {
+        let (dir, _) = RunDir::open(tmp.path(), &identity(7), Existing::Refuse).unwrap();
+        for t in result.trials.iter().rev() {
             dir.store(t).unwrap();
         }
     }
-    let (_dir, mut records) = RunDir::open(tmp.path(), &identity(1), Existing::Resume).unwrap();
-    records.sort_by_key(|r| r.trial);
+    let (dir, finished) = RunDir::open(tmp.path(), &identity(7), Existing::Resume).unwrap();
+    assert_eq!(finished, [0, 1]);
+    let records = dir.records().unwrap();
     assert_eq!(records.len(), 2);
     assert_eq!(records[0], result.trials[0]);
+    assert_eq!(dir.load(0).unwrap(), result.trials[0]);
     let (got, want) = (&records[1], &result.trials[1]);
     assert!(got.estimators[0].step_time_us.is_nan());
     assert_eq!(
@@ -91,6 +94,25 @@ fn resuming_returns_the_stored_records_exactly() {
     );
     assert_eq!(got.eval_truth[0].x, 0.1 + 0.2);
     assert_eq!(got.estimators[1], want.estimators[1]);
+    let e = dir.load(5).unwrap_err();
+    assert!(e.to_string().contains("trial-005.cbor"), "{e}");
+}
+
+#[test]
+fn a_stored_record_that_is_no_trial_of_the_run_is_refused_on_resume() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut record = synthetic_result().trials[1].clone();
+    {
+        let (dir, _) = RunDir::open(tmp.path(), &identity(7), Existing::Refuse).unwrap();
+        record.seed = 99;
+        dir.store(&record).unwrap();
+    }
+    let e = RunDir::open(tmp.path(), &identity(7), Existing::Resume).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("it has seed 99, the run's seed gives 8"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -152,14 +174,14 @@ fn a_replace_that_stops_part_way_leaves_a_folder_that_resumes() {
     // in practice a kill) must not have removed `run.json` before the records it names.
     let tmp = tempfile::tempdir().unwrap();
     {
-        let (dir, _) = RunDir::open(tmp.path(), &identity(1), Existing::Refuse).unwrap();
+        let (dir, _) = RunDir::open(tmp.path(), &identity(7), Existing::Refuse).unwrap();
         dir.store(&synthetic_result().trials[0]).unwrap();
     }
     std::fs::create_dir(tmp.path().join("summary.json")).unwrap();
-    let e = RunDir::open(tmp.path(), &identity(1), Existing::Replace).unwrap_err();
+    let e = RunDir::open(tmp.path(), &identity(7), Existing::Replace).unwrap_err();
     assert!(matches!(e, OutputError::Io { .. }), "{e}");
     assert!(tmp.path().join(RUN_JSON).exists());
     std::fs::remove_dir(tmp.path().join("summary.json")).unwrap();
-    let (_, records) = RunDir::open(tmp.path(), &identity(1), Existing::Resume).unwrap();
-    assert_eq!(records.len(), 1);
+    let (_, finished) = RunDir::open(tmp.path(), &identity(7), Existing::Resume).unwrap();
+    assert_eq!(finished, [0]);
 }
