@@ -35,6 +35,7 @@ def test_version_matches_the_crate():
         (errors.InvalidArgument, (errors.SwarmslamError, ValueError)),
         (errors.ResetNeeded, (errors.SwarmslamError, gymnasium.error.ResetNeeded)),
         (errors.RunError, (errors.SwarmslamError,)),
+        (errors.WorkerDied, (errors.RunError, errors.SwarmslamError)),
     ],
 )
 def test_exception_tree(cls, bases):

@@ -57,6 +57,7 @@ from swarmslam.errors import (
     ScenarioError,
     ScenarioNotFoundError,
     SwarmslamError,
+    WorkerDied,
 )
 from swarmslam.estimator import Estimate, Estimator, EstimatorProtocol
 from swarmslam.log import Log, Trial, export, read_log, replay
@@ -103,6 +104,7 @@ __all__ = [
     "Trial",
     "TransformerTankEnv",
     "TransformerTankVectorEnv",
+    "WorkerDied",
     "__version__",
     "export",
     "register_envs",

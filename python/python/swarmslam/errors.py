@@ -12,7 +12,8 @@ convention names a built-in exception, the swarmslam class derives from that too
     ├── InvalidArgument(SwarmslamError, ValueError)       a bad argument (num_envs=0, a bad seed)
     ├── ResetNeeded(SwarmslamError, gymnasium.error.ResetNeeded)   step() before reset()
     └── RunError(SwarmslamError)                          a trial failed while running
-        └── EstimatorFailed(RunError)                     a Python estimator raised or returned junk
+        ├── EstimatorFailed(RunError)                     a Python estimator raised or returned junk
+        └── WorkerDied(RunError)                          a sweep point's worker process died
 
 Plain argument-type problems (an action that is not numeric, a scenario path that is not a
 string) raise the built-in ``TypeError``; a wrongly shaped action raises the built-in
@@ -35,6 +36,7 @@ __all__ = [
     "ScenarioError",
     "ScenarioNotFoundError",
     "SwarmslamError",
+    "WorkerDied",
 ]
 
 
@@ -107,3 +109,25 @@ class EstimatorFailed(RunError):
         )
         self.failures = failures
         self.summary = summary
+
+
+class WorkerDied(RunError):
+    """The worker process running a point of ``sweep(..., isolation="process")`` died: killed by a
+    signal (SIGABRT from Rust's "memory allocation of N bytes failed" abort or a stack overflow,
+    SIGSEGV, SIGKILL from the out-of-memory killer...) or exited without returning a result.
+
+    The point fails (its ``SweepPoint.error`` is ``"WorkerDied: "`` and this message, which names
+    the signal or exit status and the worker's first lines on stderr for that point); the sweep
+    starts a new worker for the next point. With ``on_error="raise"`` this is raised.
+
+    Attributes:
+        returncode: The worker's exit status as :attr:`subprocess.Popen.returncode` gives it
+            (``-6`` for SIGABRT), or ``None`` if unknown.
+    """
+
+    def __init__(self, message: str, returncode: int | None = None) -> None:
+        super().__init__(message)
+        self.returncode = returncode
+
+    def __reduce__(self) -> tuple[type[WorkerDied], tuple[str, int | None]]:
+        return (type(self), (str(self), self.returncode))

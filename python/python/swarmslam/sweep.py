@@ -20,7 +20,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-from swarmslam import _swarmslam
+from swarmslam import _local_backend, _swarmslam
+from swarmslam._local_backend import contained, failure
 from swarmslam._spaces import check_seed
 from swarmslam.errors import EstimatorFailed, InvalidArgument
 from swarmslam.estimator import estimator_ids
@@ -131,18 +132,6 @@ class SweepPoint:
         return self.error is None
 
 
-def _failure(e: BaseException) -> str:
-    """The one-line description of a failed point: the exception's class and message."""
-    cause = getattr(e, "cause", None) or e  # a Ray task's error wraps the task's exception
-    return f"{type(cause).__name__}: {cause}"
-
-
-def _contained(e: BaseException) -> bool:
-    """True for an exception that fails one point only: any ``Exception``, or a Rust panic
-    (pyo3's ``PanicException``, a ``BaseException``); not ``KeyboardInterrupt`` or ``SystemExit``."""
-    return isinstance(e, Exception) or type(e).__name__ == "PanicException"
-
-
 def grid_points(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
     """The Cartesian product of ``grid`` as override dicts, the last key varying fastest.
 
@@ -176,12 +165,15 @@ def sweep(
     address: str | None = None,
     working_dir: PathLike | None = None,
     progress: Callable[[int, int], None] | None = None,
+    isolation: Literal["process", "none"] = "process",
+    memory_limit_mb: int | None = None,
 ) -> list[SweepPoint]:
     """Run a scenario at every point of a grid of overrides.
 
     A point that fails (its overrides make the scenario invalid, an estimator cannot be built,
-    a trial fails) fails alone: its :class:`SweepPoint` carries the message in ``error`` and no
-    summary, and the other points still run and return their summaries.
+    a trial fails, and with ``isolation="process"`` a trial that takes its process down) fails
+    alone: its :class:`SweepPoint` carries the message in ``error`` and no summary, and the other
+    points still run and return their summaries.
 
     Args:
         path: The scenario TOML file.
@@ -196,7 +188,9 @@ def sweep(
             ``ray.init()`` connected to (or to ``address``; a new local Ray if neither),
             needs ``pip install swarmslam[ray]``, and gathers the records into the same
             summaries. Tasks lost with a dead worker or node are re-run by Ray.
-        threads: Worker threads of the local backend (``None``: all cores).
+        threads: Threads of the local backend that run a point's trials (``None``: all cores);
+            with ``isolation="process"``, the worker process's threads (the points run one
+            after the other, in one worker at a time, so the parallelism is the same).
         on_error: ``"keep"`` (default) returns failed points with their ``error``;
             ``"raise"`` raises the first point's error instead, before any trial runs when
             it is a bad scenario.
@@ -208,14 +202,41 @@ def sweep(
             absolute path, which every node must be able to read.
         progress: Called as ``progress(done, total)`` in this process as trials finish (the
             local backend: after each point, ``total`` counting every point's trials).
+        isolation: Where the local backend runs the points. ``"process"`` (default): in a
+            worker process (a fresh interpreter, not a fork), so a point whose trial aborts or
+            kills the process (Rust's "memory allocation of N bytes failed" abort, a stack
+            overflow, the out-of-memory killer) fails alone with a
+            :class:`~swarmslam.WorkerDied` error naming the signal and the worker's first
+            stderr lines, and a new worker runs the next points. The summaries are bit for bit
+            those of ``"none"``; the override values must pickle (plain values do; a point
+            whose values do not fails with ``InvalidArgument``). Its cost (``benchmarks/sweep_isolation.py``, a loaded 2-core
+            machine): the worker's start, 0.55-0.75 s (a new interpreter importing swarmslam),
+            once per sweep and again after each death, and 0.06-0.3 ms per point for its
+            request and reply, below the noise of 30 ms points. The default: that price is
+            small next to a sweep's trials, and losing the session (and every finished point)
+            to one point is not. ``"none"``: in this process, as before (no start; a native
+            abort ends the session). The Ray backend ignores it: its tasks run in Ray's
+            worker processes.
+        memory_limit_mb: With ``isolation="process"``, cap the worker's address space at this
+            many MiB (``RLIMIT_AS``; POSIX), so a point that would take the machine's memory
+            fails alone instead (an allocation beyond the cap aborts the worker). The cap
+            counts virtual memory: the worker's interpreter and libraries take about 160 MiB
+            of it before a point runs, and each thread may reserve more. ``None``: no cap.
 
     Returns:
         One :class:`SweepPoint` per grid point, in grid order.
 
     Raises:
-        swarmslam.InvalidArgument: a bad ``backend``, ``on_error``, seed or empty grid list.
+        swarmslam.InvalidArgument: a bad ``backend``, ``on_error``, ``isolation``,
+            ``memory_limit_mb`` (not positive, or without a local worker process), seed or empty
+            grid list.
+        TypeError: ``memory_limit_mb`` is not an int.
         swarmslam.ScenarioError: with ``on_error="raise"``, a point's overrides make the
             scenario invalid (every point is checked before any trial runs).
+        swarmslam.RunError: with ``on_error="raise"``, a point failed while running: the
+            exception the point raised (in a worker, rebuilt here: a Rust panic there becomes a
+            ``RunError`` with its message), or :class:`~swarmslam.WorkerDied` if its worker
+            process died; also, whatever ``on_error`` says, a worker process cannot be started.
         ImportError: ``backend="ray"`` without Ray installed.
     """
     points = grid_points(grid)
@@ -225,6 +246,7 @@ def sweep(
         raise InvalidArgument(f'backend must be "local" or "ray", got {backend!r}')
     if on_error not in ("keep", "raise"):
         raise InvalidArgument(f'on_error must be "keep" or "raise", got {on_error!r}')
+    _check_isolation(backend, isolation, memory_limit_mb)
     # Check every point before running any, so a bad point fails fast.
     counts: list[int | None] = []
     errors: list[str | None] = []
@@ -232,24 +254,31 @@ def sweep(
         try:
             info = _swarmslam.scenario_info(path, trials=trials, seed=seed, overrides=p)
         except BaseException as e:
-            if on_error == "raise" or not _contained(e):
+            if on_error == "raise" or not contained(e):
                 raise
             counts.append(None)
-            errors.append(_failure(e))
+            errors.append(failure(e))
         else:
             counts.append(info["trials"])
             errors.append(None)
     if backend == "local":
-        total, done, out = sum(n or 0 for n in counts), 0, []
-        for p, err, n in zip(points, errors, counts, strict=True):
-            if err is not None:
-                out.append(SweepPoint(p, None, err))
-                continue
-            out.append(_local_point(path, p, trials, seed, threads, on_error))
-            done += n or 0
-            if progress is not None:
-                progress(done, total)
-        return out
+        local = _local_backend.run_points(
+            path,
+            points,
+            counts,
+            errors,
+            trials=trials,
+            seed=seed,
+            threads=threads,
+            isolation=isolation,
+            memory_limit_mb=memory_limit_mb,
+            raise_first=on_error == "raise",
+            progress=progress,
+        )
+        return [
+            SweepPoint(p, None if text is None else summary_from_json(text), err)
+            for p, (text, err) in zip(points, local, strict=True)
+        ]
     from swarmslam import _ray_backend
 
     results = _ray_backend.run_points(
@@ -266,7 +295,7 @@ def sweep(
         if isinstance(result, BaseException):
             if on_error == "raise":
                 raise result
-            out.append(SweepPoint(p, None, _failure(result)))
+            out.append(SweepPoint(p, None, failure(result)))
         elif result is None:
             out.append(SweepPoint(p, None, err))
         else:
@@ -274,18 +303,19 @@ def sweep(
     return out
 
 
-def _local_point(
-    path: str,
-    point: dict[str, Any],
-    trials: int | None,
-    seed: int | None,
-    threads: int | None,
-    on_error: str,
-) -> SweepPoint:
-    """One point of a local sweep, a failure contained in it unless ``on_error="raise"``."""
-    try:
-        return SweepPoint(point, run_scenario(path, trials, seed, overrides=point, threads=threads))
-    except BaseException as e:
-        if on_error == "raise" or not _contained(e):
-            raise
-        return SweepPoint(point, None, _failure(e))
+
+def _check_isolation(backend: str, isolation: str, memory_limit_mb: int | None) -> None:
+    """Raise ``InvalidArgument`` (``TypeError``) for a bad ``isolation`` or ``memory_limit_mb``."""
+    if isolation not in ("process", "none"):
+        raise InvalidArgument(f'isolation must be "process" or "none", got {isolation!r}')
+    if memory_limit_mb is None:
+        return
+    if isinstance(memory_limit_mb, bool) or not isinstance(memory_limit_mb, int):
+        raise TypeError(f"memory_limit_mb must be an int, got {type(memory_limit_mb).__name__}")
+    if memory_limit_mb <= 0:
+        raise InvalidArgument(f"memory_limit_mb must be positive, got {memory_limit_mb}")
+    if backend != "local" or isolation != "process":
+        raise InvalidArgument(
+            'memory_limit_mb caps the local backend\'s worker process: it needs backend="local" '
+            f'and isolation="process" (got backend={backend!r}, isolation={isolation!r})'
+        )
