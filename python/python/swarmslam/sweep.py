@@ -210,9 +210,9 @@ def sweep(
             stderr lines, and a new worker runs the next points. The summaries are bit for bit
             those of ``"none"``; the override values must pickle (plain values do; a point
             whose values do not fails with ``InvalidArgument``). Its cost (``benchmarks/sweep_isolation.py``, a loaded 2-core
-            machine): the worker's start, 0.55-0.75 s (a new interpreter importing swarmslam),
-            once per sweep and again after each death, and 0.06-0.3 ms per point for its
-            request and reply, below the noise of 30 ms points. The default: that price is
+            machine): the worker's start, 0.4-0.75 s (a new interpreter importing swarmslam),
+            once per sweep and again after each death, and under 1 ms per point for its
+            request and reply (within the measurement's noise). The default: that price is
             small next to a sweep's trials, and losing the session (and every finished point)
             to one point is not. ``"none"``: in this process, as before (no start; a native
             abort ends the session). The Ray backend ignores it: its tasks run in Ray's
