@@ -38,7 +38,7 @@ import signal
 import subprocess
 import sys
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import IO, Any
 
 from swarmslam import _swarmslam
@@ -111,26 +111,37 @@ def run_points(
     memory_limit_mb: int | None,
     raise_first: bool,
     progress: Callable[[int, int], None] | None,
+    finished: Mapping[int, str] | None = None,
+    on_point: Callable[[int, str], None] | None = None,
 ) -> list[tuple[str | None, str | None]]:
     """Per point, ``(summary JSON text, None)`` or ``(None, failure line)``, in grid order.
 
-    A point with an error already (``errors``) is not run. ``counts`` are the points' trial
-    counts, for ``progress(done, total)``, called after each point. ``raise_first`` raises the
-    first failure instead (the exception itself; from a worker, as described in the module).
+    A point with an error already (``errors``) is not run, nor one in ``finished`` (index →
+    summary JSON text of a resumed sweep: returned as it is). ``counts`` are the points' trial
+    counts, for ``progress(done, total)``, called after each point. ``on_point(index, text)`` is
+    called as each point that ran succeeds (to store it). ``raise_first`` raises the first failure
+    instead (the exception itself; from a worker, as described in the module).
     """
+    finished = finished or {}
     worker = Worker(memory_limit_mb) if isolation == "process" else None
-    total, done = sum(n or 0 for n in counts), 0
+    total = sum(n or 0 for n in counts)
+    done = sum(counts[i] or 0 for i in finished if i < len(counts))
     out: list[tuple[str | None, str | None]] = []
     try:
-        for p, err, n in zip(points, errors, counts, strict=True):
+        for i, (p, err, n) in enumerate(zip(points, errors, counts, strict=True)):
             if err is not None:
                 out.append((None, err))
+                continue
+            if i in finished:
+                out.append((finished[i], None))
                 continue
             request: Request = (path, p, trials, seed, threads)
             text, line, exc = attempt(request) if worker is None else worker.run(request)
             if exc is not None and raise_first:
                 raise exc
             out.append((text, line))
+            if text is not None and on_point is not None:
+                on_point(i, text)
             done += n or 0
             if progress is not None:
                 progress(done, total)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import itertools
 import json
 import os
+import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -23,6 +24,7 @@ import numpy as np
 from swarmslam import _local_backend, _swarmslam
 from swarmslam._local_backend import contained, failure
 from swarmslam._spaces import check_seed
+from swarmslam._sweep_store import SweepStore, sweep_identity
 from swarmslam.errors import EstimatorFailed, InvalidArgument
 from swarmslam.estimator import estimator_ids
 
@@ -167,6 +169,9 @@ def sweep(
     progress: Callable[[int, int], None] | None = None,
     isolation: Literal["process", "none"] = "process",
     memory_limit_mb: int | None = None,
+    out: PathLike | None = None,
+    resume: bool = False,
+    force: bool = False,
 ) -> list[SweepPoint]:
     """Run a scenario at every point of a grid of overrides.
 
@@ -222,6 +227,17 @@ def sweep(
             fails alone instead (an allocation beyond the cap aborts the worker). The cap
             counts virtual memory: the worker's interpreter and libraries take about 160 MiB
             of it before a point runs, and each thread may reserve more. ``None``: no cap.
+        out: A folder where each point's summary is stored the moment the point is done
+            (``point-NNNN.json``, written atomically, beside ``sweep.json`` naming the sweep:
+            the scenario file's SHA-256, the grid, ``trials`` and ``seed``), so an interrupted
+            sweep (Ctrl-C, SIGTERM, a lost session) keeps its finished points. The Ray backend
+            stores its points when the sweep's tasks are gathered, at the end. A folder holding
+            another sweep's points is refused unless ``force`` or ``resume``; the same sweep
+            again starts afresh. The grid's values must be JSON (plain values are).
+        resume: With ``out``, continue the sweep stored there: its stored points are not run
+            again and come back as they were stored (bit for bit, their ``time_per_step_us``
+            included); it must be the same sweep. The points that failed run again.
+        force: With ``out``, replace the points of another sweep stored there.
 
     Returns:
         One :class:`SweepPoint` per grid point, in grid order.
@@ -238,15 +254,78 @@ def sweep(
             ``RunError`` with its message), or :class:`~swarmslam.WorkerDied` if its worker
             process died; also, whatever ``on_error`` says, a worker process cannot be started.
         ImportError: ``backend="ray"`` without Ray installed.
+        KeyboardInterrupt: the sweep was interrupted; with ``out``, the finished points are
+            stored there and a line on stderr says how to resume.
     """
     points = grid_points(grid)
     seed = check_seed(seed)
     path = os.fspath(path)
+    if out is None and (resume or force):
+        raise InvalidArgument("resume and force apply to a sweep stored with out=; out is None")
+    if resume and force:
+        raise InvalidArgument("resume=True and force=True exclude each other")
     if backend not in ("local", "ray"):
         raise InvalidArgument(f'backend must be "local" or "ray", got {backend!r}')
     if on_error not in ("keep", "raise"):
         raise InvalidArgument(f'on_error must be "keep" or "raise", got {on_error!r}')
     _check_isolation(backend, isolation, memory_limit_mb)
+    store = None
+    if out is not None:
+        identity = sweep_identity(path, points, trials, seed)
+        store = SweepStore(os.fspath(out), identity, resume=resume, force=force)
+    try:
+        return _run_sweep(
+            path,
+            points,
+            trials=trials,
+            seed=seed,
+            backend=backend,
+            threads=threads,
+            on_error=on_error,
+            address=address,
+            working_dir=working_dir,
+            progress=progress,
+            isolation=isolation,
+            memory_limit_mb=memory_limit_mb,
+            store=store,
+        )
+    except KeyboardInterrupt:
+        if store is not None:
+            stored = len(store.stored_points())
+            print(
+                f"swarmslam.sweep interrupted: {stored} of {len(points)} points are stored in "
+                f"{store.out}; sweep(..., out={store.out!r}, resume=True) continues it",
+                file=sys.stderr,
+            )
+        raise
+    finally:
+        if store is not None:
+            store.close()
+
+
+def _run_sweep(
+    path: str,
+    points: list[dict[str, Any]],
+    *,
+    trials: int | None,
+    seed: int | None,
+    backend: str,
+    threads: int | None,
+    on_error: str,
+    address: str | None,
+    working_dir: PathLike | None,
+    progress: Callable[[int, int], None] | None,
+    isolation: str,
+    memory_limit_mb: int | None,
+    store: SweepStore | None,
+) -> list[SweepPoint]:
+    """The body of :func:`sweep` once its arguments are checked (and its folder, if any, held)."""
+    finished = {} if store is None else {i: t for i, t in store.done.items() if i < len(points)}
+
+    def keep(i: int, text: str) -> None:
+        if store is not None:
+            store.store(i, points[i], text)
+
     # Check every point before running any, so a bad point fails fast.
     counts: list[int | None] = []
     errors: list[str | None] = []
@@ -274,6 +353,8 @@ def sweep(
             memory_limit_mb=memory_limit_mb,
             raise_first=on_error == "raise",
             progress=progress,
+            finished=finished,
+            on_point=keep,
         )
         return [
             SweepPoint(p, None if text is None else summary_from_json(text), err)
@@ -284,24 +365,26 @@ def sweep(
     results = _ray_backend.run_points(
         path,
         points,
-        counts,
+        [None if i in finished else n for i, n in enumerate(counts)],
         seed=seed,
         address=address,
         working_dir=None if working_dir is None else os.fspath(working_dir),
         progress=progress,
     )
     out = []
-    for p, err, result in zip(points, errors, results, strict=True):
-        if isinstance(result, BaseException):
+    for i, (p, err, result) in enumerate(zip(points, errors, results, strict=True)):
+        if i in finished:
+            out.append(SweepPoint(p, summary_from_json(finished[i])))
+        elif isinstance(result, BaseException):
             if on_error == "raise":
                 raise result
             out.append(SweepPoint(p, None, failure(result)))
         elif result is None:
             out.append(SweepPoint(p, None, err))
         else:
+            keep(i, result)
             out.append(SweepPoint(p, summary_from_json(result)))
     return out
-
 
 
 def _check_isolation(backend: str, isolation: str, memory_limit_mb: int | None) -> None:
