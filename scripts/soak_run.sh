@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Soak of `swarmslam run` (issue 14 §3): a long run of a short scenario (default 10 000 trials of
 # tests/data/tiny_field.toml), recording its peak resident memory (GNU time's maximum RSS), and the
-# same for a tenth of the trials: memory must not grow with the trial count beyond the records
-# kept for the summary (every record is also streamed to records/ as its trial ends).
+# same for a tenth of the trials: no record is held in memory (each goes to records/ as its trial
+# ends and the outputs are written from there), so the growth is the summary's per-trial numbers.
 #
 #   scripts/soak_run.sh [TRIALS] [BIN]      (BIN default: the release CLI, built if missing)
 set -euo pipefail
