@@ -25,7 +25,7 @@ pub fn trial_dir_name(trial: u32) -> String {
 /// Every output file of `result` as `(path relative to the output folder, contents)`:
 /// `summary.json`, `errors.csv`, `report.svg`, and per trial `trial-NNN/truth.tum`,
 /// `trial-NNN/<estimator id>.tum` holding exactly the evaluation steps (the RMSE's samples) and,
-/// for every estimator that returns a map ([`has_map`]), `trial-NNN/<estimator id>_landmarks.csv`,
+/// for every estimator that returns a map ([`has_map`](super::has_map)), `trial-NNN/<estimator id>_landmarks.csv`,
 /// and for every estimator whose particle count adapts, `trial-NNN/<estimator id>_particles.csv`.
 ///
 /// # Errors

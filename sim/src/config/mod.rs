@@ -80,6 +80,11 @@ impl SimConfig {
         self.start.validate("start")?;
         self.world.validate("world")?;
         self.robot.validate("robot")?;
+        if let (RobotConfig::Sphere(sphere), WorldConfig::TransformerTank(tank)) =
+            (&self.robot, &self.world)
+        {
+            sphere.validate_in_oil("robot", tank.oil.density, "world.oil")?;
+        }
         self.route.validate("route")?;
         self.sensors.validate("sensors", &self.timing)?;
         Table("").list_len("events", self.events.len())?;

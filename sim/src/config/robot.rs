@@ -109,7 +109,8 @@ pub struct DiffDriveConfig {
 pub struct SphereConfig {
     /// Diameter D, metres (default 0.2, at most 0.2).
     pub diameter: f64,
-    /// Mass m, kg (default 2.0).
+    /// Mass m, kg (default 5.0: ballasted, heavier than the oil it displaces, ρV ≈ 3.7 kg for the
+    /// default sphere in the default oil; a lighter sphere would float and is refused).
     pub mass: f64,
     /// Nominal speed set-point u_v, m/s (default 0.2).
     pub speed: f64,
@@ -119,17 +120,25 @@ pub struct SphereConfig {
     pub tau_w: f64,
     /// Largest drive force the pendulum can produce, newtons (default 2.0).
     pub max_drive_force: f64,
+    /// Shell–floor friction coefficient μ (default 0.3): the drive's traction limit is μ·N, with
+    /// N the sphere's weight less its buoyancy.
+    pub floor_friction: f64,
+    /// Rolling-resistance coefficient C_rr (default 0.005, a hard shell on a steel floor): a force
+    /// C_rr·N against the motion.
+    pub rolling_resistance: f64,
 }
 
 impl Default for SphereConfig {
     fn default() -> Self {
         Self {
             diameter: 0.2,
-            mass: 2.0,
+            mass: 5.0,
             speed: 0.2,
             tau_v: 0.6,
             tau_w: 0.4,
             max_drive_force: 2.0,
+            floor_friction: 0.3,
+            rolling_resistance: 0.005,
         }
     }
 }
@@ -312,7 +321,40 @@ impl SphereConfig {
         at.non_negative("speed", self.speed)?;
         at.positive("tau_v", self.tau_v)?;
         at.positive("tau_w", self.tau_w)?;
-        at.positive("max_drive_force", self.max_drive_force)
+        at.positive("max_drive_force", self.max_drive_force)?;
+        at.positive("floor_friction", self.floor_friction)?;
+        at.non_negative("rolling_resistance", self.rolling_resistance)
+    }
+
+    /// The mass of the oil of density `density` (kg/m³) the sphere displaces, `ρ·πD³/6`, kg.
+    pub fn displaced_mass(&self, density: f64) -> f64 {
+        density * std::f64::consts::PI * self.diameter.powi(3) / 6.0
+    }
+
+    /// Checks that the sphere at key path `path` sinks in oil of density `density` at key path
+    /// `oil_path`: its mass must exceed the oil it displaces, or it would float off the floor.
+    ///
+    /// # Errors
+    /// [`SimError::Invalid`] naming `mass`.
+    pub fn validate_in_oil(
+        &self,
+        path: &str,
+        density: f64,
+        oil_path: &str,
+    ) -> Result<(), SimError> {
+        let displaced = self.displaced_mass(density);
+        if self.mass > displaced {
+            return Ok(());
+        }
+        Err(Table(path).invalid(
+            "mass",
+            format!(
+                "the sphere ({} kg) is not heavier than the oil it displaces ({displaced:.3} kg at \
+                 {oil_path}.density = {density} kg/m³), so it would float off the floor; ballast \
+                 it above {displaced:.3} kg",
+                self.mass
+            ),
+        ))
     }
 }
 

@@ -19,4 +19,4 @@ pub use bicycle::Bicycle;
 pub use diff_drive::DiffDrive;
 pub use quadruped::{Quadruped, TrotSlip};
 pub use robot::{Drive, Robot};
-pub use sphere::Sphere;
+pub use sphere::{Sphere, drag_coefficient};

@@ -5,34 +5,41 @@
 //! (inertia factor 7/5) and the oil's added mass (½ρV) make the sphere respond like a mass
 //! `m_eff = 1.4 m + ½ ρ V`; the force law is written for `m_eff` and the force applied to the
 //! Rapier body (mass `m`) is scaled by `m / m_eff`, so the body accelerates at `F / m_eff` while its
-//! contacts with walls use the true mass. Each physics step:
+//! contacts with walls use the true mass. The sphere presses on the floor with its weight less its
+//! buoyancy, `N = (m − ρV) g` (a sphere not heavier than the oil it displaces would float, and is
+//! refused by validation). Each physics step:
 //! - *drive*: the pendulum (free to tilt in any direction) pushes the sphere toward the set-point
 //!   velocity `u_v·(cos θ, sin θ)` with lag τ_v: `F_d = m_eff (u_v ĥ − v) / τ_v`, clamped to
-//!   `|F_d| ≤ max_drive_force`; the sideways part of the same loop keeps the motion along the heading;
-//! - *oil drag*: quadratic, `F_q = −½ ρ C_d A (v − d)|v − d|` relative to the oil current `d`;
+//!   `|F_d| ≤ min(max_drive_force, μ N)` (the shell's traction on the floor); the sideways part of
+//!   the same loop keeps the motion along the heading;
+//! - *oil drag*: `F_q = −½ ρ C_d(Re) A |v − d| (v − d)` relative to the oil current `d`, with
+//!   `Re = ρ |v − d| D / μ` and [`drag_coefficient`] (Schiller–Naumann, floored at the configured
+//!   `C_d`): Stokes' linear drag `3πμD(v − d)` in a very viscous oil, quadratic drag with the
+//!   configured `C_d` in the default oil (Re ≈ 2 700 at cruise, where the floor applies);
+//! - *rolling resistance*: `C_rr N` against the motion over the floor;
 //! - *yaw*: the drive turns the sphere toward the yaw-rate set-point with lag τ_ω,
 //!   `T = I (u_ω − ω) / τ_ω`;
 //! - *oil current*: `d` is the 2-D Gauss–Markov drift of docs/models.md#sphere-in-oil (`τ_c`, `σ_c` of the world's oil),
 //!   advanced every physics step. Because the current acts through the drag and the drive loop
-//!   resists it, the sphere drifts much less than the full current (about `½ρC_dA|v| / (m_eff/τ_v)`
-//!   of it at cruise, ≈ 15 % with the defaults).
+//!   resists it, the sphere drifts much less than the full current: holding still in a steady
+//!   current `d`, it settles where `m_eff v/τ_v + C_rr N = ½ρC_d A (|d| − v)²`.
 //!
 //! The time constants are floored at one physics step (a deadbeat loop at worst) so the explicit
-//! update never overshoots. Buoyancy is not modelled: docs/models.md#sphere-in-oil takes the floor contact as given
-//! (with its defaults the sphere is lighter than the oil it displaces, ρV ≈ 3.7 kg > 2 kg, so a real
-//! one must be ballasted or held down), and the floor's friction limit `μ m g` lies above the
-//! drive-force limit for any plausible μ, so `max_drive_force` is the only traction limit.
+//! update never overshoots, and the rolling resistance never exceeds what stops the sphere within
+//! the step.
 //!
-//! **Steady speed.** Both forms settle where `m_eff (u_v − v)/τ_v = ½ρC_dA v²`: for the defaults
-//! (D = 0.2 m, m = 2 kg, ρ = 880 kg/m³, C_d = 0.47, τ_v = 0.6 s) and `u_v = 0.2 m/s`, v ≈ 0.174 m/s,
-//! docs/models.md#sphere-in-oil's "about 0.17 m/s, a 14 % loss".
+//! **Steady speed.** The physics settles where `m_eff (u_v − v)/τ_v = ½ρC_d(Re)A v² + C_rr N`; the
+//! kinematic form (docs/models.md#sphere-in-oil verbatim) where `m_eff (u_v − v)/τ_v = ½ρC_dA v²`.
+//! For the defaults (D = 0.2 m, m = 5 kg, ρ = 880 kg/m³, μ = 0.012 Pa·s, C_d = 0.47, C_rr = 0.005,
+//! τ_v = 0.6 s) and `u_v = 0.2 m/s`: v ≈ 0.181 m/s in the physics, ≈ 0.185 m/s in the kinematic form
+//! (measured in `sim/tests/robots_sphere.rs`).
 //!
 //! **Kinematic truth** is docs/models.md#sphere-in-oil verbatim at the control step. Without oil in the world
-//! (`layout.oil = None`) the sphere rolls dry: no drag, no added mass, no current.
+//! (`layout.oil = None`) the sphere rolls dry: no drag, no added mass, no buoyancy, no current.
 //!
 //! **Odometry** reports the commanded set-points (Bailey's "controls, not odometry").
 
-use super::ground::unit;
+use super::ground::{GRAVITY, unit};
 use super::rigid::RigidState;
 use crate::config::SphereConfig;
 use crate::convert::f32_of;
@@ -62,8 +69,19 @@ pub struct Sphere {
     pub max_drive_force: f64,
     /// Effective mass `1.4 m + ½ρV`, kg.
     pub effective_mass: f64,
-    /// Quadratic drag factor `½ ρ C_d A`, kg/m.
+    /// Quadratic drag factor `½ ρ C_d A`, kg/m, with the configured (high-Reynolds) `C_d`: the
+    /// kinematic truth's drag law.
     pub drag: f64,
+    /// The oil's density ρ (kg/m³) and dynamic viscosity μ (Pa·s); ρ = 0 without oil.
+    oil: (f64, f64),
+    /// The configured drag coefficient `C_d`, the Newton-regime value of [`drag_coefficient`].
+    cd: f64,
+    /// Normal load on the floor `N = (m − ρV) g`, newtons.
+    pub normal_force: f64,
+    /// Drive traction limit `min(max_drive_force, μ N)`, newtons.
+    traction: f64,
+    /// Rolling resistance `C_rr N`, newtons.
+    rolling: f64,
     /// Oil-current σ_c, m/s, and correlation time τ_c, s.
     current: (f64, f64),
     /// Oil-current drift velocity d, m/s.
@@ -88,9 +106,10 @@ impl Sphere {
             ),
             None => (0.0, 0.0, 0.0, 1.0),
         };
-        let r = 0.5 * c.diameter;
+        let (viscosity, r) = (oil.map_or(0.0, |o| o.viscosity), 0.5 * c.diameter);
         let volume = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
         let area = std::f64::consts::PI * r * r;
+        let normal_force = (c.mass - density * volume).max(0.0) * GRAVITY;
         Self {
             diameter: c.diameter,
             mass: c.mass,
@@ -100,6 +119,11 @@ impl Sphere {
             max_drive_force: c.max_drive_force,
             effective_mass: 1.4 * c.mass + 0.5 * density * volume,
             drag: 0.5 * density * cd * area,
+            oil: (density, viscosity),
+            cd,
+            normal_force,
+            traction: c.max_drive_force.min(c.floor_friction * normal_force),
+            rolling: c.rolling_resistance * normal_force,
             current: (sigma_c, tau_c),
             drift: Point2::zeros(),
             v: 0.0,
@@ -128,6 +152,11 @@ impl Sphere {
         self.drag / self.effective_mass
     }
 
+    /// The rolling resistance `C_rr N` while the sphere moves, newtons.
+    pub fn rolling_force(&self) -> f64 {
+        self.rolling
+    }
+
     /// The oil-current drift velocity d, m/s.
     pub fn drift(&self) -> Point2 {
         self.drift
@@ -152,6 +181,30 @@ impl Sphere {
         self.drift = self.drift * (1.0 - dt / tau) + Point2::new(nx, ny) * s;
     }
 
+    /// The Reynolds number `Re = ρ |v| D / μ` of the sphere moving at `speed` (m/s) through the
+    /// oil; infinite for an inviscid oil (μ = 0), zero without oil.
+    pub fn reynolds(&self, speed: f64) -> f64 {
+        let (rho, mu) = self.oil;
+        if rho == 0.0 {
+            0.0
+        } else if mu == 0.0 {
+            f64::INFINITY
+        } else {
+            rho * speed * self.diameter / mu
+        }
+    }
+
+    /// The oil's drag force on the sphere moving at `rel` (m/s) relative to the oil, newtons:
+    /// `−½ ρ C_d(Re) A |rel| rel` with [`drag_coefficient`] (Stokes' law `−3πμD·rel` at small Re).
+    pub fn drag_force(&self, rel: Point2) -> Point2 {
+        let speed = rel.norm();
+        if self.drag == 0.0 || speed == 0.0 {
+            return Point2::zeros();
+        }
+        let cd = drag_coefficient(self.reynolds(speed), self.cd);
+        rel * (-self.drag * (cd / self.cd) * speed)
+    }
+
     /// Force (N, already scaled by `m / m_eff`) and torque (N·m) for one physics step of `dt`
     /// under set-points `u`, with inertia `inertia` (kg·m²); advances the oil current.
     pub(crate) fn forces(
@@ -165,16 +218,25 @@ impl Sphere {
         let h = unit(s.theta);
         let drive_demand = (h * u.v - s.vel) * (self.effective_mass / self.tau_v.max(dt));
         let norm = drive_demand.norm();
-        let drive = if norm > self.max_drive_force {
-            drive_demand * (self.max_drive_force / norm)
+        let drive = if norm > self.traction {
+            drive_demand * (self.traction / norm)
         } else {
             drive_demand
         };
-        let rel = s.vel - self.drift;
-        let drag = rel * (-self.drag * rel.norm());
+        let drag = self.drag_force(s.vel - self.drift);
+        // Against the motion over the floor; never more than stops the sphere within the step.
+        let speed = s.vel.norm();
+        let rolling = if speed > 0.0 {
+            s.vel * (-self.rolling.min(self.effective_mass * speed / dt) / speed)
+        } else {
+            Point2::zeros()
+        };
         let torque = inertia * (u.w - s.omega) / self.tau_w.max(dt);
         self.advance_current(dt, rng);
-        ((drive + drag) * (self.mass / self.effective_mass), torque)
+        (
+            (drive + drag + rolling) * (self.mass / self.effective_mass),
+            torque,
+        )
     }
 
     /// One control step of the kinematic truth, docs/models.md#sphere-in-oil verbatim (position from the old v, ω, d;
@@ -204,5 +266,37 @@ impl Sphere {
     pub(crate) fn stop(&mut self) {
         self.v = 0.0;
         self.w = 0.0;
+    }
+}
+
+/// The drag coefficient of a sphere at Reynolds number `re`: Schiller and Naumann's correlation
+/// `C_d = 24/Re · (1 + 0.15 Re^0.687)` (within about 5 % of the measured curve up to Re ≈ 800; it
+/// is Stokes' `24/Re` as Re → 0), floored at the Newton-regime value `cd_newton` that it falls to
+/// near Re ≈ 1 000 (0.44–0.47 for a smooth sphere). `re` = 0 (no fluid) gives `cd_newton`.
+pub fn drag_coefficient(re: f64, cd_newton: f64) -> f64 {
+    if re.is_nan() || re <= 0.0 || re.is_infinite() {
+        return cd_newton;
+    }
+    (24.0 / re * (1.0 + 0.15 * re.powf(0.687))).max(cd_newton)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_drag_coefficient_is_stokes_at_low_reynolds_and_newton_at_high() {
+        assert!((drag_coefficient(1e-4, 0.47) * 1e-4 / 24.0 - 1.0).abs() < 1e-3);
+        assert_eq!(drag_coefficient(1e4, 0.47), 0.47);
+        assert_eq!(drag_coefficient(0.0, 0.47), 0.47);
+        assert_eq!(drag_coefficient(f64::INFINITY, 0.47), 0.47);
+        let mut last = f64::INFINITY;
+        for re in [0.1, 1.0, 10.0, 100.0, 500.0, 2000.0] {
+            let cd = drag_coefficient(re, 0.47);
+            assert!(cd <= last, "C_d must not grow with Re: {re} {cd}");
+            last = cd;
+        }
+        // Schiller–Naumann at Re = 100: 0.24 · (1 + 0.15 · 100^0.687) ≈ 1.09.
+        assert!((drag_coefficient(100.0, 0.47) - 1.0917).abs() < 1e-3);
     }
 }
