@@ -4,9 +4,12 @@
 //! holding another run's outputs, or another run's lock, is refused.
 #![cfg(unix)]
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::process::{Child, Output};
+use std::time::Duration;
+use support::{output_files, signal, text};
 use swarmslam_envs::output::parse_tum;
 
 const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/tiny_field.toml");
@@ -15,10 +18,7 @@ const TRIALS: &str = "40";
 
 /// `run FIXTURE --quiet --out OUT EXTRA…`, with `--trials TRIALS` unless `extra` sets them.
 fn run_args(out: &Path, extra: &[&str]) -> Vec<String> {
-    let mut args: Vec<String> = ["run", FIXTURE, "--quiet", "--out"]
-        .iter()
-        .map(|s| (*s).to_owned())
-        .collect();
+    let mut args = support::words(&["run", FIXTURE, "--quiet", "--out"]);
     args.push(out.display().to_string());
     if !extra.contains(&"--trials") {
         args.extend(["--trials".to_owned(), TRIALS.to_owned()]);
@@ -28,106 +28,28 @@ fn run_args(out: &Path, extra: &[&str]) -> Vec<String> {
 }
 
 fn spawn(out: &Path, extra: &[&str]) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_swarmslam"))
-        .args(run_args(out, extra))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap()
+    support::spawn(&run_args(out, extra))
 }
 
 fn run(out: &Path, extra: &[&str]) -> Output {
     spawn(out, extra).wait_with_output().unwrap()
 }
 
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn signal(child: &Child, name: &str) {
-    let status = Command::new("kill")
-        .args([format!("-{name}"), child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(status.success(), "kill -{name} failed");
-}
-
 /// The trial records stored so far.
 fn records(out: &Path) -> usize {
-    std::fs::read_dir(out.join("records")).map_or(0, |d| {
-        d.filter(|e| {
-            e.as_ref()
-                .is_ok_and(|e| e.path().extension().is_some_and(|x| x == "cbor"))
-        })
-        .count()
-    })
+    support::records(&out.join("records"))
 }
 
 /// Waits until the run into `out` has stored at least `n` trial records.
 fn wait_for_records(child: &mut Child, out: &Path, n: usize) {
-    let start = Instant::now();
-    while records(out) < n {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the run ended before {n} trials"
-        );
-        assert!(start.elapsed() < Duration::from_secs(120), "no progress");
-        std::thread::sleep(Duration::from_millis(5));
-    }
-}
-
-/// Every file under `dir` (relative paths, sorted), without the stored records and the lock.
-fn output_files(dir: &Path) -> Vec<PathBuf> {
-    fn walk(root: &Path, dir: &Path, files: &mut Vec<PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let path = e.unwrap().path();
-            let rel = path.strip_prefix(root).unwrap().to_owned();
-            if path.is_dir() {
-                if rel != Path::new("records") {
-                    walk(root, &path, files);
-                }
-            } else if rel != Path::new("run.lock") {
-                files.push(rel);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(dir, dir, &mut files);
-    files.sort();
-    files
-}
-
-/// `summary.json` without its timings (`time_per_step_us`, the one thing that differs between
-/// two runs of the same seed).
-fn summary_without_timings(dir: &Path) -> serde_json::Value {
-    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
-    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    for (_, e) in v["estimators"].as_object_mut().unwrap() {
-        e.as_object_mut().unwrap().remove("time_per_step_us");
-    }
-    v
+    support::wait_for_records(child, &out.join("records"), n);
 }
 
 /// Asserts `a` and `b` hold the same outputs: the same files, equal byte for byte, but for
 /// `summary.json`'s timings.
 fn assert_same_outputs(a: &Path, b: &Path) {
-    let files = output_files(a);
-    assert_eq!(files, output_files(b));
-    assert!(
-        files.len() > 3 * TRIALS.parse::<usize>().unwrap(),
-        "{files:?}"
-    );
-    for f in &files {
-        if f == Path::new("summary.json") {
-            assert_eq!(summary_without_timings(a), summary_without_timings(b));
-        } else {
-            assert!(
-                std::fs::read(a.join(f)).unwrap() == std::fs::read(b.join(f)).unwrap(),
-                "{} differs",
-                f.display()
-            );
-        }
-    }
+    let min_files = 3 * TRIALS.parse::<usize>().unwrap() + 1;
+    support::assert_same_outputs(a, b, min_files, |_| false);
 }
 
 /// The uninterrupted run of `trials` every test compares with (on two threads: the outputs do

@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// The name prefix of the temporary files [`write_atomically`] writes. A writer killed part-way
 /// leaves one behind; it is never mistaken for an output, and an output folder opened again
-/// removes it ([`crate::output::RunDir::open`]).
+/// removes it ([`remove_temporary_files`], called by [`crate::output::HeldDir::lock`]).
 pub const TEMP_PREFIX: &str = ".swarmslam-tmp-";
 
 /// Writes `path` with `write` through a temporary file in the same folder, renamed into place
@@ -54,6 +54,30 @@ pub fn write_bytes_atomically(path: &Path, contents: &[u8]) -> io::Result<()> {
     })
 }
 
+/// Removes the temporary files [`write_atomically`] left in `folder` when its writer was killed
+/// (nothing if the folder does not exist; sub-folders are not searched).
+///
+/// # Errors
+/// The first I/O error of listing the folder or removing a file.
+pub fn remove_temporary_files(folder: &Path) -> io::Result<()> {
+    let entries = match std::fs::read_dir(folder) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(e),
+    };
+    for entry in entries {
+        let path = entry?.path();
+        let temporary = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| n.starts_with(TEMP_PREFIX));
+        if temporary {
+            std::fs::remove_file(&path)?;
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -85,6 +109,20 @@ mod tests {
         assert_eq!(e.to_string(), "disk full");
         assert_eq!(std::fs::read(&path).unwrap(), b"old\n");
         assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn temporary_files_are_removed_and_other_files_kept() {
+        let tmp = tempfile::tempdir().unwrap();
+        std::fs::write(tmp.path().join(format!("{TEMP_PREFIX}abc")), "half").unwrap();
+        std::fs::write(tmp.path().join("kept.txt"), "mine").unwrap();
+        remove_temporary_files(tmp.path()).unwrap();
+        let names: Vec<_> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["kept.txt"]);
+        remove_temporary_files(&tmp.path().join("absent")).unwrap();
     }
 
     #[cfg(unix)]

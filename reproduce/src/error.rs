@@ -1,5 +1,8 @@
 //! [`ReproduceError`]: every way a reproduction can fail, each displayed as one line.
 
+use super::Paper;
+use std::path::PathBuf;
+use swarmslam_envs::output::OutputError;
 use swarmslam_envs::runner::RunError;
 use swarmslam_envs::scenario::ScenarioError;
 use swarmslam_estimators::optim::OptimError;
@@ -43,6 +46,20 @@ pub enum ReproduceError {
     Setup {
         /// What failed.
         message: String,
+    },
+    /// A run's folder could not be taken, read or written ([`crate::RunStore`]).
+    #[error("{0}")]
+    Output(#[from] OutputError),
+    /// The reproduction was stopped through [`crate::ReproduceOptions::cancel`].
+    #[error("{paper} was interrupted during {stage}")]
+    Interrupted {
+        /// The paper being reproduced.
+        paper: Paper,
+        /// What was under way, e.g. ``run `bailey N=100` after 3 of 50 trials``.
+        stage: String,
+        /// The folder of the interrupted run, holding its finished trials and their outputs
+        /// (`summary.json` says `"complete": false`), if it was a stored run.
+        run_dir: Option<PathBuf>,
     },
     /// The optimiser benchmark (P4) failed.
     #[error("optimiser benchmark: {0}")]

@@ -6,6 +6,9 @@
 //!
 //! [`reproduce`] runs one paper and returns a [`PaperReport`]; [`write_reproduction`] writes
 //! `REPORT.md` ([`render_report`]), each paper's `summary.json` and every run's own outputs.
+//! With a [`RunStore`], each run keeps its finished trials on disk as they end and writes its
+//! outputs itself, so that a reproduction stopped through [`ReproduceOptions::cancel`] resumes
+//! where it stopped ([`write_report_files`] then writes the rest).
 //! A protocol loads a shipped scenario with [`swarmslam_envs::scenario::Scenario::load`], overrides its
 //! estimator list (and, where the protocol needs it, a few keys), and runs it with
 //! [`swarmslam_envs::runner::run_scenario`]. Nothing here is tuned toward a paper's number: the estimators
@@ -37,11 +40,11 @@ mod write;
 
 pub use error::ReproduceError;
 pub use markdown::{ReportHeader, render_report};
-pub use options::{ReproduceOptions, ReproduceProgress, TrialCounts};
+pub use options::{ReproduceOptions, ReproduceProgress, RunStore, TrialCounts};
 pub use paper::Paper;
 pub use protocol::Measured;
 pub use report_model::{Block, Figure, Outcome, PaperReport, Section, Table, Verdict};
-pub use write::{paper_summary_json, run_dir_name, write_reproduction};
+pub use write::{paper_summary_json, run_dir_name, write_report_files, write_reproduction};
 
 use std::time::Instant;
 

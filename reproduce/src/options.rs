@@ -4,6 +4,8 @@ use super::{Paper, ReproduceError};
 use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use swarmslam_envs::output::Existing;
 use swarmslam_envs::scenario::MAX_TRIALS;
 
 /// Called with `(run label, trials done, trials in the run)` after each trial of each run, from a
@@ -68,6 +70,18 @@ impl TrialCounts {
     }
 }
 
+/// Where a reproduction's runs keep their trials as they finish, so that an interrupted
+/// reproduction can be resumed: each labelled run of paper `p` holds the folder
+/// `dir/<p>/<run>/` ([`crate::run_dir_name`]) as a [`swarmslam_envs::output::RunDir`] — its lock,
+/// `run.json` and `records/trial-NNN.cbor` — where its outputs go.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RunStore {
+    /// The reproduction's output folder.
+    pub dir: PathBuf,
+    /// What to do with a run folder holding an earlier run's outputs (resuming: continue it).
+    pub existing: Existing,
+}
+
 /// Settings of [`super::reproduce`].
 #[derive(Clone)]
 pub struct ReproduceOptions {
@@ -87,6 +101,13 @@ pub struct ReproduceOptions {
     pub threads: Option<usize>,
     /// Progress callback.
     pub progress: Option<ReproduceProgress>,
+    /// Where each run stores its finished trials and resumes from (`None`: nowhere).
+    pub store: Option<RunStore>,
+    /// Set (from any thread, e.g. a signal handler's flag) to stop: the run in flight keeps its
+    /// finished trials and writes their outputs, and [`super::reproduce`] returns
+    /// [`ReproduceError::Interrupted`]; the protocols' work outside the runs (P3's recorded
+    /// rounds and replays, P4's objective log) stops at its next job.
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 impl ReproduceOptions {
@@ -99,6 +120,8 @@ impl ReproduceOptions {
             start_stride: None,
             threads: None,
             progress: None,
+            store: None,
+            cancel: None,
         }
     }
 }
@@ -112,6 +135,8 @@ impl fmt::Debug for ReproduceOptions {
             .field("start_stride", &self.start_stride)
             .field("threads", &self.threads)
             .field("progress", &self.progress.as_ref().map(|_| "callback"))
+            .field("store", &self.store)
+            .field("cancel", &self.cancel)
             .finish()
     }
 }

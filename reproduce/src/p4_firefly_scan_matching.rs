@@ -44,6 +44,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
     let runs = p.trials(BENCHMARK_RUNS) as usize;
     let mut rows = Vec::new();
     for (f, _, _) in TABLE1 {
+        p.stop_if_cancelled("the optimiser benchmarks")?;
         let b = Benchmark::by_name(f, 2)?;
         rows.push(compare_on(
             &b,
@@ -54,6 +55,7 @@ pub(crate) fn run(p: &Protocol<'_>) -> Result<PaperReport, ReproduceError> {
             BENCHMARK_SEED,
         )?);
     }
+    p.stop_if_cancelled("the parameter sweeps")?;
     let (pso_sweep, fa_sweep) = super::p4_parameter_sweeps::run(runs)?;
     let s = p.load("scan_matching.toml")?;
     let matchers = |s: &Scenario| -> Result<Vec<EstimatorConfig>, ReproduceError> {

@@ -85,6 +85,7 @@ pub fn run(
     let per_trial: Vec<Vec<ScanRecord>> = (0..trials)
         .into_par_iter()
         .map(|trial| {
+            p.stop_if_cancelled("the objective log")?;
             let seed = trial_seed(scenario.seed(), u64::from(trial));
             let round =
                 Round::record(&scenario.sim_config(), seed).map_err(|e| setup(e.to_string()))?;

@@ -1,10 +1,15 @@
 //! [`Protocol`]: how a paper's protocol builds its runs — a shipped scenario, its overrides and the
 //! protocol's estimator entries — and runs them with [`run_scenario`].
 
-use super::{Paper, ReproduceError, ReproduceOptions};
+use super::{Paper, ReproduceError, ReproduceOptions, run_dir_name};
 use std::sync::Arc;
+use std::sync::atomic::Ordering;
 use std::time::Instant;
-use swarmslam_envs::runner::{ControlTracks, RunOptions, RunResult, RunSummary, run_scenario};
+use swarmslam_envs::output::{RunDir, RunIdentity, write_outputs};
+use swarmslam_envs::runner::{
+    ControlTracks, ProgressFn, RecordFn, RunError, RunOptions, RunResult, RunSummary, TrialRecord,
+    run_scenario, scenario_of_run,
+};
 use swarmslam_envs::scenario::{Scenario, ScenarioFile};
 use swarmslam_estimators::EstimatorConfig;
 
@@ -104,9 +109,34 @@ impl<'a> Protocol<'a> {
         Ok(Scenario::from_file(file, scenario.path())?)
     }
 
+    /// [`ReproduceError::Interrupted`] during `stage` if the caller asked the reproduction to
+    /// stop ([`ReproduceOptions::cancel`]): what the protocols' work outside the runs checks
+    /// before each of its jobs.
+    pub fn stop_if_cancelled(&self, stage: &str) -> Result<(), ReproduceError> {
+        let cancelled = self
+            .options
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed));
+        if cancelled {
+            return Err(ReproduceError::Interrupted {
+                paper: self.paper,
+                stage: stage.to_owned(),
+                run_dir: None,
+            });
+        }
+        Ok(())
+    }
+
     /// Runs `scenario` with `edit` applied to its file, the estimator list replaced by
     /// `estimators` and `protocol_trials` trials (or the override), keeping only the evaluation
     /// steps of every trial and the per-control-step tracks of trial 0 (for `report.svg`).
+    ///
+    /// With a [`crate::RunStore`], the run holds its folder (a [`RunDir`]), stores each trial's
+    /// record as it finishes, resumes from the records there, and writes its outputs into it
+    /// once done. Stopped part-way ([`ReproduceOptions::cancel`]), it writes the outputs of its
+    /// finished trials (`summary.json` says `"complete": false`) and returns
+    /// [`ReproduceError::Interrupted`].
     pub fn run(
         &self,
         label: &str,
@@ -121,27 +151,51 @@ impl<'a> Protocol<'a> {
         let trials = self.trials(protocol_trials);
         file.trials = trials;
         let prepared = Scenario::from_file(file, scenario.path())?;
+        let base = RunOptions {
+            threads: self.options.threads,
+            max_time_override: self.options.max_time,
+            control_tracks: ControlTracks::FirstTrial,
+            cancel: self.options.cancel.clone(),
+            ..RunOptions::default()
+        };
+        let (dir, finished) = match self.open_run_dir(label, &prepared, &base)? {
+            Some((dir, finished)) => (Some(Arc::new(dir)), finished),
+            None => (None, Vec::new()),
+        };
         let progress = self.options.progress.clone();
         if let Some(p) = &progress {
             p(label, 0, trials as usize);
         }
         let run_label = label.to_owned();
+        let on_record = dir.clone().map(|dir| {
+            Arc::new(move |record: &TrialRecord| dir.store(record).map_err(|e| e.to_string()))
+                as RecordFn
+        });
         let options = RunOptions {
-            threads: self.options.threads,
-            max_time_override: self.options.max_time,
-            control_tracks: ControlTracks::FirstTrial,
             progress: progress.map(|p| {
-                Arc::new(move |done: usize, total: usize| p(&run_label, done, total))
-                    as swarmslam_envs::runner::ProgressFn
+                Arc::new(move |done: usize, total: usize| p(&run_label, done, total)) as ProgressFn
             }),
-            ..RunOptions::default()
+            finished,
+            on_record,
+            ..base
         };
         let start = Instant::now();
-        let result = run_scenario(&prepared, options).map_err(|source| ReproduceError::Run {
-            label: label.to_owned(),
-            source: Box::new(source),
-        })?;
+        let result = run_scenario(&prepared, options).map_err(|e| run_error(label, e))?;
         let wall_s = start.elapsed().as_secs_f64();
+        if let Some(dir) = &dir {
+            write_outputs(&result, dir.path())?;
+        }
+        if !result.is_complete() {
+            return Err(ReproduceError::Interrupted {
+                paper: self.paper,
+                stage: format!(
+                    "run `{label}` after {} of {} trials",
+                    result.trials.len(),
+                    result.trials_planned
+                ),
+                run_dir: dir.map(|d| d.path().to_owned()),
+            });
+        }
         let summary = result.summary();
         Ok(Measured {
             label: label.to_owned(),
@@ -156,6 +210,31 @@ impl<'a> Protocol<'a> {
             summary,
             wall_s,
         })
+    }
+
+    /// The folder of run `label` of `prepared` under `base`, held, with the records of its
+    /// trials already done, if the caller gave a [`crate::RunStore`].
+    fn open_run_dir(
+        &self,
+        label: &str,
+        prepared: &Scenario,
+        base: &RunOptions,
+    ) -> Result<Option<(RunDir, Vec<TrialRecord>)>, ReproduceError> {
+        let Some(store) = &self.options.store else {
+            return Ok(None);
+        };
+        let as_run = scenario_of_run(prepared, base).map_err(|e| run_error(label, e))?;
+        let identity = RunIdentity::of(&as_run, base.control_tracks);
+        let folder = store.dir.join(self.paper.name()).join(run_dir_name(label));
+        Ok(Some(RunDir::open(&folder, &identity, store.existing)?))
+    }
+}
+
+/// [`ReproduceError::Run`] of run `label`.
+fn run_error(label: &str, source: RunError) -> ReproduceError {
+    ReproduceError::Run {
+        label: label.to_owned(),
+        source: Box::new(source),
     }
 }
 

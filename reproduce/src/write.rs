@@ -61,12 +61,30 @@ pub fn write_reproduction(
     header: &ReportHeader,
     reports: &[PaperReport],
 ) -> Result<Vec<PathBuf>, OutputError> {
-    let mut written = Vec::new();
     for r in reports {
         let paper_dir = dir.join(r.paper.name());
         for m in &r.runs {
             write_outputs(&m.result, &paper_dir.join(run_dir_name(&m.label)))?;
         }
+    }
+    write_report_files(dir, header, reports)
+}
+
+/// [`write_reproduction`] but for the runs' outputs, which a reproduction with a
+/// [`crate::RunStore`] in `dir` has written as each run finished: `dir/REPORT.md` and each
+/// paper's `summary.json`, figures and data files. Returns the paths of the report and the
+/// summaries.
+///
+/// # Errors
+/// [`OutputError`] naming the file that could not be written.
+pub fn write_report_files(
+    dir: &Path,
+    header: &ReportHeader,
+    reports: &[PaperReport],
+) -> Result<Vec<PathBuf>, OutputError> {
+    let mut written = Vec::new();
+    for r in reports {
+        let paper_dir = dir.join(r.paper.name());
         let path = paper_dir.join("summary.json");
         write_file(&path, &paper_summary_json(r))?;
         written.push(path);

@@ -29,6 +29,9 @@ pub enum CliError {
     /// `swarmslam reproduce` failed.
     #[error("{0}")]
     Reproduce(#[from] ReproduceError),
+    /// `swarmslam reproduce --scenarios DIR` names no folder.
+    #[error("the scenario folder {} does not exist (give the shipped scenarios/ with --scenarios DIR)", .0.display())]
+    NoScenarios(std::path::PathBuf),
     /// `swarmslam optimize` failed (its one-line message).
     #[error("{0}")]
     Optimize(String),

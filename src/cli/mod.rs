@@ -7,6 +7,7 @@ mod list;
 mod optimize;
 mod replay;
 mod reproduce;
+mod resume;
 mod run;
 mod table;
 mod validate;
@@ -67,7 +68,7 @@ pub fn main() -> ExitCode {
         Some(Command::Run(args)) => run::run(&args),
         Some(Command::Validate { scenario }) => validate::validate(&scenario),
         Some(Command::List) => list::list(),
-        Some(Command::Optimize(args)) => optimize::run(args).map_err(CliError::Optimize),
+        Some(Command::Optimize(args)) => optimize::run(&args),
         Some(Command::View(args)) => view::view(args),
         Some(Command::Reproduce(args)) => reproduce::run(&args),
         Some(Command::Export(args)) => export::export(&args),

@@ -6,6 +6,7 @@
 //! `"complete": false`), and `--resume` continues from their records.
 
 use super::interrupt::Interrupts;
+use super::resume::CommandLine;
 use super::table::summary_table;
 use super::{CliError, print_out};
 use clap::Args;
@@ -123,13 +124,7 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
         ..args.trials.options()
     };
     let identity = RunIdentity::of(&scenario_of_run(&scenario, &base)?, control_tracks);
-    let existing = if args.resume {
-        Existing::Resume
-    } else if args.force {
-        Existing::Replace
-    } else {
-        Existing::Refuse
-    };
+    let existing = Existing::from_flags(args.force, args.resume);
     let (dir, finished) = RunDir::open(&out, &identity, existing)?;
     let dir = Arc::new(dir);
     let interrupts = Interrupts::install()?;
@@ -174,43 +169,14 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
 
 /// The command line that resumes the run of `args` into `out`.
 fn resume_command(args: &RunArgs, out: &Path) -> String {
-    let mut words = vec![
-        "swarmslam".to_owned(),
-        "run".to_owned(),
-        shell_word(&args.scenario.display().to_string()),
-    ];
     let t = &args.trials;
-    for (flag, value) in [
-        ("--trials", t.trials.map(|n| n.to_string())),
-        ("--seed", t.seed.map(|s| s.to_string())),
-        ("--max-time", t.max_time.map(|s| s.to_string())),
-    ] {
-        if let Some(value) = value {
-            words.extend([flag.to_owned(), value]);
-        }
-    }
-    if args.mcap {
-        words.push("--mcap".to_owned());
-    }
-    words.extend([
-        "--out".to_owned(),
-        shell_word(&out.display().to_string()),
-        "--resume".to_owned(),
-    ]);
-    words.join(" ")
-}
-
-/// `word` as one POSIX shell word: as it is when that is safe, else single-quoted.
-fn shell_word(word: &str) -> String {
-    let plain = !word.is_empty()
-        && word
-            .bytes()
-            .all(|b| b.is_ascii_alphanumeric() || b"/._-+=:,@".contains(&b));
-    if plain {
-        word.to_owned()
-    } else {
-        format!("'{}'", word.replace('\'', "'\\''"))
-    }
+    CommandLine::new("run")
+        .arg(&args.scenario.display().to_string())
+        .option("--trials", t.trials)
+        .option("--seed", t.seed)
+        .option("--max-time", t.max_time)
+        .switch("--mcap", args.mcap)
+        .resume_into(out)
 }
 
 /// Writes the outputs of `result` into `out` (with `mcap`, also each trial's `run.mcap`) and

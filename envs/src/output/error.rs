@@ -25,7 +25,7 @@ pub enum OutputError {
     },
     /// The output folder holds the outputs of an earlier run.
     #[error(
-        "{} holds the outputs of another run ({what}); replace them with --force, continue an interrupted run of the same scenario and seed with --resume, or write elsewhere",
+        "{} holds the outputs of another run ({what}); replace them with --force, continue an interrupted run with the same settings with --resume, or write elsewhere",
         dir.display()
     )]
     Occupied {

@@ -8,17 +8,14 @@
 //! | `run.json` | which run the folder's outputs belong to: scenario name, seed, trials, control tracks and a SHA-256 of the scenario as run (overrides applied) |
 //! | `records/trial-NNN.cbor` | trial NNN's [`TrialRecord`] in CBOR, every number exact |
 
-use super::{OutputError, io_error, trial_dir_name};
-use crate::atomic_write::{TEMP_PREFIX, write_atomically, write_bytes_atomically};
+use super::held_dir::{Action, Existing, HeldDir, StoredIdentity, files_in};
+use super::{OutputError, trial_dir_name};
 use crate::runner::{ControlTracks, TrialRecord};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
-use std::fs::{File, TryLockError};
 use std::path::{Path, PathBuf};
 
-/// The lock file's name.
-pub const RUN_LOCK: &str = "run.lock";
 /// The run description's name.
 pub const RUN_JSON: &str = "run.json";
 /// The folder of the trial records.
@@ -88,35 +85,17 @@ impl RunIdentity {
     }
 }
 
-/// What to do with an output folder that already holds a run's outputs.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Existing {
-    /// Refuse ([`OutputError::Occupied`]) if they are another run's; the outputs of the same
-    /// run ([`RunIdentity`]: scenario as run, seed, trials, tracks) are replaced, since running
-    /// it again writes the same outputs (timings aside) and loses nothing. That keeps a bare
-    /// `swarmslam`, run twice into its default folder, working.
-    #[default]
-    Refuse,
-    /// Remove them first (`run.json`, `records/`, `summary.json`, `errors.csv`, `report.svg`
-    /// and the `trial-NNN` folders; other files stay).
-    Replace,
-    /// Continue that run: it must be the same run ([`RunIdentity`]); its finished trials'
-    /// records are returned. A folder without outputs starts afresh.
-    Resume,
-}
-
 /// An output folder held by one run: the lock is held until the value is dropped.
 #[derive(Debug)]
 pub struct RunDir {
-    dir: PathBuf,
-    _lock: File,
+    held: HeldDir,
 }
 
 impl RunDir {
     /// Takes `dir` (created if needed) for the run `identity`: locks it, deals with outputs of
-    /// an earlier run there as `existing` says, removes temporary files a killed writer left,
-    /// writes `run.json`, and returns the folder with the records of the trials already done
-    /// (empty unless resuming), in no particular order.
+    /// an earlier run there as `existing` says ([`Existing::decide`]), removes temporary files a
+    /// killed writer left, writes `run.json`, and returns the folder with the records of the
+    /// trials already done (empty unless resuming), in no particular order.
     ///
     /// # Errors
     /// [`OutputError::Locked`] if another run holds the folder, [`OutputError::Occupied`] if it
@@ -128,79 +107,30 @@ impl RunDir {
         identity: &RunIdentity,
         existing: Existing,
     ) -> Result<(Self, Vec<TrialRecord>), OutputError> {
-        std::fs::create_dir_all(dir).map_err(|e| io_error(dir, &e))?;
-        let lock_path = dir.join(RUN_LOCK);
-        let lock = File::options()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(&lock_path)
-            .map_err(|e| io_error(&lock_path, &e))?;
-        match lock.try_lock() {
-            Ok(()) => {}
-            Err(TryLockError::WouldBlock) => {
-                return Err(OutputError::Locked {
-                    dir: dir.to_owned(),
-                });
-            }
-            Err(TryLockError::Error(e)) => return Err(io_error(&lock_path, &e)),
-        }
         let run_dir = Self {
-            dir: dir.to_owned(),
-            _lock: lock,
+            held: HeldDir::lock(dir)?,
         };
         run_dir.remove_temporary_files()?;
-        let stored = run_dir.stored_identity()?;
+        let stored = match run_dir.held.read_json::<RunIdentity>(RUN_JSON)? {
+            None => StoredIdentity::Absent,
+            Some(stored) => identity
+                .mismatch(&stored)
+                .map_or(StoredIdentity::Same, StoredIdentity::Different),
+        };
         let found = run_dir.earlier_outputs();
         let mut records = Vec::new();
-        match existing {
-            Existing::Refuse => {
-                let same_run = stored
-                    .as_ref()
-                    .is_some_and(|stored| identity.mismatch(stored).is_none());
-                match found {
-                    Some(_) if same_run => run_dir.remove_outputs()?,
-                    Some(what) => {
-                        return Err(OutputError::Occupied {
-                            dir: dir.to_owned(),
-                            what,
-                        });
-                    }
-                    None => {}
-                }
-            }
-            Existing::Replace => run_dir.remove_outputs()?,
-            Existing::Resume => match (&stored, found) {
-                (Some(stored), Some(_)) => {
-                    if let Some(message) = identity.mismatch(stored) {
-                        return Err(OutputError::Resume {
-                            dir: dir.to_owned(),
-                            message,
-                        });
-                    }
-                    records = run_dir.records()?;
-                }
-                (None, Some(what)) => {
-                    return Err(OutputError::Resume {
-                        dir: dir.to_owned(),
-                        message: format!(
-                            "it holds outputs ({what}) but no {RUN_JSON} saying which run wrote them"
-                        ),
-                    });
-                }
-                (_, None) => {}
-            },
+        match existing.decide(dir, RUN_JSON, found, stored)? {
+            Action::Start => {}
+            Action::Replace => run_dir.remove_outputs()?,
+            Action::Resume => records = run_dir.records()?,
         }
-        let path = dir.join(RUN_JSON);
-        let mut json = serde_json::to_string_pretty(identity).unwrap_or_default();
-        json.push('\n');
-        write_bytes_atomically(&path, json.as_bytes()).map_err(|e| io_error(&path, &e))?;
+        run_dir.held.write_json(RUN_JSON, identity)?;
         Ok((run_dir, records))
     }
 
     /// The folder.
     pub fn path(&self) -> &Path {
-        &self.dir
+        self.held.path()
     }
 
     /// Stores `record` as `records/trial-NNN.cbor` (atomically: a killed run never leaves a
@@ -209,64 +139,33 @@ impl RunDir {
     /// # Errors
     /// [`OutputError::Io`].
     pub fn store(&self, record: &TrialRecord) -> Result<(), OutputError> {
-        let folder = self.dir.join(RECORDS_DIR);
-        std::fs::create_dir_all(&folder).map_err(|e| io_error(&folder, &e))?;
-        let path = folder.join(format!("{}.cbor", trial_dir_name(record.trial)));
-        write_atomically(&path, |mut w| {
-            ciborium::into_writer(record, &mut w).map_err(std::io::Error::other)?;
-            Ok(w)
-        })
-        .map_err(|e| io_error(&path, &e))
+        let name = format!("{}.cbor", trial_dir_name(record.trial));
+        self.held.store_cbor(RECORDS_DIR, &name, record)
     }
 
     /// Every stored record.
     fn records(&self) -> Result<Vec<TrialRecord>, OutputError> {
-        let folder = self.dir.join(RECORDS_DIR);
         let mut records = Vec::new();
-        for path in files_in(&folder)? {
-            let is_record = path.extension().is_some_and(|e| e == "cbor");
-            if !is_record {
-                continue;
-            }
-            let bad = |message: String| OutputError::Record {
-                path: path.clone(),
-                message,
-            };
-            let file = File::open(&path).map_err(|e| bad(e.to_string()))?;
-            let record: TrialRecord = ciborium::from_reader(std::io::BufReader::new(file))
-                .map_err(|e| bad(e.to_string()))?;
+        for (path, record) in self.held.read_cbor::<TrialRecord>(RECORDS_DIR)? {
             if path.file_stem() != Some(trial_dir_name(record.trial).as_ref()) {
-                return Err(bad(format!("it holds trial {}", record.trial)));
+                return Err(OutputError::Record {
+                    path,
+                    message: format!("it holds trial {}", record.trial),
+                });
             }
             records.push(record);
         }
         Ok(records)
     }
 
-    /// The identity in `run.json`, if the folder has one.
-    fn stored_identity(&self) -> Result<Option<RunIdentity>, OutputError> {
-        let path = self.dir.join(RUN_JSON);
-        let text = match std::fs::read_to_string(&path) {
-            Ok(text) => text,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(e) => return Err(io_error(&path, &e)),
-        };
-        serde_json::from_str(&text)
-            .map(Some)
-            .map_err(|e| OutputError::Record {
-                path,
-                message: e.to_string(),
-            })
-    }
-
     /// The first output of an earlier run found in the folder, named for the message: its
     /// `summary.json` or a stored record. (`run.json` alone is no output: a run that failed before
     /// its first trial finished leaves nothing to lose.)
     fn earlier_outputs(&self) -> Option<String> {
-        let records = self.dir.join(RECORDS_DIR);
+        let records = self.path().join(RECORDS_DIR);
         [TOP_OUTPUTS[0]]
             .into_iter()
-            .find(|f| self.dir.join(f).exists())
+            .find(|f| self.path().join(f).exists())
             .map(str::to_owned)
             .or_else(|| {
                 files_in(&records)
@@ -280,31 +179,22 @@ impl RunDir {
     /// the folder can always be resumed (a removal in the other order left records with no
     /// `run.json`, which nothing can resume).
     fn remove_outputs(&self) -> Result<(), OutputError> {
-        let remove_file = |path: PathBuf| match std::fs::remove_file(&path) {
-            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io_error(&path, &e)),
-            _ => Ok(()),
-        };
         for name in TOP_OUTPUTS {
-            remove_file(self.dir.join(name))?;
+            self.held.remove_file(name)?;
         }
         for path in self
             .trial_dirs()?
             .into_iter()
-            .chain([self.dir.join(RECORDS_DIR)])
+            .chain([self.path().join(RECORDS_DIR)])
         {
-            match std::fs::remove_dir_all(&path) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(io_error(&path, &e));
-                }
-                _ => {}
-            }
+            self.held.remove_folder(&path)?;
         }
-        remove_file(self.dir.join(RUN_JSON))
+        self.held.remove_file(RUN_JSON)
     }
 
     /// The `trial-NNN` folders.
     fn trial_dirs(&self) -> Result<Vec<PathBuf>, OutputError> {
-        Ok(files_in(&self.dir)?
+        Ok(files_in(self.path())?
             .into_iter()
             .filter(|p| {
                 p.is_dir()
@@ -316,40 +206,18 @@ impl RunDir {
             .collect())
     }
 
-    /// Removes what [`write_atomically`] left behind when its writer was killed, in the folder,
-    /// its records and its trial folders.
+    /// Removes what [`crate::atomic_write::write_atomically`] left behind when its writer was
+    /// killed, in the
+    /// records and the trial folders ([`HeldDir::lock`] did the folder itself).
     fn remove_temporary_files(&self) -> Result<(), OutputError> {
-        let folders = [self.dir.clone(), self.dir.join(RECORDS_DIR)]
+        let folders = [self.path().join(RECORDS_DIR)]
             .into_iter()
             .chain(self.trial_dirs()?);
         for folder in folders {
-            for path in files_in(&folder)? {
-                let temporary = path
-                    .file_name()
-                    .and_then(|n| n.to_str())
-                    .is_some_and(|n| n.starts_with(TEMP_PREFIX));
-                if temporary {
-                    std::fs::remove_file(&path).map_err(|e| io_error(&path, &e))?;
-                }
-            }
+            self.held.remove_temporary_files_in(&folder)?;
         }
         Ok(())
     }
-}
-
-/// The entries of `folder`, sorted (none if it does not exist).
-fn files_in(folder: &Path) -> Result<Vec<PathBuf>, OutputError> {
-    let entries = match std::fs::read_dir(folder) {
-        Ok(entries) => entries,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(io_error(folder, &e)),
-    };
-    let mut paths = entries
-        .map(|e| e.map(|e| e.path()))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| io_error(folder, &e))?;
-    paths.sort();
-    Ok(paths)
 }
 
 #[cfg(test)]

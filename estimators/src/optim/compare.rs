@@ -1,11 +1,11 @@
 //! [`compare`]: the P4 Table I experiment — several optimisers on one benchmark, many seeded
 //! runs, best / mean / std of the final value, evaluations and wall-clock time per run.
 
-use super::{ALGORITHMS, Benchmark, OptimError, Optimiser, OptimiserConfig};
+use super::{
+    Benchmark, CompareSettings, OptimError, OptimiserConfig, RunControl, RunOutcome, compare_runs,
+};
 use serde::Serialize;
 use std::fmt::Write as _;
-use std::time::Instant;
-use swarmslam_core::{stream_rng, trial_seed};
 
 /// One optimiser's results over all runs of a [`compare`] call (serialises with the field names,
 /// for `swarmslam optimize --json`).
@@ -45,9 +45,9 @@ pub struct ComparisonRow {
 /// the 2-D benchmark `function` (the P4 protocol, docs/estimators.md#benchmark-functions: d = 2), with `population` agents and
 /// `iterations` iterations per run.
 ///
-/// Run `r` of algorithm `a` draws from `stream_rng(seed + r, a)` ([`trial_seed`]), so results are
+/// Run `r` of algorithm `a` draws from `stream_rng(seed + r, a)` ([`trial_seed`](swarmslam_core::trial_seed)), so results are
 /// reproducible and independent of the other algorithms. The runs execute sequentially on the
-/// calling thread and each run is timed on its own with [`Instant`] (docs/estimators.md#numerics-truth-separation-and-timing: timings are compared
+/// calling thread and each run is timed on its own with [`Instant`](std::time::Instant) (docs/estimators.md#numerics-truth-separation-and-timing: timings are compared
 /// as ratios within one process, single-threaded); only the time varies between calls.
 ///
 /// # Errors
@@ -102,43 +102,37 @@ pub fn compare_configs(
     runs: usize,
     seed: u64,
 ) -> Result<Vec<ComparisonRow>, OptimError> {
-    if runs == 0 {
-        return Err(OptimError::param("runs", "needs at least one run"));
-    }
-    if configs.is_empty() {
-        return Err(OptimError::param(
-            "algorithms",
-            format!("name at least one of: {}", ALGORITHMS.join(", ")),
-        ));
-    }
-    // Build every optimiser before running anything.
-    let mut optimisers = configs
-        .iter()
-        .map(|(label, c)| Ok((*label, c.build(population, benchmark.bounds().clone())?)))
-        .collect::<Result<Vec<_>, OptimError>>()?;
-    let mut rows = Vec::with_capacity(optimisers.len());
-    let mut finals = vec![0.0; runs];
-    let mut times = vec![0.0; runs];
-    for (label, optimiser) in &mut optimisers {
-        let mut evaluations = 0u64;
-        for run in 0..runs {
-            let mut rng = stream_rng(trial_seed(seed, run as u64), optimiser.name());
-            let mut fitness = benchmark.clone();
-            let t0 = Instant::now();
-            let best = optimiser.run(iterations, &mut fitness, &mut rng)?;
-            times[run] = t0.elapsed().as_secs_f64();
-            finals[run] = best;
-            evaluations += optimiser.population().evaluations();
-        }
+    let settings = CompareSettings {
+        population,
+        iterations,
+        runs,
+        seed,
+    };
+    compare_runs(benchmark, configs, settings, RunControl::default()).map(|c| c.rows)
+}
+
+impl ComparisonRow {
+    /// The row of `label` on `benchmark` over the finished runs `outcomes` (not empty, in run
+    /// order): `runs` is their number.
+    pub(super) fn of(
+        benchmark: &Benchmark,
+        label: &str,
+        settings: &CompareSettings,
+        outcomes: &[RunOutcome],
+    ) -> Self {
+        let runs = outcomes.len();
+        let finals: Vec<f64> = outcomes.iter().map(|o| o.best).collect();
+        let times: Vec<f64> = outcomes.iter().map(|o| o.time_s).collect();
+        let evaluations: u64 = outcomes.iter().map(|o| o.evaluations).sum();
         let (mean, std) = mean_std(&finals);
         let (mean_time_s, std_time_s) = mean_std(&times);
-        let mut sorted = finals.clone();
+        let mut sorted = finals;
         sorted.sort_by(f64::total_cmp);
-        rows.push(ComparisonRow {
+        Self {
             function: benchmark.name().to_owned(),
-            algorithm: (*label).to_owned(),
-            population,
-            iterations,
+            algorithm: label.to_owned(),
+            population: settings.population,
+            iterations: settings.iterations,
             runs,
             best: sorted[0],
             median: median(&sorted),
@@ -149,9 +143,8 @@ pub fn compare_configs(
             evaluations_per_run: evaluations as f64 / runs as f64,
             mean_time_s,
             std_time_s,
-        });
+        }
     }
-    Ok(rows)
 }
 
 /// A plain-text table of `rows`, one line per algorithm: the final-value statistics, then P4

@@ -61,6 +61,12 @@ pub enum OptimError {
         /// The horizon given to `start`.
         iterations: usize,
     },
+    /// The caller's handler of a finished run failed (e.g. storing it): its message.
+    #[error("{message}")]
+    RunCallback {
+        /// The handler's message.
+        message: String,
+    },
     /// Memory for the population or the convergence curve could not be reserved.
     #[error("cannot allocate {what} ({elements} values)")]
     Allocation {

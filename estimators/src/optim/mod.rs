@@ -3,7 +3,7 @@
 //! Population-based minimisers over a box ([`Bounds`]), driven one generation at a time through
 //! the [`Optimiser`] trait: [`Pso`] (docs/estimators.md#pso), [`Woa`] (docs/estimators.md#woa), [`Scso`] (docs/estimators.md#scso), [`Iscso`] (docs/estimators.md#iscso) and
 //! [`Fa`] (docs/estimators.md#fa) of docs/protocols.md, plus the P4 benchmark functions ([`Benchmark`], docs/estimators.md#benchmark-functions) and
-//! the P4 Table I comparison ([`compare`], [`render_table`]).
+//! the P4 Table I comparison ([`compare`], [`render_table`]; run by run, resumable: [`compare_runs`]).
 //!
 //! * **Objective.** [`Fitness`] (one cost function, any closure `FnMut(&[f64]) -> f64`) or
 //!   [`AgentFitness`] (a cost per individual, for swarm-FastSLAM where each individual is scored
@@ -73,6 +73,7 @@ mod any_optimiser;
 mod benchmarks;
 mod bounds;
 mod compare;
+mod compare_runs;
 mod error;
 mod fa;
 mod fitness;
@@ -88,6 +89,9 @@ pub use any_optimiser::{ALGORITHMS, AnyOptimiser, OptimiserConfig};
 pub use benchmarks::{BENCHMARKS, Benchmark, BenchmarkFunction, KnownOptimum};
 pub use bounds::Bounds;
 pub use compare::{ComparisonRow, compare, compare_configs, compare_on, render_table};
+pub use compare_runs::{
+    CompareSettings, Comparison, OnRun, RunControl, RunOutcome, check_comparison, compare_runs,
+};
 pub use error::OptimError;
 pub use fa::{Fa, FaAlpha, FaConfig, FaEvalPolicy};
 pub use fitness::{AgentFitness, Fitness, PerAgent};

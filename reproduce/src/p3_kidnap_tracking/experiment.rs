@@ -83,6 +83,7 @@ impl Rounds {
         let recorded = pool(p)?.install(|| {
             jobs.par_iter()
                 .map(|&(c, m)| {
+                    p.stop_if_cancelled("the recorded rounds")?;
                     let r = one(if c == Condition::S { sunny } else { cloudy }, m);
                     p.progress("P3 rounds", done.fetch_add(1, Ordering::Relaxed) + 1, total);
                     r.map(|r| (c, r))
@@ -357,6 +358,7 @@ pub fn run_batches(
         unique
             .par_iter()
             .map(|j| {
+                p.stop_if_cancelled("the replays")?;
                 let train = rounds.get(j.pair.train.0, j.pair.train.1);
                 let test = rounds.get(j.pair.test.0, j.pair.test.1);
                 let kidnap = batches[j.batch]

@@ -1,6 +1,8 @@
 //! Tests of [`RunDir`]: the lock, earlier outputs, resuming, and records stored exactly.
 
 use super::*;
+use crate::atomic_write::TEMP_PREFIX;
+use crate::output::RUN_LOCK;
 use crate::runner::synthetic::synthetic_result;
 
 fn identity(seed: u64) -> RunIdentity {

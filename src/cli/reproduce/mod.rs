@@ -6,18 +6,29 @@
 //! swarmslam reproduce p0 --trials 2 --quiet
 //! swarmslam reproduce all --trials p3=1,p4=2
 //! ```
+//!
+//! The output folder is held for the command ([`folder`]: a lock and `reproduce.json`), and each
+//! run's folder in it keeps the run's finished trials as they end (a
+//! [`swarmslam_envs::output::RunDir`]). SIGINT or SIGTERM stops the reproduction: the trials in
+//! flight are dropped, the interrupted run's outputs are written with `"complete": false`, the
+//! report keeps only the papers finished before, and `--resume` continues from the records.
 
+mod folder;
+mod header;
+
+use super::interrupt::Interrupts;
+use super::resume::CommandLine;
 use super::{CliError, print_out};
 use clap::Args;
+use folder::ReproduceIdentity;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::sync::Arc;
-use std::time::{SystemTime, UNIX_EPOCH};
+use swarmslam_envs::output::Existing;
 use swarmslam_reproduce::{
-    Block, Outcome, Paper, PaperReport, ReportHeader, ReproduceOptions, TrialCounts, reproduce,
-    write_reproduction,
+    Block, Outcome, Paper, PaperReport, ReproduceError, ReproduceOptions, RunStore, TrialCounts,
+    reproduce, write_report_files,
 };
 
 /// The shipped scenarios of this source tree.
@@ -28,7 +39,11 @@ const BUILT_IN_SCENARIOS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios
 pub struct ReproduceArgs {
     /// The paper: p0, p1, p2, p3, p4, consistency, or all.
     pub paper: String,
-    /// Output folder: `REPORT.md`, `<paper>/summary.json` and each run's outputs.
+    /// Output folder: `REPORT.md`, `<paper>/summary.json` and each run's outputs (with its
+    /// finished trials' records, `records/`). A folder holding another reproduction's outputs
+    /// (other papers, trial counts, time limit or start stride) is refused unless `--force` or
+    /// `--resume` is given (the same reproduction again rewrites its own); a folder another
+    /// command is writing into is refused always.
     #[arg(long, value_name = "DIR", default_value = "runs/reproduce")]
     pub out: PathBuf,
     /// Trials instead of the protocols' counts, for a quick run: N for every paper, or a comma
@@ -50,13 +65,25 @@ pub struct ReproduceArgs {
     /// Worker threads for the trials (default: one per core). Results do not depend on it.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// Replace the outputs of an earlier reproduction in the output folder (`REPORT.md`, each
+    /// paper's `summary.json`, and each run's outputs and records as the run starts; other files
+    /// stay).
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
+    /// Continue the interrupted reproduction in the output folder: the runs' trials whose
+    /// records it holds are not run again (work outside the runs, such as P3's recorded rounds,
+    /// is recomputed), and the outputs equal an uninterrupted reproduction's (timings aside).
+    /// Needs the same paper, `--trials`, `--max-time`, `--start-stride` and scenario files.
+    #[arg(long)]
+    pub resume: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
 }
 
 /// Runs the selected papers one after the other; the report is rewritten after each paper, so a
-/// long `all` run leaves the finished papers on disk even if a later one fails.
+/// long `all` run leaves the finished papers on disk even if a later one fails. Interrupted,
+/// keeps what finished and returns [`CliError::Interrupted`].
 pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
     let papers = Paper::parse_selection(&args.paper)?;
     let trials = match &args.trials {
@@ -71,6 +98,14 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
             PathBuf::from("scenarios")
         }
     });
+    // Checked before the output folder is made: a bad folder writes nothing.
+    if !scenarios.is_dir() {
+        return Err(CliError::NoScenarios(scenarios));
+    }
+    let existing = Existing::from_flags(args.force, args.resume);
+    let identity = ReproduceIdentity::of(&papers, &trials, args.max_time, args.start_stride);
+    let _held = folder::hold(&args.out, &identity, existing)?;
+    let interrupts = Interrupts::install()?;
     let bar = progress_bar(args.quiet);
     let on_trial = bar.clone();
     let options = ReproduceOptions {
@@ -86,22 +121,50 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
             }
             on_trial.set_position(done as u64);
         })),
+        store: Some(RunStore {
+            dir: args.out.clone(),
+            existing,
+        }),
+        cancel: Some(interrupts.flag()),
     };
-    let header = header();
+    let header = header::header();
     let mut reports: Vec<PaperReport> = Vec::with_capacity(papers.len());
-    for paper in papers {
+    for &paper in &papers {
+        if let (Some(signal), Some(last)) = (interrupts.received(), reports.last()) {
+            bar.finish_and_clear();
+            return Err(interrupted(
+                args,
+                Some(signal),
+                &format!(
+                    "after {} ({} of {} papers done, in REPORT.md)",
+                    last.paper,
+                    reports.len(),
+                    papers.len()
+                ),
+            ));
+        }
         bar.set_prefix(paper.to_string());
-        let report = reproduce(paper, &options);
-        let report = match report {
+        let report = match reproduce(paper, &options) {
             Ok(r) => r,
             Err(e) => {
                 bar.finish_and_clear();
-                return Err(e.into());
+                return Err(match e {
+                    ReproduceError::Interrupted {
+                        paper,
+                        stage,
+                        run_dir,
+                    } => interrupted(
+                        args,
+                        interrupts.received(),
+                        &stopped_in(paper, &stage, run_dir.as_deref()),
+                    ),
+                    e => e.into(),
+                });
             }
         };
         let line = outcome_line(&report);
         reports.push(report);
-        write_reproduction(&args.out, &header, &reports)?;
+        write_report_files(&args.out, &header, &reports)?;
         bar.suspend(|| print_out(&line))?;
     }
     bar.finish_and_clear();
@@ -109,6 +172,35 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         "wrote {} (and <paper>/summary.json, one folder per run)\n",
         args.out.join("REPORT.md").display()
     ))
+}
+
+/// What an interruption inside `paper` stopped and kept, for the message.
+fn stopped_in(paper: Paper, stage: &str, run_dir: Option<&Path>) -> String {
+    let kept = match run_dir {
+        Some(dir) => format!(
+            "; its finished trials are kept in {} (summary.json says \"complete\": false)",
+            dir.display()
+        ),
+        None => String::new(),
+    };
+    format!("in {paper} during {stage}{kept}; REPORT.md has only the papers finished before")
+}
+
+/// [`CliError::Interrupted`] for a reproduction stopped by `signal` (name, exit status),
+/// `what` saying where, with the command that resumes it.
+fn interrupted(args: &ReproduceArgs, signal: Option<(&str, u8)>, what: &str) -> CliError {
+    let (signal, code) = signal.unwrap_or(("a signal", 130));
+    let resume = CommandLine::new("reproduce")
+        .arg(&args.paper)
+        .option("--trials", args.trials.as_deref())
+        .option("--scenarios", args.scenarios.as_ref().map(|s| s.display()))
+        .option("--max-time", args.max_time)
+        .option("--start-stride", args.start_stride)
+        .resume_into(&args.out);
+    CliError::Interrupted {
+        code,
+        message: format!("interrupted by {signal} {what}; resume with: {resume}"),
+    }
 }
 
 /// `P0: 12 s — yes 3, partly 1, no 0, not measured 0`.
@@ -134,81 +226,6 @@ fn outcome_line(r: &PaperReport) -> String {
     )
 }
 
-/// The report header: this command line, the time, the commit and the machine.
-fn header() -> ReportHeader {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let profile = if cfg!(debug_assertions) {
-        "debug build"
-    } else {
-        "release build"
-    };
-    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    ReportHeader {
-        command: format!("swarmslam {}", args.join(" ")),
-        date: utc_now(),
-        commit: commit(),
-        machine: format!(
-            "{cores} logical cores available ({}/{}), {profile}; the machine is shared with other \
-             jobs, so timings are indicative and only their ratios within one run are compared",
-            std::env::consts::OS,
-            std::env::consts::ARCH
-        ),
-    }
-}
-
-/// The source tree's commit (`git rev-parse`), noting uncommitted changes; `unknown` without git.
-fn commit() -> String {
-    let git = |args: &[&str]| {
-        Command::new("git")
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
-    };
-    match git(&["rev-parse", "HEAD"]) {
-        Some(hash) => {
-            let dirty = git(&["status", "--porcelain", "--untracked-files=no"])
-                .is_some_and(|s| !s.is_empty());
-            if dirty {
-                format!("{hash} (the working tree had uncommitted changes)")
-            } else {
-                hash
-            }
-        }
-        None => "unknown (not a git checkout)".to_owned(),
-    }
-}
-
-/// The current time as `YYYY-MM-DD HH:MM UTC`.
-fn utc_now() -> String {
-    let secs = SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs());
-    let (days, rem) = (secs / 86_400, secs % 86_400);
-    let (y, m, d) = civil_from_days(days as i64);
-    format!(
-        "{y:04}-{m:02}-{d:02} {:02}:{:02} UTC",
-        rem / 3600,
-        (rem % 3600) / 60
-    )
-}
-
-/// Days since 1970-01-01 to a proleptic Gregorian date (H. Hinnant's algorithm).
-fn civil_from_days(z: i64) -> (i64, u32, u32) {
-    let z = z + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
-    let y = yoe + era * 400 + i64::from(m <= 2);
-    (y, m, d)
-}
-
 /// A bar on stderr when it is a terminal and `--quiet` is not given, else a hidden one.
 fn progress_bar(quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
@@ -221,16 +238,4 @@ fn progress_bar(quiet: bool) -> ProgressBar {
         bar.set_style(style);
     }
     bar
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dates_convert() {
-        assert_eq!(civil_from_days(0), (1970, 1, 1));
-        assert_eq!(civil_from_days(20_454), (2026, 1, 1));
-        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
-    }
 }
