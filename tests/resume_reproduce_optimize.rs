@@ -166,7 +166,7 @@ fn optimize_args(out: &Path, extra: &[&str]) -> Vec<String> {
         "--iterations",
         "300",
         "--runs",
-        "40",
+        "60",
         "--seed",
         "5",
         "--json",
@@ -192,7 +192,7 @@ fn sigterm_during_optimize_keeps_the_finished_runs_and_resume_equals_an_uninterr
     assert!(
         err.trim_end().ends_with(&format!(
             "resume with: swarmslam optimize --function rastrigin --dim 2 --algorithms pso,fa \
-             --population 30 --iterations 300 --runs 40 --seed 5 --json --out {} --resume",
+             --population 30 --iterations 300 --runs 60 --seed 5 --json --out {} --resume",
             out.display()
         )),
         "{err}"
@@ -206,13 +206,13 @@ fn sigterm_during_optimize_keeps_the_finished_runs_and_resume_equals_an_uninterr
         .iter()
         .map(|r| r["runs"].as_u64().unwrap())
         .sum();
-    assert!((5..80).contains(&done), "{summary}");
+    assert!((5..120).contains(&done), "{summary}");
     assert_eq!(records(&out.join("records")) as u64, done);
 
     let resumed = resume_and_check(
         &optimize_args(&out, &["--resume"]),
         &out.join("records"),
-        80,
+        120,
         &out.join("summary.json"),
     );
 
