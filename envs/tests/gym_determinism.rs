@@ -77,3 +77,55 @@ fn unseeded_reset_continues_the_stream_reproducibly() {
     d.reset(Some(1)).unwrap();
     assert_eq!(rollout(&mut d, 1, 40).0, unseeded);
 }
+
+/// The leak search's methane readings of the robot standing still at its start (2 m off the
+/// plume's axis, 7 m downwind) for 300 steps, in an env whose plume is `model`.
+fn standing_methane(model: &str, seeds: &[u64]) -> Vec<Vec<f32>> {
+    let opts = EnvOptions::default().with_override("world.leak.plume.model", model);
+    let mut env = Env::new(TaskKind::PipelineDistrict, opts).unwrap();
+    let at = env.obs_spec().range("methane").unwrap().start;
+    let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
+    seeds
+        .iter()
+        .map(|&seed| {
+            env.reset(Some(seed)).unwrap();
+            (0..300)
+                .map(|_| {
+                    env.step([0.0, 0.0]).unwrap();
+                    env.write_obs(&mut obs);
+                    obs[at]
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn a_meandering_plume_restarts_with_each_episode_seed() {
+    // Reset with the same seed replays the plume; another seed gives another meander.
+    let m = standing_methane("meandering", &[42, 43, 42]);
+    assert_eq!(m[0], m[2], "same seed, same plume");
+    let differ = m[0].iter().zip(&m[1]).filter(|(a, b)| a != b).count();
+    assert!(
+        differ > 200,
+        "another seed: {differ} of 300 readings differ"
+    );
+    // Standing still, the steady plume's readings vary by the sensor noise only (σ = 0.5 mg/m³);
+    // the meandering plume's by much more.
+    let spread = |v: &[f32]| {
+        let mean = v.iter().sum::<f32>() / v.len() as f32;
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f32>() / v.len() as f32).sqrt()
+    };
+    let steady = standing_methane("steady", &[42]);
+    eprintln!(
+        "standing still 300 steps: methane sd steady {:.2}, meandering {:.2} mg/m³",
+        spread(&steady[0]),
+        spread(&m[0])
+    );
+    assert!(
+        spread(&steady[0]) < 1.0,
+        "steady: sd {}",
+        spread(&steady[0])
+    );
+    assert!(spread(&m[0]) > 5.0, "meandering: sd {}", spread(&m[0]));
+}

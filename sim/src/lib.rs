@@ -21,7 +21,7 @@ pub use error::SimError;
 pub use geometry::{Obstacle, ObstacleKind, Primitive};
 pub use robot::{Drive, Robot};
 pub use route::Route;
-pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor, Plume};
+pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MeanderingPlume, MethaneSensor, Plume};
 pub use simulation::{Simulation, StepStatus};
 pub use world::{Landmark, Mover, Oil, Overlap, World, WorldLayout};
 pub use worlds::build_layout;

@@ -1,5 +1,5 @@
 //! After warm-up a control step allocates nothing of its own: robot actuators, route, odometry,
-//! lidar, landmarks, methane and the frame's buffers.
+//! lidar, landmarks, methane, the meandering plume and the frame's buffers.
 //!
 //! Counted with a global allocator that counts only on the thread that switched counting on.
 //! Rapier 0.36 itself allocates a few small buffers every physics step: `PhysicsPipeline::step`
@@ -21,7 +21,7 @@ static GLOBAL: Counting = Counting;
 /// tables only, by its source path in the registry (`…/rapier2d-0.36.1/src/…`).
 const RAPIER: &[&str] = &["rapier2d::", "/rapier2d-"];
 
-fn district(truth: &str, robot: &str, route: &str) -> Simulation {
+fn district(truth: &str, robot: &str, route: &str, plume: &str) -> Simulation {
     let cfg: SimConfig = toml::from_str(&format!(
         r#"
         truth = "{truth}"
@@ -34,6 +34,8 @@ fn district(truth: &str, robot: &str, route: &str) -> Simulation {
         {robot}
         [world]
         kind = "pipeline_district"
+        [world.leak.plume]
+        model = "{plume}"
         [route]
         {route}
         [sensors.lidar]
@@ -76,9 +78,13 @@ const ROBOTS: [(&str, &str); 2] = [
 #[test]
 fn control_steps_allocate_nothing_after_warm_up() {
     for (robot, route) in ROBOTS {
-        let mut s = district("kinematic", robot, route);
-        assert_eq!(allocations(&mut s, 200, false), 0, "kinematic {robot}");
-        let mut s = district("physics", robot, route);
-        assert_eq!(allocations(&mut s, 10, true), 0, "physics {robot}");
+        for plume in ["steady", "meandering"] {
+            let mut s = district("kinematic", robot, route, plume);
+            let n = allocations(&mut s, 200, false);
+            assert_eq!(n, 0, "kinematic {robot}, {plume} plume");
+            let mut s = district("physics", robot, route, plume);
+            let n = allocations(&mut s, 10, true);
+            assert_eq!(n, 0, "physics {robot}, {plume} plume");
+        }
     }
 }

@@ -49,12 +49,12 @@ impl InitialSensors {
         }
     }
 
-    /// The methane reading at the start pose (mg/m³), 0 without a sensor.
+    /// The methane reading at the start pose (mg/m³), 0 without a sensor: of the plume at
+    /// t = 0 (a meandering plume's state at the episode's start).
     pub(crate) fn methane(&self, sim: &Simulation, pose: &Pose2, seed: u64) -> f64 {
         self.methane.as_ref().map_or(0.0, |m| {
-            m.sample(
-                sim.world().layout.plume.as_ref(),
-                pose.position(),
+            m.read(
+                sim.methane_concentration(pose.position()),
                 &mut stream_rng(seed, "gym/initial_methane"),
             )
         })

@@ -157,6 +157,62 @@ fn out_of_range_values_are_located_at_their_value() {
 }
 
 #[test]
+fn bad_plume_parameters_are_located_at_their_value() {
+    let plume = |body: &str| {
+        replace_once(
+            BASE,
+            "kind = \"pipeline_district\"\n",
+            &format!("kind = \"pipeline_district\"\n[world.leak.plume]\n{body}\n"),
+        )
+    };
+    let ok = load(&plume("model = \"meandering\"\ndirection_tau = 4.0")).unwrap();
+    let WorldConfig::PipelineDistrict(d) = &ok.file().world else {
+        panic!("not a district");
+    };
+    assert_eq!(
+        d.leak.plume,
+        swarmslam_sim::config::PlumeModel::Meandering(swarmslam_sim::config::MeanderConfig {
+            direction_sigma_deg: 10.0,
+            direction_tau: 4.0,
+        })
+    );
+    for (body, want) in [
+        (
+            "model = \"meandering\"\ndirection_sigma_deg = -5.0",
+            "scenarios/t.toml:14:23: world.leak.plume.direction_sigma_deg: must be ≥ 0, got -5",
+        ),
+        (
+            "model = \"meandering\"\ndirection_sigma_deg = inf",
+            "scenarios/t.toml:14:23: world.leak.plume.direction_sigma_deg: must be a finite \
+             number, got inf",
+        ),
+        (
+            "model = \"meandering\"\ndirection_tau = 0.0",
+            "scenarios/t.toml:14:17: world.leak.plume.direction_tau: must be > 0, got 0",
+        ),
+    ] {
+        assert_eq!(message(&plume(body)), want, "{body}");
+    }
+    let m = message(&plume("model = \"meandering\"\ntau = 1.0"));
+    assert!(
+        m.starts_with("scenarios/t.toml:14:1: world.leak.plume.tau: unknown field `tau`"),
+        "{m}"
+    );
+    // Serde ignores the rest of a unit variant's table; the loader does not.
+    let m = message(&plume("model = \"steady\"\ndirection_tau = 1.0"));
+    assert!(
+        m.starts_with("scenarios/t.toml:14:1: world.leak.plume.direction_tau: "),
+        "{m}"
+    );
+    assert!(load(&plume("model = \"steady\"")).is_ok());
+    let m = message(&plume("model = \"puff\""));
+    assert!(
+        m.starts_with("scenarios/t.toml:13:9: world.leak.plume.model: unknown variant `puff`"),
+        "{m}"
+    );
+}
+
+#[test]
 fn defaults_that_clash_are_located_at_the_enclosing_table() {
     // The lidar's default period (0.1 s) is not a multiple of a 0.3 s control step.
     let m = message(&replace_once(

@@ -12,6 +12,7 @@
 mod check;
 mod events;
 mod limits;
+mod plume;
 mod robot;
 mod route;
 mod sensors;
@@ -23,6 +24,7 @@ pub use limits::{
     MAX_BEAM_SAMPLES, MAX_BEAMS, MAX_CONTROL_STEPS, MAX_FALSE_RATE, MAX_LIST, MAX_LOOPS,
     MAX_SENSOR_OFFSET, MAX_SPHERE_DIAMETER, MAX_SUBSTEPS, MULTIPLE_TOLERANCE,
 };
+pub use plume::{MAX_DIRECTION_SIGMA_DEG, MeanderConfig, PlumeModel};
 pub use robot::{
     BicycleConfig, DIFF_DRIVE_DEFAULT_SPEED, DiffDriveConfig, DiffDriveParams, DiffDrivePreset,
     QuadrupedConfig, RobotConfig, SphereConfig, StartConfig, TruthMode,

@@ -1,4 +1,5 @@
 use super::check::Table;
+use super::plume::PlumeModel;
 use super::route::UNREAD_FILE;
 use crate::SimError;
 use serde::{Deserialize, Serialize};
@@ -121,7 +122,8 @@ impl Default for DistrictConfig {
     }
 }
 
-/// `[world.leak]`: a steady Gaussian plume from a ground-level point source.
+/// `[world.leak]`: a Gaussian plume from a ground-level point source, steady unless
+/// `[world.leak.plume]` makes it meander.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LeakConfig {
@@ -141,6 +143,8 @@ pub struct LeakConfig {
     pub diffusion_b: f64,
     /// Background concentration, mg/m³ (default 0).
     pub background: f64,
+    /// `[world.leak.plume]`: steady (default) or meandering.
+    pub plume: PlumeModel,
 }
 
 impl Default for LeakConfig {
@@ -154,6 +158,7 @@ impl Default for LeakConfig {
             diffusion_a: 0.22,
             diffusion_b: 0.9,
             background: 0.0,
+            plume: PlumeModel::Steady,
         }
     }
 }
@@ -340,7 +345,8 @@ impl DistrictConfig {
 
 impl LeakConfig {
     /// Checks the leak at key path `path` (`world.leak`), enabled or not: a finite source and
-    /// wind direction, positive wind speed and diffusion, non-negative emission and background.
+    /// wind direction, positive wind speed and diffusion, non-negative emission and background,
+    /// the plume model's parameters ([`PlumeModel::validate`]).
     ///
     /// # Errors
     /// [`SimError::Invalid`] naming the offending key.
@@ -354,7 +360,8 @@ impl LeakConfig {
         at.finite("wind_direction_deg", self.wind_direction_deg)?;
         at.positive("diffusion_a", self.diffusion_a)?;
         at.positive("diffusion_b", self.diffusion_b)?;
-        at.non_negative("background", self.background)
+        at.non_negative("background", self.background)?;
+        self.plume.validate(&at.key("plume"))
     }
 }
 

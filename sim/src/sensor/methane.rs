@@ -24,9 +24,13 @@ impl MethaneSensor {
         }
     }
 
-    /// One reading at `p`, mg/m³ (one normal draw when σ > 0).
+    /// One reading at `p` of the steady `plume`, mg/m³ (one normal draw when σ > 0).
     pub fn sample(&self, plume: Option<&Plume>, p: Point2, rng: &mut SimRng) -> f64 {
-        let truth = plume.map_or(0.0, |pl| pl.concentration(p));
+        self.read(plume.map_or(0.0, |pl| pl.concentration(p)), rng)
+    }
+
+    /// One reading of the true concentration `truth`, mg/m³ (one normal draw when σ > 0).
+    pub fn read(&self, truth: f64, rng: &mut SimRng) -> f64 {
         let noise = if self.sigma > 0.0 {
             self.sigma * rng.sample::<f64, _>(StandardNormal)
         } else {

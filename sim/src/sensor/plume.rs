@@ -1,6 +1,6 @@
 //! A steady Gaussian gas plume from a ground-level point source.
 
-use crate::config::LeakConfig;
+use crate::config::{LeakConfig, MeanderConfig, PlumeModel};
 use crate::geometry::Primitive;
 use swarmslam_core::Point2;
 
@@ -9,6 +9,10 @@ use swarmslam_core::Point2;
 pub const PLUME_NEAR_FIELD: f64 = 0.1;
 
 /// A steady Gaussian plume: concentration in mg/m³ at a ground point (see [`Plume::concentration`]).
+///
+/// With [`Plume::meander`] set, the simulation carries a
+/// [`MeanderingPlume`](super::MeanderingPlume) whose time mean this steady plume is; the plume
+/// itself stays the time-independent description (and the time-mean picture).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plume {
     /// Source position, metres.
@@ -28,6 +32,9 @@ pub struct Plume {
     /// The solids the gas cannot be inside (the district's buildings and the leaking regulator
     /// box): the concentration is zero in them.
     pub solids: Vec<Primitive>,
+    /// The wind-direction fluctuation of a meandering plume (`world.leak.plume.model =
+    /// "meandering"`), `None` for the steady model.
+    pub meander: Option<MeanderConfig>,
 }
 
 impl Plume {
@@ -55,6 +62,10 @@ impl Plume {
             diffusion_b: cfg.diffusion_b,
             background: cfg.background,
             solids,
+            meander: match cfg.plume {
+                PlumeModel::Steady => None,
+                PlumeModel::Meandering(m) => Some(m),
+            },
         })
     }
 
@@ -75,6 +86,19 @@ impl Plume {
     /// the same order), and both stop shrinking at d₀ so that C stays finite next to the source.
     /// Obstacles do not deflect the plume; inside one of [`Plume::solids`] C is zero.
     pub fn concentration(&self, p: Point2) -> f64 {
+        self.concentration_with(p, |_, sigma| (0.0, sigma))
+    }
+
+    /// The concentration at `p` of a plume whose crosswind profile at downwind distance `d` is
+    /// centred at crosswind offset `y_c` with spread `σ_r` instead of 0 and σ_y, where
+    /// `(y_c, σ_r) = centre(d, σ_y)`: `C = background + Q / (π u σ_r σ_z) · exp(−(c − y_c)² /
+    /// (2 σ_r²))` downwind, `background` upwind, 0 inside a solid. `centre = (0, σ_y)` is
+    /// [`Plume::concentration`], operation for operation.
+    pub(crate) fn concentration_with(
+        &self,
+        p: Point2,
+        centre: impl FnOnce(f64, f64) -> (f64, f64),
+    ) -> f64 {
         if self.solids.iter().any(|s| s.distance(&p) < 0.0) {
             return 0.0;
         }
@@ -86,8 +110,9 @@ impl Plume {
         }
         let cross = -s * r.x + c * r.y;
         let sigma = self.diffusion_a * d.max(PLUME_NEAR_FIELD).powf(self.diffusion_b);
-        let peak = self.emission_rate / (std::f64::consts::PI * self.wind_speed * sigma * sigma);
-        self.background + peak * (-0.5 * (cross / sigma).powi(2)).exp()
+        let (offset, spread) = centre(d, sigma);
+        let peak = self.emission_rate / (std::f64::consts::PI * self.wind_speed * spread * sigma);
+        self.background + peak * (-0.5 * ((cross - offset) / spread).powi(2)).exp()
     }
 }
 

@@ -3,11 +3,12 @@
 use super::Schedule;
 use crate::World;
 use crate::config::{SensorsConfig, TruthMode};
-use crate::sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor};
+use crate::sensor::{LandmarkDetector, Lidar, LidarSpec, MeanderingPlume, MethaneSensor};
 use rapier2d::prelude::RigidBodyHandle;
 use std::sync::Arc;
 use swarmslam_core::{
-    LandmarkObservations, LidarScan, Pose2, ScanLayout, SensorFrame, SimRng, TrueIds, stream_rng,
+    LandmarkObservations, LidarScan, Point2, Pose2, ScanLayout, SensorFrame, SimRng, TrueIds,
+    stream_rng,
 };
 
 /// A lidar with its schedule and buffers.
@@ -108,11 +109,13 @@ impl SensorSuite {
 
     /// Fills the measurements of control step `k` (0-based) into `frame` from sensor pose `pose`:
     /// each sensor due at `k` puts its reading in, the others leave `None`. `exclude` is the
-    /// robot's own body (not seen by its lidar, hiding no landmark).
+    /// robot's own body (not seen by its lidar, hiding no landmark); `meander` the world's
+    /// plume now, if it meanders ([`gas_concentration`]).
     pub fn fill(
         &mut self,
         frame: &mut SensorFrame,
         world: &World,
+        meander: Option<&MeanderingPlume>,
         pose: &Pose2,
         exclude: Option<RigidBodyHandle>,
         k: u64,
@@ -147,9 +150,26 @@ impl SensorSuite {
 
         frame.methane = match &mut self.methane {
             Some((sensor, schedule, rng)) if schedule.is_due(k) => {
-                Some(sensor.sample(world.layout.plume.as_ref(), pose.position(), rng))
+                Some(sensor.read(gas_concentration(world, meander, pose.position()), rng))
             }
             _ => None,
         };
+    }
+}
+
+/// The true gas concentration at `p`, mg/m³: the meandering plume's now if the world's plume
+/// meanders, else the steady plume's, else 0.
+pub(crate) fn gas_concentration(
+    world: &World,
+    meander: Option<&MeanderingPlume>,
+    p: Point2,
+) -> f64 {
+    match meander {
+        Some(m) => m.concentration(p),
+        None => world
+            .layout
+            .plume
+            .as_ref()
+            .map_or(0.0, |pl| pl.concentration(p)),
     }
 }

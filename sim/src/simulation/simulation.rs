@@ -2,11 +2,11 @@
 
 use super::StepStatus;
 use super::events::{Kidnap, kidnaps};
-use super::sensors::SensorSuite;
+use super::sensors::{SensorSuite, gas_concentration};
 use crate::config::{OdometryConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
 use crate::robot::{Drive, Robot};
 use crate::route::Route;
-use crate::sensor::Odometry;
+use crate::sensor::{MeanderingPlume, Odometry};
 use crate::worlds::{FIELD_BOUNDS_MARGIN, build_layout, grow_bounds};
 use crate::{SimError, World};
 use std::sync::Arc;
@@ -20,14 +20,17 @@ use swarmslam_core::{
 /// Each step: the route's controller runs on the true (sensor) pose, or the caller's command is
 /// used; the command is limited to the robot's range; the robot moves (`n = dt_controls ·
 /// physics_hz` physics steps with its actuator forces, or one step of the kinematic truth);
-/// scripted events (kidnaps) apply; then the odometry and the sensors due this step fill the
+/// scripted events (kidnaps) apply; a meandering plume advances one step
+/// (docs/models.md#meandering-plume); then the odometry and the sensors due this step fill the
 /// [`SensorFrame`]. Sensors fire on integer step counters (D2) and measure from the sensor pose
 /// [`Simulation::sensor_pose`], the truth composed with the mount offset `sensors.offset`.
 ///
 /// Random streams, all from the trial seed `s`: `(s, "world/robot")` actuator noise (stride errors,
 /// slip, oil current), `(s, "world/odometry")`, `(s, "world/landmarks")`, `(s, "world/lidar")`,
-/// `(s, "world/methane")`. Two simulations with the same config and seed produce bit-identical
-/// frames and truths.
+/// `(s, "world/methane")`, and for a meandering plume `(s, "world/plume")` (the wind direction;
+/// the steady plume draws nothing). Two simulations with the same config and seed produce
+/// bit-identical frames and truths; a new trial (a new seed) is a new `Simulation`, so the
+/// plume's state starts afresh with it.
 ///
 /// ```
 /// use swarmslam_sim::config::*;
@@ -54,6 +57,8 @@ pub struct Simulation {
     truth_mode: TruthMode,
     odometry: Odometry,
     sensors: SensorSuite,
+    /// The plume's time-varying state, if the world's plume meanders.
+    meander: Option<MeanderingPlume>,
     kidnaps: Vec<Kidnap>,
     next_kidnap: usize,
     frame: SensorFrame,
@@ -119,6 +124,14 @@ impl Simulation {
         world.sync_queries();
         let odometry = Odometry::new(&cfg.sensors.odometry);
         let sensors = SensorSuite::new(&cfg.sensors, cfg.truth, &world, dt, trial_seed);
+        let meander = world.layout.plume.as_ref().and_then(|p| {
+            MeanderingPlume::new(
+                p,
+                world.layout.bounds,
+                dt,
+                stream_rng(trial_seed, "world/plume"),
+            )
+        });
         let initial = robot.sensor_pose(&world);
         Ok(Self {
             kidnaps: kidnaps(&cfg.events, dt),
@@ -143,6 +156,7 @@ impl Simulation {
             route,
             odometry,
             sensors,
+            meander,
         })
     }
 
@@ -178,6 +192,9 @@ impl Simulation {
             self.next_kidnap += 1;
         }
         self.truth = self.robot.sensor_pose(&self.world);
+        if let Some(m) = &mut self.meander {
+            m.advance();
+        }
 
         self.frame.step = k;
         self.frame.t = self.time();
@@ -187,8 +204,14 @@ impl Simulation {
             .measure(self.robot.reported(), &mut self.rng_odometry);
         let exclude = self.robot.body_handle();
         let sensor = self.sensor_pose();
-        self.sensors
-            .fill(&mut self.frame, &self.world, &sensor, exclude, k);
+        self.sensors.fill(
+            &mut self.frame,
+            &self.world,
+            self.meander.as_ref(),
+            &sensor,
+            exclude,
+            k,
+        );
 
         let status = if last {
             StepStatus::RouteComplete
@@ -319,6 +342,19 @@ impl Simulation {
     /// The methane leak's source, if the world has a plume.
     pub fn methane_source(&self) -> Option<Point2> {
         self.world.layout.plume.as_ref().map(|p| p.source)
+    }
+
+    /// The true methane concentration at `p` now, mg/m³ (what the methane sensor samples before
+    /// its noise): the meandering plume at the end of the last step (at t = 0 before it), else
+    /// the steady plume, else 0 without a leak.
+    pub fn methane_concentration(&self, p: Point2) -> f64 {
+        gas_concentration(&self.world, self.meander.as_ref(), p)
+    }
+
+    /// The plume's time-varying state, if the world's plume meanders
+    /// (`world.leak.plume.model = "meandering"`).
+    pub fn meandering_plume(&self) -> Option<&MeanderingPlume> {
+        self.meander.as_ref()
     }
 
     /// Kidnaps the robot now: its reference pose (front axle for the bicycle, body centre
