@@ -19,9 +19,9 @@ pub mod worlds;
 
 pub use error::SimError;
 pub use geometry::{Obstacle, ObstacleKind, Primitive};
-pub use robot::{Drive, Robot};
+pub use robot::{Drive, Robot, step_robots};
 pub use route::Route;
 pub use sensor::{LandmarkDetector, Lidar, LidarSpec, MethaneSensor, Plume};
 pub use simulation::{Simulation, StepStatus};
-pub use world::{Landmark, Mover, Oil, Overlap, World, WorldLayout};
+pub use world::{Actuator, Landmark, Mover, Oil, Overlap, World, WorldLayout};
 pub use worlds::build_layout;

@@ -1,5 +1,6 @@
 //! After warm-up a control step allocates nothing of its own: robot actuators, route, odometry,
-//! lidar, landmarks, methane and the frame's buffers.
+//! lidar, landmarks, methane and the frame's buffers; and so does a control step of two robots
+//! sharing one world (`step_robots`), each casting its lidar past the other.
 //!
 //! Counted with a global allocator that counts only on the thread that switched counting on.
 //! Rapier 0.36 itself allocates a few small buffers every physics step: `PhysicsPipeline::step`
@@ -10,8 +11,9 @@
 //! API, so in physics mode each allocation's backtrace is inspected and only allocations with no
 //! Rapier frame count.
 
-use swarmslam_sim::Simulation;
-use swarmslam_sim::config::SimConfig;
+use swarmslam_core::{Control, Pose2, stream_rng};
+use swarmslam_sim::config::{LidarConfig, RobotConfig, SimConfig, TruthMode, WorldConfig};
+use swarmslam_sim::{Drive, Lidar, LidarSpec, Robot, Simulation, World, build_layout, step_robots};
 use swarmslam_testkit::alloc::{Counting, count_allocations};
 
 #[global_allocator]
@@ -81,4 +83,47 @@ fn control_steps_allocate_nothing_after_warm_up() {
         let mut s = district("physics", robot, route);
         assert_eq!(allocations(&mut s, 10, true), 0, "physics {robot}");
     }
+}
+
+#[test]
+fn two_robots_in_one_world_allocate_nothing_after_warm_up() {
+    let layout = build_layout(&WorldConfig::PipelineDistrict(Default::default())).unwrap();
+    let mut world = World::new(layout, 100.0);
+    let mut robot = |x: f64, name: &str| {
+        let start = Pose2::new(x, 2.5, 0.0);
+        assert!(world.is_free(start.position(), 1.0), "{start:?}");
+        let drive = Drive::from_config(&RobotConfig::default(), None);
+        Robot::new(
+            drive,
+            TruthMode::Physics,
+            &mut world,
+            &start,
+            0.1,
+            stream_rng(5, name),
+        )
+    };
+    let (mut a, mut b) = (robot(2.5, "a"), robot(8.0, "b"));
+    let mut lidar = Lidar::new(LidarSpec::from_config(&LidarConfig::default(), 0.1), &world);
+    let mut ranges = vec![0.0; lidar.beams()];
+    let u = [a.limit_command(Control::new(0.4, 0.0)); 2];
+    let mut step = |world: &mut World, a: &mut Robot, b: &mut Robot| {
+        step_robots(world, &mut [&mut *a, &mut *b], &u, 10);
+        for me in [&*a, &*b] {
+            lidar.cast_sweep(world, &me.sensor_pose(world), me.body_handle(), &mut ranges);
+            assert!(
+                ranges.iter().any(|r| r.is_finite()),
+                "the street's walls are in range"
+            );
+        }
+    };
+    for _ in 0..50 {
+        step(&mut world, &mut a, &mut b);
+    }
+    let (n, ()) = count_allocations(RAPIER, || {
+        for _ in 0..10 {
+            step(&mut world, &mut a, &mut b);
+        }
+    });
+    assert_eq!(n, 0);
+    assert_eq!(world.steps, 600);
 }

@@ -1,10 +1,12 @@
-//! [`Robot`]: one robot's body (rigid or kinematic), its drive, and one control step of either.
+//! [`Robot`]: one robot's body (rigid or kinematic), its drive, and one control step of either;
+//! [`step_robots`]: a control step of every robot in a shared world.
 
 use super::rigid::RigidRobot;
 use super::{Bicycle, DiffDrive, Quadruped, Sphere};
 use crate::World;
 use crate::config::{RobotConfig, TruthMode};
 use crate::geometry::Primitive;
+use crate::world::Actuator;
 use crate::world::Oil;
 use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
 use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng};
@@ -109,37 +111,43 @@ enum Body {
 /// The *reference pose* ([`Robot::pose`]) is the front axle for the bicycle (Bailey) and the body
 /// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the quadruped's gait sway and
 /// is the ground truth.
+///
+/// A robot does not step the world: it is an [`Actuator`] of it. A control step is
+/// [`Robot::begin_step`] (the command is latched), the world's physics steps
+/// ([`World::step_with`], which apply every robot's forces and then step the physics once), and
+/// [`Robot::end_step`]; [`step_robots`] does the three for any number of robots sharing a world.
 #[derive(Clone, Debug)]
 pub struct Robot {
     drive: Drive,
     body: Body,
     /// Control step, seconds.
     dt: f64,
-    /// Physics steps per control step (physics truth).
-    substeps: u32,
     /// Control steps taken.
     steps: u64,
-    /// Physics steps taken.
+    /// Physics steps this robot's actuators took part in.
     physics_steps: u64,
-    /// The (limited) command of the last step.
+    /// The (limited) command of the current (or last) control step.
     command: Control,
     /// What the actuators reported for the last step (before odometry noise).
     reported: Control,
     /// Other colliders touched during the last step (reused buffer).
     touched: Vec<ColliderHandle>,
+    /// The actuator noise stream (stride errors, slip, oil current).
+    rng: SimRng,
 }
 
 impl Robot {
-    /// Builds the robot at reference pose `start` with control step `dt`. With physics truth it
-    /// inserts a dynamic body into `world`, which is stepped `substeps` times per control step
-    /// (`world.dt` should be `dt / substeps`); with kinematic truth the world is left untouched.
+    /// Builds the robot at reference pose `start` with control step `dt`, its actuator noise drawn
+    /// from `rng`. With physics truth it inserts a dynamic body into `world`, which the caller
+    /// steps `dt / world.dt` times per control step ([`step_robots`]); with kinematic truth the
+    /// world is left untouched.
     pub fn new(
         drive: Drive,
         truth: TruthMode,
         world: &mut World,
         start: &Pose2,
         dt: f64,
-        substeps: u32,
+        rng: SimRng,
     ) -> Self {
         let body = match truth {
             TruthMode::Kinematic => Body::Kinematic(*start),
@@ -158,12 +166,12 @@ impl Robot {
             drive,
             body,
             dt,
-            substeps: substeps.max(1),
             steps: 0,
             physics_steps: 0,
             command: Control::default(),
             reported: Control::default(),
             touched: Vec::with_capacity(16),
+            rng,
         }
     }
 
@@ -227,49 +235,22 @@ impl Robot {
         self.touched.len() as u32
     }
 
-    /// Runs one control step under `command` (already limited, see [`Robot::limit_command`]):
-    /// `substeps` physics steps of `world` with the actuator forces recomputed before each, or one
-    /// step of the kinematic truth. Draws actuator noise from `rng`.
-    pub fn step(&mut self, world: &mut World, command: Control, rng: &mut SimRng) {
+    /// Starts a control step under `command` (already limited, see [`Robot::limit_command`]):
+    /// latches it for the physics steps to come and clears the last step's contacts. With
+    /// kinematic truth the robot makes its whole control step here (the truth form of its model,
+    /// drawing actuator noise); with physics truth it moves in the world's physics steps that
+    /// follow ([`World::step_with`]), until [`Robot::end_step`].
+    pub fn begin_step(&mut self, command: Control) {
         self.command = command;
         self.touched.clear();
         match &mut self.body {
-            Body::Rigid(r) => {
-                let r = *r;
+            Body::Rigid(_) => {
                 if let Drive::DiffDrive(d) = &mut self.drive {
                     d.begin_step();
                 }
-                let dt = world.dt;
-                for _ in 0..self.substeps {
-                    let s = r.state(world);
-                    let (force, torque) = match &mut self.drive {
-                        Drive::Bicycle(b) => b.forces(&s, command, dt),
-                        Drive::DiffDrive(d) => d.forces(&s, command, dt),
-                        Drive::Sphere(sp) => sp.forces(&s, command, r.inertia, dt, rng),
-                        Drive::Quadruped(q) => {
-                            q.forces(&s, command, r.inertia, self.physics_steps, dt, rng)
-                        }
-                    };
-                    r.apply(world, force, torque);
-                    world.step();
-                    self.physics_steps += 1;
-                    for pair in world.physics.contact_pairs_with(r.collider) {
-                        if !pair.has_any_active_contact() {
-                            continue;
-                        }
-                        let other = if pair.collider1 == r.collider {
-                            pair.collider2
-                        } else {
-                            pair.collider1
-                        };
-                        if !self.touched.contains(&other) {
-                            self.touched.push(other);
-                        }
-                    }
-                }
             }
             Body::Kinematic(pose) => {
-                let dt = self.dt;
+                let (dt, rng) = (self.dt, &mut self.rng);
                 *pose = match &mut self.drive {
                     Drive::Bicycle(b) => b.kinematic_step(pose, command, dt),
                     Drive::DiffDrive(d) => d.kinematic_step(pose, command, dt),
@@ -278,10 +259,15 @@ impl Robot {
                 };
             }
         }
+    }
+
+    /// Ends the control step [`Robot::begin_step`] started, once the world has taken its physics
+    /// steps: counts it and reads the actuators' report ([`Robot::reported`]).
+    pub fn end_step(&mut self) {
         self.steps += 1;
         self.reported = match &self.drive {
-            Drive::DiffDrive(d) => d.encoders(command),
-            _ => command,
+            Drive::DiffDrive(d) => d.encoders(self.command),
+            _ => self.command,
         };
     }
 
@@ -321,6 +307,75 @@ impl Robot {
         if let Drive::Sphere(s) = &mut self.drive {
             s.stop();
         }
+    }
+}
+
+/// Each physics step of a robot with physics truth: the actuator forces under the latched command,
+/// recomputed from the body's state (drawing actuator noise), then the contacts the step made.
+/// A robot with kinematic truth has no body and does nothing here.
+impl Actuator for Robot {
+    fn apply_forces(&mut self, world: &mut World) {
+        let Body::Rigid(r) = self.body else {
+            return;
+        };
+        let (command, dt, rng) = (self.command, world.dt, &mut self.rng);
+        let s = r.state(world);
+        let (force, torque) = match &mut self.drive {
+            Drive::Bicycle(b) => b.forces(&s, command, dt),
+            Drive::DiffDrive(d) => d.forces(&s, command, dt),
+            Drive::Sphere(sp) => sp.forces(&s, command, r.inertia, dt, rng),
+            Drive::Quadruped(q) => q.forces(&s, command, r.inertia, self.physics_steps, dt, rng),
+        };
+        r.apply(world, force, torque);
+    }
+
+    fn after_step(&mut self, world: &World) {
+        let Body::Rigid(r) = self.body else {
+            return;
+        };
+        self.physics_steps += 1;
+        for pair in world.physics.contact_pairs_with(r.collider) {
+            if !pair.has_any_active_contact() {
+                continue;
+            }
+            let other = if pair.collider1 == r.collider {
+                pair.collider2
+            } else {
+                pair.collider1
+            };
+            if !self.touched.contains(&other) {
+                self.touched.push(other);
+            }
+        }
+    }
+}
+
+/// One control step of every robot of `robots`, all in `world`: robot `i` begins its step under
+/// `commands[i]` (already limited, [`Robot::limit_command`]), the world takes `substeps` physics
+/// steps with every robot as an actuator ([`World::step_with`]: each step applies all robots'
+/// forces, then steps the physics once), and each robot ends its step. When no robot has a body
+/// and the world has no movers, nothing in the world moves and it is not stepped. Allocates
+/// nothing of its own.
+///
+/// # Panics
+/// If `commands` and `robots` differ in length (a caller bug).
+pub fn step_robots(
+    world: &mut World,
+    robots: &mut [&mut Robot],
+    commands: &[Control],
+    substeps: u32,
+) {
+    assert_eq!(robots.len(), commands.len(), "one command per robot");
+    for (robot, &u) in robots.iter_mut().zip(commands) {
+        robot.begin_step(u);
+    }
+    if robots.iter().any(|r| r.is_physical()) || !world.layout.movers.is_empty() {
+        for _ in 0..substeps {
+            world.step_with(robots);
+        }
+    }
+    for robot in robots.iter_mut() {
+        robot.end_step();
     }
 }
 

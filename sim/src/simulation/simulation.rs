@@ -4,7 +4,7 @@ use super::StepStatus;
 use super::events::{Kidnap, kidnaps};
 use super::sensors::SensorSuite;
 use crate::config::{OdometryConfig, RouteConfig, SimConfig, TruthMode, WorldConfig};
-use crate::robot::{Drive, Robot};
+use crate::robot::{Drive, Robot, step_robots};
 use crate::route::Route;
 use crate::sensor::Odometry;
 use crate::worlds::{FIELD_BOUNDS_MARGIN, build_layout, grow_bounds};
@@ -18,8 +18,9 @@ use swarmslam_core::{
 /// [`SimConfig`], then advances one control step per [`Simulation::step`].
 ///
 /// Each step: the route's controller runs on the true (sensor) pose, or the caller's command is
-/// used; the command is limited to the robot's range; the robot moves (`n = dt_controls ·
-/// physics_hz` physics steps with its actuator forces, or one step of the kinematic truth);
+/// used; the command is limited to the robot's range; the robot moves ([`step_robots`] with this
+/// one robot: `n = dt_controls · physics_hz` physics steps of the world, each applying its actuator
+/// forces and then stepping the physics once, or one step of the kinematic truth);
 /// scripted events (kidnaps) apply; then the odometry and the sensors due this step fill the
 /// [`SensorFrame`]. Sensors fire on integer step counters (D2) and measure from the sensor pose
 /// [`Simulation::sensor_pose`], the truth composed with the mount offset `sensors.offset`.
@@ -66,7 +67,6 @@ pub struct Simulation {
     max_steps: u64,
     steps: u64,
     done: Option<StepStatus>,
-    rng_robot: SimRng,
     rng_odometry: SimRng,
 }
 
@@ -115,7 +115,8 @@ impl Simulation {
             TruthMode::Kinematic => f64::from(substeps) / dt,
         };
         let mut world = World::new(layout, world_hz);
-        let robot = Robot::new(drive, cfg.truth, &mut world, &start, dt, substeps);
+        let rng_robot = stream_rng(trial_seed, "world/robot");
+        let robot = Robot::new(drive, cfg.truth, &mut world, &start, dt, rng_robot);
         world.sync_queries();
         let odometry = Odometry::new(&cfg.sensors.odometry);
         let sensors = SensorSuite::new(&cfg.sensors, cfg.truth, &world, dt, trial_seed);
@@ -135,7 +136,6 @@ impl Simulation {
             max_steps: ((max_time / dt - 1e-9).ceil() as u64).max(1),
             steps: 0,
             done: None,
-            rng_robot: stream_rng(trial_seed, "world/robot"),
             rng_odometry: stream_rng(trial_seed, "world/odometry"),
             truth_mode: cfg.truth,
             world,
@@ -162,12 +162,7 @@ impl Simulation {
             },
         };
         let u = self.robot.limit_command(u);
-        self.robot.step(&mut self.world, u, &mut self.rng_robot);
-        if !self.robot.is_physical() && !self.world.layout.movers.is_empty() {
-            for _ in 0..self.substeps {
-                self.world.step();
-            }
-        }
+        step_robots(&mut self.world, &mut [&mut self.robot], &[u], self.substeps);
         let k = self.steps;
         self.steps += 1;
         while let Some(kid) = self.kidnaps.get(self.next_kidnap)

@@ -2,7 +2,7 @@
 
 use crate::convert::{f32_of, vec_to_rapier};
 use crate::geometry::Primitive;
-use crate::world::{Mover, WorldLayout};
+use crate::world::{Actuator, Mover, WorldLayout};
 use rapier2d::prelude::*;
 use swarmslam_core::Point2;
 
@@ -86,9 +86,36 @@ impl World {
         &self.obstacle_bounds
     }
 
-    /// Advances the physics by one step of `self.dt`, moving every mover one step along its
-    /// track, or holding it where it is when that step would put it into a robot.
+    /// Advances the physics by one step of `self.dt` with no actuator: [`World::step_with`] of
+    /// none. Movers move; robots coast under the forces they last applied (Rapier keeps user forces
+    /// until they are replaced).
     pub fn step(&mut self) {
+        self.step_with::<&mut dyn Actuator>(&mut []);
+    }
+
+    /// Advances the physics by one step of `self.dt` for every body at once: every actuator of
+    /// `actuators` applies its forces ([`Actuator::apply_forces`], in slice order), each mover is
+    /// moved one step along its track (or held where it is when that step would put it into a
+    /// robot), Rapier steps once, the step counter advances by one, and every actuator reads the
+    /// result ([`Actuator::after_step`], in slice order). Allocates nothing of its own.
+    ///
+    /// `actuators` is a slice of anything that actuates: `&mut [&mut a, &mut b]` for robots held
+    /// apart, `&mut robots[..]` for a slice of them, `&mut [&mut dyn Actuator]` for mixed kinds.
+    pub fn step_with<A: Actuator>(&mut self, actuators: &mut [A]) {
+        for a in actuators.iter_mut() {
+            a.apply_forces(self);
+        }
+        self.set_mover_targets();
+        self.physics.step();
+        self.steps += 1;
+        for a in actuators.iter_mut() {
+            a.after_step(self);
+        }
+    }
+
+    /// Sets each mover's kinematic target for the next physics step: one step further along its
+    /// track, or where it is when that would put it into a robot.
+    fn set_mover_targets(&mut self) {
         for i in 0..self.mover_bodies.len() {
             let t_next = (self.mover_steps[i] + 1) as f64 * self.dt;
             let (p, yaw) = self.layout.movers[i].pose_at(t_next);
@@ -105,8 +132,6 @@ impl World {
                 }
             }
         }
-        self.physics.step();
-        self.steps += 1;
     }
 
     /// Each mover's track clock, seconds, same order as `layout.movers`: mover `i` is at
