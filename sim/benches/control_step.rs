@@ -15,6 +15,13 @@
 //! `valgrind --tool=callgrind --toggle-collect='*Simulation*step*' <bench binary> --bench
 //! --profile-time 2 control_step_quadruped` (divide the collected Ir by the number of
 //! `Simulation::step` calls `callgrind_annotate --tree=caller` reports).
+//!
+//! Measured 2026-12-21 after the world began stepping once for all its bodies
+//! (`World::step_with`), against the code before it, on the 2-core VM while other builds kept both
+//! cores busy: the quadruped's step costs 243 k instructions before and after (callgrind, within
+//! 0.1 %); criterion medians of four interleaved runs each, wall 32.1–70.9 µs after against
+//! 41.8–72.1 µs before, on-CPU 37.5–62.8 µs against 36.9–70.9 µs. The target (≤ 33 µs) was met
+//! in the best run only (32.1 µs, 31 200 steps/s); the load decides the spread, not the change.
 
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
