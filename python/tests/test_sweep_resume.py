@@ -72,8 +72,11 @@ def test_an_interrupted_sweep_keeps_its_finished_points_and_resumes_to_the_same_
 
 def test_sigint_to_a_sweeping_process_keeps_the_finished_points(small_field, tmp_path):
     out = tmp_path / "sweep"
+    # Python keeps SIGINT ignored when its parent started it so (a shell's background job, as a
+    # CI runner may be): restore the KeyboardInterrupt handler an interactive session has.
     script = (
-        "import sys, swarmslam\n"
+        "import signal, swarmslam\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         f"swarmslam.sweep({str(small_field)!r}, {{'estimators.1.particles': list(range(5, 45))}}, "
         f"trials=2, seed=3, out={str(out)!r})\n"
     )
