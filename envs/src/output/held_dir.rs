@@ -134,18 +134,7 @@ impl HeldDir {
             if path.extension().is_none_or(|e| e != "cbor") {
                 continue;
             }
-            let read = File::open(&path).and_then(|file| {
-                ciborium::from_reader(std::io::BufReader::new(file)).map_err(std::io::Error::other)
-            });
-            match read {
-                Ok(value) => values.push((path, value)),
-                Err(e) => {
-                    return Err(OutputError::Record {
-                        path,
-                        message: e.to_string(),
-                    });
-                }
-            }
+            values.push((path.clone(), read_cbor_file(&path)?));
         }
         Ok(values)
     }
@@ -172,6 +161,21 @@ impl HeldDir {
             _ => Ok(()),
         }
     }
+}
+
+/// The CBOR file at `path`, read as a `T`.
+///
+/// # Errors
+/// [`OutputError::Record`] naming the file if it cannot be opened or read as a `T`.
+pub(super) fn read_cbor_file<T: DeserializeOwned>(path: &Path) -> Result<T, OutputError> {
+    File::open(path)
+        .and_then(|file| {
+            ciborium::from_reader(std::io::BufReader::new(file)).map_err(std::io::Error::other)
+        })
+        .map_err(|e| OutputError::Record {
+            path: path.to_owned(),
+            message: e.to_string(),
+        })
 }
 
 /// The entries of `folder`, sorted (none if it does not exist).

@@ -8,14 +8,13 @@
 //! | `run.json` | which run the folder's outputs belong to: scenario name, seed, trials, control tracks and a SHA-256 of the scenario as run (overrides applied) |
 //! | `records/trial-NNN.cbor` | trial NNN's [`TrialRecord`] in CBOR, every number exact |
 
-use super::held_dir::{Action, Existing, HeldDir, StoredIdentity, files_in};
+use super::held_dir::{Action, Existing, HeldDir, StoredIdentity, files_in, read_cbor_file};
 use super::{OutputError, trial_dir_name};
-use crate::runner::{ControlTracks, TrialRecord};
+use crate::runner::{ControlTracks, TrialRecord, not_a_trial_of_run};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
-use swarmslam_core::trial_seed;
 
 /// The run description's name.
 pub const RUN_JSON: &str = "run.json";
@@ -202,20 +201,7 @@ impl RunDir {
         let mut trials = Vec::new();
         for (m, path) in self.record_paths()? {
             let record = read_record(&path)?;
-            let seed = trial_seed(identity.seed, u64::from(m));
-            let problem = if m >= identity.trials {
-                Some(format!(
-                    "trial {m} is not one of the run's {} trials",
-                    identity.trials
-                ))
-            } else if record.seed != seed {
-                Some(format!(
-                    "it has seed {}, the run's seed gives {seed}",
-                    record.seed
-                ))
-            } else {
-                None
-            };
+            let problem = not_a_trial_of_run(m, Some(record.seed), identity.seed, identity.trials);
             if let Some(message) = problem {
                 return Err(OutputError::Record { path, message });
             }
@@ -292,9 +278,7 @@ fn read_record(path: &Path) -> Result<TrialRecord, OutputError> {
         path: path.to_owned(),
         message,
     };
-    let file = std::fs::File::open(path).map_err(|e| bad(e.to_string()))?;
-    let record: TrialRecord =
-        ciborium::from_reader(std::io::BufReader::new(file)).map_err(|e| bad(e.to_string()))?;
+    let record: TrialRecord = read_cbor_file(path)?;
     if path.file_stem() != Some(trial_dir_name(record.trial).as_ref()) {
         return Err(bad(format!("it holds trial {}", record.trial)));
     }

@@ -42,7 +42,7 @@ pub use recovery::{
 };
 pub use result::RunResult;
 pub use run::{StreamedRun, run_scenario, run_scenario_streamed, scenario_of_run};
-pub(crate) use run::{check_extra, collect_trials, map_trials};
+pub(crate) use run::{check_extra, collect_trials, map_trials, not_a_trial_of_run};
 pub use summary::{EstimatorSummary, RunSummary};
 pub use summary_builder::{RunMeta, SummaryBuilder};
 pub(crate) use trial::{Progress, TrialPlan, drive_trial, setup_trial};

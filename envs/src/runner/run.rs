@@ -104,10 +104,10 @@ pub fn run_scenario_streamed(
     }
     let mut already = BTreeSet::new();
     for &m in done {
-        if m >= trials {
+        if let Some(message) = not_a_trial_of_run(m, None, scenario.seed(), trials) {
             return Err(RunError::Option {
                 option: "done",
-                message: format!("trial {m} is not one of the run's {trials} trials"),
+                message,
             });
         }
         if !already.insert(m) {
@@ -182,22 +182,12 @@ fn finished_records(
     let mut by_trial = BTreeMap::new();
     for record in finished {
         let m = record.trial;
-        let seed = trial_seed(scenario.seed(), u64::from(m));
-        let problem = if m >= scenario.trials() {
-            Some(format!(
-                "trial {m} is not one of the run's {} trials",
-                scenario.trials()
-            ))
-        } else if record.seed != seed {
-            Some(format!(
-                "trial {m} has seed {}, the run's seed gives {seed}",
-                record.seed
-            ))
-        } else if by_trial.contains_key(&m) {
-            Some(format!("trial {m} is given twice"))
-        } else {
-            None
-        };
+        let problem = not_a_trial_of_run(m, Some(record.seed), scenario.seed(), scenario.trials())
+            .or_else(|| {
+                by_trial
+                    .contains_key(&m)
+                    .then(|| format!("trial {m} is given twice"))
+            });
         if let Some(message) = problem {
             return Err(RunError::Option {
                 option: "finished",
@@ -207,6 +197,23 @@ fn finished_records(
         by_trial.insert(m, record);
     }
     Ok(by_trial)
+}
+
+/// Why trial `m` (of a record with seed `seed`, when there is one) is not a trial of a run of
+/// `trials` trials from base seed `base`, or `None` if it is: the check of every trial a caller
+/// says is done already (records in memory, on disk, or their indices).
+pub(crate) fn not_a_trial_of_run(
+    m: u32,
+    seed: Option<u64>,
+    base: u64,
+    trials: u32,
+) -> Option<String> {
+    let want = trial_seed(base, u64::from(m));
+    if m >= trials {
+        return Some(format!("trial {m} is not one of the run's {trials} trials"));
+    }
+    seed.filter(|&s| s != want)
+        .map(|seed| format!("trial {m} has seed {seed}, the run's seed gives {want}"))
 }
 
 /// Trial 0's world when trial 0 did not run here (resumed, or dropped): its simulation built at

@@ -105,11 +105,6 @@ impl SummaryBuilder {
         }
     }
 
-    /// The trials added so far.
-    pub fn trials_done(&self) -> &[u32] {
-        &self.trials_done
-    }
-
     /// The trial-averaged NEES of estimator `i` over the trials added (for `report.svg`); `None`
     /// if it never reported a covariance or `i` is out of range.
     pub fn nees_series(&self, i: usize) -> Option<NeesSeries> {

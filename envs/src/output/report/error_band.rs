@@ -66,6 +66,7 @@ impl ErrorBandAccumulator {
         }
     }
 
+    /// Resizes the per-step sums to `n` steps, new steps empty.
     fn grow(&mut self, n: usize) {
         self.sum_sq.resize(n, 0.0);
         self.count.resize(n, 0);
@@ -75,9 +76,8 @@ impl ErrorBandAccumulator {
 
     /// The band of the trials added, over the steps of the longest.
     pub(crate) fn finish(mut self) -> ErrorBand {
-        let n = self.t.len();
-        self.grow(n.max(self.sum_sq.len()));
-        self.sum_sq.truncate(n);
+        // To the steps of the longest trial (resize grows or truncates).
+        self.grow(self.t.len());
         let centre = self
             .sum_sq
             .iter()
@@ -90,8 +90,6 @@ impl ErrorBandAccumulator {
                 }
             })
             .collect();
-        self.min.truncate(n);
-        self.max.truncate(n);
         ErrorBand {
             t: self.t,
             centre,

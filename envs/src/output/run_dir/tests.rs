@@ -112,7 +112,7 @@ fn a_stored_record_that_is_no_trial_of_the_run_is_refused_on_resume() {
     let e = RunDir::open(tmp.path(), &identity(7), Existing::Resume).unwrap_err();
     assert!(
         e.to_string()
-            .contains("it has seed 99, the run's seed gives 8"),
+            .contains("trial 1 has seed 99, the run's seed gives 8"),
         "{e}"
     );
 }
