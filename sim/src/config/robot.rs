@@ -56,6 +56,10 @@ pub struct BicycleConfig {
     pub width: f64,
     /// Tyre–ground friction coefficient μ limiting traction and lateral force (default 0.9).
     pub friction: f64,
+    /// The motor's largest drive force at the wheels, newtons (default 6000), physics mode only.
+    pub max_drive_force: f64,
+    /// The brakes' largest force at the wheels, newtons (default 12000), physics mode only.
+    pub max_brake_force: f64,
 }
 
 impl Default for BicycleConfig {
@@ -68,6 +72,8 @@ impl Default for BicycleConfig {
             mass: 1500.0,
             width: 1.8,
             friction: 0.9,
+            max_drive_force: 6000.0,
+            max_brake_force: 12000.0,
         }
     }
 }
@@ -220,7 +226,7 @@ impl RobotConfig {
 }
 
 impl BicycleConfig {
-    /// Checks a bicycle at key path `path`: positive sizes, mass, friction and steering limits,
+    /// Checks a bicycle at key path `path`: positive sizes, mass, friction, force and steering limits,
     /// the steering limit below 90°, a non-negative speed.
     ///
     /// # Errors
@@ -234,7 +240,9 @@ impl BicycleConfig {
         at.positive("max_steer_rate_deg", self.max_steer_rate_deg)?;
         at.positive("mass", self.mass)?;
         at.positive("width", self.width)?;
-        at.positive("friction", self.friction)
+        at.positive("friction", self.friction)?;
+        at.positive("max_drive_force", self.max_drive_force)?;
+        at.positive("max_brake_force", self.max_brake_force)
     }
 }
 

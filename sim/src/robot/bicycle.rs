@@ -6,27 +6,43 @@
 //!
 //! **Physics truth (tyre model).** The body is a box `(wheelbase + 2·0.5 m overhang) × width`
 //! with the configured mass, its centre of mass at mid-wheelbase, so each axle carries
-//! `N_axle = m g / 2`. Each physics step, at each axle:
-//! - *traction* (speed loop, all-wheel drive): `F_t = m (V − u_f) / τ_s` with `τ_s = 0.5 s` and
-//!   `u_f` the front wheel's rolling speed (Bailey's V is the front-wheel speed), split half on the
-//!   front axle along the steered wheel and half on the rear axle along the body;
+//! `N_axle = m g / 2`. Both axles are driven, and each axle's wheels have a spin state of their
+//! own (`wheel.rs`): their surface speed `s`, with an equivalent rim mass `m_w = J/r²` of 25 kg per
+//! axle (two 0.3 m wheels of about 1.1 kg·m² each). Each physics step, at each axle:
+//! - *drive and brakes* (speed loop on the front wheels' speed, Bailey's V being the front-wheel
+//!   speed): the rim force `F_m = ½ m (V − s_f) / τ_s` per axle with `τ_s = 0.5 s`, limited to
+//!   `max_drive_force / 2` when it pushes the wheels' way and to `max_brake_force / 2` when it
+//!   opposes their motion;
+//! - *longitudinal tyre force*: `F_x = C_κ (s − u)` towards the wheel's surface speed, `u` the
+//!   ground's speed under the axle along its wheels, with the slip stiffness
+//!   `C_κ = c_κ N_axle / max(|u|, 0.5 m/s)`, `c_κ = 10` (per unit slip ratio), solved implicitly
+//!   with the wheel's spin;
 //! - *lateral tyre force*: a linear cornering stiffness `C_α = c_α N_axle` with the normalised
 //!   stiffness `c_α = 10 /rad` (passenger-car tyres are 8–15 /rad), `F_y = −C_α α`, slip angle
 //!   `α ≈ l / max(|u|, 0.5 m/s)` from the axle's lateral velocity `l` and rolling speed `u` (the
 //!   0.5 m/s floor regularises α at standstill); in one physics step `F_y` never exceeds what would
 //!   cancel the axle's lateral velocity (`(m/2)|l|/Δt`: friction cannot reverse a motion, and this
 //!   keeps the explicit update stable at low speed);
-//! - the traction share and `F_y` are clamped together to the friction circle `μ N_axle`
-//!   (total traction therefore `≤ μ m g`); beyond it the tyre slides.
+//! - `F_x` and `F_y` are clamped together to the friction circle `μ N_axle`; beyond it the tyre
+//!   slides, and the part of `F_m` it did not pass spins the wheels up (traction) or slows them
+//!   towards a lock (braking).
 //!
 //! At low slip the rear axle then moves along the body and the front along the wheel, which is
 //! the kinematic bicycle: yaw rate `u_f sin G / WB`. The steering servo is ideal within the steering
 //! limits: the steering angle equals the (rate- and angle-limited) command.
 //!
-//! **Kinematic truth** is exactly [`MotionModel::Bicycle`]'s `predict` with the true controls.
+//! **Odometry** (physics truth) reads the rear wheels' encoder and the steering sensor, as a car's
+//! does: `V = s̄_r / cos G`, with `s̄_r` the rear wheels' surface speed averaged over the control
+//! step (the rear axle rolls at `V cos G` in the kinematic bicycle) and `G` the steering angle. A
+//! car pushing a wall reads almost nothing (its tyres grip and the wheels stall); a wheel that
+//! spins or locks on a slippery floor reads more or less than the car moved.
+//!
+//! **Kinematic truth** is exactly [`MotionModel::Bicycle`]'s `predict` with the true controls, and
+//! odometry reports the command (Bailey's simulator).
 
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
+use super::wheel::Wheel;
 use crate::config::BicycleConfig;
 use crate::convert::f32_of;
 use rapier2d::prelude::ColliderBuilder;
@@ -38,8 +54,12 @@ const OVERHANG: f64 = 0.5;
 const TAU_SPEED: f64 = 0.5;
 /// Normalised cornering stiffness c_α = C_α / N, 1/rad.
 const CORNERING_STIFFNESS: f64 = 10.0;
-/// Rolling-speed floor of the slip-angle estimate, m/s.
+/// Rolling-speed floor of the slip-angle and slip-ratio estimates, m/s.
 const SLIP_SPEED_FLOOR: f64 = 0.5;
+/// Normalised longitudinal slip stiffness c_κ = C_κ |u| / N, per unit slip ratio.
+const LONGITUDINAL_STIFFNESS: f64 = 10.0;
+/// Equivalent rim mass `J / r²` of one axle's two wheels, kg.
+const WHEEL_MASS: f64 = 25.0;
 
 /// Validated parameters of Bailey's car-like vehicle.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +78,16 @@ pub struct Bicycle {
     pub width: f64,
     /// Tyre–ground friction coefficient μ.
     pub friction: f64,
+    /// The motor's traction limit at the wheels, newtons.
+    pub max_drive_force: f64,
+    /// The brakes' limit at the wheels, newtons.
+    pub max_brake_force: f64,
+    /// Front and rear axles' wheels (physics truth).
+    wheels: [Wheel; 2],
+    /// Sum of the rear wheels' surface speed over this control step's physics steps.
+    rear_sum: f64,
+    /// Physics steps summed in `rear_sum`.
+    rear_samples: u32,
 }
 
 impl Bicycle {
@@ -72,6 +102,11 @@ impl Bicycle {
             mass: c.mass,
             width: c.width,
             friction: c.friction,
+            max_drive_force: c.max_drive_force,
+            max_brake_force: c.max_brake_force,
+            wheels: [Wheel::new(WHEEL_MASS); 2],
+            rear_sum: 0.0,
+            rear_samples: 0,
         }
     }
 
@@ -138,21 +173,37 @@ impl Bicycle {
         Pose2::new(com.x + h.x, com.y + h.y, com.theta)
     }
 
+    /// The front and rear wheels' surface speeds, m/s (physics truth).
+    pub fn wheel_speeds(&self) -> [f64; 2] {
+        [self.wheels[0].speed, self.wheels[1].speed]
+    }
+
+    /// Starts a control step: clears the encoder accumulator.
+    pub(crate) fn begin_step(&mut self) {
+        self.rear_sum = 0.0;
+        self.rear_samples = 0;
+    }
+
     /// Force (N) and torque (N·m) of the tyres during one physics step of `dt` under control
-    /// `u = (V, G)`, given the body's state: see the module doc for the tyre model.
-    pub(crate) fn forces(&self, s: &RigidState, u: Control, dt: f64) -> (Point2, f64) {
+    /// `u = (V, G)`, given the body's state, and the wheels' spin over the step: see the module
+    /// doc for the tyre model.
+    pub(crate) fn forces(&mut self, s: &RigidState, u: Control, dt: f64) -> (Point2, f64) {
         let h = unit(s.theta);
         let hf = unit(s.theta + u.w);
         let r_f = h * (0.5 * self.wheelbase);
         let r_r = -r_f;
-        let v_f = s.velocity_at(r_f);
-        let v_r = s.velocity_at(r_r);
         let axle_mass = 0.5 * self.mass;
-        let grip = self.friction * axle_mass * GRAVITY;
-        let stiffness = CORNERING_STIFFNESS * axle_mass * GRAVITY;
+        let load = axle_mass * GRAVITY;
+        let grip = self.friction * load;
+        let stiffness = CORNERING_STIFFNESS * load;
 
-        let u_f = v_f.dot(&hf);
-        let traction = self.mass * (u.v - u_f) / TAU_SPEED;
+        let demand = self.mass * (u.v - self.wheels[0].speed) / TAU_SPEED;
+        let limit = if demand * self.wheels[0].speed < 0.0 {
+            self.max_brake_force
+        } else {
+            self.max_drive_force
+        };
+        let motor = 0.5 * demand.clamp(-limit, limit);
         let lateral = |v: Point2, along: Point2| {
             let n = perp(along);
             let l = v.dot(&n);
@@ -160,9 +211,37 @@ impl Bicycle {
             let f = (stiffness * l.abs() / rolling).min(axle_mass * l.abs() / dt);
             n * (-f.copysign(l))
         };
-        let (front, _) = friction_circle(hf * (0.5 * traction) + lateral(v_f, hf), grip);
-        let (rear, _) = friction_circle(h * (0.5 * traction) + lateral(v_r, h), grip);
-        (front + rear, cross(r_f, front) + cross(r_r, rear))
+        let (mut force, mut torque) = (Point2::zeros(), 0.0);
+        for (wheel, r, along) in [(0, r_f, hf), (1, r_r, h)] {
+            let v = s.velocity_at(r);
+            let ground = v.dot(&along);
+            let c_long = LONGITUDINAL_STIFFNESS * load / ground.abs().max(SLIP_SPEED_FLOOR);
+            let wheel = &mut self.wheels[wheel];
+            let long = wheel.grip_force(motor, ground, c_long, dt);
+            let wanted = along * long + lateral(v, along);
+            let (f, slides) = friction_circle(wanted, grip);
+            if slides {
+                wheel.slide(motor, long * grip / wanted.norm(), dt);
+            } else {
+                wheel.roll(long, ground, c_long);
+            }
+            force += f;
+            torque += cross(r, f);
+        }
+        self.rear_sum += self.wheels[1].speed;
+        self.rear_samples += 1;
+        (force, torque)
+    }
+
+    /// What the rear encoder and the steering sensor report for this control step under the
+    /// (limited) command `commanded` (see the module doc); the command itself when no physics
+    /// step was taken (kinematic truth).
+    pub(crate) fn odometry(&self, commanded: Control) -> Control {
+        if self.rear_samples == 0 {
+            return commanded;
+        }
+        let rear = self.rear_sum / f64::from(self.rear_samples);
+        Control::new(rear / commanded.w.cos(), commanded.w)
     }
 
     /// One control step of the kinematic truth: Bailey's `vehicle_model`.

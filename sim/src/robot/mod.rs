@@ -15,6 +15,7 @@ mod rigid;
 #[allow(clippy::module_inception)]
 mod robot;
 mod sphere;
+mod wheel;
 
 pub use bicycle::Bicycle;
 pub use diff_drive::DiffDrive;

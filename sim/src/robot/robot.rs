@@ -219,8 +219,10 @@ impl Robot {
         self.command
     }
 
-    /// What the actuators reported for the last step, before odometry noise: wheel encoders for the
-    /// differential drive, the commanded controls otherwise.
+    /// What the actuators reported for the last step, before odometry noise. With physics truth:
+    /// the wheel encoders (differential drive), the rear encoder and the steering sensor (bicycle),
+    /// the drive encoder and yaw gyro (sphere), the commanded strides (quadruped). With kinematic
+    /// truth: the (limited) command.
     pub fn reported(&self) -> Control {
         self.reported
     }
@@ -244,11 +246,12 @@ impl Robot {
         self.command = command;
         self.touched.clear();
         match &mut self.body {
-            Body::Rigid(_) => {
-                if let Drive::DiffDrive(d) = &mut self.drive {
-                    d.begin_step();
-                }
-            }
+            Body::Rigid(_) => match &mut self.drive {
+                Drive::DiffDrive(d) => d.begin_step(),
+                Drive::Bicycle(b) => b.begin_step(),
+                Drive::Sphere(s) => s.begin_step(),
+                Drive::Quadruped(_) => {}
+            },
             Body::Kinematic(pose) => {
                 let (dt, rng) = (self.dt, &mut self.rng);
                 *pose = match &mut self.drive {
@@ -267,7 +270,9 @@ impl Robot {
         self.steps += 1;
         self.reported = match &self.drive {
             Drive::DiffDrive(d) => d.encoders(self.command),
-            _ => self.command,
+            Drive::Bicycle(b) => b.odometry(self.command),
+            Drive::Sphere(s) => s.odometry(self.command),
+            Drive::Quadruped(_) => self.command,
         };
     }
 
@@ -334,6 +339,9 @@ impl Actuator for Robot {
             return;
         };
         self.physics_steps += 1;
+        if let Drive::Sphere(sp) = &mut self.drive {
+            sp.after_step(&r.state(world));
+        }
         for pair in world.physics.contact_pairs_with(r.collider) {
             if !pair.has_any_active_contact() {
                 continue;

@@ -37,7 +37,19 @@
 //! **Kinematic truth** is docs/models.md#sphere-in-oil verbatim at the control step. Without oil in the world
 //! (`layout.oil = None`) the sphere rolls dry: no drag, no added mass, no buoyancy, no current.
 //!
-//! **Odometry** reports the commanded set-points (Bailey's "controls, not odometry").
+//! **Odometry** (physics truth) reads the drive: the pendulum motor's encoder gives the shell's
+//! rolling rate about the drive axis, i.e. the surface speed `s` of the shell along the heading,
+//! and the drive's yaw gyro gives the yaw rate; both are averaged over the control step. While the
+//! shell grips the floor, `s` is the body's velocity along its heading `v·ĥ` at the end of each
+//! physics step: the sideways roll the oil current causes is invisible to it, and against a wall
+//! it reads (nearly) zero. When the pendulum's force exceeds the floor's grip (`max_drive_force >
+//! μ N` and a demand above `μ N`) the shell slips: the part of the motor's force the floor does not
+//! pass spins the shell up, `0.4 m ṡ = (F_m − F_floor)·ĥ` (solid-sphere inertia), at most to the
+//! set-point's surface speed (the drive's speed loop), and the encoder reads more than the sphere
+//! moved. The shell grips again as soon as the demand fits the grip
+//! (its spin-down, about 0.1 s for the defaults, is neglected). With the defaults
+//! (`max_drive_force` 2 N below `μ N` = 3.9 N) the default sphere never slips. Kinematic truth reports
+//! the commanded set-points (Bailey's "controls, not odometry").
 
 use super::ground::{GRAVITY, unit};
 use super::rigid::RigidState;
@@ -86,6 +98,16 @@ pub struct Sphere {
     current: (f64, f64),
     /// Oil-current drift velocity d, m/s.
     drift: Point2,
+    /// Floor grip `μ N`, newtons.
+    floor_grip: f64,
+    /// Shell surface speed along the heading (the drive encoder's reading), m/s (physics truth).
+    shell: f64,
+    /// Whether the shell slipped on the floor in the last physics step.
+    slipping: bool,
+    /// Sums of the shell speed and the yaw rate over this control step's physics steps.
+    odometry_sum: (f64, f64),
+    /// Physics steps summed in `odometry_sum`.
+    odometry_samples: u32,
     /// Kinematic-truth speed v_k, m/s.
     v: f64,
     /// Kinematic-truth yaw rate ω_k, rad/s.
@@ -124,6 +146,11 @@ impl Sphere {
             normal_force,
             traction: c.max_drive_force.min(c.floor_friction * normal_force),
             rolling: c.rolling_resistance * normal_force,
+            floor_grip: c.floor_friction * normal_force,
+            shell: 0.0,
+            slipping: false,
+            odometry_sum: (0.0, 0.0),
+            odometry_samples: 0,
             current: (sigma_c, tau_c),
             drift: Point2::zeros(),
             v: 0.0,
@@ -231,12 +258,51 @@ impl Sphere {
         } else {
             Point2::zeros()
         };
+        self.slipping = norm > self.floor_grip && self.max_drive_force > self.floor_grip;
+        if self.slipping {
+            let motor = drive_demand * (self.max_drive_force.min(norm) / norm);
+            let spun = self.shell + dt * (motor - drive).dot(&h) / (0.4 * self.mass);
+            let cap = u.v.abs().max(s.vel.dot(&h).abs());
+            self.shell = spun.clamp(-cap, cap);
+        }
         let torque = inertia * (u.w - s.omega) / self.tau_w.max(dt);
         self.advance_current(dt, rng);
         (
             (drive + drag + rolling) * (self.mass / self.effective_mass),
             torque,
         )
+    }
+
+    /// Starts a control step: clears the odometry accumulators.
+    pub(crate) fn begin_step(&mut self) {
+        self.odometry_sum = (0.0, 0.0);
+        self.odometry_samples = 0;
+    }
+
+    /// After a physics step that left the body in state `s`: a gripping shell rolls with the body;
+    /// the encoder and the gyro are sampled.
+    pub(crate) fn after_step(&mut self, s: &RigidState) {
+        if !self.slipping {
+            self.shell = s.vel.dot(&unit(s.theta));
+        }
+        self.odometry_sum.0 += self.shell;
+        self.odometry_sum.1 += s.omega;
+        self.odometry_samples += 1;
+    }
+
+    /// The shell's surface speed along the heading, m/s (physics truth; the drive encoder's reading).
+    pub fn shell_speed(&self) -> f64 {
+        self.shell
+    }
+
+    /// What the drive encoder and the yaw gyro report for this control step (see the module doc);
+    /// the set-points `commanded` when no physics step was taken (kinematic truth).
+    pub(crate) fn odometry(&self, commanded: Control) -> Control {
+        if self.odometry_samples == 0 {
+            return commanded;
+        }
+        let k = 1.0 / f64::from(self.odometry_samples);
+        Control::new(self.odometry_sum.0 * k, self.odometry_sum.1 * k)
     }
 
     /// One control step of the kinematic truth, docs/models.md#sphere-in-oil verbatim (position from the old v, ω, d;
@@ -262,10 +328,11 @@ impl Sphere {
         next
     }
 
-    /// Zeroes the kinematic-truth velocities (after a kidnap).
+    /// Zeroes the kinematic-truth velocities and the shell's spin (after a kidnap).
     pub(crate) fn stop(&mut self) {
         self.v = 0.0;
         self.w = 0.0;
+        self.shell = 0.0;
     }
 }
 
