@@ -88,21 +88,21 @@ fn quadruped_odometry_drift_on_a_turn_matches_the_slip_model_band() {
     );
 }
 
-/// Without foot-placement error, gait oscillation and odometry noise the physical trot tracks the
-/// commands: the only drift left is the start-up, where the stance feet need more than μN to reach 0.5 m/s at once and
-/// slip (the base reaches the speed at ≈ μ g, under-travelling by about v²/(2μg) ≈ 2.5 cm).
+/// Without foot-placement error and odometry noise the leg odometry tracks the physical trot
+/// through the turn, no foot slipping (the stance legs accelerate the base from rest gradually):
+/// its drift stays under 20 cm (measured 13 cm), what is left being the base's sideways motion
+/// (sway, and crabbing in the turn), which a unicycle `(v, ω)` report cannot carry.
 #[test]
-fn quadruped_without_noise_drifts_only_by_its_start_up_slip() {
-    let extra = "stride_noise = 0.0\nsway = 0.0\nyaw_wobble_deg = 0.0\n\
-                 [sensors.odometry]\nsigma_v = 0.0\nsigma_w = 0.0";
+fn quadruped_without_noise_leg_odometry_tracks_the_turn() {
+    let extra = "stride_noise = 0.0\n[sensors.odometry]\nsigma_v = 0.0\nsigma_w = 0.0";
     let mut s = turn_sim("physics", 1, extra);
     let drift = final_drift(&mut s);
-    assert!((0.01..0.05).contains(&drift), "{drift}");
+    assert!(drift < 0.2, "{drift}");
     let Drive::Quadruped(q) = s.robot().drive() else {
         panic!()
     };
     let slips = q.slip_steps();
-    assert!((1..=30).contains(&slips), "{slips} slipping physics steps");
+    assert_eq!(slips, 0, "{slips} slipping physics steps");
 }
 
 /// The reduced model's truth after each step of a turn, against the docs/models.md#unicycle-and-differential-drive midpoint unicycle of

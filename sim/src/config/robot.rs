@@ -157,15 +157,19 @@ pub struct QuadrupedConfig {
     pub friction: f64,
     /// Gait frequency f_g, Hz (default 2).
     pub gait_hz: f64,
-    /// Lateral body-sway amplitude A_y, metres (default 0.01).
+    /// Lateral body-sway amplitude A_y of the kinematic truth, metres (default 0.01); with physics
+    /// truth the sway comes out of the legs' dynamics.
     pub sway: f64,
-    /// Yaw-wobble amplitude A_ψ, degrees (default 1.5).
+    /// Yaw-wobble amplitude A_ψ of the kinematic truth, degrees (default 1.5); with physics truth
+    /// the wobble comes out of the legs' dynamics.
     pub yaw_wobble_deg: f64,
-    /// Standard deviation of the per-stride foot-placement error, as a fraction of the stride (default 0.05).
+    /// Standard deviation of the foot-placement error at touchdown, per axis, as a fraction of the
+    /// stride (default 0.03; physics truth).
     pub stride_noise: f64,
     /// The gait effects (default true). `false` reduces the quadruped to the docs/models.md#unicycle-and-differential-drive unicycle
-    /// (docs/models.md#quadruped): no foot-placement error, no slip model (kinematic truth), no body
-    /// sway or yaw wobble; the odometry noise stays that of `[sensors.odometry]`.
+    /// (docs/models.md#quadruped): no legs (physics truth: the base is pushed to the command), no
+    /// slip model (kinematic truth), no body sway or yaw wobble; the odometry is the commanded
+    /// strides with the noise of `[sensors.odometry]`.
     pub enabled: bool,
 }
 
@@ -179,7 +183,7 @@ impl Default for QuadrupedConfig {
             gait_hz: 2.0,
             sway: 0.01,
             yaw_wobble_deg: 1.5,
-            stride_noise: 0.05,
+            stride_noise: 0.03,
             enabled: true,
         }
     }

@@ -10,6 +10,7 @@
 mod bicycle;
 mod diff_drive;
 mod ground;
+mod legs;
 mod quadruped;
 mod rigid;
 #[allow(clippy::module_inception)]

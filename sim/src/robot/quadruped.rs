@@ -1,46 +1,60 @@
-//! `quadruped`: a trotting base driven through its feet (docs/models.md#quadruped, D5).
+//! `quadruped`: a trotting base driven through its feet (docs/models.md#quadruped, D5, D28).
 //!
-//! **Physics truth.** The base is a box `body[0] × body[1]` of mass `m`; the four feet sit under
-//! its corners. The trot alternates the diagonal pairs {front-left, rear-right} and {front-right,
-//! rear-left}, each in stance for half a gait period `T_s = 1 / (2 f_g)`; swing feet apply nothing.
-//! Each physics step of `Δt` the two stance feet push the base with the force and torque needed to
-//! reach the target body velocity and yaw rate within that step, `F = m (v* − v)/Δt`,
-//! `T = I (ω* − ω)/Δt`, shared between the two feet as the minimum-norm pair (`f_{1,2} = F/2 ± g`,
-//! `g ⟂ r` with `2 r × g = T`, `±r` the feet's arms). Each foot carries `N = m g / 2` and transmits
-//! at most `μ N` (friction circle): when the demand is larger the foot slips and its force
-//! saturates, so the base under-travels (hard accelerations, pushing against an obstacle).
+//! **Physics truth.** The base is a box `body[0] × body[1]` of mass `m` on four legs whose feet
+//! are tracked points in the world ([`Quadruped::feet`]; the stance law is in `legs.rs`). The
+//! trot alternates the diagonal pairs {front-left, rear-right} and {front-right, rear-left}, each
+//! in stance for half a gait period `T_s = 1 / (2 f_g)`; swing feet apply nothing.
 //!
-//! *Foot placement error.* At each touchdown the two new stance feet land off their planned spots
-//! by independent `N(0, σ_f²)` per axis, `σ_f = stride_noise × stride` with the stride
-//! `(|v_c| + ℓ|ω_c|)·T_s` (ℓ: half the body diagonal). The body's displacement over that stance is
-//! the rigid fit of the two feet: translation `N(0, σ_f²/2)` per body axis and rotation
-//! `N(0, σ_f²/(2ℓ²))`, spread over the stance as a constant velocity and yaw-rate error of the
-//! target `v*, ω*`. Draws come from the world RNG, three per stride.
+//! *Touchdown.* The planner restarts the stance's planned body pose `B(τ)` from the body's pose and
+//! advances it with the command (midpoint unicycle); each new stance foot lands at its Raibert
+//! spot, the neutral foothold (under the hip, splayed outward by `FRONT_SPLAY` / `REAR_SPLAY`) of
+//! the planned mid-stance pose `B(T_s/2)`, i.e. half the commanded stride ahead, off by
+//! `N(0, σ_f²)` per axis, `σ_f = stride_noise × (|v_c| + ℓ|ω_c|)·T_s` (ℓ: half the body
+//! diagonal). Two draws per foot from the robot's stream.
 //!
-//! *Gait oscillation.* The rigid base does not sway; as in docs/models.md#quadruped the gait's lateral sway
-//! `e_y = A_y sin φ_g` and yaw wobble `e_ψ = A_ψ sin(φ_g + π/2)`, `φ_g = 2π f_g t`, are added to the
-//! body pose to give the sensor pose, which is the ground truth (D5).
+//! *Stance.* Each stance leg pushes its hip `h` with an impedance controller making the hip follow
+//! its planned trajectory relative to the planted foot `a`, plus the horizontal part of the
+//! weight it carries as a strut from foot to hip:
+//! `F = K (h* − h) + D (ḣ* − ḣ) + N (h − a)/z_h`, with `h* = B(τ) ⊕ r + (a − a_plan)`,
+//! `K = m ω_n²/2`, `D = ζ m ω_n`, `N = m g / 2`; the base gets `ΣF` and the torque `Σ r × F`.
+//! *Slip.* A foot transmits at most `μ N`: beyond it the force is clipped to the friction circle
+//! and the foot is dragged by the excess over the leg's net stiffness, `(|F| − μN)/(K − N/z_h)`,
+//! in the direction of its pull. A foot out of the leg's reach ℓ (after a kidnap) is replanted.
 //!
-//! **Kinematic truth** is the full docs/models.md#quadruped slip model with its table defaults ([`TrotSlip`]), per
-//! control step, plus the same sway and wobble.
+//! Under-travel, heading drift in turns, sway and yaw wobble come out of these dynamics: the
+//! struts brake the base in the first half of each stance and push it in the second, the
+//! impedance controller lags (the base's velocity command is re-tracked from its pose at every
+//! touchdown), and the splayed struts push the base sideways and turn it, alternately for the two
+//! pairs. Nothing is added to the body pose: the sensor pose is the body pose (D5).
 //!
-//! **Odometry** reports the commanded strides, i.e. the commanded `(v_c, ω_c)`.
+//! **Odometry** with physics truth is the leg kinematics ([`Quadruped::odometry`]): every physics
+//! step the body-frame positions of the two stance feet before and after are fitted as a rigid
+//! motion, feet assumed fixed (a slipping foot is invisible), and a control step's motion is
+//! reported as the unicycle `(v, ω)` reproducing its rotation and its travel along the midpoint
+//! heading.
+//!
+//! **Kinematic truth** is the full docs/models.md#quadruped slip model with its table defaults
+//! ([`TrotSlip`]), per control step, plus the gait's lateral sway `e_y = A_y sin φ_g` and yaw
+//! wobble `e_ψ = A_ψ sin(φ_g + π/2)`, `φ_g = 2π f_g t`, added to give the sensor pose
+//! ([`Quadruped::sensor_pose`]); its odometry is the commanded strides.
 //!
 //! **`enabled = false`** reduces the model to the docs/models.md#unicycle-and-differential-drive unicycle (as docs/models.md#quadruped says): the
-//! kinematic truth is the noiseless midpoint unicycle, and the physical base is pushed to the
-//! commanded `(v_c, ω_c)` with no foot-placement error; neither form sways or wobbles, and no
-//! random draws are made. The physical feet keep their friction limit `μN`, because that is the
-//! contact law that keeps the base from pushing through obstacles; on free ground it only shapes
-//! the first steps of an acceleration (≤ `μ g` = 4.9 m/s² with the defaults).
+//! kinematic truth is the noiseless midpoint unicycle, and the physical base has no legs: two
+//! feet push it to the commanded `(v_c, ω_c)` within each physics step (the minimum-norm pair of
+//! foot forces); neither form sways or wobbles, no random draws are made, and the odometry is
+//! the commanded strides. The feet keep their friction limit `μN`, because that is the contact
+//! law that keeps the base from pushing through obstacles; on free ground it only shapes the
+//! first steps of an acceleration (≤ `μ g` = 4.9 m/s² with the defaults).
 
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
+use super::legs::{Gait, Legs};
 use super::rigid::RigidState;
 use crate::config::QuadrupedConfig;
 use crate::convert::f32_of;
 use rand::Rng;
 use rand_distr::StandardNormal;
 use rapier2d::prelude::ColliderBuilder;
-use std::f64::consts::{FRAC_1_SQRT_2, PI};
+use std::f64::consts::PI;
 use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng, wrap_angle};
 
 /// Yaw-rate command limit, rad/s (above the D4 controller's default ω_max = 1 rad/s).
@@ -102,10 +116,8 @@ pub struct Quadruped {
     pub slip: TrotSlip,
     /// Gait effects on (`robot.enabled`); off reduces the model to the docs/models.md#unicycle-and-differential-drive unicycle.
     pub enabled: bool,
-    /// Index of the current stance phase (physics truth).
-    phase: Option<u64>,
-    /// This stride's target error: body-frame velocity (m/s) and yaw rate (rad/s).
-    stride_error: (Point2, f64),
+    /// The feet and the gait planner (physics truth).
+    legs: Legs,
     /// Physics steps in which a stance foot slipped, since the start.
     slip_steps: u64,
 }
@@ -125,8 +137,7 @@ impl Quadruped {
             stride_noise: c.stride_noise,
             slip: TrotSlip::default(),
             enabled: c.enabled,
-            phase: None,
-            stride_error: (Point2::zeros(), 0.0),
+            legs: Legs::new(),
             slip_steps: 0,
         }
     }
@@ -167,8 +178,9 @@ impl Quadruped {
         )
     }
 
-    /// The sensor (ground-truth) pose of a base at `body` at time `t`: body pose plus gait sway
-    /// and yaw wobble (docs/models.md#quadruped); with the gait effects off, the body pose.
+    /// The kinematic truth's sensor (ground-truth) pose of a base at `body` at time `t`: body pose
+    /// plus gait sway and yaw wobble (docs/models.md#quadruped); with the gait effects off, the
+    /// body pose. (With physics truth the sway and wobble are the body's own motion.)
     pub fn sensor_pose(&self, body: &Pose2, t: f64) -> Pose2 {
         if !self.enabled {
             return *body;
@@ -180,22 +192,27 @@ impl Quadruped {
         Pose2::new(body.x - e_y * s, body.y + e_y * c, body.theta + e_psi)
     }
 
-    /// Draws the target error of a new stride under command `u` (see the module doc).
-    fn draw_stride_error(&mut self, u: Control, rng: &mut SimRng) {
-        let stance = 0.5 / self.gait_hz;
-        let ell = self.half_diagonal();
-        let sigma_f = self.stride_noise * (u.v.abs() + ell * u.w.abs()) * stance;
-        let (nx, ny, nz): (f64, f64, f64) = (
-            rng.sample(StandardNormal),
-            rng.sample(StandardNormal),
-            rng.sample(StandardNormal),
-        );
-        let s = sigma_f * FRAC_1_SQRT_2 / stance;
-        self.stride_error = (Point2::new(nx * s, ny * s), nz * s / ell);
+    /// World positions of the four feet (front-left, front-right, rear-left, rear-right) with
+    /// physics truth: the stance feet's anchors and where the swing feet lifted off.
+    pub fn feet(&self) -> &[Point2; 4] {
+        self.legs.feet()
+    }
+
+    /// The parameters the legs use.
+    fn gait(&self) -> Gait {
+        Gait {
+            mass: self.mass,
+            body: self.body,
+            friction: self.friction,
+            gait_hz: self.gait_hz,
+            stride_noise: self.stride_noise,
+            load: 0.5 * self.mass * GRAVITY,
+        }
     }
 
     /// Stance-feet force (N) and torque (N·m) for the physics step number `k` (from the start) of
-    /// length `dt` under command `u`, given the base's state and inertia (kg·m²).
+    /// length `dt` under command `u`, given the base's state and inertia (kg·m²): the stance legs
+    /// ([`Legs`], see the module doc), or with the gait effects off the ideal push to the command.
     pub(crate) fn forces(
         &mut self,
         s: &RigidState,
@@ -205,15 +222,29 @@ impl Quadruped {
         dt: f64,
         rng: &mut SimRng,
     ) -> (Point2, f64) {
-        // The 1e-9 keeps phase boundaries that fall on a physics step (25 steps of 0.01 s at 2 Hz)
-        // from flickering with rounding.
-        let phase = (k as f64 * dt * 2.0 * self.gait_hz + 1e-9).floor() as u64;
-        if self.phase != Some(phase) {
-            self.phase = Some(phase);
-            if self.enabled {
-                self.draw_stride_error(u, rng);
-            }
+        let (force, torque, slipped) = if self.enabled {
+            let gait = self.gait();
+            self.legs.forces(&gait, s, u, k, dt, rng)
+        } else {
+            self.ideal_push(s, u, inertia, k, dt)
+        };
+        if slipped {
+            self.slip_steps += 1;
         }
+        (force, torque)
+    }
+
+    /// The reduced model's force law: the two stance feet push the base to the commanded velocity
+    /// and yaw rate within the step, as the minimum-norm pair of foot forces, each limited by μN.
+    fn ideal_push(
+        &self,
+        s: &RigidState,
+        u: Control,
+        inertia: f64,
+        k: u64,
+        dt: f64,
+    ) -> (Point2, f64, bool) {
+        let phase = (k as f64 * dt * 2.0 * self.gait_hz + 1e-9).floor() as u64;
         let [l, w] = self.body;
         // Pair A = {front-left, rear-right}, pair B = {front-right, rear-left}: arm of the front foot.
         let side = if phase.is_multiple_of(2) {
@@ -223,19 +254,28 @@ impl Quadruped {
         };
         let h = unit(s.theta);
         let r = h * (0.5 * l) + perp(h) * side;
-
-        let (dv, dw) = self.stride_error;
-        let v_target = h * (u.v + dv.x) + perp(h) * dv.y;
-        let demand_f = (v_target - s.vel) * (self.mass / dt);
-        let demand_t = inertia * (u.w + dw - s.omega) / dt;
+        let demand_f = (h * u.v - s.vel) * (self.mass / dt);
+        let demand_t = inertia * (u.w - s.omega) / dt;
         let g = perp(r) * (demand_t / (2.0 * r.norm_squared()));
         let grip = self.friction * 0.5 * self.mass * GRAVITY;
         let (f1, slip1) = friction_circle(demand_f * 0.5 + g, grip);
         let (f2, slip2) = friction_circle(demand_f * 0.5 - g, grip);
-        if slip1 || slip2 {
-            self.slip_steps += 1;
+        (f1 + f2, cross(r, f1 - f2), slip1 || slip2)
+    }
+
+    /// After a physics step (`s`: the base's new state): the joint encoders' reading of it, with
+    /// the gait effects on.
+    pub(crate) fn after_physics_step(&mut self, s: &RigidState) {
+        if self.enabled {
+            self.legs.read_encoders(s);
         }
-        (f1 + f2, cross(r, f1 - f2))
+    }
+
+    /// The odometry of the control step of length `dt` that just ended under `command`: with
+    /// physics truth and the gait effects on, the leg kinematics (the base's motion relative to
+    /// its stance feet, blind to their slip); otherwise the commanded strides.
+    pub(crate) fn odometry(&mut self, command: Control, dt: f64) -> Control {
+        self.legs.take_odometry(dt).unwrap_or(command)
     }
 
     /// One control step of the docs/models.md#quadruped kinematic truth (base pose, before sway and wobble); with

@@ -265,8 +265,9 @@ impl Robot {
     /// steps: counts it and reads the actuators' report ([`Robot::reported`]).
     pub fn end_step(&mut self) {
         self.steps += 1;
-        self.reported = match &self.drive {
+        self.reported = match &mut self.drive {
             Drive::DiffDrive(d) => d.encoders(self.command),
+            Drive::Quadruped(q) => q.odometry(self.command, self.dt),
             _ => self.command,
         };
     }
@@ -292,7 +293,7 @@ impl Robot {
     pub fn sensor_pose(&self, world: &World) -> Pose2 {
         let p = self.pose(world);
         match &self.drive {
-            Drive::Quadruped(q) => q.sensor_pose(&p, self.time()),
+            Drive::Quadruped(q) if !self.is_physical() => q.sensor_pose(&p, self.time()),
             _ => p,
         }
     }
@@ -334,6 +335,9 @@ impl Actuator for Robot {
             return;
         };
         self.physics_steps += 1;
+        if let Drive::Quadruped(q) = &mut self.drive {
+            q.after_physics_step(&r.state(world));
+        }
         for pair in world.physics.contact_pairs_with(r.collider) {
             if !pair.has_any_active_contact() {
                 continue;
