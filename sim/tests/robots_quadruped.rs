@@ -1,5 +1,5 @@
-//! The trotting quadruped: odometry drift on a turn against the docs/models.md#quadruped slip model, and the feet's
-//! friction limit.
+//! The trotting quadruped: odometry drift on a turn against the docs/models.md#quadruped slip model, and the
+//! reduced model (`enabled = false`).
 
 use swarmslam_core::MotionModel;
 use swarmslam_sim::config::SimConfig;
@@ -51,14 +51,14 @@ fn quantile(v: &mut [f64], q: f64) -> f64 {
 }
 
 /// The band: the docs/models.md#quadruped kinematic truth (its table defaults) driven by the same command sequence
-/// over 200 seeds gives the reference distribution of the final drift (odometry noise
-/// σ_v = σ_ω = 0.05 included in both); its 5–95 % range was 0.09–0.62 m, median 0.32 m. The
-/// physics quadruped (foot forces limited by μN, per-stride foot-placement error, same sway and
-/// odometry noise) over 20 seeds must have its median within ×0.5–×2.5 of the kinematic median
-/// and its whole 5–95 % range inside [kinematic p5 / 3, 3 × kinematic p95]. (Measured: physics
-/// median ≈ 0.42 m, 5–95 % 0.14–1.11 m; the physics drifts more in heading, the rigid fit of two
-/// misplaced feet turning the base by ≈ 0.9° per stride, and less in length, having no mean
-/// under-travel.)
+/// over 200 seeds gives the reference distribution of the final drift of its odometry, the
+/// commanded strides (odometry noise σ_v = σ_ω = 0.05 included); its 5–95 % range was
+/// 0.09–0.62 m, median 0.32 m. The physics quadruped (driven through its feet, its odometry the
+/// leg kinematics with the same noise) over 20 seeds must have its median within ×0.5–×2.5 of the
+/// kinematic median and its whole 5–95 % range inside [kinematic p5 / 3, 3 × kinematic p95].
+/// (Measured: physics median 0.30 m, 5–95 % 0.10–0.40 m: the leg odometry sees the base's
+/// under-travel and heading lag, which the commanded strides do not, so what is left is mostly the
+/// odometry noise and the sideways motion a unicycle report cannot carry.)
 #[test]
 fn quadruped_odometry_drift_on_a_turn_matches_the_slip_model_band() {
     let mut kin: Vec<f64> = (0..200)

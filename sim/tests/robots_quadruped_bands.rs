@@ -38,7 +38,7 @@ fn straight(seeds: std::ops::Range<u64>, extra: &str) -> [f64; 5] {
 }
 
 /// Measured over 4 seeds (docs/models.md#quadruped): mean under-travel 2.6 % (band μ_s = 2 %),
-/// slip-factor σ 0.058 per 0.1 s step (band σ_s = 0.05), sway amplitude 9.8 mm (band A_y = 10 mm),
+/// slip-factor σ 0.057 per 0.1 s step (band σ_s = 0.05), sway amplitude 9.8 mm (band A_y = 10 mm),
 /// wobble 1.50° (band A_ψ = 1.5°). Required: under-travel within [½, 2]× μ_s, σ_s within
 /// [½, 2]×, and each amplitude within [½, 2]× its band.
 #[test]
@@ -53,15 +53,18 @@ fn straight_trot_under_travels_sways_and_wobbles_within_the_bands() {
 }
 
 /// No drawn velocity error is needed for them: with no foot-placement error the trot makes no
-/// random draws (two seeds give the same truth) and still under-travels by 1–4 %, sways and
-/// wobbles within [½, 2]× the bands.
+/// random draws (two seeds give the same truth) and still under-travels by 1–4 % (measured 2.7 %),
+/// sways and wobbles within [½, 2]× the bands (9.8 mm, 1.50°).
 #[test]
 fn the_errors_emerge_without_placement_noise() {
     let quiet = "stride_noise = 0.0";
     let [under, _, _, sway, wobble] = straight(0..1, quiet);
     assert!((0.01..0.04).contains(&under), "under-travel {under}");
     assert!((0.5 * SWAY..2.0 * SWAY).contains(&sway), "sway {sway} m");
-    assert!((0.5 * WOBBLE..2.0 * WOBBLE).contains(&wobble), "wobble {wobble} rad");
+    assert!(
+        (0.5 * WOBBLE..2.0 * WOBBLE).contains(&wobble),
+        "wobble {wobble} rad"
+    );
     let a = trace(&mut drive("physics", 1, (0.5, 0.0), 5.0, 0.1, quiet));
     let b = trace(&mut drive("physics", 2, (0.5, 0.0), 5.0, 0.1, quiet));
     assert_eq!(a.truth, b.truth);
@@ -79,7 +82,7 @@ fn turn_heading_error(truth: &str, seed: u64, extra: &str) -> f64 {
 /// stance legs lag the commanded rotation, which restarts from the body's heading at every
 /// touchdown) and a spread of [½, 2]× σ (measured 2.4°, from the placement errors). With no
 /// placement error the drift is the systematic part alone, a heading loss of 0.5–6° (measured
-/// 2.5°), where a trot pushed to the commanded yaw rate would turn exactly.
+/// 2.2°), where a trot pushed to the commanded yaw rate would turn exactly.
 #[test]
 fn turns_drift_in_heading_within_the_slip_model_band() {
     let kin: Vec<f64> = (0..100)
@@ -90,7 +93,10 @@ fn turns_drift_in_heading_within_the_slip_model_band() {
         .map(|seed| turn_heading_error("physics", seed, ""))
         .collect();
     let (p_mean, p_sd) = mean_sd(&phy);
-    assert!(p_mean.abs() < 2.0 * k_sd, "physics mean {p_mean}° vs kinematic σ {k_sd}°");
+    assert!(
+        p_mean.abs() < 2.0 * k_sd,
+        "physics mean {p_mean}° vs kinematic σ {k_sd}°"
+    );
     assert!(
         (0.5 * k_sd..2.0 * k_sd).contains(&p_sd),
         "physics σ {p_sd}° vs kinematic σ {k_sd}°"

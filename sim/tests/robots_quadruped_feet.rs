@@ -42,14 +42,20 @@ fn stance_feet_are_anchored_at_the_planned_spot() {
                 let d = feet[i] - hip;
                 let along = c * d.x + sn * d.y + 0.5 * 0.01;
                 let across = -sn * d.x + c * d.y;
-                assert!((along - half_stride).abs() < 0.01, "foot {i} {along} m ahead");
+                assert!(
+                    (along - half_stride).abs() < 0.01,
+                    "foot {i} {along} m ahead"
+                );
                 assert!(across.abs() < 0.07, "foot {i} {across} m across");
                 at_touchdown[j] = feet[i];
             }
             checked += 1;
         } else if checked > 0 {
             for (j, &i) in pair.iter().enumerate() {
-                assert_eq!(feet[i], at_touchdown[j], "stance foot {i} moved at step {k}");
+                assert_eq!(
+                    feet[i], at_touchdown[j],
+                    "stance foot {i} moved at step {k}"
+                );
             }
         }
     }

@@ -6,6 +6,14 @@
 //! Feet, in order: front-left, front-right, rear-left, rear-right; hip `i` sits at body-frame
 //! `r_i = (±l/2, ±w/2)`. Pair A = {FL, RR} is in stance in even phases, pair B = {FR, RL} in odd
 //! ones, each phase lasting `T_s = 1/(2 f_g)`.
+//!
+//! The parameters are tuned to the docs/models.md#quadruped slip-model bands (measured figures
+//! there): a soft stance (ω_n = 7 rad/s, ζ = 0.4) whose lag behind the plan, restarted at each
+//! touchdown, and the struts' braking and pushing give the 2 % under-travel and the heading lag in
+//! turns; splayed footholds make the struts push sideways and turn the base, alternately for the
+//! two pairs: the sideways push of a pair is `±N (d_rear − d_front)/z_h` (sway), its torque
+//! `∓ l N (d_front + d_rear)/(2 z_h)` (wobble). The legs' net stiffness `K − N/z_h` =
+//! `m (ω_n²/2 − g/(2 z_h))` stays positive for any mass.
 
 use super::ground::{cross, perp, unit};
 use super::rigid::RigidState;
@@ -22,7 +30,7 @@ pub(crate) const DAMPING_RATIO: f64 = 0.4;
 /// weight `N` pushes the hip horizontally by `N (h − a)/z_h` (the inverted pendulum).
 pub(crate) const HIP_HEIGHT: f64 = 0.3;
 /// Outward lateral offset of the front feet's footholds from their hips, metres (negative:
-/// inboard). With [`REAR_SPLAY`] it sets the struts' lateral push (see the module doc).
+/// inboard). With [`REAR_SPLAY`] it sets the struts' sideways push and torque (module doc).
 pub(crate) const FRONT_SPLAY: f64 = -0.013;
 /// Outward lateral offset of the rear feet's footholds from their hips, metres.
 pub(crate) const REAR_SPLAY: f64 = 0.058;
@@ -100,23 +108,30 @@ impl Gait {
     }
 }
 
-/// World point of body-frame point `q` of a body at `p`.
-fn to_world(p: &Pose2, q: Point2) -> Point2 {
-    let (s, c) = p.theta.sin_cos();
-    Point2::new(p.x + c * q.x - s * q.y, p.y + s * q.x + c * q.y)
+/// A planar rotation by an angle, its sine and cosine computed once.
+#[derive(Clone, Copy)]
+struct Rot {
+    /// Sine and cosine of the angle.
+    sc: (f64, f64),
 }
 
-/// Body-frame point of world point `a` seen from a body at `pos`, heading `theta`.
-fn to_body(pos: Point2, theta: f64, a: Point2) -> Point2 {
-    let (s, c) = theta.sin_cos();
-    let d = a - pos;
-    Point2::new(c * d.x + s * d.y, -s * d.x + c * d.y)
-}
+impl Rot {
+    /// The rotation by `a` radians.
+    fn new(a: f64) -> Self {
+        Self { sc: a.sin_cos() }
+    }
 
-/// The vector `v` rotated by `a`.
-fn rotate(v: Point2, a: f64) -> Point2 {
-    let (s, c) = a.sin_cos();
-    Point2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+    /// `v` rotated.
+    fn apply(self, v: Point2) -> Point2 {
+        let (s, c) = self.sc;
+        Point2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+    }
+
+    /// `v` rotated back.
+    fn invert(self, v: Point2) -> Point2 {
+        let (s, c) = self.sc;
+        Point2::new(c * v.x + s * v.y, -s * v.x + c * v.y)
+    }
 }
 
 impl Legs {
@@ -153,7 +168,7 @@ impl Legs {
         let mid = MotionModel::Unicycle.predict(&self.plan, &u, 0.5 * stance);
         let sigma = g.stride_noise * (u.v.abs() + g.reach() * u.w.abs()) * stance;
         for i in self.stance() {
-            let spot = to_world(&mid, g.foothold(i));
+            let spot = mid.position() + Rot::new(mid.theta).apply(g.foothold(i));
             let (nx, ny): (f64, f64) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
             self.spots[i] = spot;
             self.feet[i] = spot + Point2::new(nx, ny) * sigma;
@@ -176,24 +191,28 @@ impl Legs {
         // from flickering with rounding.
         let phase = (k as f64 * dt * 2.0 * g.gait_hz + 1e-9).floor() as u64;
         let reach = g.reach();
-        let out_of_reach = self.stance().iter().any(|&i| {
-            (s.pos + rotate(g.hip(i), s.theta) - self.feet[i]).norm() > reach
-        });
+        let body = Rot::new(s.theta);
+        let out_of_reach = self
+            .stance()
+            .iter()
+            .any(|&i| (s.pos + body.apply(g.hip(i)) - self.feet[i]).norm() > reach);
         if self.phase != Some(phase) || out_of_reach {
             self.phase = Some(phase);
             self.touchdown(g, s, u, rng);
         }
+        let plan = Rot::new(self.plan.theta);
+        let heading = plan.apply(Point2::new(1.0, 0.0));
         let (stiff, damp) = (g.stiffness(), g.damping());
         let strut = g.load / HIP_HEIGHT;
         let grip = g.friction * g.load;
         let (mut force, mut torque, mut slipped) = (Point2::zeros(), 0.0, false);
         for (j, i) in self.stance().into_iter().enumerate() {
-            self.encoders[j] = to_body(s.pos, s.theta, self.feet[i]);
-            let r = rotate(g.hip(i), s.theta);
+            self.encoders[j] = body.invert(self.feet[i] - s.pos);
+            let r = body.apply(g.hip(i));
             let hip = s.pos + r;
-            let r_plan = rotate(g.hip(i), self.plan.theta);
+            let r_plan = plan.apply(g.hip(i));
             let target = self.plan.position() + r_plan + (self.feet[i] - self.spots[i]);
-            let target_vel = unit(self.plan.theta) * u.v + perp(r_plan) * u.w;
+            let target_vel = heading * u.v + perp(r_plan) * u.w;
             let mut f = (target - hip) * stiff
                 + (target_vel - s.velocity_at(r)) * damp
                 + (hip - self.feet[i]) * strut;
@@ -223,13 +242,14 @@ impl Legs {
         }
         let [i, j] = self.stance();
         let (b1, b2) = (self.encoders[0], self.encoders[1]);
-        let a1 = to_body(s.pos, s.theta, self.feet[i]);
-        let a2 = to_body(s.pos, s.theta, self.feet[j]);
+        let body = Rot::new(s.theta);
+        let a1 = body.invert(self.feet[i] - s.pos);
+        let a2 = body.invert(self.feet[j] - s.pos);
         let (db, da) = (b2 - b1, a2 - a1);
         let dth = wrap_angle(db.y.atan2(db.x) - da.y.atan2(da.x));
-        let t = (b1 + b2) * 0.5 - rotate((a1 + a2) * 0.5, dth);
+        let t = (b1 + b2) * 0.5 - Rot::new(dth).apply((a1 + a2) * 0.5);
         let (d, th) = self.odometry;
-        self.odometry = (d + rotate(t, th), th + dth);
+        self.odometry = (d + Rot::new(th).apply(t), th + dth);
         self.odometry_steps += 1;
     }
 

@@ -109,8 +109,8 @@ enum Body {
 /// One robot: its drive and its body, stepped one control step at a time.
 ///
 /// The *reference pose* ([`Robot::pose`]) is the front axle for the bicycle (Bailey) and the body
-/// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the quadruped's gait sway and
-/// is the ground truth.
+/// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the kinematic quadruped's gait
+/// sway and is the ground truth.
 ///
 /// A robot does not step the world: it is an [`Actuator`] of it. A control step is
 /// [`Robot::begin_step`] (the command is latched), the world's physics steps
@@ -288,7 +288,8 @@ impl Robot {
     }
 
     /// The sensor pose now (the ground truth): the reference pose, plus the gait's sway and yaw
-    /// wobble for the quadruped. The scenario's sensor mount offset (`sensors.offset`) is composed
+    /// wobble for the quadruped with kinematic truth (with physics truth they are the body's own
+    /// motion). The scenario's sensor mount offset (`sensors.offset`) is composed
     /// on top of it by [`crate::Simulation::sensor_pose`].
     pub fn sensor_pose(&self, world: &World) -> Pose2 {
         let p = self.pose(world);

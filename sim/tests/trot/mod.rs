@@ -11,7 +11,14 @@ use swarmslam_sim::{Drive, Simulation};
 /// A run of `duration` s under constant `(v, w)` from the origin (heading 0) in an empty landmark
 /// field, with control step `dt` (0.01 s: one physics step per control step), noiseless odometry
 /// unless `extra` sets it, and `extra` TOML appended to `[robot]` (it may open later tables).
-pub fn drive(truth: &str, seed: u64, (v, w): (f64, f64), duration: f64, dt: f64, extra: &str) -> Simulation {
+pub fn drive(
+    truth: &str,
+    seed: u64,
+    (v, w): (f64, f64),
+    duration: f64,
+    dt: f64,
+    extra: &str,
+) -> Simulation {
     let cfg: SimConfig = toml::from_str(&format!(
         r#"
         truth = "{truth}"
@@ -79,7 +86,10 @@ pub fn quadruped(s: &Simulation) -> &Quadruped {
 pub fn mean_sd(v: &[f64]) -> (f64, f64) {
     let n = v.len() as f64;
     let m = v.iter().sum::<f64>() / n;
-    (m, (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt())
+    (
+        m,
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt(),
+    )
 }
 
 /// The slip model's per-step figures of a run commanded `(v, w)`, over the windows of `window`
@@ -113,7 +123,11 @@ pub fn oscillation(t: &Trace, period: f64, from: usize) -> (f64, f64) {
     for k in from.max(half)..t.truth.len() - half {
         let win = &t.truth[k - half..k + half];
         let (x, y, th) = win.iter().fold((0.0, 0.0, 0.0), |(x, y, th), p| {
-            (x + p.x / n as f64, y + p.y / n as f64, th + p.theta / n as f64)
+            (
+                x + p.x / n as f64,
+                y + p.y / n as f64,
+                th + p.theta / n as f64,
+            )
         });
         let (s, c) = th.sin_cos();
         let p = t.truth[k];
