@@ -31,7 +31,7 @@ fn stance_feet_are_anchored_at_the_planned_spot() {
         if k < 200 {
             continue;
         }
-        if (k - 1) % stance_steps == 0 {
+        if (k - 1).is_multiple_of(stance_steps) {
             // First step of a stance: the body has moved one physics step since touchdown.
             let body = s.robot().pose(s.world());
             let (sn, c) = body.theta.sin_cos();

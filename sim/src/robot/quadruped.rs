@@ -116,8 +116,9 @@ pub struct Quadruped {
     pub slip: TrotSlip,
     /// Gait effects on (`robot.enabled`); off reduces the model to the docs/models.md#unicycle-and-differential-drive unicycle.
     pub enabled: bool,
-    /// The feet and the gait planner (physics truth).
-    legs: Legs,
+    /// The feet and the gait planner (physics truth), boxed to keep [`crate::Drive`]'s variants
+    /// of similar size.
+    legs: Box<Legs>,
     /// Physics steps in which a stance foot slipped, since the start.
     slip_steps: u64,
 }
@@ -137,7 +138,7 @@ impl Quadruped {
             stride_noise: c.stride_noise,
             slip: TrotSlip::default(),
             enabled: c.enabled,
-            legs: Legs::new(),
+            legs: Box::new(Legs::new()),
             slip_steps: 0,
         }
     }
