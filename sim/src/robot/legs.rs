@@ -91,7 +91,11 @@ impl Gait {
     fn hip(&self, i: usize) -> Point2 {
         let [l, w] = self.body;
         let x = if i < 2 { 0.5 * l } else { -0.5 * l };
-        let y = if i.is_multiple_of(2) { 0.5 * w } else { -0.5 * w };
+        let y = if i.is_multiple_of(2) {
+            0.5 * w
+        } else {
+            -0.5 * w
+        };
         Point2::new(x, y)
     }
 
