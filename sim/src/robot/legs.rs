@@ -19,7 +19,7 @@ use super::ground::{cross, perp, unit};
 use super::rigid::RigidState;
 use rand::Rng;
 use rand_distr::StandardNormal;
-use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng, wrap_angle};
+use swarmslam_core::{Control, MotionModel, Point2, Pose2, SimRng};
 
 /// Natural frequency ω_n of the base on its two stance legs, rad/s: per-leg stiffness
 /// `K = m ω_n² / 2` (the pair gives `2K = m ω_n²`).
@@ -249,9 +249,19 @@ impl Legs {
         let body = Rot::new(s.theta);
         let a1 = body.invert(self.feet[i] - s.pos);
         let a2 = body.invert(self.feet[j] - s.pos);
+        // The rotation from the feet's vector after to the one before: angle(db) − angle(da).
         let (db, da) = (b2 - b1, a2 - a1);
-        let dth = wrap_angle(db.y.atan2(db.x) - da.y.atan2(da.x));
-        let t = (b1 + b2) * 0.5 - Rot::new(dth).apply((a1 + a2) * 0.5);
+        let (sin, cos) = (cross(da, db), da.dot(&db));
+        let dth = sin.atan2(cos);
+        let norm = (sin * sin + cos * cos).sqrt();
+        let turn = if norm > 0.0 {
+            Rot {
+                sc: (sin / norm, cos / norm),
+            }
+        } else {
+            Rot::new(0.0)
+        };
+        let t = (b1 + b2) * 0.5 - turn.apply((a1 + a2) * 0.5);
         let (d, th) = self.odometry;
         self.odometry = (d + Rot::new(th).apply(t), th + dth);
         self.odometry_steps += 1;
