@@ -22,6 +22,12 @@
 //! 0.1 %); criterion medians of four interleaved runs each, wall 32.1–70.9 µs after against
 //! 41.8–72.1 µs before, on-CPU 37.5–62.8 µs against 36.9–70.9 µs. The target (≤ 33 µs) was met
 //! in the best run only (32.1 µs, 31 200 steps/s); the load decides the spread, not the change.
+//!
+//! The quadruped driven through its feet (D28, `robot/legs.rs`) costs its robot 17.4 k
+//! instructions per control step (apply_forces and after_step, inclusive; 10 physics steps) where
+//! the old per-step force law cost 6.2 k: callgrind as above measured 240.0 k per step after
+//! (990 steps) against 224.3 k before (825 steps; the windows cover different stretches of the
+//! route, so the difference of the totals is only partly the change). Wall clock not re-measured.
 
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
