@@ -1,5 +1,5 @@
-//! The trotting quadruped: odometry drift on a turn against the docs/models.md#quadruped slip model, and the feet's
-//! friction limit.
+//! The trotting quadruped: odometry drift on a turn against the docs/models.md#quadruped slip model, and the
+//! reduced model (`enabled = false`).
 
 use swarmslam_core::MotionModel;
 use swarmslam_sim::config::SimConfig;
@@ -51,14 +51,14 @@ fn quantile(v: &mut [f64], q: f64) -> f64 {
 }
 
 /// The band: the docs/models.md#quadruped kinematic truth (its table defaults) driven by the same command sequence
-/// over 200 seeds gives the reference distribution of the final drift (odometry noise
-/// σ_v = σ_ω = 0.05 included in both); its 5–95 % range was 0.09–0.62 m, median 0.32 m. The
-/// physics quadruped (foot forces limited by μN, per-stride foot-placement error, same sway and
-/// odometry noise) over 20 seeds must have its median within ×0.5–×2.5 of the kinematic median
-/// and its whole 5–95 % range inside [kinematic p5 / 3, 3 × kinematic p95]. (Measured: physics
-/// median ≈ 0.42 m, 5–95 % 0.14–1.11 m; the physics drifts more in heading, the rigid fit of two
-/// misplaced feet turning the base by ≈ 0.9° per stride, and less in length, having no mean
-/// under-travel.)
+/// over 200 seeds gives the reference distribution of the final drift of its odometry, the
+/// commanded strides (odometry noise σ_v = σ_ω = 0.05 included); its 5–95 % range was
+/// 0.09–0.62 m, median 0.32 m. The physics quadruped (driven through its feet, its odometry the
+/// leg kinematics with the same noise) over 20 seeds must have its median within ×0.5–×2.5 of the
+/// kinematic median and its whole 5–95 % range inside [kinematic p5 / 3, 3 × kinematic p95].
+/// (Measured: physics median 0.30 m, 5–95 % 0.10–0.40 m: the leg odometry sees the base's
+/// under-travel and heading lag, which the commanded strides do not, so what is left is mostly the
+/// odometry noise and the sideways motion a unicycle report cannot carry.)
 #[test]
 fn quadruped_odometry_drift_on_a_turn_matches_the_slip_model_band() {
     let mut kin: Vec<f64> = (0..200)
@@ -88,21 +88,21 @@ fn quadruped_odometry_drift_on_a_turn_matches_the_slip_model_band() {
     );
 }
 
-/// Without foot-placement error, gait oscillation and odometry noise the physical trot tracks the
-/// commands: the only drift left is the start-up, where the stance feet need more than μN to reach 0.5 m/s at once and
-/// slip (the base reaches the speed at ≈ μ g, under-travelling by about v²/(2μg) ≈ 2.5 cm).
+/// Without foot-placement error and odometry noise the leg odometry tracks the physical trot
+/// through the turn, no foot slipping (the stance legs accelerate the base from rest gradually):
+/// its drift stays under 20 cm (measured 13 cm), what is left being the base's sideways motion
+/// (sway, and crabbing in the turn), which a unicycle `(v, ω)` report cannot carry.
 #[test]
-fn quadruped_without_noise_drifts_only_by_its_start_up_slip() {
-    let extra = "stride_noise = 0.0\nsway = 0.0\nyaw_wobble_deg = 0.0\n\
-                 [sensors.odometry]\nsigma_v = 0.0\nsigma_w = 0.0";
+fn quadruped_without_noise_leg_odometry_tracks_the_turn() {
+    let extra = "stride_noise = 0.0\n[sensors.odometry]\nsigma_v = 0.0\nsigma_w = 0.0";
     let mut s = turn_sim("physics", 1, extra);
     let drift = final_drift(&mut s);
-    assert!((0.01..0.05).contains(&drift), "{drift}");
+    assert!(drift < 0.2, "{drift}");
     let Drive::Quadruped(q) = s.robot().drive() else {
         panic!()
     };
     let slips = q.slip_steps();
-    assert!((1..=30).contains(&slips), "{slips} slipping physics steps");
+    assert_eq!(slips, 0, "{slips} slipping physics steps");
 }
 
 /// The reduced model's truth after each step of a turn, against the docs/models.md#unicycle-and-differential-drive midpoint unicycle of

@@ -109,8 +109,8 @@ enum Body {
 /// One robot: its drive and its body, stepped one control step at a time.
 ///
 /// The *reference pose* ([`Robot::pose`]) is the front axle for the bicycle (Bailey) and the body
-/// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the quadruped's gait sway and
-/// is the ground truth.
+/// centre otherwise; the *sensor pose* ([`Robot::sensor_pose`]) adds the kinematic quadruped's gait
+/// sway and is the ground truth.
 ///
 /// A robot does not step the world: it is an [`Actuator`] of it. A control step is
 /// [`Robot::begin_step`] (the command is latched), the world's physics steps
@@ -221,7 +221,7 @@ impl Robot {
 
     /// What the actuators reported for the last step, before odometry noise. With physics truth:
     /// the wheel encoders (differential drive), the rear encoder and the steering sensor (bicycle),
-    /// the drive encoder and yaw gyro (sphere), the commanded strides (quadruped). With kinematic
+    /// the drive encoder and yaw gyro (sphere), the leg kinematics (quadruped). With kinematic
     /// truth: the (limited) command.
     pub fn reported(&self) -> Control {
         self.reported
@@ -268,11 +268,11 @@ impl Robot {
     /// steps: counts it and reads the actuators' report ([`Robot::reported`]).
     pub fn end_step(&mut self) {
         self.steps += 1;
-        self.reported = match &self.drive {
+        self.reported = match &mut self.drive {
             Drive::DiffDrive(d) => d.encoders(self.command),
             Drive::Bicycle(b) => b.odometry(self.command),
             Drive::Sphere(s) => s.odometry(self.command),
-            Drive::Quadruped(_) => self.command,
+            Drive::Quadruped(q) => q.odometry(self.command, self.dt),
         };
     }
 
@@ -292,12 +292,13 @@ impl Robot {
     }
 
     /// The sensor pose now (the ground truth): the reference pose, plus the gait's sway and yaw
-    /// wobble for the quadruped. The scenario's sensor mount offset (`sensors.offset`) is composed
+    /// wobble for the quadruped with kinematic truth (with physics truth they are the body's own
+    /// motion). The scenario's sensor mount offset (`sensors.offset`) is composed
     /// on top of it by [`crate::Simulation::sensor_pose`].
     pub fn sensor_pose(&self, world: &World) -> Pose2 {
         let p = self.pose(world);
         match &self.drive {
-            Drive::Quadruped(q) => q.sensor_pose(&p, self.time()),
+            Drive::Quadruped(q) if !self.is_physical() => q.sensor_pose(&p, self.time()),
             _ => p,
         }
     }
@@ -339,8 +340,10 @@ impl Actuator for Robot {
             return;
         };
         self.physics_steps += 1;
-        if let Drive::Sphere(sp) = &mut self.drive {
-            sp.after_step(&r.state(world));
+        match &mut self.drive {
+            Drive::Sphere(sp) => sp.after_step(&r.state(world)),
+            Drive::Quadruped(q) => q.after_physics_step(&r.state(world)),
+            Drive::Bicycle(_) | Drive::DiffDrive(_) => {}
         }
         for pair in world.physics.contact_pairs_with(r.collider) {
             if !pair.has_any_active_contact() {
