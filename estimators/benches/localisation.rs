@@ -14,7 +14,7 @@
 mod mcl_support;
 
 use criterion::{Criterion, criterion_main};
-use mcl_support::{Round, World, database, frames, lidar_360, loop_map, loop_world, route_pose};
+use mcl_support::{Round, World, database, frames, lidar_360, loop_world, route_pose};
 use std::sync::Arc;
 use swarmslam_core::{LidarScan, MotionModel, Pose2, SensorFrame, stream_rng};
 use swarmslam_estimators::{ControlNoise, EstimatorConfig, EstimatorContext};
@@ -128,38 +128,7 @@ fn grid(c: &mut Criterion) {
 /// `min_particles = max_particles = 500` and `resample_interval = 1` each iteration moves, weights,
 /// resamples and clusters 500 particles over 60 beams.
 fn amcl(c: &mut Criterion) {
-    let world = loop_world();
-    let layout = lidar_360();
-    let ctx = EstimatorContext {
-        lidar_layout: Some(layout.clone()),
-        occupancy_map: Some(Arc::new(loop_map(&world, 0.05))),
-        id: "bench".into(),
-        ..EstimatorContext::new(route_pose(0.0, 0.0), MotionModel::Unicycle, 0.1, 1)
-    };
-    let cfg: EstimatorConfig = toml::from_str(
-        "kind = \"amcl\"\nmin_particles = 500\nmax_particles = 500\nlaser_max_beams = 60\n\
-         resample_interval = 1\nupdate_min_d = 0.0\nupdate_min_a = 0.0",
-    )
-    .expect("valid entry");
-    let mut est = cfg.build(&ctx).expect("builds");
-    let mut rng = stream_rng(5, "amcl_bench");
-    // 426 × 0.3 m ≈ one 128 m loop, so cycling through the frames keeps the track continuous.
-    let frames: Vec<SensorFrame> = (1..=426u32)
-        .map(|k| {
-            let p = route_pose(0.3 * f64::from(k), 0.0);
-            SensorFrame {
-                step: u64::from(k),
-                t: 0.5 * f64::from(k),
-                dt: 0.5,
-                control: swarmslam_core::Control::new(0.6, 0.0),
-                lidar: Some(LidarScan {
-                    layout: layout.clone(),
-                    ranges: world.scan(&p, &layout, 0.03, &mut rng),
-                }),
-                ..Default::default()
-            }
-        })
-        .collect();
+    let (mut est, frames) = mcl_support::amcl_500x60(426);
     for f in &frames[..8] {
         est.step(f);
     }

@@ -305,3 +305,47 @@ pub fn occupancy_map(world: &World, res: f64, lo: [f64; 2], hi: [f64; 2]) -> Occ
 pub fn loop_map(world: &World, res: f64) -> OccupancyMap {
     occupancy_map(world, res, [-13.0, -10.0], [56.0, 36.0])
 }
+
+/// The `amcl/500x60` bench's filter and frames: `amcl` at the loop's start on its 5 cm map, held at
+/// 500 particles (`min_particles = max_particles`), 60 beams, an update and a resampling on every
+/// frame; `count` frames 0.3 m of odometry apart along the route, each with a scan (426 × 0.3 m ≈
+/// one loop, so cycling through them keeps the track continuous).
+pub fn amcl_500x60(count: u32) -> (Box<dyn swarmslam_estimators::Estimator>, Vec<SensorFrame>) {
+    let world = loop_world();
+    let layout = lidar_360();
+    let ctx = swarmslam_estimators::EstimatorContext {
+        lidar_layout: Some(layout.clone()),
+        occupancy_map: Some(Arc::new(loop_map(&world, 0.05))),
+        id: "bench".into(),
+        ..swarmslam_estimators::EstimatorContext::new(
+            route_pose(0.0, 0.0),
+            swarmslam_core::MotionModel::Unicycle,
+            0.1,
+            1,
+        )
+    };
+    let cfg: swarmslam_estimators::EstimatorConfig = toml::from_str(
+        "kind = \"amcl\"\nmin_particles = 500\nmax_particles = 500\nlaser_max_beams = 60\n\
+         resample_interval = 1\nupdate_min_d = 0.0\nupdate_min_a = 0.0",
+    )
+    .expect("valid entry");
+    let est = cfg.build(&ctx).expect("builds");
+    let mut rng = swarmslam_core::stream_rng(5, "amcl_bench");
+    let frames = (1..=count)
+        .map(|k| {
+            let p = route_pose(0.3 * f64::from(k), 0.0);
+            SensorFrame {
+                step: u64::from(k),
+                t: 0.5 * f64::from(k),
+                dt: 0.5,
+                control: Control::new(0.6, 0.0),
+                lidar: Some(LidarScan {
+                    layout: layout.clone(),
+                    ranges: world.scan(&p, &layout, 0.03, &mut rng),
+                }),
+                ..Default::default()
+            }
+        })
+        .collect();
+    (est, frames)
+}

@@ -70,6 +70,13 @@ impl Clusterer {
         self.index.clear();
         self.bins.clear();
         self.bin_of.clear();
+        // Room for one bin per particle at once, so that a later set spread over more bins
+        // than any before does not reallocate.
+        let size = particles.len();
+        self.index.reserve(size);
+        self.bins.reserve(size);
+        self.parent.reserve(size);
+        self.mass.reserve(size);
         for p in particles {
             let k = bins.key(p);
             let next = self.bins.len() as u32;
@@ -87,12 +94,14 @@ impl Clusterer {
             let (x, y, t) = self.bins[b];
             for &(dx, dy, dt) in &FORWARD {
                 // Saturating: a particle far outside any map (huge noise) has a key at the
-                // i32 limits, and its neighbour there is itself.
-                let k = (
-                    x.saturating_add(dx),
-                    y.saturating_add(dy),
-                    t.saturating_add(dt).rem_euclid(nt),
-                );
+                // i32 limits, and its neighbour there is itself. The heading bin `t` is in
+                // `0..nt`, so `t + dt` wraps by one turn at most.
+                let t = match t + dt {
+                    -1 => nt - 1,
+                    n if n == nt => 0,
+                    n => n,
+                };
+                let k = (x.saturating_add(dx), y.saturating_add(dy), t);
                 if let Some(&o) = self.index.get(&k) {
                     union(&mut self.parent, b as u32, o);
                 }

@@ -50,10 +50,10 @@ impl PoseBins {
     /// The bin of a pose.
     #[inline]
     pub fn key(&self, p: &Pose2) -> (i32, i32, i32) {
-        let t = ((p.theta + std::f64::consts::PI) * self.inv_theta).floor() as i32;
+        let t = floor_i32((p.theta + std::f64::consts::PI) * self.inv_theta);
         (
-            (p.x * self.inv_xy).floor() as i32,
-            (p.y * self.inv_xy).floor() as i32,
+            floor_i32(p.x * self.inv_xy),
+            floor_i32(p.y * self.inv_xy),
             t.rem_euclid(self.n_theta),
         )
     }
@@ -62,6 +62,21 @@ impl PoseBins {
     pub fn n_theta(&self) -> i32 {
         self.n_theta
     }
+}
+
+/// `x.floor() as i32` (saturating at the `i32` limits, 0 for NaN) without a call to `floor`, which
+/// the x86-64 baseline has no instruction for: the truncation `t` of `x` is its floor unless `x`
+/// is negative and not an integer, then the floor is `t − 1`. Exact, since `t` converts back to
+/// `x` itself wherever `x` has a fraction (`|x| < 2⁵³`).
+#[inline]
+fn floor_i32(x: Real) -> i32 {
+    let t = x as i64;
+    let floor = if (t as Real) > x {
+        t.saturating_sub(1)
+    } else {
+        t
+    };
+    floor.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
 }
 
 /// The set of occupied bins while a new particle set is drawn; keeps its capacity between uses.
@@ -119,6 +134,36 @@ mod tests {
         // 200 bins: χ²₁₉₉(0.99) / 2ε ≈ 248.3 / 0.02 (Wilson–Hilferty, worked by hand).
         assert!((many as f64 - 12_416.0).abs() < 5.0, "{many}");
         assert_eq!(kld_limit(3, 0.01, z, 500, 5000), 500, "floored at min");
+    }
+
+    #[test]
+    fn the_integer_floor_is_the_float_floor_saturated() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            1.0 - 1e-16,
+            -1e-300,
+            2.5e9,
+            -2.5e9,
+            2_147_483_647.5,
+            -2_147_483_648.5,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+            9.3e18,
+            -9.3e18,
+            1e30,
+            -1e30,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ] {
+            assert_eq!(floor_i32(x), x.floor() as i32, "{x}");
+        }
     }
 
     #[test]

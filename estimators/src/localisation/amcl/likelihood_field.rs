@@ -17,6 +17,10 @@ pub struct LikelihoodField {
     inv_res: Real,
     width: usize,
     height: usize,
+    /// `width` and `height` as the types [`Self::cubed_cell`] tests and indexes with.
+    width_real: Real,
+    height_real: Real,
+    width_u32: u32,
     /// Distance to the nearest occupied cell, metres, capped.
     distance: Vec<f32>,
     /// The beam score per cell (display and [`Self::score`]).
@@ -34,6 +38,10 @@ pub struct LikelihoodField {
 impl LikelihoodField {
     /// Precomputes the field of `map`. `None` if the map has no occupied cell (nothing for a scan
     /// to match).
+    ///
+    /// # Panics
+    /// If the map has [`Self::OFF_MAP`] cells or more (the filter refuses maps above
+    /// [`super::MAX_MAP_CELLS`] cells before it builds a field).
     pub fn new(
         map: &OccupancyMap,
         max_dist: Real,
@@ -43,6 +51,10 @@ impl LikelihoodField {
         range_max: Real,
     ) -> Option<Self> {
         let (width, height) = map.dims();
+        assert!(
+            width * height < Self::OFF_MAP as usize,
+            "a likelihood field of {width} × {height} cells"
+        );
         // Only surfaces attract end points; the inside of a solid is as far from a fit as its
         // distance to the surface.
         let surfaces: Vec<u8> = map
@@ -77,6 +89,9 @@ impl LikelihoodField {
             inv_res: 1.0 / res,
             width,
             height,
+            width_real: width as Real,
+            height_real: height as Real,
+            width_u32: width as u32,
             distance,
             score,
             cubed,
@@ -90,15 +105,42 @@ impl LikelihoodField {
     /// The row-major index of the cell holding `(x, y)`, `None` off the map.
     #[inline]
     fn cell(&self, x: Real, y: Real) -> Option<usize> {
+        let k = self.cubed_cell(x, y);
+        (k != Self::OFF_MAP).then_some(k as usize)
+    }
+
+    /// What [`Self::cubed_cell`] returns for an end point off the map; [`Self::cubed_at`] scores it
+    /// as `d = max_dist`. No cell has this index ([`Self::new`]).
+    pub const OFF_MAP: u32 = u32::MAX;
+
+    /// The row-major index of the cell holding `(x, y)`, [`Self::OFF_MAP`] off the map: the first
+    /// half of [`Self::cubed_score`], which the filter runs for a whole beam before it reads the
+    /// field, so that many reads are in flight at once.
+    ///
+    /// The bounds are tested on the scaled coordinates `u, v` rather than on the converted
+    /// `⌊u⌋, ⌊v⌋`: for `u ≥ 0` and an integer width `w`, `u < w` holds exactly when `⌊u⌋ < w`, so
+    /// both tests accept the same cells.
+    #[inline]
+    pub fn cubed_cell(&self, x: Real, y: Real) -> u32 {
         let u = (x - self.origin[0]) * self.inv_res;
         let v = (y - self.origin[1]) * self.inv_res;
-        if u >= 0.0 && v >= 0.0 {
-            let (i, j) = (u as usize, v as usize);
-            if i < self.width && j < self.height {
-                return Some(j * self.width + i);
-            }
-        }
-        None
+        // `&` rather than `&&` and wrapping arithmetic: no branch, so that a beam's cells are
+        // computed two particles at a time.
+        let inside = (u >= 0.0) & (u < self.width_real) & (v >= 0.0) & (v < self.height_real);
+        let k = (v as u32)
+            .wrapping_mul(self.width_u32)
+            .wrapping_add(u as u32);
+        if inside { k } else { Self::OFF_MAP }
+    }
+
+    /// The cube `p_z³` stored for cell `k` (an index from [`Self::cubed_cell`]; off the map for
+    /// [`Self::OFF_MAP`] or any other index past the last cell): the second half of
+    /// [`Self::cubed_score`].
+    #[inline]
+    pub fn cubed_at(&self, k: u32) -> Real {
+        self.cubed
+            .get(k as usize)
+            .map_or(self.cubed_off_map, |&c| Real::from(c) * self.cubed_unit)
     }
 
     /// The beam score of an end point at `(x, y)`.
@@ -113,9 +155,7 @@ impl LikelihoodField {
     /// filter's cache misses cost, and the cube is read rather than computed.
     #[inline]
     pub fn cubed_score(&self, x: Real, y: Real) -> Real {
-        self.cell(x, y).map_or(self.cubed_off_map, |k| {
-            Real::from(self.cubed[k]) * self.cubed_unit
-        })
+        self.cubed_at(self.cubed_cell(x, y))
     }
 
     /// The capped distance to the nearest occupied cell at `(x, y)`, metres (`max_dist` off the
@@ -192,5 +232,47 @@ mod tests {
             )
             .is_none()
         );
+    }
+
+    /// The branch-free cell test finds the cell the saturating conversion `⌊u⌋ < width` finds,
+    /// at the map's edges, just outside them, far outside and for NaN.
+    #[test]
+    fn cells_are_those_of_the_saturating_conversion() {
+        let mut map = OccupancyMap::free([-1.0, 2.0], 0.1, 30, 20).unwrap();
+        map.set_occupied(3, 4);
+        let f = LikelihoodField::new(&map, 2.0, 0.95, 0.05, 0.2, 30.0).unwrap();
+        let reference = |x: Real, y: Real| -> u32 {
+            let u = (x - -1.0) * (1.0 / 0.1);
+            let v = (y - 2.0) * (1.0 / 0.1);
+            if u >= 0.0 && v >= 0.0 && (u as usize) < 30 && (v as usize) < 20 {
+                (v as usize * 30 + u as usize) as u32
+            } else {
+                LikelihoodField::OFF_MAP
+            }
+        };
+        let coords = [
+            -1e30,
+            -2.0,
+            -1.0 - 1e-12,
+            -1.0,
+            -0.95,
+            0.0,
+            1.0,
+            1.95,
+            1.999_999,
+            2.0,
+            2.0 + 1e-12,
+            3.9,
+            4.0,
+            4.05,
+            1e30,
+            f64::NAN,
+            f64::INFINITY,
+        ];
+        for &x in &coords {
+            for &y in &coords {
+                assert_eq!(f.cubed_cell(x, y), reference(x, y), "({x}, {y})");
+            }
+        }
     }
 }

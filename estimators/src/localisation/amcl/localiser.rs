@@ -2,12 +2,12 @@
 //! *Probabilistic Robotics* ch. 4–6 and 8 (docs/estimators.md#amcl).
 
 use super::clusters::Clusterer;
-use super::config::{AmclConfig, AmclInit, LaserModel};
+use super::config::{AmclConfig, AmclInit, LaserModel, MAX_MAP_CELLS};
 use super::kld::{BinSet, PoseBins, kld_limit};
 use super::likelihood_field::LikelihoodField;
 use super::odometry_motion::{decompose, noise_sigmas, sample};
 use super::recovery::LikelihoodAverages;
-use super::scan_score::{beam_score, field_scores, pose_score};
+use super::scan_score::{FieldScratch, beam_score, field_scores, pose_score};
 use crate::metrics::chi_square::standard_normal_quantile;
 use crate::particle::{Lineages, distinct_poses, effective_sample_size};
 use crate::{Diagnostics, Estimator, EstimatorContext, EstimatorError};
@@ -57,8 +57,9 @@ pub struct Amcl {
     clusterer: Clusterer,
     lineages: Lineages,
     pose_bits: Vec<[u64; 3]>,
-    /// Per-particle sensor frames and scan scores of the current weighting.
-    frames: Vec<[Real; 4]>,
+    /// Per-particle sensor frames and end-point cells of the current weighting, and its scan
+    /// scores.
+    frames: FieldScratch,
     scores: Vec<Real>,
     kld_z: Real,
     rng: SimRng,
@@ -80,7 +81,7 @@ impl Amcl {
     /// # Errors
     /// Invalid parameters; [`EstimatorError::MissingSensor`] without a lidar or an occupancy map;
     /// [`EstimatorError::InvalidParameter`] (`map_resolution`) if the map has no free or no
-    /// occupied cell.
+    /// occupied cell or more than [`MAX_MAP_CELLS`] cells.
     pub fn new(config: &AmclConfig, ctx: &EstimatorContext) -> Result<Self, EstimatorError> {
         config.validate()?;
         let missing = |sensor: &str| EstimatorError::MissingSensor {
@@ -99,6 +100,12 @@ impl Amcl {
             field: "map_resolution".into(),
             message,
         };
+        let (w, h) = map.dims();
+        if w.saturating_mul(h) > MAX_MAP_CELLS {
+            return Err(bad_map(format!(
+                "the occupancy map has {w} × {h} cells, more than {MAX_MAP_CELLS}"
+            )));
+        }
         if map.free_count() == 0 {
             return Err(bad_map("the occupancy map has no free cell".into()));
         }
@@ -135,7 +142,7 @@ impl Amcl {
             clusterer: Clusterer::default(),
             lineages: Lineages::new(n),
             pose_bits: Vec::with_capacity(n),
-            frames: Vec::with_capacity(n),
+            frames: FieldScratch::with_capacity(n),
             scores: Vec::with_capacity(n),
             kld_z: standard_normal_quantile(config.kld_z),
             rng: stream_rng(ctx.trial_seed, &ctx.id),
