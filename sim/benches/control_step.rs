@@ -27,7 +27,10 @@
 //! instructions per control step (apply_forces and after_step, inclusive; 10 physics steps) where
 //! the old per-step force law cost 6.2 k: callgrind as above measured 240.0 k per step after
 //! (990 steps) against 224.3 k before (825 steps; the windows cover different stretches of the
-//! route, so the difference of the totals is only partly the change). Wall clock not re-measured.
+//! route, so the difference of the totals is only partly the change). Wall clock re-measured the
+//! same evening on the quiet machine (load below 1, nothing else running), three runs of
+//! `--warm-up-time 2 --measurement-time 5`: mean 30.2, 30.0 and 29.1 µs per step, the last run's
+//! median 28.9 µs (34 600 steps/s) and 28.2 µs on-CPU: the ≥ 30 000 steps/s target holds.
 
 // criterion_group!/criterion_main! generate undocumented public functions.
 #![allow(missing_docs)]
