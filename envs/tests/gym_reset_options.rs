@@ -19,7 +19,8 @@ fn a_start_option_moves_the_start_and_bad_ones_are_rejected() {
     };
     env.reset_with(Some(1), &moved).unwrap();
     assert_ne!(start_of(&env), default);
-    // The quadruped's gait wobbles its yaw by a few degrees.
+    // The physical base starts on the asked heading; the tolerance would also admit the
+    // kinematic truth's gait wobble.
     assert!((start_of(&env)[2] - 90f64.to_radians()).abs() < 0.05);
     for bad in [
         ResetOptions {

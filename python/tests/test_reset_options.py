@@ -149,7 +149,8 @@ def test_constructor_reset_options_apply_to_every_episode_and_autoreset():
     assert not np.array_equal(infos["true_pose"][0], fixed)
     # Options given to a vector reset apply to that reset only.
     _, infos = envs.reset(seed=[8, 9], options={"start": (12.0, 10.0, 90.0)})
-    # The quadruped's gait wobbles its yaw by a few degrees.
+    # The physical base starts on the asked heading; the tolerance would also admit
+    # the kinematic truth's gait wobble.
     np.testing.assert_allclose(infos["true_pose"][:, 2], math.radians(90.0), atol=0.05)
     envs.close()
 
