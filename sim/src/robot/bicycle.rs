@@ -42,6 +42,7 @@
 
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
+use super::step_mean::StepMean;
 use super::wheel::Wheel;
 use crate::config::BicycleConfig;
 use crate::convert::f32_of;
@@ -84,10 +85,8 @@ pub struct Bicycle {
     pub max_brake_force: f64,
     /// Front and rear axles' wheels (physics truth).
     wheels: [Wheel; 2],
-    /// Sum of the rear wheels' surface speed over this control step's physics steps.
-    rear_sum: f64,
-    /// Physics steps summed in `rear_sum`.
-    rear_samples: u32,
+    /// The rear wheels' surface speed, its mean over this control step (the encoder).
+    rear_mean: StepMean<1>,
 }
 
 impl Bicycle {
@@ -105,8 +104,7 @@ impl Bicycle {
             max_drive_force: c.max_drive_force,
             max_brake_force: c.max_brake_force,
             wheels: [Wheel::new(WHEEL_MASS); 2],
-            rear_sum: 0.0,
-            rear_samples: 0,
+            rear_mean: StepMean::new(),
         }
     }
 
@@ -180,8 +178,7 @@ impl Bicycle {
 
     /// Starts a control step: clears the encoder accumulator.
     pub(crate) fn begin_step(&mut self) {
-        self.rear_sum = 0.0;
-        self.rear_samples = 0;
+        self.rear_mean.clear();
     }
 
     /// Force (N) and torque (N·m) of the tyres during one physics step of `dt` under control
@@ -228,8 +225,7 @@ impl Bicycle {
             force += f;
             torque += cross(r, f);
         }
-        self.rear_sum += self.wheels[1].speed;
-        self.rear_samples += 1;
+        self.rear_mean.add([self.wheels[1].speed]);
         (force, torque)
     }
 
@@ -237,11 +233,10 @@ impl Bicycle {
     /// (limited) command `commanded` (see the module doc); the command itself when no physics
     /// step was taken (kinematic truth).
     pub(crate) fn odometry(&self, commanded: Control) -> Control {
-        if self.rear_samples == 0 {
-            return commanded;
+        match self.rear_mean.mean() {
+            Some([rear]) => Control::new(rear / commanded.w.cos(), commanded.w),
+            None => commanded,
         }
-        let rear = self.rear_sum / f64::from(self.rear_samples);
-        Control::new(rear / commanded.w.cos(), commanded.w)
     }
 
     /// One control step of the kinematic truth: Bailey's `vehicle_model`.

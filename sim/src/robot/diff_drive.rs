@@ -33,6 +33,7 @@
 
 use super::ground::{GRAVITY, cross, friction_circle, perp, unit};
 use super::rigid::RigidState;
+use super::step_mean::StepMean;
 use crate::config::DiffDriveConfig;
 use crate::convert::f32_of;
 use rapier2d::prelude::ColliderBuilder;
@@ -58,10 +59,8 @@ pub struct DiffDrive {
     pub friction: f64,
     /// Wheel surface speeds `[left, right]`, m/s (physics truth).
     wheels: [f64; 2],
-    /// Sum of the wheel speeds over this control step's physics steps.
-    wheel_sum: [f64; 2],
-    /// Physics steps summed in `wheel_sum`.
-    wheel_samples: u32,
+    /// The wheel speeds' mean over this control step (the encoders).
+    wheel_mean: StepMean<2>,
 }
 
 impl DiffDrive {
@@ -77,8 +76,7 @@ impl DiffDrive {
             max_wheel_speed: p.max_wheel_speed,
             friction: p.friction,
             wheels: [0.0; 2],
-            wheel_sum: [0.0; 2],
-            wheel_samples: 0,
+            wheel_mean: StepMean::new(),
         }
     }
 
@@ -125,8 +123,7 @@ impl DiffDrive {
 
     /// Starts a control step: clears the encoder accumulators.
     pub(crate) fn begin_step(&mut self) {
-        self.wheel_sum = [0.0; 2];
-        self.wheel_samples = 0;
+        self.wheel_mean.clear();
     }
 
     /// Wheel forces for one physics step of `dt` under command `u`: slews the wheels, then returns
@@ -137,10 +134,7 @@ impl DiffDrive {
         for (w, target) in self.wheels.iter_mut().zip(set) {
             *w += (target - *w).clamp(-max_slew, max_slew);
         }
-        for (sum, w) in self.wheel_sum.iter_mut().zip(self.wheels) {
-            *sum += w;
-        }
-        self.wheel_samples += 1;
+        self.wheel_mean.add(self.wheels);
 
         let h = unit(s.theta);
         let n = perp(h);
@@ -162,12 +156,10 @@ impl DiffDrive {
 
     /// What the encoders report for this control step (see the module doc).
     pub(crate) fn encoders(&self, commanded: Control) -> Control {
-        if self.wheel_samples == 0 {
-            return self.limit_command(commanded);
+        match self.wheel_mean.mean() {
+            Some([l, r]) => Control::new(0.5 * (r + l), (r - l) / self.track_width),
+            None => self.limit_command(commanded),
         }
-        let k = 1.0 / f64::from(self.wheel_samples);
-        let (l, r) = (self.wheel_sum[0] * k, self.wheel_sum[1] * k);
-        Control::new(0.5 * (r + l), (r - l) / self.track_width)
     }
 
     /// One control step of the kinematic truth: the midpoint unicycle.

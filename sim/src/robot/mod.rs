@@ -16,6 +16,7 @@ mod rigid;
 #[allow(clippy::module_inception)]
 mod robot;
 mod sphere;
+mod step_mean;
 mod wheel;
 
 pub use bicycle::Bicycle;

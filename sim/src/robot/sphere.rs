@@ -47,12 +47,14 @@
 //! pass spins the shell up, `0.4 m ṡ = (F_m − F_floor)·ĥ` (solid-sphere inertia), at most to the
 //! set-point's surface speed (the drive's speed loop), and the encoder reads more than the sphere
 //! moved. The shell grips again as soon as the demand fits the grip
-//! (its spin-down, about 0.1 s for the defaults, is neglected). With the defaults
+//! (its spin-down, `0.4 m Δs / μN`, is neglected: computed, 0.1 s for a 5 kg sphere
+//! spinning 0.2 m/s too fast on the default floor). With the defaults
 //! (`max_drive_force` 2 N below `μ N` = 3.9 N) the default sphere never slips. Kinematic truth reports
 //! the commanded set-points (Bailey's "controls, not odometry").
 
 use super::ground::{GRAVITY, unit};
 use super::rigid::RigidState;
+use super::step_mean::StepMean;
 use crate::config::SphereConfig;
 use crate::convert::f32_of;
 use crate::world::Oil;
@@ -104,10 +106,8 @@ pub struct Sphere {
     shell: f64,
     /// Whether the shell slipped on the floor in the last physics step.
     slipping: bool,
-    /// Sums of the shell speed and the yaw rate over this control step's physics steps.
-    odometry_sum: (f64, f64),
-    /// Physics steps summed in `odometry_sum`.
-    odometry_samples: u32,
+    /// The shell speed and the yaw rate, their means over this control step (encoder and gyro).
+    drive_mean: StepMean<2>,
     /// Kinematic-truth speed v_k, m/s.
     v: f64,
     /// Kinematic-truth yaw rate ω_k, rad/s.
@@ -149,8 +149,7 @@ impl Sphere {
             floor_grip: c.floor_friction * normal_force,
             shell: 0.0,
             slipping: false,
-            odometry_sum: (0.0, 0.0),
-            odometry_samples: 0,
+            drive_mean: StepMean::new(),
             current: (sigma_c, tau_c),
             drift: Point2::zeros(),
             v: 0.0,
@@ -275,8 +274,7 @@ impl Sphere {
 
     /// Starts a control step: clears the odometry accumulators.
     pub(crate) fn begin_step(&mut self) {
-        self.odometry_sum = (0.0, 0.0);
-        self.odometry_samples = 0;
+        self.drive_mean.clear();
     }
 
     /// After a physics step that left the body in state `s`: a gripping shell rolls with the body;
@@ -285,9 +283,7 @@ impl Sphere {
         if !self.slipping {
             self.shell = s.vel.dot(&unit(s.theta));
         }
-        self.odometry_sum.0 += self.shell;
-        self.odometry_sum.1 += s.omega;
-        self.odometry_samples += 1;
+        self.drive_mean.add([self.shell, s.omega]);
     }
 
     /// The shell's surface speed along the heading, m/s (physics truth; the drive encoder's reading).
@@ -298,11 +294,10 @@ impl Sphere {
     /// What the drive encoder and the yaw gyro report for this control step (see the module doc);
     /// the set-points `commanded` when no physics step was taken (kinematic truth).
     pub(crate) fn odometry(&self, commanded: Control) -> Control {
-        if self.odometry_samples == 0 {
-            return commanded;
+        match self.drive_mean.mean() {
+            Some([v, w]) => Control::new(v, w),
+            None => commanded,
         }
-        let k = 1.0 / f64::from(self.odometry_samples);
-        Control::new(self.odometry_sum.0 * k, self.odometry_sum.1 * k)
     }
 
     /// One control step of the kinematic truth, docs/models.md#sphere-in-oil verbatim (position from the old v, ω, d;
