@@ -55,4 +55,4 @@ pub use options::EnvOptions;
 pub use registry::{TaskInfo, TaskKind, TaskParam, registered_tasks};
 pub use reset_options::{RANDOM_WIND_SPEED, ResetOptions};
 pub use seeding::SeedState;
-pub use vec_env::{AutoresetMode, VecEnv};
+pub use vec_env::{AutoresetMode, MAX_ENVS, VecEnv};

@@ -7,17 +7,24 @@
 //! 1-thread pool took 31.5 µs per env-step against 25.8 µs stepping the same envs in a plain
 //! loop, one run of a throwaway probe while a low-priority job used both cores). Here
 //!
-//! * the calling thread works too, claiming sub-envs one at a time from a shared ticket
-//!   counter, so a worker that is asleep, descheduled or busy with another team only means the
-//!   caller steps more of them itself (never slower than a plain loop, apart from the wake-up);
+//! * the calling thread works too, claiming sub-envs one at a time from the front of the batch
+//!   while the workers claim from its back, so a worker that is asleep, descheduled or busy with
+//!   another team only means the caller steps more of them itself (never slower than a plain
+//!   loop, apart from the wake-up);
+//! * claiming from the two ends keeps each sub-env on the same thread from batch to batch while
+//!   the threads keep pace, so its state stays in that core's cache and its allocations in that
+//!   thread's malloc arena. With one ticket counter the sub-envs wandered between the threads:
+//!   `ActiveSLAM-v0` with FastSLAM, 16 sub-envs, stepped 1.22x faster on two threads than on one,
+//!   where dead reckoning gained 1.46x;
 //! * idle workers spin for `worker_pool::SPIN` before they sleep on a condition variable, so a
 //!   training loop that steps again within that time pays no wake-up at all;
 //! * the caller waits only for sub-envs already claimed by a worker, spinning (then yielding).
 //!
-//! Which thread steps which sub-env does not matter: each sub-env owns its state and its seed
-//! stream, so results are identical for any number of workers. The counters only ever grow (a
-//! batch of `n` sub-envs is the tickets `[limit, limit + n)`), so a worker that wakes late can
-//! never claim a ticket of a finished batch.
+//! Which thread steps which sub-env does not matter for the results: each sub-env owns its state
+//! and its seed stream, so results are identical for any number of workers. The unclaimed part of
+//! the batch is one word, `front | back << 32`, changed only by compare-and-swap. A worker that
+//! wakes late reads the word of the batch now published, and a claim that succeeds against it is
+//! a claim in that batch (a finished batch's word has `front == back`, nothing to claim).
 
 use crate::gym::worker_pool::{Job, PoolLease, lock};
 use crate::gym::{AutoresetMode, Env, EnvError, Info, ResetOptions};
@@ -151,34 +158,58 @@ impl Slot {
 /// A team's batch as the workers see it.
 struct Shared {
     slots: Box<[Mutex<Slot>]>,
-    /// Tickets claimed so far (ticket `t` is sub-env `t % n`).
-    claimed: AtomicU64,
-    /// Tickets published so far.
+    /// The unclaimed sub-envs of the current batch, `front..back`, packed as `front | back << 32`.
+    open: AtomicU64,
+    /// Sub-env commands published so far, over every batch.
     limit: AtomicU64,
-    /// Tickets carried out so far.
+    /// Sub-env commands carried out so far, over every batch.
     finished: AtomicU64,
 }
 
-impl Job for Shared {
-    fn has_work(&self) -> bool {
-        self.claimed.load(Ordering::Acquire) < self.limit.load(Ordering::Acquire)
+/// Which end of the batch a thread claims from.
+#[derive(Clone, Copy)]
+enum End {
+    /// The caller: sub-envs 0, 1, 2, ...
+    Front,
+    /// The workers: sub-envs n - 1, n - 2, ...
+    Back,
+}
+
+fn pack(front: u32, back: u32) -> u64 {
+    u64::from(front) | (u64::from(back) << 32)
+}
+
+fn unpack(word: u64) -> (u32, u32) {
+    (word as u32, (word >> 32) as u32)
+}
+
+impl Shared {
+    /// Claims the next sub-env from `end` of the batch, if any is unclaimed.
+    fn claim(&self, end: End) -> Option<usize> {
+        let mut word = self.open.load(Ordering::Acquire);
+        loop {
+            let (front, back) = unpack(word);
+            if front >= back {
+                return None;
+            }
+            let (next, index) = match end {
+                End::Front => (pack(front + 1, back), front),
+                End::Back => (pack(front, back - 1), back - 1),
+            };
+            match self
+                .open
+                .compare_exchange_weak(word, next, Ordering::AcqRel, Ordering::Acquire)
+            {
+                Ok(_) => return Some(index as usize),
+                Err(seen) => word = seen,
+            }
+        }
     }
 
-    fn work(&self) {
-        let n = self.slots.len() as u64;
-        loop {
-            let t = self.claimed.load(Ordering::Acquire);
-            if t >= self.limit.load(Ordering::Acquire) {
-                return;
-            }
-            if self
-                .claimed
-                .compare_exchange_weak(t, t + 1, Ordering::AcqRel, Ordering::Acquire)
-                .is_err()
-            {
-                continue;
-            }
-            let mut slot = lock(&self.slots[(t % n) as usize]);
+    /// Steps sub-envs claimed from `end` until the batch has none left.
+    fn work_from(&self, end: End) {
+        while let Some(i) = self.claim(end) {
+            let mut slot = lock(&self.slots[i]);
             if let Err(panic) = catch_unwind(AssertUnwindSafe(|| slot.run())) {
                 slot.result = Err(EnvError::Internal(panic_message(&panic)));
                 slot.needs_reset = true;
@@ -186,6 +217,17 @@ impl Job for Shared {
             drop(slot);
             self.finished.fetch_add(1, Ordering::AcqRel);
         }
+    }
+}
+
+impl Job for Shared {
+    fn has_work(&self) -> bool {
+        let (front, back) = unpack(self.open.load(Ordering::Acquire));
+        front < back
+    }
+
+    fn work(&self) {
+        self.work_from(End::Back);
     }
 }
 
@@ -203,7 +245,7 @@ impl StepTeam {
     pub(crate) fn new(slots: Vec<Slot>, workers: usize) -> Self {
         let shared = Arc::new(Shared {
             slots: slots.into_iter().map(Mutex::new).collect(),
-            claimed: AtomicU64::new(0),
+            open: AtomicU64::new(0),
             limit: AtomicU64::new(0),
             finished: AtomicU64::new(0),
         });
@@ -244,10 +286,12 @@ impl StepTeam {
         let s = &*self.shared;
         let n = s.slots.len() as u64;
         let end = s.limit.fetch_add(n, Ordering::SeqCst) + n;
+        // `VecEnv` holds at most `MAX_ENVS` (u32::MAX) sub-envs.
+        s.open.store(pack(0, n as u32), Ordering::SeqCst);
         if let Some(lease) = &self.lease {
             lease.publish(&self.job);
         }
-        s.work();
+        s.work_from(End::Front);
         let mut spins = 0u32;
         while s.finished.load(Ordering::Acquire) < end {
             if spins < 4096 {
@@ -269,4 +313,61 @@ fn panic_message(panic: &Box<dyn std::any::Any + Send>) -> String {
         .map(|s| (*s).to_owned())
         .or_else(|| panic.downcast_ref::<String>().cloned())
         .unwrap_or_else(|| "a sub-env panicked".to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn batch(n: u32) -> Shared {
+        Shared {
+            slots: Box::new([]),
+            open: AtomicU64::new(pack(0, n)),
+            limit: AtomicU64::new(0),
+            finished: AtomicU64::new(0),
+        }
+    }
+
+    #[test]
+    fn the_caller_claims_from_the_front_and_the_workers_from_the_back() {
+        let s = batch(5);
+        assert_eq!(s.claim(End::Front), Some(0));
+        assert_eq!(s.claim(End::Back), Some(4));
+        assert_eq!(s.claim(End::Front), Some(1));
+        assert_eq!(s.claim(End::Back), Some(3));
+        assert!(s.has_work());
+        assert_eq!(s.claim(End::Back), Some(2));
+        assert!(!s.has_work());
+        assert_eq!(s.claim(End::Front), None);
+        assert_eq!(s.claim(End::Back), None);
+    }
+
+    #[test]
+    fn concurrent_claims_from_both_ends_take_every_sub_env_exactly_once() {
+        const N: u32 = 10_000;
+        let s = batch(N);
+        let take = |end: End| {
+            let mut got = Vec::new();
+            while let Some(i) = s.claim(end) {
+                got.push(i);
+            }
+            got
+        };
+        let (front, back) = std::thread::scope(|scope| {
+            let f = scope.spawn(|| take(End::Front));
+            let b = scope.spawn(|| take(End::Back));
+            (f.join().unwrap(), b.join().unwrap())
+        });
+        assert!(
+            front.windows(2).all(|w| w[1] == w[0] + 1),
+            "front claims run upwards"
+        );
+        assert!(
+            back.windows(2).all(|w| w[1] + 1 == w[0]),
+            "back claims run downwards"
+        );
+        let mut all: Vec<usize> = front.iter().chain(&back).copied().collect();
+        all.sort_unstable();
+        assert_eq!(all, (0..N as usize).collect::<Vec<_>>());
+    }
 }

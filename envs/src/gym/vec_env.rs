@@ -84,12 +84,17 @@ pub struct VecEnv {
     autoreset: AutoresetMode,
 }
 
+/// The most sub-environments one vector env holds (the batch's claim word packs two `u32`
+/// indices).
+pub const MAX_ENVS: usize = u32::MAX as usize;
+
 impl VecEnv {
     /// `num_envs` environments of `task` with `opts`, built in parallel, with the `NEXT_STEP`
     /// autoreset.
     ///
     /// # Errors
-    /// As [`Env::new`]; [`EnvError::InvalidArgument`] if `num_envs` is 0.
+    /// As [`Env::new`]; [`EnvError::InvalidArgument`] if `num_envs` is 0 or above
+    /// [`MAX_ENVS`].
     pub fn new(task: TaskKind, opts: EnvOptions, num_envs: usize) -> Result<VecEnv, EnvError> {
         Self::with_autoreset(task, opts, num_envs, AutoresetMode::NextStep)
     }
@@ -106,6 +111,11 @@ impl VecEnv {
     ) -> Result<VecEnv, EnvError> {
         if num_envs == 0 {
             return Err(EnvError::argument("num_envs must be at least 1"));
+        }
+        if num_envs > MAX_ENVS {
+            return Err(EnvError::argument(format!(
+                "num_envs must be at most {MAX_ENVS}, got {num_envs}"
+            )));
         }
         let slots = (0..num_envs)
             .into_par_iter()
