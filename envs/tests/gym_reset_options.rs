@@ -64,3 +64,120 @@ fn randomize_is_a_function_of_the_episode_seed() {
     b.reset(Some(4)).unwrap();
     assert_ne!(start_of(&a), start_of(&b));
 }
+
+#[test]
+fn a_landmark_seed_draws_one_field_whatever_the_episode_seed() {
+    let mut env = Env::new(TaskKind::ActiveSlam, EnvOptions::default()).unwrap();
+    env.reset(Some(1)).unwrap();
+    let scenario = env.true_landmarks();
+    assert_eq!(scenario.len(), 26, "gym_active_slam.toml's field");
+    let seeded = |k| ResetOptions {
+        landmark_seed: Some(k),
+        ..ResetOptions::default()
+    };
+    env.reset_with(Some(1), &seeded(7)).unwrap();
+    let field = env.true_landmarks();
+    env.reset_with(Some(2), &seeded(7)).unwrap();
+    assert_eq!(
+        env.true_landmarks(),
+        field,
+        "the field depends on landmark_seed only"
+    );
+    env.reset_with(Some(1), &seeded(8)).unwrap();
+    assert_ne!(env.true_landmarks(), field);
+    assert_eq!(field.len(), scenario.len());
+    assert_ne!(field, scenario);
+    // Inside the bounds shrunk by the 1 m margin ([[-15, -35], [100, 35]]), 1 m apart.
+    for (i, p) in field.iter().enumerate() {
+        assert!(
+            (-14.0..=99.0).contains(&p[0]) && (-34.0..=34.0).contains(&p[1]),
+            "{p:?}"
+        );
+        for q in &field[..i] {
+            assert!((p[0] - q[0]).hypot(p[1] - q[1]) >= 1.0, "{p:?} {q:?}");
+        }
+    }
+    // A plain reset goes back to the scenario's field.
+    env.reset(Some(1)).unwrap();
+    assert_eq!(env.true_landmarks(), scenario);
+}
+
+#[test]
+fn given_landmarks_replace_the_field_and_bad_ones_are_rejected() {
+    let mut env = Env::new(TaskKind::LandmarkField, EnvOptions::default()).unwrap();
+    let given = vec![[10.0, 5.0], [30.0, -5.0], [50.0, 10.0]];
+    env.reset_with(
+        Some(1),
+        &ResetOptions {
+            landmarks: Some(given.clone()),
+            ..ResetOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(env.true_landmarks(), given);
+    for (bad, says) in [
+        (
+            ResetOptions {
+                landmarks: Some(vec![]),
+                ..ResetOptions::default()
+            },
+            "needs 1 to",
+        ),
+        (
+            ResetOptions {
+                landmarks: Some(vec![[1e4, 0.0]]),
+                ..ResetOptions::default()
+            },
+            "not inside the world",
+        ),
+        (
+            ResetOptions {
+                landmarks: Some(vec![[f64::NAN, 0.0]]),
+                ..ResetOptions::default()
+            },
+            "not inside the world",
+        ),
+        (
+            ResetOptions {
+                landmarks: Some(given.clone()),
+                landmark_seed: Some(1),
+                ..ResetOptions::default()
+            },
+            "exclude each other",
+        ),
+    ] {
+        let e = env.reset_with(Some(1), &bad).unwrap_err();
+        assert!(matches!(e, EnvError::InvalidArgument(_)), "{bad:?}: {e}");
+        assert!(e.to_string().contains(says), "{e}");
+    }
+    let mut district = Env::new(TaskKind::ActiveSlamDistrict, EnvOptions::default()).unwrap();
+    let e = district
+        .reset_with(
+            Some(1),
+            &ResetOptions {
+                landmark_seed: Some(1),
+                ..ResetOptions::default()
+            },
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("need a landmark_field world"), "{e}");
+}
+
+#[test]
+fn randomize_draws_the_landmark_field_from_the_episode_seed() {
+    let opts = EnvOptions {
+        reset_options: ResetOptions {
+            randomize: true,
+            ..ResetOptions::default()
+        },
+        ..EnvOptions::default()
+    };
+    let mut a = Env::new(TaskKind::ActiveSlam, opts.clone()).unwrap();
+    let mut b = Env::new(TaskKind::ActiveSlam, opts).unwrap();
+    a.reset(Some(3)).unwrap();
+    b.reset(Some(3)).unwrap();
+    assert_eq!(a.true_landmarks(), b.true_landmarks());
+    b.reset(Some(4)).unwrap();
+    assert_ne!(a.true_landmarks(), b.true_landmarks());
+    assert_eq!(a.true_landmarks().len(), b.true_landmarks().len());
+}

@@ -291,6 +291,16 @@ impl Env {
         info_dict(py, &self.env().info())
     }
 
+    /// The current episode's true landmark positions as a new `(M, 2)` float64 array (metres,
+    /// id order; empty before the first reset). Truth: for analysis, not for a policy.
+    fn true_landmarks<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let points = self.env().true_landmarks();
+        let flat: Vec<f64> = points.iter().flatten().copied().collect();
+        Ok(PyArray1::from_vec(py, flat)
+            .reshape([points.len(), 2])?
+            .into_any())
+    }
+
     /// The current frame as a new `(height, width, 3)` uint8 array.
     fn render<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let mut frame = std::mem::take(&mut self.frame);

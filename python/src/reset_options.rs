@@ -8,7 +8,15 @@ use pyo3::types::{PyBool, PyDict, PyString};
 use swarmslam_envs::gym::ResetOptions;
 
 /// The option names, in the order the error messages list them.
-const KEYS: [&str; 5] = ["start", "leak_source", "wind", "targets", "randomize"];
+const KEYS: [&str; 7] = [
+    "start",
+    "leak_source",
+    "wind",
+    "targets",
+    "landmarks",
+    "landmark_seed",
+    "randomize",
+];
 
 /// The reset options in `obj` (`None` or an empty mapping: none).
 ///
@@ -36,16 +44,23 @@ pub fn reset_options_from_py(
             "start" => out.start = Some(numbers(py, &key, &v)?),
             "leak_source" => out.leak_source = Some(numbers(py, &key, &v)?),
             "wind" => out.wind = Some(numbers(py, &key, &v)?),
-            "targets" => {
-                let points: Vec<Bound<'_, PyAny>> = v.extract().map_err(|_| {
-                    PyTypeError::new_err("reset option `targets` must be a sequence of (x, y)")
+            "targets" => out.targets = Some(points(py, &key, &v)?),
+            "landmarks" => out.landmarks = Some(points(py, &key, &v)?),
+            "landmark_seed" => {
+                if v.is_instance_of::<PyBool>() {
+                    return Err(PyTypeError::new_err(
+                        "reset option `landmark_seed` must be an int, got a bool",
+                    ));
+                }
+                let seed: i128 = v.extract().map_err(|_| {
+                    PyTypeError::new_err("reset option `landmark_seed` must be an int")
                 })?;
-                out.targets = Some(
-                    points
-                        .iter()
-                        .map(|p| numbers::<2>(py, "targets", p))
-                        .collect::<PyResult<_>>()?,
-                );
+                out.landmark_seed = Some(u64::try_from(seed).map_err(|_| {
+                    Kind::InvalidArgument.err(
+                        py,
+                        format!("reset option `landmark_seed` must be in [0, 2**64), got {seed}"),
+                    )
+                })?);
             }
             "randomize" => {
                 out.randomize = v
@@ -66,6 +81,14 @@ pub fn reset_options_from_py(
         }
     }
     Ok(out)
+}
+
+/// A sequence of `(x, y)` points.
+fn points(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
+    let items: Vec<Bound<'_, PyAny>> = v.extract().map_err(|_| {
+        PyTypeError::new_err(format!("reset option `{key}` must be a sequence of (x, y)"))
+    })?;
+    items.iter().map(|p| numbers::<2>(py, key, p)).collect()
 }
 
 /// `N` numbers from a sequence (tuple, list, NumPy array); `InvalidArgument` for another count.

@@ -1,4 +1,5 @@
-"""reset(options={...}): start, leak, wind, targets and randomize, checked like scenario values;
+"""reset(options={...}): start, leak, wind, targets, the landmark layout and randomize, checked like
+scenario values;
 PipelineDistrict's default reward from the sensed methane, its true-distance term off."""
 
 from __future__ import annotations
@@ -66,6 +67,11 @@ def same_trace(a, b):
             {"start": (30.0, -5.0, 45.0)},
             {"start.position": [30.0, -5.0], "start.heading_deg": 45.0},
         ),
+        (
+            ACTIVE,
+            {"landmarks": np.array([[5.0, 3.0], [8.0, -4.0], [12.0, 6.0]])},
+            {"world.landmarks": [[5.0, 3.0], [8.0, -4.0], [12.0, 6.0]]},
+        ),
     ],
 )
 def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrides):
@@ -93,6 +99,21 @@ def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrid
         (FIELD, {"tragets": []}, swarmslam.InvalidArgument, "tragets"),
         (ACTIVE, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "targets"),
         (ACTIVE, {"leak_source": (1.0, 1.0)}, swarmslam.InvalidArgument, "leak"),
+        (ACTIVE, {"landmarks": []}, swarmslam.InvalidArgument, "landmarks"),
+        (ACTIVE, {"landmarks": [(1e4, 0.0)]}, swarmslam.InvalidArgument, "inside the world"),
+        (ACTIVE, {"landmarks": [(1.0, 2.0, 3.0)]}, swarmslam.InvalidArgument, "2 numbers"),
+        (ACTIVE, {"landmarks": 3}, TypeError, "landmarks"),
+        (ACTIVE, {"landmark_seed": -1}, swarmslam.InvalidArgument, "landmark_seed"),
+        (ACTIVE, {"landmark_seed": 2**64}, swarmslam.InvalidArgument, "landmark_seed"),
+        (ACTIVE, {"landmark_seed": 1.5}, TypeError, "landmark_seed"),
+        (ACTIVE, {"landmark_seed": True}, TypeError, "landmark_seed"),
+        (
+            ACTIVE,
+            {"landmark_seed": 1, "landmarks": [(1.0, 1.0)]},
+            swarmslam.InvalidArgument,
+            "exclude each other",
+        ),
+        (DISTRICT, {"landmark_seed": 1}, swarmslam.InvalidArgument, "landmark_field"),
     ],
 )
 def test_bad_options_raise_value_errors_that_name_them(task, options, error, match):
@@ -102,6 +123,36 @@ def test_bad_options_raise_value_errors_that_name_them(task, options, error, mat
         env.reset(seed=2, options=options)
     if error is swarmslam.InvalidArgument:
         assert issubclass(error, ValueError)
+
+
+def test_a_landmark_seed_gives_one_field_for_every_episode_seed():
+    env = make_raw(ACTIVE)
+    env.reset(seed=1)
+    scenario = env.true_landmarks()
+    assert scenario.shape == (26, 2)
+    env.reset(seed=1, options={"landmark_seed": 11})
+    field = env.true_landmarks()
+    env.reset(seed=2, options={"landmark_seed": 11})
+    assert np.array_equal(env.true_landmarks(), field)
+    env.reset(seed=1, options={"landmark_seed": 12})
+    assert not np.array_equal(env.true_landmarks(), field)
+    assert field.shape == scenario.shape and not np.array_equal(field, scenario)
+    gaps = np.linalg.norm(field[:, None, :] - field[None, :, :], axis=-1)
+    assert gaps[~np.eye(len(field), dtype=bool)].min() >= 1.0
+    # A copy continues on the same field.
+    env.reset(seed=5, options={"landmark_seed": 11})
+    env.step(np.array([0.3, 0.1]))
+    copy = pickle.loads(pickle.dumps(env))
+    assert np.array_equal(copy.true_landmarks(), field)
+
+
+def test_randomize_draws_a_landmark_field_per_episode_seed():
+    a, b = make_raw(ACTIVE), make_raw(ACTIVE)
+    a.reset(seed=3, options={"randomize": True})
+    b.reset(seed=3, options={"randomize": True})
+    assert np.array_equal(a.true_landmarks(), b.true_landmarks())
+    b.reset(seed=4, options={"randomize": True})
+    assert not np.array_equal(a.true_landmarks(), b.true_landmarks())
 
 
 def test_a_rejected_option_leaves_the_seed_stream_alone():

@@ -346,6 +346,20 @@ impl Env {
         }
     }
 
+    /// The true positions `[x, y]` (metres) of the current episode's landmarks, in id order:
+    /// truth, for analysis and plots, never part of an observation. Empty before the first reset.
+    pub fn true_landmarks(&self) -> Vec<[f64; 2]> {
+        self.episode.as_ref().map_or_else(Vec::new, |ep| {
+            ep.sim
+                .world()
+                .layout
+                .landmarks
+                .iter()
+                .map(|l| [l.position.x, l.position.y])
+                .collect()
+        })
+    }
+
     /// Draws the top-down view (world, targets, trail, lidar hits, particles, estimate, robot)
     /// into `out`, resized to `height · width · 3` bytes of row-major RGB, and returns
     /// `(height, width)`. Before the first reset the image is a plain background.

@@ -1,5 +1,5 @@
-//! [`ResetOptions`]: per-episode changes of the start, the leak, the wind and the targets
-//! (Gymnasium's `reset(options={...})`).
+//! [`ResetOptions`]: per-episode changes of the start, the leak, the wind, the targets and the
+//! landmark layout (Gymnasium's `reset(options={...})`).
 //!
 //! The options are applied to a copy of the environment's scenario configuration and checked the
 //! way a scenario file is: the simulator's range checks (`SimConfig::validate`) and the placement
@@ -9,7 +9,8 @@
 use crate::gym::EnvError;
 use crate::scenario::placement::check_placement;
 use rand::Rng;
-use swarmslam_core::stream_rng;
+use swarmslam_core::{Point2, stream_rng};
+use swarmslam_sim::World;
 use swarmslam_sim::config::{RouteConfig, SimConfig, WorldConfig};
 
 /// Name of the RNG stream `randomize` draws from (a stream of the episode seed that neither the
@@ -22,6 +23,16 @@ const MAX_DRAWS: usize = 200;
 /// Margin kept from the world's bounds by randomized positions, metres.
 const MARGIN: f64 = 1.0;
 
+/// Name of the RNG stream a random landmark field is drawn from (a stream of `landmark_seed`, or
+/// under `randomize` of the episode seed).
+const LANDMARK_STREAM: &str = "gym/reset_options/landmarks";
+
+/// Least distance between two landmarks of a random field, metres.
+pub const LANDMARK_SPACING: f64 = 1.0;
+
+/// How many draws a random field makes per landmark before it gives up.
+const LANDMARK_DRAWS: usize = 1_000;
+
 /// The `randomize` wind speeds, m/s: uniform in this range.
 pub const RANDOM_WIND_SPEED: (f64, f64) = (0.5, 2.0);
 
@@ -31,8 +42,14 @@ pub const RANDOM_WIND_SPEED: (f64, f64) = (0.5, 2.0);
 /// world's bounds shrunk by 1 m, redrawn until it is in free space (at most 200 draws), and its
 /// heading uniformly from `[−180°, 180°)`; in a world with a leak, the source uniformly from the
 /// same shrunk bounds (buildings included: a leak may be inside one), the wind direction
-/// uniformly from `[0°, 360°)` and its speed from [`RANDOM_WIND_SPEED`]. Targets are not
+/// uniformly from `[0°, 360°)` and its speed from [`RANDOM_WIND_SPEED`]; in a landmark field, a
+/// random field as `landmark_seed` draws it, from a stream of the episode seed. Targets are not
 /// randomized. Every value, given or drawn, is checked as the scenario value it replaces.
+///
+/// A random field (`landmark_seed`) has as many point landmarks as the scenario's `landmarks`
+/// list, each uniform in the world's bounds shrunk by 1 m, in free space and at least
+/// [`LANDMARK_SPACING`] from the others; the object landmarks (`landmark = true` objects) stay.
+/// The same `landmark_seed` gives the same field whatever the episode seed.
 ///
 /// ```
 /// use swarmslam_envs::gym::ResetOptions;
@@ -53,6 +70,13 @@ pub struct ResetOptions {
     /// The route's waypoints `[[x, y], …]`, as many as the scenario's route has (tasks whose
     /// targets are waypoints only).
     pub targets: Option<Vec<[f64; 2]>>,
+    /// The landmark field's point landmarks `[[x, y], …]`, metres, replacing the scenario's
+    /// `world.landmarks` (a `landmark_field` world only; any count up to the loader's list
+    /// limit, at least one).
+    pub landmarks: Option<Vec<[f64; 2]>>,
+    /// Draw the landmark field's point landmarks from this seed (see the type's documentation);
+    /// not together with `landmarks`.
+    pub landmark_seed: Option<u64>,
     /// Draw whatever is not given from the task's default distribution (see the type's
     /// documentation), with an RNG stream of the episode seed.
     pub randomize: bool,
@@ -71,11 +95,15 @@ impl ResetOptions {
     /// [`EnvError::InvalidArgument`] naming the option for a non-finite value, a value outside
     /// the ranges a scenario file allows, a position outside the world or (the start) not in
     /// free space, a leak source outside the world, a leak or wind option without a leak,
-    /// targets without waypoints or with a different count, or no free start found in 200 draws.
+    /// targets without waypoints or with a different count, landmark options outside a
+    /// landmark field (or both at once, or landmarks outside the world or inside an obstacle),
+    /// no free start found in 200 draws, or no room for a random field.
     pub(crate) fn apply(&self, base: &SimConfig, seed: u64) -> Result<SimConfig, EnvError> {
         let mut cfg = base.clone();
         let mut rng = stream_rng(seed, STREAM);
-        let bounds = world_bounds(base)?;
+        let probe = swarmslam_sim::Simulation::new(base, 0)?;
+        let world = probe.world();
+        let bounds = bounds_of(world);
         let has_leak = matches!(&cfg.world, WorldConfig::PipelineDistrict(d) if d.leak.enabled);
         for (name, given) in [
             ("start", self.start.map(|s| s.to_vec())),
@@ -112,6 +140,7 @@ impl ResetOptions {
         if let Some(targets) = &self.targets {
             set_targets(&mut cfg, targets)?;
         }
+        self.set_landmarks(&mut cfg, world, seed)?;
         if let WorldConfig::PipelineDistrict(d) = &mut cfg.world {
             if let Some([speed, dir]) = self.wind {
                 d.leak.wind_speed = speed;
@@ -189,10 +218,106 @@ fn draw_point(rng: &mut swarmslam_core::SimRng, (lo, hi): ([f64; 2], [f64; 2])) 
 }
 
 /// The world's bounds as the simulator builds them (`([x_min, y_min], [x_max, y_max])`).
-fn world_bounds(cfg: &SimConfig) -> Result<([f64; 2], [f64; 2]), EnvError> {
-    let sim = swarmslam_sim::Simulation::new(cfg, 0)?;
-    let (lo, hi) = sim.world().layout.bounds;
-    Ok(([lo.x, lo.y], [hi.x, hi.y]))
+fn bounds_of(world: &World) -> ([f64; 2], [f64; 2]) {
+    let (lo, hi) = world.layout.bounds;
+    ([lo.x, lo.y], [hi.x, hi.y])
+}
+
+impl ResetOptions {
+    /// Applies `landmarks`, `landmark_seed`, or under `randomize` a field drawn from the episode
+    /// seed, to a landmark field's point landmarks; `world` is the scenario's built world.
+    fn set_landmarks(&self, cfg: &mut SimConfig, world: &World, seed: u64) -> Result<(), EnvError> {
+        let asked = self.landmarks.is_some() || self.landmark_seed.is_some();
+        let WorldConfig::LandmarkField(field) = &mut cfg.world else {
+            if asked {
+                return Err(EnvError::argument(
+                    "reset options `landmarks` and `landmark_seed` need a landmark_field world",
+                ));
+            }
+            return Ok(());
+        };
+        let points = match (&self.landmarks, self.landmark_seed) {
+            (Some(_), Some(_)) => {
+                return Err(EnvError::argument(
+                    "reset options `landmarks` and `landmark_seed` exclude each other",
+                ));
+            }
+            (Some(given), None) => {
+                check_landmarks(world, given)?;
+                given.clone()
+            }
+            (None, Some(s)) => random_field(world, field.landmarks.len(), s)?,
+            (None, None) if self.randomize => random_field(world, field.landmarks.len(), seed)?,
+            (None, None) => return Ok(()),
+        };
+        field.landmarks = points;
+        Ok(())
+    }
+}
+
+/// Checks explicit landmarks: at least one, within the loader's list limit, finite, inside the
+/// world and outside every static obstacle.
+fn check_landmarks(world: &World, given: &[[f64; 2]]) -> Result<(), EnvError> {
+    let limit = swarmslam_sim::config::MAX_LIST;
+    if given.is_empty() || given.len() > limit {
+        return Err(option_error(
+            "landmarks",
+            format!("needs 1 to {limit} points, got {}", given.len()),
+        ));
+    }
+    for (i, &[x, y]) in given.iter().enumerate() {
+        let p = Point2::new(x, y);
+        if !(x.is_finite() && y.is_finite() && world.contains(p)) {
+            let ([x0, y0], [x1, y1]) = bounds_of(world);
+            return Err(option_error(
+                "landmarks",
+                format!(
+                    "point {i}, ({x}, {y}), is not inside the world, whose bounds are \
+                     [{x0}, {x1}] × [{y0}, {y1}] m"
+                ),
+            ));
+        }
+        if !world.is_free(p, 0.0) {
+            return Err(option_error(
+                "landmarks",
+                format!("point {i}, ({x}, {y}), is inside an obstacle"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// `count` landmarks drawn from the stream [`LANDMARK_STREAM`] of `seed`: each uniform in the
+/// bounds shrunk by [`MARGIN`], in free space and at least [`LANDMARK_SPACING`] from the others.
+fn random_field(world: &World, count: usize, seed: u64) -> Result<Vec<[f64; 2]>, EnvError> {
+    let mut rng = stream_rng(seed, LANDMARK_STREAM);
+    let bounds = bounds_of(world);
+    let mut points: Vec<[f64; 2]> = Vec::with_capacity(count);
+    for _ in 0..count {
+        let fits = |q: &[f64; 2]| {
+            world.is_free(Point2::new(q[0], q[1]), 0.0)
+                && points
+                    .iter()
+                    .all(|o| (o[0] - q[0]).hypot(o[1] - q[1]) >= LANDMARK_SPACING)
+        };
+        let found = (0..LANDMARK_DRAWS)
+            .map(|_| draw_point(&mut rng, bounds))
+            .find(fits);
+        match found {
+            Some(q) => points.push(q),
+            None => {
+                return Err(option_error(
+                    "landmark_seed",
+                    format!(
+                        "found room for only {} of {count} landmarks {LANDMARK_SPACING} m apart \
+                         in free space ({LANDMARK_DRAWS} draws for the next)",
+                        points.len()
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(points)
 }
 
 /// Replaces the route's waypoints by `targets` (same count).

@@ -161,6 +161,8 @@ class Env:
         """The info dict of the current state (fresh objects on every call)."""
     def render(self) -> npt.NDArray[np.uint8]:
         """The current frame, shape ``(height, width, 3)``."""
+    def true_landmarks(self) -> npt.NDArray[np.float64]:
+        """The current episode's true landmark positions, shape ``(M, 2)``, metres."""
 
 @final
 class VecEnv:

@@ -163,7 +163,8 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             seed: ``None`` or an int in ``[0, 2**64)``.
             options: ``None`` (the constructor's ``reset_options``) or a dict of reset options
                 for this episode: ``start``, ``leak_source``, ``wind``, ``targets``,
-                ``randomize`` as the task's docstring describes them (Starting State).
+                ``landmarks``, ``landmark_seed``, ``randomize`` as the task's docstring
+                describes them (Starting State).
 
         Returns:
             The first observation and the info dict.
@@ -220,6 +221,15 @@ class SwarmslamEnv(gymnasium.Env[Any, np.ndarray]):
             )
             return None
         return self._native.render()
+
+    def true_landmarks(self) -> np.ndarray:
+        """The current episode's true landmark positions, an ``(M, 2)`` float64 array in metres.
+
+        In id order, the same ids the landmark observations carry; empty before the first reset.
+        This is the truth, for analysis and plots (for example of a ``landmark_seed`` field), not
+        part of any observation.
+        """
+        return self._native.true_landmarks()
 
     def close(self) -> None:
         """Nothing to release beyond the native object (freed with the env)."""
