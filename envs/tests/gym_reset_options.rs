@@ -181,3 +181,48 @@ fn randomize_draws_the_landmark_field_from_the_episode_seed() {
     assert_ne!(a.true_landmarks(), b.true_landmarks());
     assert_eq!(a.true_landmarks().len(), b.true_landmarks().len());
 }
+
+#[test]
+fn targets_move_the_tanks_inspection_points_and_bad_ones_are_rejected() {
+    let mut env = Env::new(TaskKind::TransformerTank, EnvOptions::default()).unwrap();
+    let targets = vec![[0.6, 2.0], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]];
+    let opts = ResetOptions {
+        targets: Some(targets.clone()),
+        ..ResetOptions::default()
+    };
+    env.reset_with(Some(1), &opts).unwrap();
+    let mut obs = vec![0.0f32; env.obs_spec().flat_len()];
+    env.write_obs(&mut obs);
+    // The observation's last 12 numbers are the targets' (x, y, visited) rows.
+    let rows: Vec<[f32; 3]> = obs[obs.len() - 12..]
+        .chunks_exact(3)
+        .map(|r| [r[0], r[1], r[2]])
+        .collect();
+    let expected: Vec<[f32; 3]> = targets
+        .iter()
+        .map(|p| [p[0] as f32, p[1] as f32, 0.0])
+        .collect();
+    assert_eq!(rows, expected);
+    for (bad, says) in [
+        (vec![[0.6, 2.0]], "needs 4 points"),
+        (
+            vec![[2.0, 1.25], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
+            "not in the tank's free space",
+        ),
+        (
+            vec![[9.0, 2.0], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
+            "not in the tank's free space",
+        ),
+    ] {
+        let e = env
+            .reset_with(
+                Some(1),
+                &ResetOptions {
+                    targets: Some(bad),
+                    ..ResetOptions::default()
+                },
+            )
+            .unwrap_err();
+        assert!(e.to_string().contains(says), "{e}");
+    }
+}

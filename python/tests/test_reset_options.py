@@ -68,6 +68,11 @@ def same_trace(a, b):
             {"start.position": [30.0, -5.0], "start.heading_deg": 45.0},
         ),
         (
+            TANK,
+            {"targets": [(0.6, 2.0), (1.5, 2.0), (2.5, 2.0), (3.4, 2.0)]},
+            {"world.inspection_points": [[0.6, 2.0], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]]},
+        ),
+        (
             ACTIVE,
             {"landmarks": np.array([[5.0, 3.0], [8.0, -4.0], [12.0, 6.0]])},
             {"world.landmarks": [[5.0, 3.0], [8.0, -4.0], [12.0, 6.0]]},
@@ -98,6 +103,13 @@ def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrid
         (FIELD, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "4 points"),
         (FIELD, {"tragets": []}, swarmslam.InvalidArgument, "tragets"),
         (ACTIVE, {"targets": [(1.0, 1.0)]}, swarmslam.InvalidArgument, "targets"),
+        (TANK, {"targets": [(0.6, 2.0)]}, swarmslam.InvalidArgument, "4 points"),
+        (
+            TANK,
+            {"targets": [(2.0, 1.25), (1.5, 2.0), (2.5, 2.0), (3.4, 2.0)]},
+            swarmslam.InvalidArgument,
+            "free space",
+        ),
         (ACTIVE, {"leak_source": (1.0, 1.0)}, swarmslam.InvalidArgument, "leak"),
         (ACTIVE, {"landmarks": []}, swarmslam.InvalidArgument, "landmarks"),
         (ACTIVE, {"landmarks": [(1e4, 0.0)]}, swarmslam.InvalidArgument, "inside the world"),

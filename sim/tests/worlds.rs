@@ -89,6 +89,21 @@ fn tank_options_and_errors() {
     assert_eq!(layout.obstacles.len(), 7);
     assert_eq!(layout.landmarks.len(), 2);
     assert_eq!(layout.landmarks[1].id, 1);
+    let default = build_layout(&WorldConfig::TransformerTank(TankConfig::default())).unwrap();
+    assert_eq!(
+        default.inspection_points.len(),
+        4,
+        "three windings and the tap-changer"
+    );
+    let moved = TankConfig {
+        inspection_points: Some(vec![[0.5, 2.0], [3.5, 2.0]]),
+        ..TankConfig::default()
+    };
+    let layout = build_layout(&WorldConfig::TransformerTank(moved)).unwrap();
+    assert_eq!(
+        layout.inspection_points,
+        [Point2::new(0.5, 2.0), Point2::new(3.5, 2.0)]
+    );
     for (cfg, field) in [
         (
             TankConfig {
@@ -117,6 +132,13 @@ fn tank_options_and_errors() {
                 ..TankConfig::default()
             },
             "world.landmarks[0][0]",
+        ),
+        (
+            TankConfig {
+                inspection_points: Some(vec![[1.0, f64::INFINITY]]),
+                ..TankConfig::default()
+            },
+            "world.inspection_points[0][1]",
         ),
         (
             TankConfig {

@@ -67,8 +67,8 @@ pub struct ResetOptions {
     pub leak_source: Option<[f64; 2]>,
     /// Wind `[speed m/s, direction °]`, the direction the wind blows towards (a leak only).
     pub wind: Option<[f64; 2]>,
-    /// The route's waypoints `[[x, y], …]`, as many as the scenario's route has (tasks whose
-    /// targets are waypoints only).
+    /// The route's waypoints `[[x, y], …]`, as many as the scenario's route has, or in a
+    /// transformer tank its inspection points, as many as the tank has.
     pub targets: Option<Vec<[f64; 2]>>,
     /// The landmark field's point landmarks `[[x, y], …]`, metres, replacing the scenario's
     /// `world.landmarks` (a `landmark_field` world only; any count up to the loader's list
@@ -95,7 +95,7 @@ impl ResetOptions {
     /// [`EnvError::InvalidArgument`] naming the option for a non-finite value, a value outside
     /// the ranges a scenario file allows, a position outside the world or (the start) not in
     /// free space, a leak source outside the world, a leak or wind option without a leak,
-    /// targets without waypoints or with a different count, landmark options outside a
+    /// targets without waypoints or inspection points or with a different count, landmark options outside a
     /// landmark field (or both at once, or landmarks outside the world or inside an obstacle),
     /// no free start found in 200 draws, or no room for a random field.
     pub(crate) fn apply(&self, base: &SimConfig, seed: u64) -> Result<SimConfig, EnvError> {
@@ -138,7 +138,7 @@ impl ResetOptions {
             }
         }
         if let Some(targets) = &self.targets {
-            set_targets(&mut cfg, targets)?;
+            set_targets(&mut cfg, world, targets)?;
         }
         self.set_landmarks(&mut cfg, world, seed)?;
         if let WorldConfig::PipelineDistrict(d) = &mut cfg.world {
@@ -320,12 +320,37 @@ fn random_field(world: &World, count: usize, seed: u64) -> Result<Vec<[f64; 2]>,
     Ok(points)
 }
 
-/// Replaces the route's waypoints by `targets` (same count).
-fn set_targets(cfg: &mut SimConfig, targets: &[[f64; 2]]) -> Result<(), EnvError> {
+/// Replaces the route's waypoints, or a tank's inspection points, by `targets` (same count: the
+/// observation's size); `world` is the scenario's built world.
+fn set_targets(cfg: &mut SimConfig, world: &World, targets: &[[f64; 2]]) -> Result<(), EnvError> {
+    if let WorldConfig::TransformerTank(tank) = &mut cfg.world {
+        let n = world.layout.inspection_points.len();
+        if targets.len() != n {
+            return Err(option_error(
+                "targets",
+                format!(
+                    "needs {n} points (the tank's inspection points, the observation's size), \
+                     got {}",
+                    targets.len()
+                ),
+            ));
+        }
+        for (i, &[x, y]) in targets.iter().enumerate() {
+            let p = Point2::new(x, y);
+            if !(x.is_finite() && y.is_finite() && world.contains(p) && world.is_free(p, 0.0)) {
+                return Err(option_error(
+                    "targets",
+                    format!("point {i}, ({x}, {y}), is not in the tank's free space"),
+                ));
+            }
+        }
+        tank.inspection_points = Some(targets.to_vec());
+        return Ok(());
+    }
     let RouteConfig::Waypoints { points, .. } = &mut cfg.route else {
         return Err(option_error(
             "targets",
-            "this task's targets are not route waypoints".to_owned(),
+            "this task's targets are neither route waypoints nor inspection points".to_owned(),
         ));
     };
     if targets.len() != points.len() {

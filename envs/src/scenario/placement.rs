@@ -64,6 +64,13 @@ pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) ->
         .find(|d| d.field == "route.file")
         .map(|d| d.first);
     route_inside(&place, cfg, &route, from_file)?;
+    if let WorldConfig::TransformerTank(tank) = &cfg.world
+        && let Some(list) = &tank.inspection_points
+    {
+        for (i, &[x, y]) in list.iter().enumerate() {
+            place.free_position(&format!("world.inspection_points[{i}]"), Point2::new(x, y))?;
+        }
+    }
     for (i, e) in cfg.events.iter().enumerate() {
         match e {
             EventConfig::Kidnap {

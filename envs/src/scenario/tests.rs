@@ -495,3 +495,20 @@ fn a_lidar_estimator_without_a_lidar_is_a_located_error() {
         );
     }
 }
+
+#[test]
+fn a_tanks_inspection_points_are_placed_like_the_start() {
+    let tank = include_str!("../../../scenarios/gym_transformer_tank.toml");
+    let moved = replace_once(
+        tank,
+        "kind = \"transformer_tank\"\n",
+        "kind = \"transformer_tank\"\ninspection_points = [[0.6, 2.0], [2.0, 1.25]]\n",
+    );
+    let m = message(&moved);
+    assert!(
+        m.contains("world.inspection_points[1]: (2, 1.25) is inside the winding"),
+        "{m}"
+    );
+    let fine = replace_once(&moved, "[2.0, 1.25]]", "[3.4, 2.0]]");
+    assert!(load(&fine).is_ok(), "{:?}", load(&fine).err());
+}

@@ -39,6 +39,9 @@ pub struct TankConfig {
     pub clamps_and_tap_changer: bool,
     /// Replace the built-in point features (bolts, spacer blocks, supports) by this list `[[x, y], …]`.
     pub landmarks: Option<Vec<[f64; 2]>>,
+    /// Replace the built-in inspection points (one in front of each winding, one in front of the
+    /// tap-changer) by this list `[[x, y], …]`, metres.
+    pub inspection_points: Option<Vec<[f64; 2]>>,
     /// The oil the sphere rolls in.
     pub oil: OilConfig,
 }
@@ -51,6 +54,7 @@ impl Default for TankConfig {
             winding_radius: 0.3,
             clamps_and_tap_changer: true,
             landmarks: None,
+            inspection_points: None,
             oil: OilConfig::default(),
         }
     }
@@ -278,7 +282,7 @@ impl WorldConfig {
 
 impl TankConfig {
     /// Checks a tank at key path `path` (`world`): positive sizes (sides below 1 000 m), finite
-    /// landmarks, its oil.
+    /// landmarks and inspection points, its oil.
     ///
     /// # Errors
     /// [`SimError::Invalid`] naming the offending key.
@@ -291,6 +295,9 @@ impl TankConfig {
         at.positive("winding_radius", self.winding_radius)?;
         if let Some(l) = &self.landmarks {
             at.points("landmarks", l)?;
+        }
+        if let Some(l) = &self.inspection_points {
+            at.points("inspection_points", l)?;
         }
         self.oil.validate(&at.key("oil"))
     }

@@ -122,14 +122,18 @@ pub fn build(cfg: &TankConfig) -> Result<WorldLayout, SimError> {
         None => builtin_features(l, w, r, pitch, &windings),
     };
     layout.landmarks = landmarks(features);
-    layout.inspection_points = windings
-        .iter()
-        .map(|c| Point2::new(c.x, cy - r - 0.2))
-        .collect();
-    if cfg.clamps_and_tap_changer {
-        layout
-            .inspection_points
-            .push(Point2::new(l - tap - 0.2, cy));
+    if let Some(list) = &cfg.inspection_points {
+        layout.inspection_points = points(list);
+    } else {
+        layout.inspection_points = windings
+            .iter()
+            .map(|c| Point2::new(c.x, cy - r - 0.2))
+            .collect();
+        if cfg.clamps_and_tap_changer {
+            layout
+                .inspection_points
+                .push(Point2::new(l - tap - 0.2, cy));
+        }
     }
     Ok(layout)
 }
