@@ -180,6 +180,7 @@ macro_rules! golden {
 golden!(
     (amcl_building_loop, 1, 91.0),
     (amcl_building_loop_global, 1, 8.0),
+    (amcl_district_kidnap, 1, 60.0),
     (amcl_pipeline_district, 1, 8.0),
     (amcl_pipeline_district_kidnap, 1, 110.0),
     (amcl_transformer_tank, 1, 8.0),
