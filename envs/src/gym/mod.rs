@@ -53,6 +53,6 @@ pub use info::Info;
 pub use obs::{COV_BOUND, METHANE_SATURATION, ObsField, ObsSpec};
 pub use options::EnvOptions;
 pub use registry::{TaskInfo, TaskKind, TaskParam, registered_tasks};
-pub use reset_options::{RANDOM_WIND_SPEED, ResetOptions};
+pub use reset_options::{LANDMARK_SPACING, RANDOM_WIND_SPEED, ResetOptions};
 pub use seeding::SeedState;
 pub use vec_env::{AutoresetMode, MAX_ENVS, VecEnv};
