@@ -207,11 +207,11 @@ fn targets_move_the_tanks_inspection_points_and_bad_ones_are_rejected() {
         (vec![[0.6, 2.0]], "needs 4 points"),
         (
             vec![[2.0, 1.25], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
-            "not in the tank's free space",
+            "point 0, (2, 1.25), is inside an obstacle",
         ),
         (
             vec![[9.0, 2.0], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
-            "not in the tank's free space",
+            "point 0, (9, 2), is not inside the world",
         ),
     ] {
         let e = env

@@ -108,7 +108,7 @@ def test_an_option_equals_the_same_change_in_the_scenario(task, options, overrid
             TANK,
             {"targets": [(2.0, 1.25), (1.5, 2.0), (2.5, 2.0), (3.4, 2.0)]},
             swarmslam.InvalidArgument,
-            "free space",
+            "inside an obstacle",
         ),
         (ACTIVE, {"leak_source": (1.0, 1.0)}, swarmslam.InvalidArgument, "leak"),
         (ACTIVE, {"landmarks": []}, swarmslam.InvalidArgument, "landmarks"),

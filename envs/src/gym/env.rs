@@ -191,7 +191,7 @@ impl Env {
         let sim = if options.is_empty() {
             &self.config
         } else {
-            match options.apply(&self.config, seed) {
+            match options.apply(&self.config, seed, self.task()) {
                 Ok(cfg) => {
                     custom = cfg;
                     &custom

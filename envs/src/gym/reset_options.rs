@@ -6,7 +6,7 @@
 //! checks that need the built world (inside the bounds, the start in free space), so a rejected
 //! option names its key and says why, exactly as a scenario error would.
 
-use crate::gym::EnvError;
+use crate::gym::{EnvError, TaskKind};
 use crate::scenario::placement::check_placement;
 use rand::Rng;
 use swarmslam_core::{Point2, stream_rng};
@@ -67,8 +67,9 @@ pub struct ResetOptions {
     pub leak_source: Option<[f64; 2]>,
     /// Wind `[speed m/s, direction °]`, the direction the wind blows towards (a leak only).
     pub wind: Option<[f64; 2]>,
-    /// The route's waypoints `[[x, y], …]`, as many as the scenario's route has, or in a
-    /// transformer tank its inspection points, as many as the tank has.
+    /// The task's targets `[[x, y], …]`: for `TransformerTank-v0` the tank's inspection points,
+    /// as many as the tank has; for the other tasks the route's waypoints, as many as the route
+    /// has.
     pub targets: Option<Vec<[f64; 2]>>,
     /// The landmark field's point landmarks `[[x, y], …]`, metres, replacing the scenario's
     /// `world.landmarks` (a `landmark_field` world only; any count up to the loader's list
@@ -88,7 +89,7 @@ impl ResetOptions {
         *self == ResetOptions::default()
     }
 
-    /// `base` with the options applied, for the episode seeded `seed` (the draws of
+    /// `base` with the options applied, for the episode of `task` seeded `seed` (the draws of
     /// `randomize` are described on the type).
     ///
     /// # Errors
@@ -98,7 +99,12 @@ impl ResetOptions {
     /// targets without waypoints or inspection points or with a different count, landmark options outside a
     /// landmark field (or both at once, or landmarks outside the world or inside an obstacle),
     /// no free start found in 200 draws, or no room for a random field.
-    pub(crate) fn apply(&self, base: &SimConfig, seed: u64) -> Result<SimConfig, EnvError> {
+    pub(crate) fn apply(
+        &self,
+        base: &SimConfig,
+        seed: u64,
+        task: TaskKind,
+    ) -> Result<SimConfig, EnvError> {
         let mut cfg = base.clone();
         let mut rng = stream_rng(seed, STREAM);
         let probe = swarmslam_sim::Simulation::new(base, 0)?;
@@ -138,7 +144,7 @@ impl ResetOptions {
             }
         }
         if let Some(targets) = &self.targets {
-            set_targets(&mut cfg, world, targets)?;
+            set_targets(&mut cfg, world, task, targets)?;
         }
         self.set_landmarks(&mut cfg, world, seed)?;
         if let WorldConfig::PipelineDistrict(d) = &mut cfg.world {
@@ -255,8 +261,7 @@ impl ResetOptions {
     }
 }
 
-/// Checks explicit landmarks: at least one, within the loader's list limit, finite, inside the
-/// world and outside every static obstacle.
+/// Checks explicit landmarks: at least one, within the loader's list limit, each a free point.
 fn check_landmarks(world: &World, given: &[[f64; 2]]) -> Result<(), EnvError> {
     let limit = swarmslam_sim::config::MAX_LIST;
     if given.is_empty() || given.len() > limit {
@@ -265,12 +270,18 @@ fn check_landmarks(world: &World, given: &[[f64; 2]]) -> Result<(), EnvError> {
             format!("needs 1 to {limit} points, got {}", given.len()),
         ));
     }
-    for (i, &[x, y]) in given.iter().enumerate() {
+    free_points(world, "landmarks", given)
+}
+
+/// Checks that every point of option `name` is finite, inside the world's bounds and outside
+/// every static obstacle.
+fn free_points(world: &World, name: &str, points: &[[f64; 2]]) -> Result<(), EnvError> {
+    for (i, &[x, y]) in points.iter().enumerate() {
         let p = Point2::new(x, y);
         if !(x.is_finite() && y.is_finite() && world.contains(p)) {
             let ([x0, y0], [x1, y1]) = bounds_of(world);
             return Err(option_error(
-                "landmarks",
+                name,
                 format!(
                     "point {i}, ({x}, {y}), is not inside the world, whose bounds are \
                      [{x0}, {x1}] × [{y0}, {y1}] m"
@@ -279,7 +290,7 @@ fn check_landmarks(world: &World, given: &[[f64; 2]]) -> Result<(), EnvError> {
         }
         if !world.is_free(p, 0.0) {
             return Err(option_error(
-                "landmarks",
+                name,
                 format!("point {i}, ({x}, {y}), is inside an obstacle"),
             ));
         }
@@ -320,10 +331,22 @@ fn random_field(world: &World, count: usize, seed: u64) -> Result<Vec<[f64; 2]>,
     Ok(points)
 }
 
-/// Replaces the route's waypoints, or a tank's inspection points, by `targets` (same count: the
-/// observation's size); `world` is the scenario's built world.
-fn set_targets(cfg: &mut SimConfig, world: &World, targets: &[[f64; 2]]) -> Result<(), EnvError> {
-    if let WorldConfig::TransformerTank(tank) = &mut cfg.world {
+/// Replaces the task's targets by `targets` (same count: the observation's size):
+/// `TransformerTank-v0`'s inspection points, otherwise the route's waypoints; `world` is the
+/// scenario's built world.
+fn set_targets(
+    cfg: &mut SimConfig,
+    world: &World,
+    task: TaskKind,
+    targets: &[[f64; 2]],
+) -> Result<(), EnvError> {
+    if task == TaskKind::TransformerTank {
+        let WorldConfig::TransformerTank(tank) = &mut cfg.world else {
+            return Err(option_error(
+                "targets",
+                "this task's targets are a transformer tank's inspection points".to_owned(),
+            ));
+        };
         let n = world.layout.inspection_points.len();
         if targets.len() != n {
             return Err(option_error(
@@ -335,22 +358,14 @@ fn set_targets(cfg: &mut SimConfig, world: &World, targets: &[[f64; 2]]) -> Resu
                 ),
             ));
         }
-        for (i, &[x, y]) in targets.iter().enumerate() {
-            let p = Point2::new(x, y);
-            if !(x.is_finite() && y.is_finite() && world.contains(p) && world.is_free(p, 0.0)) {
-                return Err(option_error(
-                    "targets",
-                    format!("point {i}, ({x}, {y}), is not in the tank's free space"),
-                ));
-            }
-        }
+        free_points(world, "targets", targets)?;
         tank.inspection_points = Some(targets.to_vec());
         return Ok(());
     }
     let RouteConfig::Waypoints { points, .. } = &mut cfg.route else {
         return Err(option_error(
             "targets",
-            "this task's targets are neither route waypoints nor inspection points".to_owned(),
+            "this task's targets are not route waypoints".to_owned(),
         ));
     };
     if targets.len() != points.len() {
