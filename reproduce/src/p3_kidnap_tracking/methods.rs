@@ -26,6 +26,10 @@ pub const TABLE1: [(f64, f64); 8] = [
 const AMCL: &str = "kind = \"amcl\"\nodom_alpha1 = 0.02\nodom_alpha2 = 0.02\nodom_alpha3 = 0.02\n\
                     odom_alpha4 = 0.02\nrecovery_alpha_slow = 0.001\nrecovery_alpha_fast = 0.1";
 
+/// `max_particles` of `amcl_500k`, the global start sized to the building loop (what
+/// `scenarios/amcl_building_loop_global.toml` uses; docs/estimators.md#amcl).
+const GLOBAL_PARTICLES: usize = 500_000;
+
 /// Free-space candidates per injected pose of `amcl_guided` (`recovery_candidates`): each
 /// injected pose is the best of this many on the current scan (docs/estimators.md#amcl).
 const GUIDED_CANDIDATES: usize = 100;
@@ -113,6 +117,11 @@ pub fn all(s: &Scenario) -> Result<Vec<Method>, ReproduceError> {
         format!("{AMCL}\ninit = \"global\""),
     ));
     out.push((
+        "amcl_500k".to_owned(),
+        "amcl, global start, 500 000 particles (not in P3)".to_owned(),
+        format!("{AMCL}\ninit = \"global\"\nmax_particles = {GLOBAL_PARTICLES}"),
+    ));
+    out.push((
         "amcl_local".to_owned(),
         "amcl, told the start pose (not in P3)".to_owned(),
         format!("{AMCL}\ninit = \"local\""),
@@ -153,7 +162,7 @@ mod tests {
         );
         let s = Scenario::load(path).unwrap();
         let methods = all(&s).unwrap();
-        assert_eq!(methods.len(), 4 + PHI0_SWEEP.len() + 2 + 3 + 3);
+        assert_eq!(methods.len(), 4 + PHI0_SWEEP.len() + 2 + 3 + 4);
         let mut ids: Vec<&str> = methods.iter().map(|m| m.id.as_str()).collect();
         ids.sort_unstable();
         ids.dedup();

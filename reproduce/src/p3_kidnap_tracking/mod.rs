@@ -37,11 +37,12 @@ const PAIRINGS: [(&str, Condition, Condition); 3] = [
 /// The PSO trackers of P3's swarm-size experiment (Table 1's N and Table 2's rows).
 const SWARM_SIZE_IDS: [&str; 4] = ["pso30", "pso60", "pso80", "pso100"];
 /// The particle filters beside the PSO trackers on the exemplary pair (Table 2's other rows).
-const BASELINE_IDS: [&str; 6] = [
+const BASELINE_IDS: [&str; 7] = [
     "pf100",
     "pf300",
     "pf100_randomwalk",
     "amcl",
+    "amcl_500k",
     "amcl_local",
     "amcl_guided",
 ];
