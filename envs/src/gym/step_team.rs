@@ -12,10 +12,11 @@
 //!   another team only means the caller steps more of them itself (never slower than a plain
 //!   loop, apart from the wake-up);
 //! * claiming from the two ends keeps each sub-env on the same thread from batch to batch while
-//!   the threads keep pace, so its state stays in that core's cache and its allocations in that
-//!   thread's malloc arena. With one ticket counter the sub-envs wandered between the threads:
-//!   `ActiveSLAM-v0` with FastSLAM, 16 sub-envs, stepped 1.22x faster on two threads than on one,
-//!   where dead reckoning gained 1.46x;
+//!   the threads keep pace, so its state can stay in that core's cache. With one ticket counter
+//!   the sub-envs wandered between the threads:
+//!   `ActiveSLAM-v0` with FastSLAM, 16 sub-envs, stepped 1.22x faster on two threads than on one
+//!   (dev build), where dead reckoning gained 1.46x; with the two ends, in the release build,
+//!   two threads step 1.5x as fast as one (python/README.md, "Speed");
 //! * idle workers spin for `worker_pool::SPIN` before they sleep on a condition variable, so a
 //!   training loop that steps again within that time pays no wake-up at all;
 //! * the caller waits only for sub-envs already claimed by a worker, spinning (then yielding).
