@@ -127,7 +127,7 @@ fn p3_and_p4_shortened_have_their_tables() {
     let dir = tempfile::tempdir().unwrap();
     let md = reproduce(
         "p3",
-        &["--trials", "1", "--max-time", "40", "--start-stride", "12"],
+        &["--trials", "1", "--max-time", "40", "--start-stride", "20"],
         dir.path(),
     );
     check_common(&md, "p3");
@@ -144,7 +144,7 @@ fn p3_and_p4_shortened_have_their_tables() {
         assert!(md.contains(needle), "{needle} missing in\n{md}");
     }
     let p3 = summary(dir.path(), "p3");
-    assert_eq!(p3["extra"]["start_stride"], 12);
+    assert_eq!(p3["extra"]["start_stride"], 20);
     assert_eq!(
         p3["extra"]["rounds_per_condition"], 2,
         "a pair needs two rounds"
