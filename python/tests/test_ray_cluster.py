@@ -50,7 +50,10 @@ def children(pid: int) -> list[tuple[int, str]]:
                 ppid = int(f.read().rsplit(")", 1)[1].split()[1])
             if ppid == pid:
                 with open(f"/proc/{entry}/cmdline", "rb") as f:
-                    out.append((int(entry), f.read().replace(b"\0", b" ").decode()))
+                    cmd = f.read().replace(b"\0", b" ").decode().strip()
+                # A zombie or a process that is exiting has an empty command line: not live.
+                if cmd:
+                    out.append((int(entry), cmd))
         except (OSError, ValueError, IndexError):
             continue
     return out
