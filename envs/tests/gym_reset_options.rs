@@ -128,14 +128,14 @@ fn given_landmarks_replace_the_field_and_bad_ones_are_rejected() {
                 landmarks: Some(vec![[1e4, 0.0]]),
                 ..ResetOptions::default()
             },
-            "not inside the world",
+            "reset option `landmarks[0]`: (10000, 0) is outside the world",
         ),
         (
             ResetOptions {
                 landmarks: Some(vec![[f64::NAN, 0.0]]),
                 ..ResetOptions::default()
             },
-            "not inside the world",
+            "reset option `landmarks[0]`: (NaN, 0) is outside the world",
         ),
         (
             ResetOptions {
@@ -207,11 +207,11 @@ fn targets_move_the_tanks_inspection_points_and_bad_ones_are_rejected() {
         (vec![[0.6, 2.0]], "needs 4 points"),
         (
             vec![[2.0, 1.25], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
-            "point 0, (2, 1.25), is inside an obstacle",
+            "reset option `targets[0]`: (2, 1.25) is inside the winding",
         ),
         (
             vec![[9.0, 2.0], [1.5, 2.0], [2.5, 2.0], [3.4, 2.0]],
-            "point 0, (9, 2), is not inside the world",
+            "reset option `targets[0]`: (9, 2) is outside the world",
         ),
     ] {
         let e = env

@@ -3,7 +3,7 @@
 
 use rand::Rng;
 use swarmslam_core::stream_rng;
-use swarmslam_envs::gym::{Env, EnvError, EnvOptions, TaskKind, VecEnv};
+use swarmslam_envs::gym::{Env, EnvError, EnvOptions, MAX_ENVS, TaskKind, VecEnv};
 
 const N: usize = 3;
 
@@ -133,6 +133,11 @@ fn bad_batches_are_rejected_before_stepping() {
         VecEnv::new(TaskKind::TransformerTank, opts(), 0),
         Err(EnvError::InvalidArgument(_))
     ));
+    // Refused before a single sub-env is built (the batch's claim word packs u32 indices).
+    match VecEnv::new(TaskKind::TransformerTank, opts(), MAX_ENVS + 1) {
+        Err(EnvError::InvalidArgument(m)) => assert!(m.contains("at most"), "{m}"),
+        other => panic!("{:?}", other.err()),
+    }
     venv.step(&ok, &mut obs, &mut rew, &mut term, &mut trunc)
         .unwrap();
     assert!(venv.infos().iter().all(|i| i.steps == 1));

@@ -7,7 +7,7 @@
 //! option names its key and says why, exactly as a scenario error would.
 
 use crate::gym::{EnvError, TaskKind};
-use crate::scenario::placement::check_placement;
+use crate::scenario::placement::{check_placement, free_position};
 use rand::Rng;
 use swarmslam_core::{Point2, stream_rng};
 use swarmslam_sim::World;
@@ -273,27 +273,12 @@ fn check_landmarks(world: &World, given: &[[f64; 2]]) -> Result<(), EnvError> {
     free_points(world, "landmarks", given)
 }
 
-/// Checks that every point of option `name` is finite, inside the world's bounds and outside
-/// every static obstacle.
+/// Checks that every point of option `name` is inside the world's bounds (so finite) and
+/// outside every static obstacle, as the scenario loader places a start.
 fn free_points(world: &World, name: &str, points: &[[f64; 2]]) -> Result<(), EnvError> {
     for (i, &[x, y]) in points.iter().enumerate() {
-        let p = Point2::new(x, y);
-        if !(x.is_finite() && y.is_finite() && world.contains(p)) {
-            let ([x0, y0], [x1, y1]) = bounds_of(world);
-            return Err(option_error(
-                name,
-                format!(
-                    "point {i}, ({x}, {y}), is not inside the world, whose bounds are \
-                     [{x0}, {x1}] × [{y0}, {y1}] m"
-                ),
-            ));
-        }
-        if !world.is_free(p, 0.0) {
-            return Err(option_error(
-                name,
-                format!("point {i}, ({x}, {y}), is inside an obstacle"),
-            ));
-        }
+        free_position(world, &format!("{name}[{i}]"), Point2::new(x, y))
+            .map_err(|issue| option_error(&issue.field, issue.message))?;
     }
     Ok(())
 }

@@ -45,13 +45,9 @@ pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) ->
         }
         grow_bounds(&mut layout, &pts, FIELD_BOUNDS_MARGIN);
     }
-    let obstacles = layout.obstacles.clone();
     let world = World::new(layout, cfg.timing.physics_hz);
     let body = matches!(cfg.truth, TruthMode::Physics).then_some(&drive);
-    let place = Place {
-        world: &world,
-        obstacles: &obstacles,
-    };
+    let place = Place { world: &world };
 
     let heading = cfg.start.heading_deg.to_radians();
     place.free_pose(
@@ -87,43 +83,54 @@ pub(crate) fn check_placement(cfg: &SimConfig, data_files: &[DataFileOrigin]) ->
     Ok(())
 }
 
-/// The built world and its obstacles (for naming the one a point falls in).
+/// The built world (its layout's obstacles name the one a point falls in).
 struct Place<'a> {
     world: &'a World,
-    obstacles: &'a [Obstacle],
+}
+
+/// `p` inside `world`'s bounds; the error names `field` and gives the bounds.
+fn inside(world: &World, field: &str, p: Point2) -> Result<(), Issue> {
+    if world.contains(p) {
+        return Ok(());
+    }
+    let (lo, hi) = world.layout.bounds;
+    Err(Issue::new(
+        field,
+        format!(
+            "({}, {}) is outside the world, whose bounds are [{}, {}] × [{}, {}] m",
+            p.x, p.y, lo.x, hi.x, lo.y, hi.y
+        ),
+    ))
+}
+
+/// `p` inside `world`'s bounds and outside every static obstacle; the error names `field` and the
+/// obstacle `p` falls in (the scenario loader's placement checks, and the Gym reset options').
+pub(crate) fn free_position(world: &World, field: &str, p: Point2) -> Result<(), Issue> {
+    inside(world, field, p)?;
+    if world.is_free(p, 0.0) {
+        return Ok(());
+    }
+    let nearest = world
+        .layout
+        .obstacles
+        .iter()
+        .map(|o| (o.shape.distance(&p), o))
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    let what = match nearest {
+        Some((_, o)) => format!("inside the {}", name(o)),
+        None => "not in free space".to_owned(),
+    };
+    Err(Issue::new(field, format!("({}, {}) is {what}", p.x, p.y)))
 }
 
 impl Place<'_> {
     fn inside(&self, field: &str, p: Point2) -> Result<(), Issue> {
-        if self.world.contains(p) {
-            return Ok(());
-        }
-        let (lo, hi) = self.world.layout.bounds;
-        Err(Issue::new(
-            field,
-            format!(
-                "({}, {}) is outside the world, whose bounds are [{}, {}] × [{}, {}] m",
-                p.x, p.y, lo.x, hi.x, lo.y, hi.y
-            ),
-        ))
+        inside(self.world, field, p)
     }
 
-    /// Inside the bounds and outside every static obstacle.
+    /// Inside the bounds and outside every static obstacle ([`free_position`]).
     fn free_position(&self, field: &str, p: Point2) -> Result<(), Issue> {
-        self.inside(field, p)?;
-        if self.world.is_free(p, 0.0) {
-            return Ok(());
-        }
-        let nearest = self
-            .obstacles
-            .iter()
-            .map(|o| (o.shape.distance(&p), o))
-            .min_by(|a, b| a.0.total_cmp(&b.0));
-        let what = match nearest {
-            Some((_, o)) => format!("inside the {}", name(o)),
-            None => "not in free space".to_owned(),
-        };
-        Err(Issue::new(field, format!("({}, {}) is {what}", p.x, p.y)))
+        free_position(self.world, field, p)
     }
 
     /// [`Place::free_position`] for the reference point of `pose`, and, when the robot has a
@@ -144,7 +151,7 @@ impl Place<'_> {
                     p.y,
                     pose.theta.to_degrees(),
                     overlap.static_depth,
-                    name(&self.obstacles[i])
+                    name(&self.world.layout.obstacles[i])
                 ),
             )),
             _ => Ok(()),
